@@ -1,0 +1,83 @@
+cmake_minimum_required(VERSION 3.20)
+project(cmdp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(CMDP_TOP_LEVEL ON)
+else()
+  set(CMDP_TOP_LEVEL OFF)
+endif()
+option(CMDP_BUILD_TESTS "Build the GoogleTest suite" ${CMDP_TOP_LEVEL})
+option(CMDP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${CMDP_TOP_LEVEL})
+
+include(GNUInstallDirs)
+find_package(box2d 2.4.1 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
+
+# Built-in scenes are compiled into the library so that `--scene NAME` works from any directory.
+set(CMDP_SCENES peg_in_hole narrow_corridor block_opening)
+set(CMDP_SCENE_ENTRIES "")
+foreach(scene IN LISTS CMDP_SCENES)
+  set(scene_file ${PROJECT_SOURCE_DIR}/scenes/${scene}.yaml)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${scene_file})
+  file(READ ${scene_file} scene_text)
+  string(APPEND CMDP_SCENE_ENTRIES
+    "    {\"${scene}\", \"scenes/${scene}.yaml\", R\"cmdp_scene(${scene_text})cmdp_scene\"},\n")
+endforeach()
+configure_file(cmake/builtin_scenes.cpp.in ${PROJECT_BINARY_DIR}/generated/builtin_scenes.cpp @ONLY)
+
+add_library(cmdp
+  src/error.cpp
+  src/geometry.cpp
+  src/scene.cpp
+  src/noise.cpp
+  src/sim/box2d_simulator.cpp
+  ${PROJECT_BINARY_DIR}/generated/builtin_scenes.cpp
+)
+add_library(cmdp::cmdp ALIAS cmdp)
+target_include_directories(cmdp
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(cmdp SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
+target_link_libraries(cmdp PUBLIC box2d::box2d Threads::Threads PRIVATE yaml-cpp)
+target_compile_options(cmdp PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(cmdp PRIVATE CMDP_VERSION="${PROJECT_VERSION}")
+set_target_properties(cmdp PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(cmdp_cli apps/cmdp.cpp)
+set_target_properties(cmdp_cli PROPERTIES OUTPUT_NAME cmdp)
+target_link_libraries(cmdp_cli PRIVATE cmdp::cmdp CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(cmdp_cli PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(cmdp_cli PRIVATE CMDP_VERSION="${PROJECT_VERSION}")
+
+if(CMDP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CMDP_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# Install + exported package: find_package(cmdp CONFIG) gives cmdp::cmdp.
+include(CMakePackageConfigHelpers)
+install(TARGETS cmdp EXPORT cmdpTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS cmdp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/cmdp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cmdp/scenes)
+install(EXPORT cmdpTargets NAMESPACE cmdp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cmdp)
+configure_package_config_file(cmake/cmdpConfig.cmake.in ${PROJECT_BINARY_DIR}/cmdpConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cmdp)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/cmdpConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/cmdpConfig.cmake ${PROJECT_BINARY_DIR}/cmdpConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cmdp)

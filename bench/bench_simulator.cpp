@@ -1,0 +1,78 @@
+// Simulator costs: the numbers behind docs/benchmarks.md. Run: build/bench/cmdp_bench
+#include <benchmark/benchmark.h>
+
+#include "cmdp/noise.hpp"
+#include "cmdp/rng.hpp"
+#include "cmdp/scene.hpp"
+#include "cmdp/sim/box2d_simulator.hpp"
+
+namespace {
+
+using namespace cmdp;
+
+const Scene& peg() {
+  static const Scene s = load_scene("peg_in_hole");
+  return s;
+}
+
+// Free space, well above the surface, with analytic free-space steps on or off.
+void propagate_free(benchmark::State& state, bool analytic) {
+  SimOptions opt;
+  opt.analytic_free_space = analytic;
+  Box2DSimulator sim(peg(), opt);
+  const Pose p{0.5, 2.2, 0.1};
+  const Twist u{0.6, -0.64, 0.48};
+  for (auto _ : state) benchmark::DoNotOptimize(sim.propagate(p, u, Twist{0.01, -0.02, 0.01}, peg().physics.dt));
+}
+void BM_PropagateFreeAnalytic(benchmark::State& s) { propagate_free(s, true); }
+void BM_PropagateFreeEngine(benchmark::State& s) { propagate_free(s, false); }
+
+// Pressing the peg against the left wall of the hole while sliding down: two-point contact.
+void BM_PropagateContact(benchmark::State& state) {
+  Box2DSimulator sim(peg());
+  const Pose p{-0.013, 0.2, 0.0};
+  const Twist u{-0.6, -0.8, 0.0};
+  for (auto _ : state) benchmark::DoNotOptimize(sim.propagate(p, u, Twist{}, peg().physics.dt));
+}
+
+// Tip of a tilted peg catching the hole's edge.
+void BM_PropagateCornerContact(benchmark::State& state) {
+  Box2DSimulator sim(peg());
+  const Pose p{0.27, 1.03, 0.15};
+  const Twist u{-0.3, -0.9, -0.3};
+  for (auto _ : state) benchmark::DoNotOptimize(sim.propagate(p, u, Twist{}, peg().physics.dt));
+}
+
+void BM_IsValid(benchmark::State& state) {
+  Box2DSimulator sim(peg());
+  CounterRng rng(1, Stream::Validation);
+  std::vector<Pose> poses(1024);
+  for (auto& p : poses) p = {rng.uniform(-2, 2), rng.uniform(-0.1, 3), rng.uniform(-0.8, 0.8)};
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(sim.is_valid(poses[i++ & 1023]));
+}
+
+void BM_Clearance(benchmark::State& state) {
+  Box2DSimulator sim(peg());
+  CounterRng rng(1, Stream::Validation);
+  std::vector<Pose> poses(1024);
+  for (auto& p : poses) p = {rng.uniform(-2, 2), rng.uniform(-0.1, 3), rng.uniform(-0.8, 0.8)};
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(sim.clearance(poses[i++ & 1023]));
+}
+
+void BM_Coerce(benchmark::State& state) {
+  Box2DSimulator sim(peg());
+  const Pose p{1.0, 0.95, 0.0};  // peg bottom 0.05 into the surface
+  for (auto _ : state) benchmark::DoNotOptimize(sim.coerce(p, 5));
+}
+
+}  // namespace
+
+BENCHMARK(BM_PropagateFreeAnalytic);
+BENCHMARK(BM_PropagateFreeEngine);
+BENCHMARK(BM_PropagateContact);
+BENCHMARK(BM_PropagateCornerContact);
+BENCHMARK(BM_IsValid);
+BENCHMARK(BM_Clearance);
+BENCHMARK(BM_Coerce);

@@ -1,0 +1,39 @@
+#pragma once
+// Planar convex polygons: validation before Box2D sees them, placement, and overlap depth.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cmdp/pose.hpp"
+
+namespace cmdp {
+
+struct Vec2 {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+using Polygon = std::vector<Vec2>;  // convex, counter-clockwise once validated
+
+// Limits that keep polygons inside what Box2D 2.4.1 handles without asserting or degenerating.
+constexpr int kMaxPolygonVertices = 8;     // b2_maxPolygonVertices
+constexpr double kMinPolygonEdge = 0.02;   // 2 x b2_polygonRadius: shorter edges are mostly skin
+constexpr double kMinPolygonArea = 1e-3;
+
+double signed_area(const Polygon& p);  // > 0 for counter-clockwise
+
+// Why p cannot be used as a convex polygon, or nothing if it can. Either winding is accepted.
+std::optional<std::string> polygon_problem(const Polygon& p);
+
+// Counter-clockwise copy of a polygon that passed polygon_problem().
+Polygon counter_clockwise(Polygon p);
+
+// Body-frame polygon placed at a pose.
+Polygon place(const Polygon& local, const Pose& pose);
+
+// Largest separation of two convex counter-clockwise polygons along the edge normals of either
+// (separating-axis theorem). Negative = overlap, and then -value is the exact penetration depth;
+// positive = separated, and then it is a lower bound of the distance.
+double sat_separation(const Polygon& a, const Polygon& b);
+
+}  // namespace cmdp

@@ -1,0 +1,49 @@
+#pragma once
+// Box2D 2.4.1 implementation of Simulator (see docs/architecture.md, "Physics").
+#include <box2d/b2_polygon_shape.h>
+
+#include <memory>
+#include <vector>
+
+#include "cmdp/scene.hpp"
+#include "cmdp/sim/simulator.hpp"
+
+namespace cmdp {
+
+struct SimOptions {
+  bool analytic_free_space = true;  // skip the engine when no obstacle can be reached in the step
+  int velocity_iterations = 8;
+  int position_iterations = 3;
+};
+
+// Thickness of Box2D's polygon skin on each shape (b2_polygonRadius).
+double polygon_skin();
+
+class Box2DSimulator final : public Simulator {
+ public:
+  explicit Box2DSimulator(const Scene& scene, SimOptions options = {});
+
+  Pose propagate(const Pose& pose, const Twist& command, const Twist& noise, double dt) override;
+  bool is_valid(const Pose& pose) const override;
+  bool in_contact(const Pose& pose, double tolerance = 0.0) const override;
+  double clearance(const Pose& pose) const override;
+  CoerceResult coerce(const Pose& pose, int max_iterations) override;
+
+  // Upper bound on how far any body point moves in a step with `twist` lasting dt.
+  double sweep(const Twist& twist, double dt) const;
+  // True distance between body and obstacles; negative = penetration depth (no skin).
+  double signed_distance(const Pose& pose) const;
+
+ private:
+  Pose engine_step(const Pose& pose, const Twist& twist, double dt);
+
+  const Scene& scene_;
+  SimOptions options_;
+  std::vector<b2PolygonShape> body_shapes_;
+  std::vector<b2PolygonShape> obstacle_shapes_;
+  double local_com_x_ = 0.0, local_com_y_ = 0.0;  // body centre of mass in the body frame
+  double body_radius_ = 0.0;
+  mutable std::vector<Polygon> placed_;  // scratch for queries; why instances are per thread
+};
+
+}  // namespace cmdp

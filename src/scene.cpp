@@ -1,0 +1,287 @@
+#include "cmdp/scene.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "cmdp/error.hpp"
+
+namespace cmdp {
+namespace {
+
+// Reads YAML nodes into typed values; every failure names the file, the line and the key path.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const {
+    const YAML::Mark m = at.Mark();
+    throw InputError(source_, m.line >= 0 ? m.line + 1 : 0, what);
+  }
+
+  void require_map(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsMap()) fail(n, "'" + path + "' must be a mapping of keys to values");
+  }
+
+  // Unknown and duplicate keys are errors: a typo must not silently fall back to a default.
+  void check_keys(const YAML::Node& map, const std::string& path, const std::vector<std::string>& allowed) const {
+    require_map(map, path);
+    std::set<std::string> seen;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      if (!it->first.IsScalar()) fail(it->first, "keys of '" + path + "' must be plain names");
+      const std::string key = it->first.Scalar();
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(it->first, "unknown key '" + key + "' in '" + path + "' (allowed: " + list + ")");
+      }
+      if (!seen.insert(key).second) fail(it->first, "duplicate key '" + key + "' in '" + path + "'");
+    }
+  }
+
+  YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& path) const {
+    const YAML::Node n = map[key];
+    if (!n.IsDefined()) fail(map, "missing key '" + key + "' in '" + path + "'");
+    return n;
+  }
+
+  double number(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) fail(n, "'" + path + "' must be a number");
+    double v = 0.0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, "'" + path + "' must be a number, got '" + n.Scalar() + "'");
+    }
+    if (!std::isfinite(v)) fail(n, "'" + path + "' must be a finite number, got '" + n.Scalar() + "'");
+    return v;
+  }
+
+  int integer(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) fail(n, "'" + path + "' must be an integer");
+    try {
+      return n.as<int>();
+    } catch (const YAML::Exception&) {
+      fail(n, "'" + path + "' must be an integer, got '" + n.Scalar() + "'");
+    }
+  }
+
+  std::string text(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) fail(n, "'" + path + "' must be a string");
+    return n.Scalar();
+  }
+
+  Interval interval(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsSequence() || n.size() != 2) fail(n, "'" + path + "' must be a pair [lo, hi]");
+    Interval iv{number(n[0], path + "[0]"), number(n[1], path + "[1]")};
+    if (!(iv.lo < iv.hi)) {
+      std::ostringstream os;
+      os << "'" << path << "' is empty: [" << iv.lo << ", " << iv.hi << "] needs lo < hi";
+      fail(n, os.str());
+    }
+    return iv;
+  }
+
+  Polygon polygon(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsSequence()) fail(n, "'" + path + "' must be a list of [x, y] vertices");
+    Polygon p;
+    for (size_t i = 0; i < n.size(); ++i) {
+      const std::string vp = path + "[" + std::to_string(i) + "]";
+      if (!n[i].IsSequence() || n[i].size() != 2) fail(n[i], "'" + vp + "' must be a vertex [x, y]");
+      p.push_back({number(n[i][0], vp + "[0]"), number(n[i][1], vp + "[1]")});
+    }
+    if (auto why = polygon_problem(p)) fail(n, "polygon '" + path + "' " + *why);
+    return counter_clockwise(p);
+  }
+
+  std::vector<Polygon> polygons(const YAML::Node& n, const std::string& path, bool allow_empty) const {
+    if (!n.IsSequence()) fail(n, "'" + path + "' must be a list of polygons");
+    if (!allow_empty && n.size() == 0) fail(n, "'" + path + "' needs at least one polygon");
+    std::vector<Polygon> out;
+    for (size_t i = 0; i < n.size(); ++i) out.push_back(polygon(n[i], path + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+
+  Region region(const YAML::Node& n, const std::string& path, bool named) const {
+    std::vector<std::string> keys = {"x", "y", "theta"};
+    if (named) keys.push_back("name");
+    check_keys(n, path, keys);
+    Region r;
+    r.x = interval(require(n, "x", path), path + ".x");
+    r.y = interval(require(n, "y", path), path + ".y");
+    r.theta = interval(require(n, "theta", path), path + ".theta");
+    if (named && n["name"]) r.name = text(n["name"], path + ".name");
+    return r;
+  }
+
+ private:
+  std::string source_;
+};
+
+bool inside(const Interval& inner, const Interval& outer) { return outer.lo <= inner.lo && inner.hi <= outer.hi; }
+
+// A region whose every pose on a grid collides holds no valid pose worth planning for.
+bool region_has_valid_pose(const Scene& scene, const Region& r) {
+  constexpr int kGrid = 15;
+  for (int i = 0; i < kGrid; ++i)
+    for (int j = 0; j < kGrid; ++j)
+      for (int k = 0; k < kGrid; ++k) {
+        const Pose p{r.x.lo + r.x.width() * i / (kGrid - 1), r.y.lo + r.y.width() * j / (kGrid - 1),
+                     r.theta.lo + r.theta.width() * k / (kGrid - 1)};
+        if (!collides(scene, p)) return true;
+      }
+  return false;
+}
+
+void check_region(const Reader& rd, const Scene& s, const YAML::Node& node, const Region& r, const std::string& what) {
+  const char* axes[] = {"x", "y", "theta"};
+  const Interval* in[] = {&r.x, &r.y, &r.theta};
+  const Interval* ws[] = {&s.workspace.x, &s.workspace.y, &s.workspace.theta};
+  for (int a = 0; a < 3; ++a) {
+    if (!inside(*in[a], *ws[a])) {
+      std::ostringstream os;
+      os << what << " is outside the workspace: " << axes[a] << " [" << in[a]->lo << ", " << in[a]->hi
+         << "] is not within [" << ws[a]->lo << ", " << ws[a]->hi << "]";
+      rd.fail(node, os.str());
+    }
+  }
+  if (!region_has_valid_pose(s, r)) rd.fail(node, what + " is entirely in collision with the obstacles");
+}
+
+}  // namespace
+
+int Scene::goal_index(const Pose& p) const {
+  for (size_t i = 0; i < goals.size(); ++i)
+    if (goals[i].contains(p)) return static_cast<int>(i);
+  return -1;
+}
+
+double Scene::body_radius() const {
+  double r = 0.0;
+  for (const auto& poly : body)
+    for (const auto& v : poly) r = std::max(r, std::hypot(v.x, v.y));
+  return r;
+}
+
+bool collides(const Scene& scene, const Pose& pose) {
+  for (const auto& local : scene.body) {
+    const Polygon placed = place(local, pose);
+    for (const auto& obstacle : scene.obstacles)
+      if (sat_separation(placed, obstacle) < 0.0) return true;
+  }
+  return false;
+}
+
+Scene parse_scene(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "YAML syntax: " + e.msg);
+  }
+  const Reader rd(source);
+  if (!root.IsDefined() || root.IsNull()) throw InputError(source, 1, "the scene file is empty (see docs/scene-format.md)");
+  if (!root.IsMap()) rd.fail(root, "a scene file must be a YAML mapping (see docs/scene-format.md)");
+  rd.check_keys(root, "scene",
+                {"name", "description", "body", "obstacles", "workspace", "goals", "start", "physics", "noise", "task"});
+
+  Scene s;
+  s.source = source;
+  s.text = text;
+  s.name = root["name"] ? rd.text(root["name"], "name") : source;
+  if (root["description"]) s.description = rd.text(root["description"], "description");
+  s.body = rd.polygons(rd.require(root, "body", "scene"), "body", false);
+  s.obstacles = rd.polygons(rd.require(root, "obstacles", "scene"), "obstacles", true);
+
+  const YAML::Node ws = rd.require(root, "workspace", "scene");
+  rd.check_keys(ws, "workspace", {"x", "y", "theta", "angular_weight"});
+  s.workspace.name = "workspace";
+  s.workspace.x = rd.interval(rd.require(ws, "x", "workspace"), "workspace.x");
+  s.workspace.y = rd.interval(rd.require(ws, "y", "workspace"), "workspace.y");
+  s.workspace.theta = rd.interval(rd.require(ws, "theta", "workspace"), "workspace.theta");
+  if (ws["angular_weight"]) {
+    s.angular_weight = rd.number(ws["angular_weight"], "workspace.angular_weight");
+    if (s.angular_weight <= 0) rd.fail(ws["angular_weight"], "'workspace.angular_weight' must be positive");
+  }
+
+  const YAML::Node phys = rd.require(root, "physics", "scene");
+  rd.check_keys(phys, "physics", {"friction", "dt", "substeps"});
+  s.physics.friction = rd.number(rd.require(phys, "friction", "physics"), "physics.friction");
+  if (s.physics.friction < 0) rd.fail(phys["friction"], "'physics.friction' must not be negative");
+  s.physics.dt = rd.number(rd.require(phys, "dt", "physics"), "physics.dt");
+  if (s.physics.dt <= 0) rd.fail(phys["dt"], "'physics.dt' must be positive");
+  if (phys["substeps"]) {
+    s.physics.substeps = rd.integer(phys["substeps"], "physics.substeps");
+    if (s.physics.substeps < 1 || s.physics.substeps > 10000)
+      rd.fail(phys["substeps"], "'physics.substeps' must be between 1 and 10000");
+  }
+
+  if (const YAML::Node noise = root["noise"]) {
+    rd.check_keys(noise, "noise", {"model", "sigma"});
+    if (noise["model"]) s.noise.model = rd.text(noise["model"], "noise.model");
+    if (s.noise.model != "gaussian")
+      rd.fail(noise["model"], "unknown noise model '" + s.noise.model + "' (known: gaussian)");
+    if (const YAML::Node sig = noise["sigma"]) {
+      if (sig.IsSequence()) {
+        if (sig.size() != 3) rd.fail(sig, "'noise.sigma' must be one number or three [vx, vy, omega]");
+        for (int a = 0; a < 3; ++a) s.noise.sigma[a] = rd.number(sig[a], "noise.sigma[" + std::to_string(a) + "]");
+      } else {
+        s.noise.sigma.fill(rd.number(sig, "noise.sigma"));
+      }
+      for (double v : s.noise.sigma)
+        if (v < 0) rd.fail(sig, "'noise.sigma' must not be negative");
+    }
+  }
+
+  if (const YAML::Node task = root["task"]) {
+    rd.check_keys(task, "task", {"gamma", "step_budget"});
+    if (task["gamma"]) {
+      s.gamma = rd.number(task["gamma"], "task.gamma");
+      if (!(s.gamma > 0 && s.gamma < 1)) rd.fail(task["gamma"], "'task.gamma' must be in (0, 1)");
+    }
+    if (task["step_budget"]) {
+      s.step_budget = rd.integer(task["step_budget"], "task.step_budget");
+      if (s.step_budget < 1) rd.fail(task["step_budget"], "'task.step_budget' must be at least 1");
+    }
+  }
+
+  const YAML::Node goals = rd.require(root, "goals", "scene");
+  rd.require_map(goals, "goals");
+  if (goals.size() == 0) rd.fail(goals, "'goals' needs at least one named region");
+  for (auto it = goals.begin(); it != goals.end(); ++it) {
+    if (!it->first.IsScalar()) rd.fail(it->first, "goal region names must be plain names");
+    const std::string name = it->first.Scalar();
+    for (const auto& g : s.goals)
+      if (g.name == name) rd.fail(it->first, "duplicate goal region '" + name + "'");
+    Region g = rd.region(it->second, "goals." + name, false);
+    g.name = name;
+    check_region(rd, s, it->second, g, "goal region '" + name + "'");
+    s.goals.push_back(g);
+  }
+
+  const YAML::Node start = rd.require(root, "start", "scene");
+  s.start = rd.region(start, "start", true);
+  if (s.start.name.empty()) s.start.name = "start";
+  check_region(rd, s, start, s.start, "start region '" + s.start.name + "'");
+  return s;
+}
+
+Scene load_scene(const std::string& name_or_path) {
+  std::ifstream in(name_or_path);
+  if (in) {
+    std::stringstream buf;
+    buf << in.rdbuf();
+    return parse_scene(buf.str(), name_or_path);
+  }
+  for (const auto& b : builtin_scenes())
+    if (name_or_path == b.name) return parse_scene(b.text, b.file);
+  std::string names;
+  for (const auto& b : builtin_scenes()) names += (names.empty() ? "" : ", ") + std::string(b.name);
+  throw InputError(name_or_path, 0, "no such scene file, and no built-in scene of that name (built-in: " + names + ")");
+}
+
+}  // namespace cmdp

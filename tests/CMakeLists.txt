@@ -1,0 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(cmdp_tests
+  test_geometry.cpp
+  test_rng.cpp
+  test_scene.cpp
+  test_box2d_simulator.cpp
+  test_cli.cpp
+)
+target_link_libraries(cmdp_tests PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_options(cmdp_tests PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(cmdp_tests PRIVATE
+  CMDP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  CMDP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CMDP_EXE="$<TARGET_FILE:cmdp_cli>")
+add_dependencies(cmdp_tests cmdp_cli)
+gtest_discover_tests(cmdp_tests DISCOVERY_TIMEOUT 60)

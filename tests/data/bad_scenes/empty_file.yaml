@@ -1,0 +1,1 @@
+# expect: 1 the scene file is empty

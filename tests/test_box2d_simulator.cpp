@@ -1,0 +1,256 @@
+#include "cmdp/sim/box2d_simulator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+
+#include "cmdp/noise.hpp"
+#include "cmdp/parallel.hpp"
+#include "cmdp/rng.hpp"
+#include "cmdp/scene.hpp"
+
+using namespace cmdp;
+
+namespace {
+
+// Independent check: overlap depth of two convex polygons by projecting both on every edge normal
+// (0 when some axis separates them). Written here, apart from the library's geometry.
+double projected_overlap(const Polygon& a, const Polygon& b) {
+  double depth = 1e300;
+  for (const Polygon* poly : {&a, &b}) {
+    const size_t n = poly->size();
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2 e{(*poly)[(i + 1) % n].x - (*poly)[i].x, (*poly)[(i + 1) % n].y - (*poly)[i].y};
+      const double len = std::hypot(e.x, e.y);
+      const Vec2 axis{-e.y / len, e.x / len};
+      double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
+      for (const Vec2& v : a) {
+        const double d = v.x * axis.x + v.y * axis.y;
+        amin = std::min(amin, d);
+        amax = std::max(amax, d);
+      }
+      for (const Vec2& v : b) {
+        const double d = v.x * axis.x + v.y * axis.y;
+        bmin = std::min(bmin, d);
+        bmax = std::max(bmax, d);
+      }
+      const double overlap = std::min(amax, bmax) - std::max(amin, bmin);
+      if (overlap <= 0) return 0.0;
+      depth = std::min(depth, overlap);
+    }
+  }
+  return depth;
+}
+
+double worst_overlap(const Scene& s, const Pose& p) {
+  double worst = 0.0;
+  for (const auto& body : s.body)
+    for (const auto& obstacle : s.obstacles) worst = std::max(worst, projected_overlap(place(body, p), obstacle));
+  return worst;
+}
+
+// Exact distance of separated convex polygons: the closest pair involves a vertex of one.
+double brute_distance(const Polygon& a, const Polygon& b) {
+  auto point_segment = [](const Vec2& p, const Vec2& u, const Vec2& v) {
+    const double ex = v.x - u.x, ey = v.y - u.y;
+    const double t = std::clamp(((p.x - u.x) * ex + (p.y - u.y) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+    return std::hypot(p.x - u.x - t * ex, p.y - u.y - t * ey);
+  };
+  double best = 1e300;
+  for (int k = 0; k < 2; ++k) {
+    const Polygon& p = k == 0 ? a : b;
+    const Polygon& q = k == 0 ? b : a;
+    for (const Vec2& v : p)
+      for (size_t i = 0; i < q.size(); ++i) best = std::min(best, point_segment(v, q[i], q[(i + 1) % q.size()]));
+  }
+  return best;
+}
+
+Pose random_pose(const Scene& s, CounterRng& rng) {
+  return {rng.uniform(s.workspace.x.lo, s.workspace.x.hi), rng.uniform(s.workspace.y.lo, s.workspace.y.hi),
+          rng.uniform(s.workspace.theta.lo, s.workspace.theta.hi)};
+}
+
+Twist random_unit_command(CounterRng& rng) {
+  Twist u{rng.normal(), rng.normal(), rng.normal()};
+  const double n = u.norm();
+  return {u.vx / n, u.vy / n, u.omega / n};
+}
+
+bool same_bits(const Pose& a, const Pose& b) { return std::memcmp(&a, &b, sizeof(Pose)) == 0; }
+
+// The peg upright, deep in the hole, its left side resting against the hole's left wall (skins
+// overlapping by less than Box2D's slop). The wall contact spans the peg's centre of mass, so
+// pushing into the wall produces no torque that would tip the peg over the wall's edge.
+Pose peg_against_left_wall() { return {-0.28 + 0.25 + 0.017, 0.2, 0.0}; }
+
+}  // namespace
+
+TEST(Box2DSimulator, FrictionConeSticksInsideAndSlidesOutside) {
+  const Scene scene = load_scene("peg_in_hole");
+  Box2DSimulator sim(scene);
+  const double mu = scene.physics.friction, dt = scene.physics.dt;
+  const Pose start = peg_against_left_wall();
+  ASSERT_TRUE(sim.in_contact(start));
+  ASSERT_TRUE(sim.is_valid(start));
+  int sticks = 0, slides = 0;
+  for (double deg : {3.0, 10.0, 18.0, 24.0, 30.0, 40.0, 55.0, 70.0, 85.0}) {
+    SCOPED_TRACE(deg);
+    const double phi = deg * M_PI / 180.0;
+    // Into the wall (-x) at angle phi from its normal, tangential part downwards (-y).
+    const Pose end = sim.propagate(start, Twist{-std::cos(phi), -std::sin(phi), 0.0}, Twist{}, dt);
+    const double speed = (start.y - end.y) / dt;
+    EXPECT_NEAR(end.x, start.x, 2e-3) << "the wall stops the normal motion";
+    EXPECT_NEAR(end.theta, 0.0, 5e-3);
+    if (std::tan(phi) < mu) {
+      EXPECT_LT(std::abs(speed), 0.01) << "inside the friction cone the peg sticks";
+      ++sticks;
+    } else {
+      const double expected = std::sin(phi) - mu * std::cos(phi);
+      EXPECT_NEAR(speed, expected, 0.05 * expected) << "outside the cone it slides at sin(phi) - mu cos(phi)";
+      ++slides;
+    }
+  }
+  EXPECT_EQ(sticks, 4);
+  EXPECT_EQ(slides, 5);
+}
+
+TEST(Box2DSimulator, NoPenetrationUnderRandomNoisyPushes) {
+  for (const auto& b : builtin_scenes()) {
+    SCOPED_TRACE(b.name);
+    const Scene scene = load_scene(b.name);
+    Box2DSimulator sim(scene);
+    const auto noise = make_noise_model(scene);
+    CounterRng rng(11, Stream::Validation);
+    int pushes = 0, touching = 0;
+    double worst = 0.0;
+    while (pushes < 1500) {
+      Pose p = random_pose(scene, rng);
+      if (!sim.is_valid(p) || sim.clearance(p) > 0.15) continue;
+      const Twist u = random_unit_command(rng);
+      for (int k = 0; k < 4; ++k, ++pushes) {  // keep pushing the same way: sustained contact
+        p = sim.propagate(p, u, noise->sample(p, u, rng), scene.physics.dt);
+        worst = std::max(worst, worst_overlap(scene, p));
+        touching += sim.in_contact(p) ? 1 : 0;
+      }
+    }
+    EXPECT_LE(worst, 1e-3);
+    EXPECT_GT(touching, pushes / 4) << "the test must exercise contact";
+  }
+}
+
+TEST(Box2DSimulator, CoercesPenetratingPosesOut) {
+  const Scene scene = load_scene("peg_in_hole");
+  Box2DSimulator sim(scene);
+  CounterRng rng(12, Stream::Validation);
+  int tried = 0, coerced = 0;
+  while (tried < 300) {
+    const Pose p = random_pose(scene, rng);
+    const double depth = -sim.signed_distance(p);
+    if (depth <= 0.0 || depth > 0.08) continue;  // shallow penetrations only
+    ++tried;
+    ASSERT_FALSE(sim.is_valid(p));
+    const CoerceResult r = sim.coerce(p, 5);
+    if (!r.ok) continue;
+    ++coerced;
+    EXPECT_TRUE(sim.is_valid(r.pose));
+    EXPECT_GE(r.iterations, 1);
+    EXPECT_TRUE(sim.in_contact(r.pose, 0.01)) << "pushed out onto the surface, not thrown away";
+    EXPECT_LT(distance(r.pose, p, scene.angular_weight), 0.4);
+  }
+  EXPECT_GE(coerced, 290) << "shallow penetrations are resolved";
+  const Pose free_pose{0.0, 2.0, 0.0};
+  const CoerceResult r = sim.coerce(free_pose, 5);
+  EXPECT_TRUE(r.ok);
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_TRUE(same_bits(r.pose, free_pose)) << "valid poses are left alone";
+}
+
+TEST(Box2DSimulator, AnalyticFreeSpaceStepMatchesTheEngine) {
+  const Scene scene = load_scene("peg_in_hole");
+  Box2DSimulator fast(scene);
+  SimOptions engine_only;
+  engine_only.analytic_free_space = false;
+  Box2DSimulator slow(scene, engine_only);
+  const auto noise = make_noise_model(scene);
+  CounterRng rng(13, Stream::Validation);
+  int compared = 0;
+  while (compared < 500) {
+    const Pose p = random_pose(scene, rng);
+    const Twist u = random_unit_command(rng);
+    const Twist w = noise->sample(p, u, rng);
+    if (fast.clearance(p) < fast.sweep(u + w, scene.physics.dt) + 0.01) continue;
+    const Pose a = fast.propagate(p, u, w, scene.physics.dt);
+    const Pose e = slow.propagate(p, u, w, scene.physics.dt);
+    EXPECT_NEAR(a.x, e.x, 2e-5);
+    EXPECT_NEAR(a.y, e.y, 2e-5);
+    EXPECT_NEAR(a.theta, e.theta, 2e-5);
+    ++compared;
+  }
+  EXPECT_EQ(fast.stats().engine_calls, 0u);
+  EXPECT_EQ(slow.stats().engine_calls, 500u);
+}
+
+TEST(Box2DSimulator, ClearanceAndContactMatchTheGeometry) {
+  const Scene scene = load_scene("peg_in_hole");
+  Box2DSimulator sim(scene);
+  // Peg bottom 0.5 above the surface: the gap between skins is 0.5 - 2 x skin.
+  EXPECT_NEAR(sim.clearance(Pose{1.0, 1.5, 0.0}), 0.5 - 2 * polygon_skin(), 1e-5);
+  EXPECT_FALSE(sim.in_contact(Pose{1.0, 1.5, 0.0}));
+  EXPECT_TRUE(sim.in_contact(Pose{1.0, 1.5, 0.0}, 0.5));
+  // Pressed down onto the surface, it rests touching but valid.
+  Pose p{1.0, 1.2, 0.0};
+  for (int k = 0; k < 5; ++k) p = sim.propagate(p, Twist{0, -1, 0}, Twist{}, scene.physics.dt);
+  EXPECT_TRUE(sim.is_valid(p));
+  EXPECT_TRUE(sim.in_contact(p));
+  EXPECT_NEAR(p.y, 1.0 + 2 * polygon_skin(), 0.01);
+  // Signed distance agrees with a brute-force distance for separated poses.
+  CounterRng rng(14, Stream::Validation);
+  for (int i = 0; i < 300; ++i) {
+    const Pose q = random_pose(scene, rng);
+    const double d = sim.signed_distance(q);
+    if (d <= 0) continue;
+    double brute = 1e300;
+    for (const auto& o : scene.obstacles) brute = std::min(brute, brute_distance(place(scene.body[0], q), o));
+    EXPECT_NEAR(d, brute, 1e-5);
+  }
+}
+
+TEST(Box2DSimulator, ResultsDependOnArgumentsOnly) {
+  const Scene scene = load_scene("peg_in_hole");
+  const auto noise = make_noise_model(scene);
+  // Inputs near the hole, where the engine runs.
+  std::vector<Pose> poses;
+  std::vector<Twist> twists;
+  CounterRng rng(15, Stream::Validation);
+  Box2DSimulator probe(scene);
+  while (poses.size() < 2000) {
+    const Pose p = random_pose(scene, rng);
+    if (!probe.is_valid(p) || probe.clearance(p) > 0.2) continue;
+    const Twist u = random_unit_command(rng);
+    poses.push_back(p);
+    twists.push_back(u + noise->sample(p, u, rng));
+  }
+  auto run = [&](int threads) {
+    std::vector<Pose> out(poses.size());
+    std::vector<std::unique_ptr<Box2DSimulator>> sims;
+    for (int t = 0; t < threads; ++t) sims.push_back(std::make_unique<Box2DSimulator>(scene));
+    parallel_for(poses.size(), threads, [&](size_t i, int worker) {
+      out[i] = sims[worker]->propagate(poses[i], twists[i], Twist{}, scene.physics.dt);
+    });
+    return out;
+  };
+  const auto one = run(1), again = run(1), two = run(2);
+  // A fresh simulator, in reverse order: no history carries over between calls.
+  Box2DSimulator fresh(scene);
+  for (size_t i = poses.size(); i-- > 0;) {
+    const Pose r = fresh.propagate(poses[i], twists[i], Twist{}, scene.physics.dt);
+    ASSERT_TRUE(same_bits(r, one[i])) << i;
+  }
+  for (size_t i = 0; i < poses.size(); ++i) {
+    ASSERT_TRUE(same_bits(one[i], again[i])) << i;
+    ASSERT_TRUE(same_bits(one[i], two[i])) << i;
+  }
+}
