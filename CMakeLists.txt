@@ -21,6 +21,7 @@ find_package(box2d 2.4.1 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nanoflann REQUIRED)
 find_package(Threads REQUIRED)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 
@@ -42,6 +43,17 @@ add_library(cmdp
   src/scene.cpp
   src/noise.cpp
   src/sim/box2d_simulator.cpp
+  src/nn/kdtree.cpp
+  src/mdp/actions.cpp
+  src/mdp/mdp.cpp
+  src/mdp/sampler.cpp
+  src/mdp/transitions.cpp
+  src/mdp/value_iteration.cpp
+  src/policy/mdp_policy.cpp
+  src/baselines/waypoint.cpp
+  src/eval/evaluate.cpp
+  src/planner.cpp
+  src/progress.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_scenes.cpp
 )
 add_library(cmdp::cmdp ALIAS cmdp)
@@ -49,7 +61,7 @@ target_include_directories(cmdp
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(cmdp SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
-target_link_libraries(cmdp PUBLIC box2d::box2d Threads::Threads PRIVATE yaml-cpp)
+target_link_libraries(cmdp PUBLIC box2d::box2d Threads::Threads PRIVATE yaml-cpp $<BUILD_INTERFACE:nanoflann::nanoflann>)
 target_compile_options(cmdp PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(cmdp PRIVATE CMDP_VERSION="${PROJECT_VERSION}")
 set_target_properties(cmdp PROPERTIES POSITION_INDEPENDENT_CODE ON)

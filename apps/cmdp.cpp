@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -9,7 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "cmdp/baselines/waypoint.hpp"
 #include "cmdp/error.hpp"
+#include "cmdp/eval/evaluate.hpp"
+#include "cmdp/parallel.hpp"
+#include "cmdp/planner.hpp"
+#include "cmdp/policy/mdp_policy.hpp"
 #include "cmdp/noise.hpp"
 #include "cmdp/rng.hpp"
 #include "cmdp/scene.hpp"
@@ -119,6 +125,104 @@ int cmd_simulate(const SimulateArgs& a) {
   return 0;
 }
 
+struct RunArgs {
+  std::string scene = "peg_in_hole";
+  std::string method = "full";
+  cmdp::PlanOptions plan;
+  int trials = 500;
+  bool json = false, engine_only = false, quiet = false;
+  RunArgs() { plan.threads = 0; }
+};
+
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+int cmd_run(RunArgs a) {
+  const cmdp::Scene scene = cmdp::load_scene(a.scene);
+  a.plan.threads = cmdp::resolve_threads(a.plan.threads);
+  a.plan.sim.analytic_free_space = !a.engine_only;
+  a.plan.progress = cmdp::Progress::wanted(a.quiet);
+  if (a.trials < 1) throw cmdp::InputError("cmdp", 0, "--trials must be at least 1");
+  if (a.plan.samples < 1) throw cmdp::InputError("cmdp", 0, "--samples must be at least 1");
+
+  std::unique_ptr<cmdp::Plan> plan;
+  cmdp::ControllerFactory factory;
+  if (a.method == "full") {
+    plan = cmdp::plan_full(scene, a.plan);
+    factory = [&] { return std::make_unique<cmdp::MdpPolicy>(plan->mdp, plan->solution, *plan->tree); };
+  } else if (a.method == "waypoint") {
+    const cmdp::Box2DSimulator sim(scene);
+    const cmdp::WaypointPlan wp = cmdp::make_waypoint_plan(scene, sim);
+    factory = [wp] { return std::make_unique<cmdp::WaypointController>(wp); };
+  } else {
+    throw cmdp::InputError("cmdp", 0, "--method must be full or waypoint, got '" + a.method + "'");
+  }
+
+  cmdp::EvalOptions eo;
+  eo.trials = a.trials;
+  eo.seed = a.plan.seed;
+  eo.threads = a.plan.threads;
+  eo.sim = a.plan.sim;
+  const auto t0 = std::chrono::steady_clock::now();
+  cmdp::Progress bar("evaluation", static_cast<std::uint64_t>(a.trials), a.plan.progress);
+  const cmdp::Evaluation ev = cmdp::evaluate(scene, factory, eo, &bar);
+  bar.finish();
+  const double evaluate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const cmdp::PlanTiming timing = plan ? plan->timing : cmdp::PlanTiming{};
+  json out;
+  out["scene"] = scene.name;
+  out["method"] = a.method;
+  out["seed"] = a.plan.seed;
+  out["threads"] = a.plan.threads;
+  out["num_states"] = plan ? plan->mdp.num_states() : 0;
+  out["num_primitive_actions"] = plan ? plan->mdp.actions.size() : 0;
+  out["num_options"] = plan ? plan->mdp.option_target.size() : 0;
+  out["sim_calls"] = plan ? plan->stats.calls : 0;
+  out["engine_calls"] = plan ? plan->stats.engine_calls : 0;
+  out["engine_only"] = a.engine_only;
+  out["samples_per_action"] = plan ? a.plan.samples_per_action : 0;
+  out["num_transitions"] = plan ? plan->mdp.num_outcomes() : 0;
+  out["timing"] = {{"sampling_s", timing.sampling_s},
+                   {"transitions_s", timing.transitions_s},
+                   {"solve_s", timing.solve_s},
+                   {"plan_s", timing.plan_s},
+                   {"evaluate_s", evaluate_s}};
+  if (plan) {
+    out["solve"] = {{"status", cmdp::to_string(plan->solution.status)},
+                    {"iterations", plan->solution.iterations},
+                    {"residual", plan->solution.residual}};
+  } else {
+    out["solve"] = {{"status", "none"}, {"iterations", 0}, {"residual", 0.0}};
+  }
+  json goals = json::object();
+  for (std::size_t g = 0; g < scene.goals.size(); ++g) goals[scene.goals[g].name] = ev.goal_counts[g];
+  out["evaluation"] = {{"trials", ev.trials},
+                       {"successes", ev.successes},
+                       {"success_rate", ev.success_rate},
+                       {"success_ci95", {ev.ci_lo, ev.ci_hi}},
+                       {"mean_steps", number_or_null(ev.mean_steps)},
+                       {"median_steps", number_or_null(ev.median_steps)},
+                       {"goal_counts", goals}};
+  if (a.json) {
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("%s, %s", scene.name.c_str(), a.method.c_str());
+  if (plan) {
+    std::printf(": %zu states, %zu actions, %.2fM simulator calls (%.2fM in Box2D)\n", plan->mdp.num_states(),
+                plan->mdp.actions.size(), plan->stats.calls / 1e6, plan->stats.engine_calls / 1e6);
+    std::printf("plan %.1f s (sampling %.1f, transitions %.1f, solve %.1f); value iteration %s after %d iterations\n",
+                timing.plan_s, timing.sampling_s, timing.transitions_s, timing.solve_s,
+                cmdp::to_string(plan->solution.status), plan->solution.iterations);
+  } else {
+    std::printf(" (no planning)\n");
+  }
+  std::printf("evaluation: %d/%d succeeded (%.1f%%, 95%% CI %.1f-%.1f%%), mean %.2f steps, median %.1f, %.1f s\n",
+              ev.successes, ev.trials, 100 * ev.success_rate, 100 * ev.ci_lo, 100 * ev.ci_hi, ev.mean_steps,
+              ev.median_steps, evaluate_s);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -139,6 +243,25 @@ int main(int argc, char** argv) {
   simulate->add_flag("--json", sim.json, "print one JSON object");
   simulate->add_flag("--engine-only", sim.engine_only, "run every step through Box2D (no analytic free-space path)");
 
+  RunArgs run;
+  auto* run_cmd = app.add_subcommand("run", "plan (where the method plans) and evaluate in one process");
+  run_cmd->add_option("--scene", run.scene, "scene file or built-in name")->capture_default_str();
+  run_cmd->add_option("--method", run.method, "full | waypoint")->capture_default_str();
+  run_cmd->add_option("--samples", run.plan.samples, "sampled states")->capture_default_str();
+  run_cmd->add_option("--goal-samples", run.plan.goal_samples, "explicit states per goal region")->capture_default_str();
+  run_cmd->add_option("--sims", run.plan.samples_per_action, "Monte Carlo outcomes per state and action")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  run_cmd->add_option("--action-resolution", run.plan.action_resolution, "1: 26 actions, 2: 98, 3: 218")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 8));
+  run_cmd->add_option("--trials", run.trials, "evaluation trials")->capture_default_str();
+  run_cmd->add_option("--seed", run.plan.seed, "seed for planning and evaluation")->capture_default_str();
+  run_cmd->add_option("--threads", run.plan.threads, "worker threads (0: all cores)")->capture_default_str();
+  run_cmd->add_flag("--json", run.json, "print one JSON object");
+  run_cmd->add_flag("--engine-only", run.engine_only, "every step through Box2D (no analytic free-space path)");
+  run_cmd->add_flag("--quiet", run.quiet, "no progress bars");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -154,6 +277,7 @@ int main(int argc, char** argv) {
 
   try {
     if (app.got_subcommand("scenes")) return cmd_scenes();
+    if (app.got_subcommand("run")) return cmd_run(run);
     if (app.got_subcommand("simulate")) {
       sim.has_sigma = sigma_opt->count() > 0;
       return cmd_simulate(sim);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace cmdp {
@@ -98,7 +99,13 @@ bool Box2DSimulator::in_contact(const Pose& pose, double tolerance) const { retu
 Pose Box2DSimulator::propagate(const Pose& pose, const Twist& command, const Twist& noise, double dt) {
   ++stats_.calls;
   const Twist v = command + noise;
-  if (options_.analytic_free_space && clearance(pose) > sweep(v, dt) + kAnalyticMargin) {
+  if (options_.analytic_free_space) {
+    if (std::memcmp(&pose, &memo_pose_, sizeof(Pose)) != 0) {
+      memo_pose_ = pose;
+      memo_clearance_ = clearance(pose);
+    }
+  }
+  if (options_.analytic_free_space && memo_clearance_ > sweep(v, dt) + kAnalyticMargin) {
     return {pose.x + v.vx * dt, pose.y + v.vy * dt, pose.theta + v.omega * dt};  // s' = s + (u + w) dt
   }
   ++stats_.engine_calls;

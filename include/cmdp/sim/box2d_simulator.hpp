@@ -2,6 +2,7 @@
 // Box2D 2.4.1 implementation of Simulator (see docs/architecture.md, "Physics").
 #include <box2d/b2_polygon_shape.h>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -44,6 +45,9 @@ class Box2DSimulator final : public Simulator {
   double local_com_x_ = 0.0, local_com_y_ = 0.0;  // body centre of mass in the body frame
   double body_radius_ = 0.0;
   mutable std::vector<Polygon> placed_;  // scratch for queries; why instances are per thread
+  // The planner propagates the same pose under many actions and noise draws: remember its clearance.
+  Pose memo_pose_{std::nan(""), 0.0, 0.0};
+  double memo_clearance_ = 0.0;
 };
 
 }  // namespace cmdp

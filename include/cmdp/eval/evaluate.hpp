@@ -1,0 +1,52 @@
+#pragma once
+// Rolls controllers out in the continuous simulator (not in the MDP) and summarises the trials.
+// Start poses and noise come from the Evaluation stream, disjoint from every planning stream, so
+// two methods evaluated with the same seed face the same starts and the same noise.
+#include <cstdint>
+#include <vector>
+
+#include "cmdp/noise.hpp"
+#include "cmdp/policy/controller.hpp"
+#include "cmdp/progress.hpp"
+#include "cmdp/scene.hpp"
+#include "cmdp/sim/box2d_simulator.hpp"
+
+namespace cmdp {
+
+struct EvalOptions {
+  int trials = 500;
+  std::uint64_t seed = 0;
+  int threads = 1;
+  SimOptions sim;
+};
+
+struct TrialResult {
+  bool success = false;
+  int steps = 0;   // steps taken (to success, or the budget)
+  int goal = -1;   // goal region entered
+};
+
+struct Evaluation {
+  int trials = 0;
+  int successes = 0;
+  double success_rate = 0.0;
+  double ci_lo = 0.0, ci_hi = 0.0;  // Wilson 95% interval of the success rate
+  double mean_steps = 0.0, median_steps = 0.0;  // over successful trials (NaN if none)
+  std::vector<int> goal_counts;  // successes per goal region
+  std::vector<TrialResult> results;
+};
+
+// Wilson score interval (95%) for k successes in n trials.
+void wilson95(int k, int n, double& lo, double& hi);
+
+// The start pose of a trial: uniform in the start region, redrawn until collision-free.
+Pose start_pose(const Scene& scene, const Box2DSimulator& sim, std::uint64_t seed, int trial);
+
+// One trial; `path` (optional) receives every pose from the start to the end.
+TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& controller, Box2DSimulator& sim,
+                    std::uint64_t seed, int trial, std::vector<Pose>* path = nullptr);
+
+Evaluation evaluate(const Scene& scene, const ControllerFactory& make_controller, const EvalOptions& opt,
+                    Progress* progress);
+
+}  // namespace cmdp

@@ -1,0 +1,50 @@
+#pragma once
+// A sampled MDP in compressed sparse rows. State s owns the action rows
+// [state_rows[s], state_rows[s+1]); row r has outcomes [row_outcomes[r], row_outcomes[r+1]), each a
+// next state, a probability and a duration tau in steps (discount gamma^tau). Goal states own no
+// rows: they are absorbing, and entering one earns reward 1.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cmdp/pose.hpp"
+
+namespace cmdp {
+
+struct Mdp {
+  std::vector<Pose> states;
+  std::vector<std::int32_t> goal;  // goal region index per state, -1 for none
+  std::vector<Twist> actions;      // primitive commands
+  std::vector<std::uint32_t> option_target;  // feedback option k flies towards state option_target[k]
+
+  std::vector<std::uint64_t> state_rows;    // size S + 1
+  std::vector<std::int32_t> row_action;     // primitive index >= 0, or -(k + 1) for option k
+  std::vector<std::uint64_t> row_outcomes;  // size R + 1
+  std::vector<std::uint32_t> next;
+  std::vector<float> prob;
+  std::vector<float> tau;
+
+  std::size_t num_states() const { return states.size(); }
+  std::size_t num_rows() const { return row_action.size(); }
+  std::size_t num_outcomes() const { return next.size(); }
+  bool is_goal(std::size_t s) const { return goal[s] >= 0; }
+
+  // Empty if consistent, else what is wrong (offsets, indices, probabilities summing to 1).
+  std::string check() const;
+};
+
+// Accumulates one state's rows while building; append() moves them into the CSR arrays in order.
+struct StateRows {
+  std::vector<std::int32_t> action;
+  std::vector<std::uint32_t> count;  // outcomes per row
+  std::vector<std::uint32_t> next;
+  std::vector<float> prob;
+  std::vector<float> tau;
+
+  // Histogram of outcome states (any order, repeats allowed) -> one row, sorted by next state.
+  void add_row(std::int32_t action_id, std::vector<std::uint32_t>& outcomes, const std::vector<float>* durations);
+};
+
+void append(Mdp& mdp, const StateRows& rows);
+
+}  // namespace cmdp

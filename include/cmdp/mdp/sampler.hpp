@@ -1,0 +1,48 @@
+#pragma once
+// State sampling (paper II-C): uniform rejection sampling of valid poses, invalid ones coerced into
+// valid space by the engine, plus explicit goal states. The batch machinery is shared with the
+// composite MDP's contact-likely sampler.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "cmdp/pose.hpp"
+#include "cmdp/progress.hpp"
+#include "cmdp/scene.hpp"
+#include "cmdp/sim/sim_pool.hpp"
+
+namespace cmdp {
+
+struct SampledStates {
+  std::vector<Pose> states;         // one contiguous array
+  std::vector<std::int32_t> goal;   // goal region per state, -1 for none
+  std::uint64_t candidates = 0;     // random poses drawn
+};
+
+struct SamplerOptions {
+  std::size_t samples = 25000;       // states besides the explicit goal states
+  std::size_t goal_samples = 50;     // explicit states per goal region
+  int coerce_iterations = 5;
+  std::uint64_t seed = 0;
+  int threads = 1;
+};
+
+// Candidate c (0, 1, 2, ...) -> accepted pose or nothing; called in parallel, one worker per thread.
+using Acceptor = std::function<std::optional<Pose>(std::uint64_t candidate, int worker)>;
+
+// The first `count` accepted candidates in candidate order: the same for any thread count.
+// Throws std::runtime_error if fewer than `count` are accepted in `max_candidates`.
+std::vector<Pose> collect_samples(std::size_t count, std::uint64_t max_candidates, int threads, const Acceptor& accept,
+                                  Progress* progress, std::uint64_t* candidates_used);
+
+// A uniform pose in a region, from candidate c of `stream_id` (independent per id).
+Pose random_pose(const Region& r, std::uint64_t seed, std::uint64_t stream_id, std::uint64_t c);
+
+// Adds `goal_samples` valid states inside every goal region, tagged with the region.
+void add_goal_states(const Scene& scene, const SamplerOptions& opt, SimPool& sims, SampledStates& out);
+
+// The full MDP's states: uniform over the workspace, coerced when invalid, plus goal states.
+SampledStates sample_uniform(const Scene& scene, const SamplerOptions& opt, SimPool& sims, Progress* progress);
+
+}  // namespace cmdp

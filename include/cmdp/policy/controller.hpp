@@ -1,0 +1,28 @@
+#pragma once
+// What runs on the robot: a pose in, a unit command out. One instance per rollout thread.
+#include <functional>
+#include <memory>
+
+#include "cmdp/pose.hpp"
+
+namespace cmdp {
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // Called before each rollout: forget per-rollout state (phases, current targets).
+  virtual void reset() {}
+  virtual Twist act(const Pose& pose) = 0;
+};
+
+using ControllerFactory = std::function<std::unique_ptr<Controller>()>;
+
+// The paper's feedback law (eq. 7): u = (x_g - x) / |x_g - x| over (x, y, theta); zero at the target.
+inline Twist feedback_command(const Pose& from, const Pose& to) {
+  const Twist d{to.x - from.x, to.y - from.y, to.theta - from.theta};
+  const double n = d.norm();
+  if (n < 1e-12) return {};
+  return {d.vx / n, d.vy / n, d.omega / n};
+}
+
+}  // namespace cmdp

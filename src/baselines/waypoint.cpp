@@ -1,0 +1,52 @@
+#include "cmdp/baselines/waypoint.hpp"
+
+#include <limits>
+#include <stdexcept>
+
+namespace cmdp {
+
+WaypointPlan make_waypoint_plan(const Scene& scene, const Box2DSimulator& sim, int goal_index, double margin) {
+  if (goal_index < 0) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t g = 0; g < scene.goals.size(); ++g) {
+      const double d = distance(scene.goals[g].center(), scene.start.center(), scene.angular_weight);
+      if (d < best) {
+        best = d;
+        goal_index = static_cast<int>(g);
+      }
+    }
+  }
+  if (goal_index < 0 || goal_index >= static_cast<int>(scene.goals.size()))
+    throw std::invalid_argument("no such goal region for the waypoint controller");
+  WaypointPlan plan;
+  plan.goal = scene.goals[goal_index].center();
+  plan.waypoint = plan.goal;
+  while (sim.clearance(plan.waypoint) < margin && plan.waypoint.y < scene.workspace.y.hi) plan.waypoint.y += 0.01;
+  return plan;
+}
+
+void WaypointController::reset() {
+  descending_ = false;
+  since_progress_ = 0;
+  best_ = 0.0;
+}
+
+Twist WaypointController::act(const Pose& pose) {
+  const double to_goal = distance(pose, plan_.goal, 1.0);
+  if (!descending_ && distance(pose, plan_.waypoint, 1.0) <= plan_.arrive) {
+    descending_ = true;
+    since_progress_ = 0;
+    best_ = to_goal;
+  }
+  if (descending_) {
+    if (to_goal < best_ - plan_.progress) {
+      best_ = to_goal;
+      since_progress_ = 0;
+    } else if (++since_progress_ > plan_.stall_steps) {
+      descending_ = false;  // jammed: back to the waypoint and try again
+    }
+  }
+  return feedback_command(pose, descending_ ? plan_.goal : plan_.waypoint);
+}
+
+}  // namespace cmdp

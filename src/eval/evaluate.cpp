@@ -1,0 +1,109 @@
+#include "cmdp/eval/evaluate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "cmdp/parallel.hpp"
+#include "cmdp/rng.hpp"
+#include "cmdp/sim/sim_pool.hpp"
+
+namespace cmdp {
+namespace {
+constexpr std::uint64_t kStartDraws = 0;
+constexpr std::uint64_t kStepNoise = 1;
+}  // namespace
+
+void wilson95(int k, int n, double& lo, double& hi) {
+  if (n <= 0) {
+    lo = 0.0;
+    hi = 1.0;
+    return;
+  }
+  const double z = 1.959963984540054, p = double(k) / n, z2 = z * z;
+  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / (1 + z2 / n);
+  lo = std::max(0.0, centre - half);
+  hi = std::min(1.0, centre + half);
+}
+
+Pose start_pose(const Scene& scene, const Box2DSimulator& sim, std::uint64_t seed, int trial) {
+  const Region& r = scene.start;
+  for (std::uint64_t attempt = 0; attempt < 100000; ++attempt) {
+    CounterRng rng(seed, Stream::Evaluation, static_cast<std::uint64_t>(trial), kStartDraws, attempt);
+    const double x = rng.uniform(r.x.lo, r.x.hi);
+    const double y = rng.uniform(r.y.lo, r.y.hi);
+    const double t = rng.uniform(r.theta.lo, r.theta.hi);
+    const Pose p{x, y, t};
+    if (sim.is_valid(p)) return p;
+  }
+  throw std::runtime_error("no collision-free start pose found in the start region");
+}
+
+TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& controller, Box2DSimulator& sim,
+                    std::uint64_t seed, int trial, std::vector<Pose>* path) {
+  controller.reset();
+  Pose pose = start_pose(scene, sim, seed, trial);
+  if (path) path->assign(1, pose);
+  TrialResult result;
+  for (int step = 1; step <= scene.step_budget; ++step) {
+    const Twist u = controller.act(pose);
+    CounterRng rng(seed, Stream::Evaluation, static_cast<std::uint64_t>(trial), kStepNoise,
+                   static_cast<std::uint64_t>(step));
+    pose = sim.propagate(pose, u, noise.sample(pose, u, rng), scene.physics.dt);
+    if (path) path->push_back(pose);
+    result.steps = step;
+    const int g = scene.goal_index(pose);
+    if (g >= 0) {
+      result.success = true;
+      result.goal = g;
+      break;
+    }
+  }
+  return result;
+}
+
+Evaluation evaluate(const Scene& scene, const ControllerFactory& make_controller, const EvalOptions& opt,
+                    Progress* progress) {
+  const int threads = std::max(1, std::min(opt.threads, opt.trials));
+  SimPool sims(scene, opt.sim, threads);
+  std::vector<std::unique_ptr<Controller>> controllers;
+  for (int t = 0; t < threads; ++t) controllers.push_back(make_controller());
+  const auto noise = make_noise_model(scene);
+
+  Evaluation ev;
+  ev.trials = opt.trials;
+  ev.results.resize(opt.trials);
+  parallel_for(
+      static_cast<std::size_t>(opt.trials), threads,
+      [&](std::size_t i, int worker) {
+        ev.results[i] = rollout(scene, *noise, *controllers[worker], sims[worker], opt.seed, static_cast<int>(i));
+        if (progress) progress->tick();
+      },
+      1);
+
+  ev.goal_counts.assign(scene.goals.size(), 0);
+  std::vector<int> steps;
+  for (const auto& r : ev.results) {
+    if (!r.success) continue;
+    ++ev.successes;
+    ++ev.goal_counts[r.goal];
+    steps.push_back(r.steps);
+  }
+  ev.success_rate = ev.trials ? double(ev.successes) / ev.trials : 0.0;
+  wilson95(ev.successes, ev.trials, ev.ci_lo, ev.ci_hi);
+  if (steps.empty()) {
+    ev.mean_steps = ev.median_steps = std::numeric_limits<double>::quiet_NaN();
+  } else {
+    double sum = 0;
+    for (int s : steps) sum += s;
+    ev.mean_steps = sum / steps.size();
+    std::sort(steps.begin(), steps.end());
+    const std::size_t n = steps.size();
+    ev.median_steps = n % 2 ? steps[n / 2] : 0.5 * (steps[n / 2 - 1] + steps[n / 2]);
+  }
+  return ev;
+}
+
+}  // namespace cmdp

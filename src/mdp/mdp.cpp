@@ -1,0 +1,96 @@
+#include "cmdp/mdp/mdp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace cmdp {
+
+std::string Mdp::check() const {
+  std::ostringstream why;
+  const std::size_t S = states.size();
+  if (goal.size() != S) return "goal flags do not match the state count";
+  if (state_rows.size() != S + 1 || state_rows.front() != 0) return "state_rows must have S + 1 entries from 0";
+  if (state_rows.back() != row_action.size()) return "state_rows does not end at the row count";
+  if (row_outcomes.size() != row_action.size() + 1 || row_outcomes.front() != 0)
+    return "row_outcomes must have R + 1 entries from 0";
+  if (row_outcomes.back() != next.size() || prob.size() != next.size() || tau.size() != next.size())
+    return "outcome arrays have different lengths";
+  for (std::size_t s = 0; s < S; ++s)
+    if (state_rows[s] > state_rows[s + 1]) {
+      why << "state_rows decreases at state " << s;
+      return why.str();
+    }
+  for (std::size_t r = 0; r < row_action.size(); ++r) {
+    if (row_outcomes[r] >= row_outcomes[r + 1]) {
+      why << "row " << r << " has no outcomes";
+      return why.str();
+    }
+    const std::int32_t a = row_action[r];
+    if ((a >= 0 && static_cast<std::size_t>(a) >= actions.size()) ||
+        (a < 0 && static_cast<std::size_t>(-a - 1) >= option_target.size())) {
+      why << "row " << r << " names action " << a << ", which does not exist";
+      return why.str();
+    }
+    double sum = 0.0;
+    for (std::uint64_t k = row_outcomes[r]; k < row_outcomes[r + 1]; ++k) {
+      if (next[k] >= S) {
+        why << "row " << r << " leads to state " << next[k] << " of " << S;
+        return why.str();
+      }
+      if (!(prob[k] > 0.0f && prob[k] <= 1.0f) || !(tau[k] >= 0.0f) || !std::isfinite(tau[k])) {
+        why << "row " << r << " has probability " << prob[k] << " or duration " << tau[k] << " out of range";
+        return why.str();
+      }
+      sum += prob[k];
+    }
+    if (std::abs(sum - 1.0) > 1e-4) {
+      why << "probabilities of row " << r << " sum to " << sum;
+      return why.str();
+    }
+  }
+  return "";
+}
+
+void StateRows::add_row(std::int32_t action_id, std::vector<std::uint32_t>& outcomes,
+                        const std::vector<float>* durations) {
+  // Sort outcome indices (and their durations) by next state, then merge runs.
+  std::vector<std::size_t> order(outcomes.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return outcomes[a] != outcomes[b] ? outcomes[a] < outcomes[b] : a < b;
+  });
+  const float share = 1.0f / static_cast<float>(outcomes.size());
+  std::uint32_t rows = 0;
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i;
+    double tau_sum = 0.0;
+    while (j < order.size() && outcomes[order[j]] == outcomes[order[i]]) {
+      tau_sum += durations ? (*durations)[order[j]] : 1.0;
+      ++j;
+    }
+    next.push_back(outcomes[order[i]]);
+    prob.push_back(share * static_cast<float>(j - i));
+    tau.push_back(static_cast<float>(tau_sum / static_cast<double>(j - i)));
+    ++rows;
+    i = j;
+  }
+  action.push_back(action_id);
+  count.push_back(rows);
+}
+
+void append(Mdp& mdp, const StateRows& rows) {
+  if (mdp.state_rows.empty()) mdp.state_rows.push_back(0);
+  if (mdp.row_outcomes.empty()) mdp.row_outcomes.push_back(0);
+  for (std::size_t r = 0; r < rows.action.size(); ++r) {
+    mdp.row_action.push_back(rows.action[r]);
+    mdp.row_outcomes.push_back(mdp.row_outcomes.back() + rows.count[r]);
+  }
+  mdp.next.insert(mdp.next.end(), rows.next.begin(), rows.next.end());
+  mdp.prob.insert(mdp.prob.end(), rows.prob.begin(), rows.prob.end());
+  mdp.tau.insert(mdp.tau.end(), rows.tau.begin(), rows.tau.end());
+  mdp.state_rows.push_back(mdp.row_action.size());
+}
+
+}  // namespace cmdp

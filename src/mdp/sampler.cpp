@@ -1,0 +1,85 @@
+#include "cmdp/mdp/sampler.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "cmdp/parallel.hpp"
+#include "cmdp/rng.hpp"
+
+namespace cmdp {
+namespace {
+constexpr std::uint64_t kWorkspaceStream = 0;
+constexpr std::uint64_t kGoalStreamBase = 1000;  // + goal region index
+}  // namespace
+
+Pose random_pose(const Region& r, std::uint64_t seed, std::uint64_t stream_id, std::uint64_t c) {
+  CounterRng rng(seed, Stream::Sampling, stream_id, c);
+  const double x = rng.uniform(r.x.lo, r.x.hi);
+  const double y = rng.uniform(r.y.lo, r.y.hi);
+  const double t = rng.uniform(r.theta.lo, r.theta.hi);
+  return {x, y, t};
+}
+
+std::vector<Pose> collect_samples(std::size_t count, std::uint64_t max_candidates, int threads, const Acceptor& accept,
+                                  Progress* progress, std::uint64_t* candidates_used) {
+  std::vector<Pose> out;
+  out.reserve(count);
+  const std::uint64_t batch = std::max<std::uint64_t>(1024, count / 4);
+  std::uint64_t begin = 0;
+  std::vector<std::optional<Pose>> results;
+  while (out.size() < count) {
+    if (begin >= max_candidates)
+      throw std::runtime_error("only " + std::to_string(out.size()) + " of " + std::to_string(count) +
+                               " states accepted after " + std::to_string(begin) + " candidates");
+    const std::uint64_t n = std::min(batch, max_candidates - begin);
+    results.assign(n, std::nullopt);
+    parallel_for(n, threads, [&](std::size_t i, int worker) { results[i] = accept(begin + i, worker); });
+    for (std::uint64_t i = 0; i < n && out.size() < count; ++i) {
+      if (!results[i]) continue;
+      out.push_back(*results[i]);
+      if (progress) progress->tick();
+      if (out.size() == count && candidates_used) *candidates_used = begin + i + 1;
+    }
+    begin += n;
+  }
+  if (count == 0 && candidates_used) *candidates_used = 0;
+  return out;
+}
+
+void add_goal_states(const Scene& scene, const SamplerOptions& opt, SimPool& sims, SampledStates& out) {
+  for (std::size_t g = 0; g < scene.goals.size(); ++g) {
+    const Region& region = scene.goals[g];
+    const Acceptor accept = [&](std::uint64_t c, int worker) -> std::optional<Pose> {
+      const Pose p = random_pose(region, opt.seed, kGoalStreamBase + g, c);
+      const CoerceResult r = sims[worker].coerce(p, opt.coerce_iterations);
+      if (r.ok && region.contains(r.pose)) return r.pose;
+      return std::nullopt;
+    };
+    const auto states = collect_samples(opt.goal_samples, 1000 * opt.goal_samples + 10000, opt.threads, accept,
+                                        nullptr, nullptr);
+    for (const Pose& p : states) {
+      out.states.push_back(p);
+      out.goal.push_back(static_cast<std::int32_t>(g));
+    }
+  }
+}
+
+SampledStates sample_uniform(const Scene& scene, const SamplerOptions& opt, SimPool& sims, Progress* progress) {
+  SampledStates out;
+  const Acceptor accept = [&](std::uint64_t c, int worker) -> std::optional<Pose> {
+    const Pose p = random_pose(scene.workspace, opt.seed, kWorkspaceStream, c);
+    Box2DSimulator& sim = sims[worker];
+    if (sim.is_valid(p)) return p;
+    const CoerceResult r = sim.coerce(p, opt.coerce_iterations);
+    if (r.ok && scene.workspace.contains(r.pose)) return r.pose;  // now in contact: the samples that matter
+    return std::nullopt;
+  };
+  out.states = collect_samples(opt.samples, 1000 * opt.samples + 10000, opt.threads, accept, progress, &out.candidates);
+  out.goal.resize(out.states.size());
+  for (std::size_t i = 0; i < out.states.size(); ++i) out.goal[i] = scene.goal_index(out.states[i]);
+  add_goal_states(scene, opt, sims, out);
+  return out;
+}
+
+}  // namespace cmdp

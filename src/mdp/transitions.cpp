@@ -1,0 +1,60 @@
+#include "cmdp/mdp/transitions.hpp"
+
+#include "cmdp/parallel.hpp"
+#include "cmdp/rng.hpp"
+
+namespace cmdp {
+
+Twist transition_noise(const NoiseModel& noise, const Pose& s, const Twist& u, std::uint64_t seed, std::uint32_t state,
+                       std::uint32_t action, std::uint32_t sample) {
+  CounterRng rng(seed, Stream::Transitions, state, action, sample);
+  return noise.sample(s, u, rng);
+}
+
+void simulate_action(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const KdTree& tree,
+                     const Mdp& mdp, std::uint32_t state, std::uint32_t action, const TransitionOptions& opt,
+                     std::vector<std::uint32_t>& outcomes, std::vector<double>* nearest_distance) {
+  const Pose& s = mdp.states[state];
+  const Twist& u = mdp.actions[action];
+  outcomes.clear();
+  if (nearest_distance) nearest_distance->clear();
+  for (int m = 0; m < opt.samples_per_action; ++m) {
+    const Twist w = transition_noise(noise, s, u, opt.seed, state, action, static_cast<std::uint32_t>(m));
+    const Pose next = sim.propagate(s, u, w, scene.physics.dt);
+    double d = 0.0;
+    outcomes.push_back(tree.nearest(next, &d));
+    if (nearest_distance) nearest_distance->push_back(d);
+  }
+}
+
+void build_full_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
+                            const TransitionOptions& opt, SimPool& sims, Progress* progress) {
+  const std::size_t S = mdp.num_states();
+  std::vector<StateRows> rows(S);
+  parallel_for(S, opt.threads, [&](std::size_t s, int worker) {
+    if (!mdp.is_goal(s)) {
+      std::vector<std::uint32_t> outcomes;
+      for (std::uint32_t a = 0; a < mdp.actions.size(); ++a) {
+        simulate_action(scene, noise, sims[worker], tree, mdp, static_cast<std::uint32_t>(s), a, opt, outcomes, nullptr);
+        rows[s].add_row(static_cast<std::int32_t>(a), outcomes, nullptr);
+      }
+    }
+    if (progress) progress->tick();
+  });
+  mdp.state_rows.clear();
+  mdp.row_action.clear();
+  mdp.row_outcomes.clear();
+  mdp.next.clear();
+  mdp.prob.clear();
+  mdp.tau.clear();
+  for (std::size_t s = 0; s < S; ++s) {
+    append(mdp, rows[s]);
+    rows[s] = StateRows{};  // release as we go
+  }
+  if (S == 0) {
+    mdp.state_rows = {0};
+    mdp.row_outcomes = {0};
+  }
+}
+
+}  // namespace cmdp
