@@ -1,0 +1,123 @@
+// The full MDP pipeline on real scenes: sampling, transitions, determinism, end to end.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "cmdp/baselines/waypoint.hpp"
+#include "cmdp/eval/evaluate.hpp"
+#include "cmdp/mdp/sampler.hpp"
+#include "cmdp/planner.hpp"
+#include "cmdp/policy/mdp_policy.hpp"
+
+using namespace cmdp;
+
+namespace {
+
+PlanOptions small_plan(int threads) {
+  PlanOptions o;
+  o.samples = 1500;
+  o.goal_samples = 20;
+  o.samples_per_action = 6;
+  o.seed = 3;
+  o.threads = threads;
+  return o;
+}
+
+}  // namespace
+
+TEST(Sampler, StatesAreValidInTheWorkspaceAndGoalStatesAreTagged) {
+  const Scene scene = load_scene("peg_in_hole");
+  SimPool sims(scene, {}, 2);
+  SamplerOptions opt;
+  opt.samples = 2000;
+  opt.goal_samples = 30;
+  opt.threads = 2;
+  const SampledStates s = sample_uniform(scene, opt, sims, nullptr);
+  ASSERT_EQ(s.states.size(), 2030u);
+  int touching = 0, goals = 0;
+  for (std::size_t i = 0; i < s.states.size(); ++i) {
+    const Pose& p = s.states[i];
+    EXPECT_TRUE(sims[0].is_valid(p));
+    EXPECT_TRUE(scene.workspace.contains(p));
+    EXPECT_EQ(s.goal[i], scene.goal_index(p));
+    touching += sims[0].in_contact(p, 0.001) ? 1 : 0;
+    goals += s.goal[i] >= 0 ? 1 : 0;
+  }
+  EXPECT_GE(goals, 30);
+  // Coerced samples rest on the contact manifold: far more than uniform sampling would put there.
+  EXPECT_GT(touching, 200);
+  EXPECT_GT(s.candidates, 2000u);
+}
+
+TEST(FullMdp, RowsAreDistributionsAndFreeSpaceMovesLikeTheCommand) {
+  const Scene scene = load_scene("peg_in_hole");
+  const auto plan = plan_full(scene, small_plan(2));
+  const Mdp& m = plan->mdp;
+  EXPECT_EQ(m.check(), "");
+  EXPECT_EQ(m.actions.size(), 26u);
+  for (std::size_t s = 0; s < m.num_states(); ++s)
+    EXPECT_EQ(m.state_rows[s + 1] - m.state_rows[s], m.is_goal(s) ? 0u : 26u);
+  EXPECT_GT(plan->stats.engine_calls, 0u);
+  EXPECT_LT(plan->stats.engine_calls, plan->stats.calls);
+  // A state high in free space: the expected outcome of each action is about s + u dt (within
+  // the spacing of the states, since outcomes snap to their nearest state).
+  std::size_t high = 0;
+  for (std::size_t s = 0; s < m.num_states(); ++s)
+    if (m.states[s].y > 2.0 && std::abs(m.states[s].x) < 1.0 && std::abs(m.states[s].theta) < 0.3) high = s;
+  for (std::uint64_t r = m.state_rows[high]; r < m.state_rows[high + 1]; ++r) {
+    Pose mean{};
+    for (std::uint64_t k = m.row_outcomes[r]; k < m.row_outcomes[r + 1]; ++k) {
+      mean.x += m.prob[k] * m.states[m.next[k]].x;
+      mean.y += m.prob[k] * m.states[m.next[k]].y;
+    }
+    const Twist& u = m.actions[m.row_action[r]];
+    EXPECT_NEAR(mean.x, m.states[high].x + u.vx * scene.physics.dt, 0.2);
+    EXPECT_NEAR(mean.y, m.states[high].y + u.vy * scene.physics.dt, 0.2);
+  }
+  EXPECT_EQ(plan->solution.status, SolveStatus::Converged);
+}
+
+TEST(FullMdp, IdenticalForOneAndTwoThreads) {
+  const Scene scene = load_scene("peg_in_hole");
+  const auto a = plan_full(scene, small_plan(1));
+  const auto b = plan_full(scene, small_plan(2));
+  auto same = [](const auto& x, const auto& y) {
+    return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(x[0])) == 0;
+  };
+  EXPECT_TRUE(same(a->mdp.states, b->mdp.states));
+  EXPECT_TRUE(same(a->mdp.state_rows, b->mdp.state_rows));
+  EXPECT_TRUE(same(a->mdp.row_outcomes, b->mdp.row_outcomes));
+  EXPECT_TRUE(same(a->mdp.next, b->mdp.next));
+  EXPECT_TRUE(same(a->mdp.prob, b->mdp.prob));
+  EXPECT_TRUE(same(a->solution.value, b->solution.value));
+  EXPECT_TRUE(same(a->solution.policy, b->solution.policy));
+  EXPECT_EQ(a->stats.calls, b->stats.calls);
+  EXPECT_EQ(a->stats.engine_calls, b->stats.engine_calls);
+}
+
+TEST(Evaluation, WilsonIntervalAndDeterministicTrials) {
+  double lo, hi;
+  wilson95(50, 100, lo, hi);
+  EXPECT_NEAR(lo, 0.4038, 1e-3);
+  EXPECT_NEAR(hi, 0.5962, 1e-3);
+  wilson95(0, 20, lo, hi);
+  EXPECT_EQ(lo, 0.0);
+  EXPECT_NEAR(hi, 0.1611, 1e-3);
+
+  const Scene scene = load_scene("peg_in_hole");
+  const Box2DSimulator sim(scene);
+  const WaypointPlan wp = make_waypoint_plan(scene, sim);
+  EvalOptions eo;
+  eo.trials = 40;
+  eo.seed = 9;
+  auto run = [&](int threads) {
+    eo.threads = threads;
+    return evaluate(scene, [&] { return std::make_unique<WaypointController>(wp); }, eo, nullptr);
+  };
+  const Evaluation one = run(1), two = run(2);
+  for (int t = 0; t < eo.trials; ++t) {
+    EXPECT_EQ(one.results[t].success, two.results[t].success);
+    EXPECT_EQ(one.results[t].steps, two.results[t].steps);
+  }
+  EXPECT_GT(one.successes, 0);
+}
