@@ -131,6 +131,8 @@ struct RunArgs {
   cmdp::PlanOptions plan;
   int trials = 500;
   bool json = false, engine_only = false, quiet = false;
+  double waypoint_margin = 0.03, waypoint_arrive = 0.03;
+  int waypoint_retry = 0;
   RunArgs() { plan.threads = 0; }
 };
 
@@ -151,7 +153,9 @@ int cmd_run(RunArgs a) {
     factory = [&] { return std::make_unique<cmdp::MdpPolicy>(plan->mdp, plan->solution, *plan->tree); };
   } else if (a.method == "waypoint") {
     const cmdp::Box2DSimulator sim(scene);
-    const cmdp::WaypointPlan wp = cmdp::make_waypoint_plan(scene, sim);
+    cmdp::WaypointPlan wp = cmdp::make_waypoint_plan(scene, sim, -1, a.waypoint_margin);
+    wp.arrive = a.waypoint_arrive;
+    wp.retry_after = a.waypoint_retry;
     factory = [wp] { return std::make_unique<cmdp::WaypointController>(wp); };
   } else {
     throw cmdp::InputError("cmdp", 0, "--method must be full or waypoint, got '" + a.method + "'");
@@ -223,6 +227,27 @@ int cmd_run(RunArgs a) {
   return 0;
 }
 
+struct TuneArgs {
+  std::string scene = "peg_in_hole";
+  int trials = 500;
+  unsigned long long seed = 1;
+  int threads = 0;
+};
+
+int cmd_tune_waypoint(const TuneArgs& a) {
+  const cmdp::Scene scene = cmdp::load_scene(a.scene);
+  cmdp::EvalOptions eo;
+  eo.trials = a.trials;
+  eo.seed = a.seed;
+  eo.threads = cmdp::resolve_threads(a.threads);
+  const auto grid = cmdp::tune_waypoint(scene, eo, {0.0, 0.03, 0.06, 0.1, 0.2}, {0.03, 0.05, 0.1, 0.2}, {0, 2, 3, 6});
+  std::printf("%-8s %-10s %-7s %-6s %9s %10s\n", "margin", "waypoint_y", "arrive", "retry", "success%", "mean_steps");
+  for (const auto& c : grid)
+    std::printf("%-8.2f %-10.2f %-7.2f %-6d %9.1f %10.2f\n", c.margin, c.plan.waypoint.y, c.plan.arrive,
+                c.plan.retry_after, 100 * c.evaluation.success_rate, c.evaluation.mean_steps);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -261,6 +286,21 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--json", run.json, "print one JSON object");
   run_cmd->add_flag("--engine-only", run.engine_only, "every step through Box2D (no analytic free-space path)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress bars");
+  run_cmd->add_option("--waypoint-margin", run.waypoint_margin, "waypoint: clearance of the pre-insertion waypoint")
+      ->capture_default_str();
+  run_cmd->add_option("--waypoint-arrive", run.waypoint_arrive, "waypoint: distance at which it is reached")
+      ->capture_default_str();
+  run_cmd->add_option("--waypoint-retry", run.waypoint_retry,
+                      "waypoint: back up and retry after this many steps without progress (0: never)")
+      ->capture_default_str();
+
+  TuneArgs tune;
+  auto* tune_cmd = app.add_subcommand("tune-waypoint", "grid-search the waypoint controller's parameters");
+  tune_cmd->add_option("--scene", tune.scene, "scene file or built-in name")->capture_default_str();
+  tune_cmd->add_option("--trials", tune.trials, "trials per grid point")->capture_default_str();
+  tune_cmd->add_option("--seed", tune.seed, "evaluation seed (use another than the one you report)")
+      ->capture_default_str();
+  tune_cmd->add_option("--threads", tune.threads, "worker threads (0: all cores)")->capture_default_str();
 
   try {
     app.parse(argc, argv);
@@ -278,6 +318,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("scenes")) return cmd_scenes();
     if (app.got_subcommand("run")) return cmd_run(run);
+    if (app.got_subcommand("tune-waypoint")) return cmd_tune_waypoint(tune);
     if (app.got_subcommand("simulate")) {
       sim.has_sigma = sigma_opt->count() > 0;
       return cmd_simulate(sim);

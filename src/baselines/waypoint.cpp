@@ -1,5 +1,6 @@
 #include "cmdp/baselines/waypoint.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -38,15 +39,44 @@ Twist WaypointController::act(const Pose& pose) {
     since_progress_ = 0;
     best_ = to_goal;
   }
-  if (descending_) {
+  if (descending_ && plan_.retry_after > 0) {
     if (to_goal < best_ - plan_.progress) {
       best_ = to_goal;
       since_progress_ = 0;
-    } else if (++since_progress_ > plan_.stall_steps) {
+    } else if (++since_progress_ > plan_.retry_after) {
       descending_ = false;  // jammed: back to the waypoint and try again
     }
   }
   return feedback_command(pose, descending_ ? plan_.goal : plan_.waypoint);
+}
+
+}  // namespace cmdp
+
+namespace cmdp {
+
+std::vector<WaypointCandidate> tune_waypoint(const Scene& scene, const EvalOptions& eval,
+                                             const std::vector<double>& margins, const std::vector<double>& arrivals,
+                                             const std::vector<int>& retries) {
+  const Box2DSimulator sim(scene);
+  std::vector<WaypointCandidate> out;
+  for (double margin : margins)
+    for (double arrive : arrivals)
+      for (int retry : retries) {
+        WaypointCandidate c;
+        c.margin = margin;
+        c.plan = make_waypoint_plan(scene, sim, -1, margin);
+        c.plan.arrive = arrive;
+        c.plan.retry_after = retry;
+        const WaypointPlan plan = c.plan;
+        c.evaluation = evaluate(scene, [plan] { return std::make_unique<WaypointController>(plan); }, eval, nullptr);
+        c.evaluation.results.clear();
+        out.push_back(std::move(c));
+      }
+  std::stable_sort(out.begin(), out.end(), [](const WaypointCandidate& a, const WaypointCandidate& b) {
+    if (a.evaluation.successes != b.evaluation.successes) return a.evaluation.successes > b.evaluation.successes;
+    return a.evaluation.mean_steps < b.evaluation.mean_steps;
+  });
+  return out;
 }
 
 }  // namespace cmdp

@@ -1,7 +1,7 @@
 #pragma once
 // The paper's "simple feedback-guided waypoint policy" / "default controller": the feedback law
-// towards a pre-insertion waypoint above the goal, then towards the goal; when the descent stalls
-// (jammed on an edge), it backs up to the waypoint and tries again.
+// towards a pre-insertion waypoint above the goal, then towards the goal. Optionally (not in the
+// paper) it backs up to the waypoint and tries again when the descent stalls, jammed on an edge.
 #include "cmdp/policy/controller.hpp"
 #include "cmdp/scene.hpp"
 #include "cmdp/sim/box2d_simulator.hpp"
@@ -11,15 +11,16 @@ namespace cmdp {
 struct WaypointPlan {
   Pose waypoint;             // the goal pose raised along +y until the body is clear of obstacles
   Pose goal;                 // centre of the target goal region
-  double arrive = 0.05;      // metric distance at which the waypoint counts as reached
-  int stall_steps = 6;       // descent steps without progress before a retry
-  double progress = 0.02;    // distance to the goal the descent must gain within stall_steps
+  double arrive = 0.03;      // distance (x, y, theta) at which the waypoint counts as reached
+  int retry_after = 0;       // descent steps without progress before a retry; 0: never retry
+  double progress = 0.02;    // distance to the goal the descent must gain within retry_after steps
 };
 
 // Goal region `goal_index` (or, when -1, the one whose centre is nearest the start region's
 // centre) and its waypoint: raised from the goal centre in steps of 0.01 until clearance >= margin.
+// The defaults are the best of the grid `cmdp tune-waypoint` searches on peg_in_hole.
 WaypointPlan make_waypoint_plan(const Scene& scene, const Box2DSimulator& sim, int goal_index = -1,
-                                double margin = 0.1);
+                                double margin = 0.03);
 
 class WaypointController final : public Controller {
  public:
@@ -33,5 +34,26 @@ class WaypointController final : public Controller {
   int since_progress_ = 0;
   double best_ = 0.0;
 };
+
+}  // namespace cmdp
+
+#include <vector>
+
+#include "cmdp/eval/evaluate.hpp"
+
+namespace cmdp {
+
+struct WaypointCandidate {
+  WaypointPlan plan;
+  double margin = 0.0;
+  Evaluation evaluation;
+};
+
+// Evaluates the waypoint controller over a grid of margins (waypoint heights), arrival tolerances
+// and retry settings; best success rate first (ties: fewer mean steps). Tune on a seed other than
+// the one you report.
+std::vector<WaypointCandidate> tune_waypoint(const Scene& scene, const EvalOptions& eval,
+                                             const std::vector<double>& margins, const std::vector<double>& arrivals,
+                                             const std::vector<int>& retries);
 
 }  // namespace cmdp
