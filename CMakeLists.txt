@@ -49,6 +49,11 @@ add_library(cmdp
   src/mdp/sampler.cpp
   src/mdp/transitions.cpp
   src/mdp/value_iteration.cpp
+  src/mdp/contact_sampler.cpp
+  src/mdp/reachable.cpp
+  src/mdp/feedback_option.cpp
+  src/mdp/composite_transitions.cpp
+  src/policy/composite_executor.cpp
   src/policy/mdp_policy.cpp
   src/baselines/waypoint.cpp
   src/eval/evaluate.cpp

@@ -148,9 +148,9 @@ int cmd_run(RunArgs a) {
 
   std::unique_ptr<cmdp::Plan> plan;
   cmdp::ControllerFactory factory;
-  if (a.method == "full") {
-    plan = cmdp::plan_full(scene, a.plan);
-    factory = [&] { return std::make_unique<cmdp::MdpPolicy>(plan->mdp, plan->solution, *plan->tree); };
+  if (a.method == "full" || a.method == "composite") {
+    plan = a.method == "full" ? cmdp::plan_full(scene, a.plan) : cmdp::plan_composite(scene, a.plan);
+    factory = [&] { return cmdp::make_executor(scene, *plan); };
   } else if (a.method == "waypoint") {
     const cmdp::Box2DSimulator sim(scene);
     cmdp::WaypointPlan wp = cmdp::make_waypoint_plan(scene, sim, -1, a.waypoint_margin);
@@ -158,7 +158,7 @@ int cmd_run(RunArgs a) {
     wp.retry_after = a.waypoint_retry;
     factory = [wp] { return std::make_unique<cmdp::WaypointController>(wp); };
   } else {
-    throw cmdp::InputError("cmdp", 0, "--method must be full or waypoint, got '" + a.method + "'");
+    throw cmdp::InputError("cmdp", 0, "--method must be full, composite or waypoint, got '" + a.method + "'");
   }
 
   cmdp::EvalOptions eo;
@@ -186,6 +186,17 @@ int cmd_run(RunArgs a) {
   out["engine_only"] = a.engine_only;
   out["samples_per_action"] = plan ? a.plan.samples_per_action : 0;
   out["num_transitions"] = plan ? plan->mdp.num_outcomes() : 0;
+  if (plan && plan->method == "composite") {
+    const auto& cp = a.plan.composite;
+    out["num_surface_points"] = plan->composite.surface_points;
+    out["composite"] = {{"depth", cp.depth},
+                        {"contact_test", cmdp::to_string(cp.test)},
+                        {"accepted_coerced", plan->accepted_coerced},
+                        {"accepted_probe", plan->accepted_probe},
+                        {"decimated", plan->decimated},
+                        {"dropped_rows", plan->composite.dropped_rows},
+                        {"tau", cmdp::to_string(cp.tau)}};
+  }
   out["timing"] = {{"sampling_s", timing.sampling_s},
                    {"transitions_s", timing.transitions_s},
                    {"solve_s", timing.solve_s},
@@ -206,7 +217,8 @@ int cmd_run(RunArgs a) {
                        {"success_ci95", {ev.ci_lo, ev.ci_hi}},
                        {"mean_steps", number_or_null(ev.mean_steps)},
                        {"median_steps", number_or_null(ev.median_steps)},
-                       {"goal_counts", goals}};
+                       {"goal_counts", goals},
+                       {"feedback_searches", ev.searches}};
   if (a.json) {
     std::cout << out.dump(2) << "\n";
     return 0;
@@ -215,6 +227,9 @@ int cmd_run(RunArgs a) {
   if (plan) {
     std::printf(": %zu states, %zu actions, %.2fM simulator calls (%.2fM in Box2D)\n", plan->mdp.num_states(),
                 plan->mdp.actions.size(), plan->stats.calls / 1e6, plan->stats.engine_calls / 1e6);
+    if (plan->method == "composite")
+      std::printf("%zu surface points, %zu feedback options\n", plan->composite.surface_points,
+                  plan->mdp.option_target.size());
     std::printf("plan %.1f s (sampling %.1f, transitions %.1f, solve %.1f); value iteration %s after %d iterations\n",
                 timing.plan_s, timing.sampling_s, timing.transitions_s, timing.solve_s,
                 cmdp::to_string(plan->solution.status), plan->solution.iterations);
@@ -224,6 +239,7 @@ int cmd_run(RunArgs a) {
   std::printf("evaluation: %d/%d succeeded (%.1f%%, 95%% CI %.1f-%.1f%%), mean %.2f steps, median %.1f, %.1f s\n",
               ev.successes, ev.trials, 100 * ev.success_rate, 100 * ev.ci_lo, 100 * ev.ci_hi, ev.mean_steps,
               ev.median_steps, evaluate_s);
+  if (ev.searches) std::printf("feedback-target searches: %llu\n", static_cast<unsigned long long>(ev.searches));
   return 0;
 }
 
@@ -271,7 +287,29 @@ int main(int argc, char** argv) {
   RunArgs run;
   auto* run_cmd = app.add_subcommand("run", "plan (where the method plans) and evaluate in one process");
   run_cmd->add_option("--scene", run.scene, "scene file or built-in name")->capture_default_str();
-  run_cmd->add_option("--method", run.method, "full | waypoint")->capture_default_str();
+  run_cmd->add_option("--method", run.method, "full | composite | waypoint")->capture_default_str();
+  std::string contact_test = "probe", tau = "distance";
+  run_cmd->add_option("--depth", run.plan.composite.depth, "composite: cloud depth n (sigmas)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 20.0));
+  run_cmd->add_option("--contact-test", contact_test, "composite: probe (Alg. 1) | clearance")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"probe", "clearance"}));
+  run_cmd->add_option("--decimate-radius", run.plan.composite.decimate_radius, "composite: decimation radius r")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
+  run_cmd->add_option("--decimate-k", run.plan.composite.decimate_neighbours,
+                      "composite: drop states with more than k neighbours within r (0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  run_cmd->add_option("--far-radius", run.plan.composite.far_radius, "composite: NUMTOOFAR distance")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 10.0));
+  run_cmd->add_option("--max-targets", run.plan.composite.max_targets, "composite: options per surface point")
+      ->capture_default_str();
+  run_cmd->add_option("--tau", tau, "composite: distance (the paper) | measured")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"distance", "measured"}));
   run_cmd->add_option("--samples", run.plan.samples, "sampled states")->capture_default_str();
   run_cmd->add_option("--goal-samples", run.plan.goal_samples, "explicit states per goal region")->capture_default_str();
   run_cmd->add_option("--sims", run.plan.samples_per_action, "Monte Carlo outcomes per state and action")
@@ -317,7 +355,11 @@ int main(int argc, char** argv) {
 
   try {
     if (app.got_subcommand("scenes")) return cmd_scenes();
-    if (app.got_subcommand("run")) return cmd_run(run);
+    if (app.got_subcommand("run")) {
+      run.plan.composite.test = cmdp::parse_contact_test(contact_test);
+      run.plan.composite.tau = cmdp::parse_tau_mode(tau);
+      return cmd_run(run);
+    }
     if (app.got_subcommand("tune-waypoint")) return cmd_tune_waypoint(tune);
     if (app.got_subcommand("simulate")) {
       sim.has_sigma = sigma_opt->count() > 0;

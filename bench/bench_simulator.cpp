@@ -15,17 +15,30 @@ const Scene& peg() {
   return s;
 }
 
-// Free space, well above the surface, with analytic free-space steps on or off.
+// Free space, well above the surface, with analytic free-space steps on or off. A new pose each
+// call, so the simulator's clearance memo does not help.
 void propagate_free(benchmark::State& state, bool analytic) {
   SimOptions opt;
   opt.analytic_free_space = analytic;
   Box2DSimulator sim(peg(), opt);
+  CounterRng rng(2, Stream::Validation);
+  std::vector<Pose> poses(1024);
+  for (auto& p : poses) p = {rng.uniform(-1.5, 1.5), rng.uniform(1.8, 2.6), rng.uniform(-0.4, 0.4)};
+  const Twist u{0.6, -0.64, 0.48};
+  size_t i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(sim.propagate(poses[i++ & 1023], u, Twist{0.01, -0.02, 0.01}, peg().physics.dt));
+}
+void BM_PropagateFreeAnalytic(benchmark::State& s) { propagate_free(s, true); }
+void BM_PropagateFreeEngine(benchmark::State& s) { propagate_free(s, false); }
+
+// The planner's pattern: the same state under many actions; the clearance is computed once.
+void BM_PropagateFreeAnalyticSamePose(benchmark::State& state) {
+  Box2DSimulator sim(peg());
   const Pose p{0.5, 2.2, 0.1};
   const Twist u{0.6, -0.64, 0.48};
   for (auto _ : state) benchmark::DoNotOptimize(sim.propagate(p, u, Twist{0.01, -0.02, 0.01}, peg().physics.dt));
 }
-void BM_PropagateFreeAnalytic(benchmark::State& s) { propagate_free(s, true); }
-void BM_PropagateFreeEngine(benchmark::State& s) { propagate_free(s, false); }
 
 // Pressing the peg against the left wall of the hole while sliding down: two-point contact.
 void BM_PropagateContact(benchmark::State& state) {
@@ -71,6 +84,7 @@ void BM_Coerce(benchmark::State& state) {
 
 BENCHMARK(BM_PropagateFreeAnalytic);
 BENCHMARK(BM_PropagateFreeEngine);
+BENCHMARK(BM_PropagateFreeAnalyticSamePose);
 BENCHMARK(BM_PropagateContact);
 BENCHMARK(BM_PropagateCornerContact);
 BENCHMARK(BM_IsValid);

@@ -20,6 +20,6 @@ goals:
   # The peg's tip at least 0.2 into the hole; with 0.03 of play that also fixes x and theta.
   inserted: {x: [-0.1, 0.1], y: [-0.1, 0.8], theta: [-0.2, 0.2]}
 start: {name: above_surface, x: [-1.5, 1.5], y: [2.0, 2.6], theta: [-0.3, 0.3]}
-physics: {friction: 0.5, dt: 0.1, substeps: 10}
+physics: {friction: 0.5, dt: 0.1, substeps: 5}
 noise: {model: gaussian, sigma: 0.167}
 task: {gamma: 0.98, step_budget: 40}

@@ -7,6 +7,7 @@
 #include "cmdp/mdp/transitions.hpp"
 #include "cmdp/noise.hpp"
 #include "cmdp/parallel.hpp"
+#include "cmdp/policy/mdp_policy.hpp"
 #include "cmdp/progress.hpp"
 #include "cmdp/sim/sim_pool.hpp"
 
@@ -15,10 +16,40 @@ namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+
+void solve(const Scene& scene, const PlanOptions& opt, int threads, Plan& plan) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SolveOptions so;
+  so.gamma = scene.gamma;
+  so.tolerance = opt.tolerance;
+  so.max_iterations = opt.max_iterations;
+  so.threads = threads;
+  plan.solution = value_iteration(plan.mdp, so);
+  plan.timing.solve_s = seconds_since(t0);
+}
+
+SamplerOptions sampler_options(const PlanOptions& opt, int threads) {
+  SamplerOptions so;
+  so.samples = opt.samples;
+  so.goal_samples = opt.goal_samples;
+  so.seed = opt.seed;
+  so.threads = threads;
+  return so;
+}
+
+TransitionOptions transition_options(const PlanOptions& opt, int threads) {
+  TransitionOptions to;
+  to.samples_per_action = opt.samples_per_action;
+  to.seed = opt.seed;
+  to.threads = threads;
+  return to;
+}
+
 }  // namespace
 
 std::unique_ptr<Plan> plan_full(const Scene& scene, const PlanOptions& opt) {
   auto plan = std::make_unique<Plan>();
+  plan->method = "full";
   const int threads = resolve_threads(opt.threads);
   SimPool sims(scene, opt.sim, threads);
   const auto noise = make_noise_model(scene);
@@ -26,13 +57,8 @@ std::unique_ptr<Plan> plan_full(const Scene& scene, const PlanOptions& opt) {
 
   auto t0 = std::chrono::steady_clock::now();
   {
-    SamplerOptions so;
-    so.samples = opt.samples;
-    so.goal_samples = opt.goal_samples;
-    so.seed = opt.seed;
-    so.threads = threads;
     Progress bar("sampling", opt.samples, opt.progress);
-    SampledStates sampled = sample_uniform(scene, so, sims, &bar);
+    SampledStates sampled = sample_uniform(scene, sampler_options(opt, threads), sims, &bar);
     bar.finish();
     plan->mdp.states = std::move(sampled.states);
     plan->mdp.goal = std::move(sampled.goal);
@@ -44,28 +70,84 @@ std::unique_ptr<Plan> plan_full(const Scene& scene, const PlanOptions& opt) {
   t0 = std::chrono::steady_clock::now();
   plan->tree = std::make_unique<KdTree>(plan->mdp.states, scene.angular_weight);
   {
-    TransitionOptions to;
-    to.samples_per_action = opt.samples_per_action;
-    to.seed = opt.seed;
-    to.threads = threads;
     Progress bar("transitions", plan->mdp.num_states(), opt.progress);
-    build_full_transitions(scene, *noise, plan->mdp, *plan->tree, to, sims, &bar);
+    build_full_transitions(scene, *noise, plan->mdp, *plan->tree, transition_options(opt, threads), sims, &bar);
     bar.finish();
   }
   plan->timing.transitions_s = seconds_since(t0);
 
-  t0 = std::chrono::steady_clock::now();
-  SolveOptions so;
-  so.gamma = scene.gamma;
-  so.tolerance = opt.tolerance;
-  so.max_iterations = opt.max_iterations;
-  so.threads = threads;
-  plan->solution = value_iteration(plan->mdp, so);
-  plan->timing.solve_s = seconds_since(t0);
-
+  solve(scene, opt, threads, *plan);
   plan->timing.plan_s = seconds_since(start);
   plan->stats = sims.total();
   return plan;
+}
+
+std::unique_ptr<Plan> plan_composite(const Scene& scene, const PlanOptions& opt) {
+  auto plan = std::make_unique<Plan>();
+  plan->method = "composite";
+  const CompositeParams& cp = opt.composite;
+  const int threads = resolve_threads(opt.threads);
+  SimPool sims(scene, opt.sim, threads);
+  const auto noise = make_noise_model(scene);
+  const auto start = std::chrono::steady_clock::now();
+
+  auto t0 = std::chrono::steady_clock::now();
+  {
+    ContactSamplerOptions co;
+    co.samples = opt.samples;
+    co.depth = cp.depth;
+    co.test = cp.test;
+    co.decimate_radius = cp.decimate_radius;
+    co.decimate_neighbours = cp.decimate_neighbours;
+    co.base = sampler_options(opt, threads);
+    Progress bar("sampling", opt.samples, opt.progress);
+    ContactSamples cs = sample_contact_likely(scene, co, sims, &bar);
+    bar.finish();
+    plan->mdp.states = std::move(cs.sampled.states);
+    plan->mdp.goal = std::move(cs.sampled.goal);
+    plan->candidates = cs.sampled.candidates;
+    plan->accepted_coerced = cs.accepted_coerced;
+    plan->accepted_probe = cs.accepted_probe;
+    plan->decimated = cs.decimated;
+  }
+  plan->mdp.actions = make_action_set(opt.action_resolution);
+  plan->timing.sampling_s = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  plan->tree = std::make_unique<KdTree>(plan->mdp.states, scene.angular_weight);
+  const double sigma = noise->scale();
+  CompositeTransitionOptions to;
+  to.primitive = transition_options(opt, threads);
+  to.far_radius = cp.far_radius;
+  to.too_far_share = cp.too_far_share;
+  to.reach.occlusion_radius = cp.occlusion_radius;
+  to.reach.min_distance = sigma * scene.physics.dt;
+  to.reach.max_distance = cp.max_option_distance;
+  to.reach.max_targets = cp.max_targets;
+  to.flight.close_radius = cp.far_radius;
+  to.flight.max_steps = scene.step_budget;
+  to.option_samples = cp.option_samples;
+  to.tau = cp.tau;
+  {
+    Progress bar("transitions", plan->mdp.num_states(), opt.progress);
+    build_composite_transitions(scene, *noise, plan->mdp, *plan->tree, to, sims, &bar, plan->composite);
+    bar.finish();
+  }
+  plan->timing.transitions_s = seconds_since(t0);
+
+  solve(scene, opt, threads, *plan);
+  plan->executor.free_radius = cp.far_radius;
+  plan->executor.flight = to.flight;
+  plan->executor.search.occlusion_radius = cp.occlusion_radius;
+  plan->timing.plan_s = seconds_since(start);
+  plan->stats = sims.total();
+  return plan;
+}
+
+std::unique_ptr<Controller> make_executor(const Scene& scene, const Plan& plan) {
+  if (plan.method == "composite")
+    return std::make_unique<CompositeExecutor>(scene, plan.mdp, plan.solution, *plan.tree, plan.executor);
+  return std::make_unique<MdpPolicy>(plan.mdp, plan.solution, *plan.tree);
 }
 
 }  // namespace cmdp

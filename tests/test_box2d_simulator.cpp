@@ -158,7 +158,8 @@ TEST(Box2DSimulator, CoercesPenetratingPosesOut) {
     EXPECT_TRUE(sim.is_valid(r.pose));
     EXPECT_GE(r.iterations, 1);
     EXPECT_TRUE(sim.in_contact(r.pose, 0.01)) << "pushed out onto the surface, not thrown away";
-    EXPECT_LT(distance(r.pose, p, scene.angular_weight), 0.4);
+    EXPECT_LT(std::hypot(r.pose.x - p.x, r.pose.y - p.y), 0.3);
+    EXPECT_LT(std::abs(r.pose.theta - p.theta), 0.5);
   }
   EXPECT_GE(coerced, 290) << "shallow penetrations are resolved";
   const Pose free_pose{0.0, 2.0, 0.0};

@@ -121,3 +121,24 @@ TEST(Evaluation, WilsonIntervalAndDeterministicTrials) {
   }
   EXPECT_GT(one.successes, 0);
 }
+
+TEST(FullMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
+  const Scene scene = load_scene("peg_in_hole");
+  PlanOptions po;
+  po.samples = 8000;
+  po.samples_per_action = 8;
+  po.seed = 5;
+  po.threads = 2;
+  const auto plan = plan_full(scene, po);
+  EvalOptions eo;
+  eo.trials = 200;
+  eo.seed = 5;
+  eo.threads = 2;
+  const Evaluation mdp =
+      evaluate(scene, [&] { return std::make_unique<MdpPolicy>(plan->mdp, plan->solution, *plan->tree); }, eo, nullptr);
+  const Box2DSimulator sim(scene);
+  const WaypointPlan wp = make_waypoint_plan(scene, sim);
+  const Evaluation base = evaluate(scene, [&] { return std::make_unique<WaypointController>(wp); }, eo, nullptr);
+  EXPECT_GE(mdp.success_rate, 0.85);
+  EXPECT_GT(mdp.ci_lo, base.ci_hi) << "the MDP policy " << mdp.success_rate << " vs waypoint " << base.success_rate;
+}

@@ -18,7 +18,6 @@ Mdp random_mdp(int S, int goals, int A, std::uint64_t seed, bool options) {
   m.goal.assign(S, -1);
   for (int g = 0; g < goals; ++g) m.goal[S - 1 - g] = 0;
   m.actions.assign(A, Twist{1, 0, 0});
-  m.option_target = {0};
   for (int s = 0; s < S; ++s) {
     StateRows rows;
     if (m.goal[s] < 0) {
@@ -30,7 +29,12 @@ Mdp random_mdp(int S, int goals, int A, std::uint64_t seed, bool options) {
           out.push_back(static_cast<std::uint32_t>(rng.uniform() * S));
           dur.push_back(options ? static_cast<float>(1 + std::floor(rng.uniform() * 8)) : 1.0f);
         }
-        rows.add_row(options && a == A - 1 ? -1 : a, out, &dur);
+        if (options && a == A - 1) {  // the last action is a feedback option (towards state 0)
+          rows.option_targets.push_back(0);
+          rows.add_row(-static_cast<std::int32_t>(rows.option_targets.size()), out, &dur);
+        } else {
+          rows.add_row(a, out, &dur);
+        }
       }
     }
     append(m, rows);

@@ -2,15 +2,35 @@
 // The planning pipelines end to end: sample states, index them, build transitions, solve.
 #include <cstdint>
 #include <memory>
+#include <string>
 
+#include "cmdp/mdp/composite_transitions.hpp"
+#include "cmdp/mdp/contact_sampler.hpp"
 #include "cmdp/mdp/mdp.hpp"
 #include "cmdp/mdp/value_iteration.hpp"
 #include "cmdp/nn/kdtree.hpp"
+#include "cmdp/policy/composite_executor.hpp"
+#include "cmdp/policy/controller.hpp"
 #include "cmdp/scene.hpp"
 #include "cmdp/sim/simulator.hpp"
 #include "cmdp/sim/box2d_simulator.hpp"
 
 namespace cmdp {
+
+// The composite MDP's own parameters (paper Section III); see docs/architecture.md for defaults.
+struct CompositeParams {
+  double depth = 2.0;                 // n: the contact cloud reaches (1 + n sigma) dt above contact
+  ContactTest test = ContactTest::Probe;
+  double decimate_radius = 0.02;      // r
+  int decimate_neighbours = 3;        // k (0: no decimation)
+  double far_radius = 0.06;           // NUMTOOFAR distance; also "free space" and "close" for flights
+  double too_far_share = 0.5;         // mu
+  double occlusion_radius = 0.05;     // Alg. 2 cone radius
+  std::size_t max_targets = 16;       // options per surface point (nearest reachable first)
+  double max_option_distance = 1.5;   // options reach at most this far (metric)
+  int option_samples = 8;             // FBSIM runs per option
+  TauMode tau = TauMode::Distance;
+};
 
 struct PlanOptions {
   std::size_t samples = 25000;       // sampled states (goal states come on top)
@@ -23,6 +43,7 @@ struct PlanOptions {
   bool progress = false;             // progress bars on stderr
   double tolerance = 1e-7;           // value iteration stopping threshold
   int max_iterations = 20000;
+  CompositeParams composite;
 };
 
 struct PlanTiming {
@@ -40,6 +61,11 @@ struct Plan {
   PlanTiming timing;
   SimStats stats;                   // simulator calls made while planning
   std::uint64_t candidates = 0;     // random poses drawn while sampling
+  std::string method;               // "full" or "composite"
+  // Composite only:
+  CompositeStats composite;
+  std::uint64_t accepted_coerced = 0, accepted_probe = 0, decimated = 0;
+  ExecutorOptions executor;
   Plan() = default;
   Plan(const Plan&) = delete;
   Plan& operator=(const Plan&) = delete;
@@ -47,5 +73,10 @@ struct Plan {
 
 // The full MDP (paper Section II).
 std::unique_ptr<Plan> plan_full(const Scene& scene, const PlanOptions& opt);
+// The composite MDP (paper Section III).
+std::unique_ptr<Plan> plan_composite(const Scene& scene, const PlanOptions& opt);
+
+// The controller that executes a plan: the nearest-state policy (full) or the composite executor.
+std::unique_ptr<Controller> make_executor(const Scene& scene, const Plan& plan);
 
 }  // namespace cmdp

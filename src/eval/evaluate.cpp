@@ -83,6 +83,7 @@ Evaluation evaluate(const Scene& scene, const ControllerFactory& make_controller
       },
       1);
 
+  for (const auto& c : controllers) ev.searches += c->searches();
   ev.goal_counts.assign(scene.goals.size(), 0);
   std::vector<int> steps;
   for (const auto& r : ev.results) {

@@ -83,14 +83,30 @@ void StateRows::add_row(std::int32_t action_id, std::vector<std::uint32_t>& outc
 void append(Mdp& mdp, const StateRows& rows) {
   if (mdp.state_rows.empty()) mdp.state_rows.push_back(0);
   if (mdp.row_outcomes.empty()) mdp.row_outcomes.push_back(0);
+  const auto base = static_cast<std::int32_t>(mdp.option_target.size());
+  mdp.option_target.insert(mdp.option_target.end(), rows.option_targets.begin(), rows.option_targets.end());
   for (std::size_t r = 0; r < rows.action.size(); ++r) {
-    mdp.row_action.push_back(rows.action[r]);
+    mdp.row_action.push_back(rows.action[r] >= 0 ? rows.action[r] : rows.action[r] - base);
     mdp.row_outcomes.push_back(mdp.row_outcomes.back() + rows.count[r]);
   }
   mdp.next.insert(mdp.next.end(), rows.next.begin(), rows.next.end());
   mdp.prob.insert(mdp.prob.end(), rows.prob.begin(), rows.prob.end());
   mdp.tau.insert(mdp.tau.end(), rows.tau.begin(), rows.tau.end());
   mdp.state_rows.push_back(mdp.row_action.size());
+}
+
+void assemble(Mdp& mdp, std::vector<StateRows>& rows) {
+  mdp.state_rows.assign(1, 0);
+  mdp.row_outcomes.assign(1, 0);
+  mdp.row_action.clear();
+  mdp.next.clear();
+  mdp.prob.clear();
+  mdp.tau.clear();
+  mdp.option_target.clear();
+  for (auto& r : rows) {
+    append(mdp, r);
+    r = StateRows{};
+  }
 }
 
 }  // namespace cmdp

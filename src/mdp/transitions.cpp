@@ -41,20 +41,7 @@ void build_full_transitions(const Scene& scene, const NoiseModel& noise, Mdp& md
     }
     if (progress) progress->tick();
   });
-  mdp.state_rows.clear();
-  mdp.row_action.clear();
-  mdp.row_outcomes.clear();
-  mdp.next.clear();
-  mdp.prob.clear();
-  mdp.tau.clear();
-  for (std::size_t s = 0; s < S; ++s) {
-    append(mdp, rows[s]);
-    rows[s] = StateRows{};  // release as we go
-  }
-  if (S == 0) {
-    mdp.state_rows = {0};
-    mdp.row_outcomes = {0};
-  }
+  assemble(mdp, rows);
 }
 
 }  // namespace cmdp

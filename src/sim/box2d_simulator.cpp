@@ -15,7 +15,7 @@ namespace {
 
 // No body point moves farther than this in one Box2D step, so a fresh contact is always caught
 // inside the skin before the true polygons can overlap (skin sum = 2 x 0.01).
-constexpr double kMaxSubstepMotion = 1.5 * b2_polygonRadius;
+constexpr double kMaxSubstepMotion = 1.8 * b2_polygonRadius;
 // Clearance that must remain beyond the sweep for the analytic free-space step (float rounding).
 constexpr double kAnalyticMargin = 1e-4;
 
@@ -99,17 +99,33 @@ bool Box2DSimulator::in_contact(const Pose& pose, double tolerance) const { retu
 Pose Box2DSimulator::propagate(const Pose& pose, const Twist& command, const Twist& noise, double dt) {
   ++stats_.calls;
   const Twist v = command + noise;
-  if (options_.analytic_free_space) {
-    if (std::memcmp(&pose, &memo_pose_, sizeof(Pose)) != 0) {
-      memo_pose_ = pose;
-      memo_clearance_ = clearance(pose);
-    }
-  }
-  if (options_.analytic_free_space && memo_clearance_ > sweep(v, dt) + kAnalyticMargin) {
-    return {pose.x + v.vx * dt, pose.y + v.vy * dt, pose.theta + v.omega * dt};  // s' = s + (u + w) dt
-  }
+  const Pose free{pose.x + v.vx * dt, pose.y + v.vy * dt, pose.theta + v.omega * dt};  // s' = s + (u + w) dt
+  if (options_.analytic_free_space && free_motion_is_clear(pose, v, dt)) return free;
   ++stats_.engine_calls;
   return engine_step(pose, v, dt);
+}
+
+// Conservative advancement along the free motion: every body point moves at most L = sweep(v, dt)
+// in the step, uniformly in time, so the clearance changes at most L / K between K + 1 equally
+// spaced poses. If c_k + c_(k+1) > L / K on every interval, no point can reach an obstacle's skin
+// in between, the engine would see no contact, and the analytic step is exact.
+bool Box2DSimulator::free_motion_is_clear(const Pose& pose, const Twist& v, double dt) {
+  if (std::memcmp(&pose, &memo_pose_, sizeof(Pose)) != 0) {
+    memo_pose_ = pose;
+    memo_clearance_ = clearance(pose);
+  }
+  const double L = sweep(v, dt);
+  if (memo_clearance_ > L + kAnalyticMargin) return true;
+  if (memo_clearance_ <= 0.0) return false;
+  constexpr int kIntervals = 4;
+  double previous = memo_clearance_;
+  for (int k = 1; k <= kIntervals; ++k) {
+    const double t = dt * k / kIntervals;
+    const double c = clearance({pose.x + v.vx * t, pose.y + v.vy * t, pose.theta + v.omega * t});
+    if (previous + c <= L / kIntervals + kAnalyticMargin) return false;
+    previous = c;
+  }
+  return true;
 }
 
 CoerceResult Box2DSimulator::coerce(const Pose& pose, int max_iterations) {
@@ -129,6 +145,7 @@ CoerceResult Box2DSimulator::coerce(const Pose& pose, int max_iterations) {
 Pose Box2DSimulator::engine_step(const Pose& pose, const Twist& v, double dt) {
   b2World world(b2Vec2(0.0f, 0.0f));
   world.SetAllowSleeping(false);
+  world.SetContinuousPhysics(false);  // substeps are short enough (kMaxSubstepMotion): no tunnelling
   const float friction = static_cast<float>(scene_.physics.friction);
 
   b2BodyDef ground_def;

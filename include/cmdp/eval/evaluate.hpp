@@ -33,6 +33,7 @@ struct Evaluation {
   double ci_lo = 0.0, ci_hi = 0.0;  // Wilson 95% interval of the success rate
   double mean_steps = 0.0, median_steps = 0.0;  // over successful trials (NaN if none)
   std::vector<int> goal_counts;  // successes per goal region
+  std::uint64_t searches = 0;    // feedback-target searches, summed over the controllers
   std::vector<TrialResult> results;
 };
 

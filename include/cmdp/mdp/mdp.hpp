@@ -40,11 +40,16 @@ struct StateRows {
   std::vector<std::uint32_t> next;
   std::vector<float> prob;
   std::vector<float> tau;
+  std::vector<std::uint32_t> option_targets;  // rows with action -(k + 1) use local option k
 
   // Histogram of outcome states (any order, repeats allowed) -> one row, sorted by next state.
   void add_row(std::int32_t action_id, std::vector<std::uint32_t>& outcomes, const std::vector<float>* durations);
 };
 
+// Local options become global ones: option k of `rows` gets index mdp.option_target.size() + k.
 void append(Mdp& mdp, const StateRows& rows);
+
+// Replaces the rows of `mdp` by rows[0], rows[1], ... in state order (releasing `rows` as it goes).
+void assemble(Mdp& mdp, std::vector<StateRows>& rows);
 
 }  // namespace cmdp

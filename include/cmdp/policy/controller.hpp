@@ -1,5 +1,6 @@
 #pragma once
 // What runs on the robot: a pose in, a unit command out. One instance per rollout thread.
+#include <cstdint>
 #include <functional>
 #include <memory>
 
@@ -13,6 +14,8 @@ class Controller {
   // Called before each rollout: forget per-rollout state (phases, current targets).
   virtual void reset() {}
   virtual Twist act(const Pose& pose) = 0;
+  // Feedback-target searches made so far (the composite executor's; 0 for the others).
+  virtual std::uint64_t searches() const { return 0; }
 };
 
 using ControllerFactory = std::function<std::unique_ptr<Controller>()>;

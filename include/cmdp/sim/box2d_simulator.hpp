@@ -37,6 +37,7 @@ class Box2DSimulator final : public Simulator {
 
  private:
   Pose engine_step(const Pose& pose, const Twist& twist, double dt);
+  bool free_motion_is_clear(const Pose& pose, const Twist& v, double dt);
 
   const Scene& scene_;
   SimOptions options_;

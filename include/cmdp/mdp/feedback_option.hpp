@@ -1,0 +1,36 @@
+#pragma once
+// Feedback options (paper III-B, III-C, FBSIM of Alg. 3): the feedback law u = (x_g - x)/|x_g - x|
+// flown with noise from a start towards a target state until the pose comes close to a state of
+// the cloud away from where it started, or to the target. Used to build option transitions and,
+// at run time, by the composite executor.
+#include <cstdint>
+#include <vector>
+
+#include "cmdp/nn/kdtree.hpp"
+#include "cmdp/noise.hpp"
+#include "cmdp/rng.hpp"
+#include "cmdp/scene.hpp"
+#include "cmdp/sim/box2d_simulator.hpp"
+
+namespace cmdp {
+
+struct FlightRule {
+  double close_radius = 0.06;  // "too close to any state": ends the flight
+  int max_steps = 60;
+};
+
+// Whether a flight from `origin` towards `target` is over at `pose`; `nearest`/`nearest_distance`
+// describe the state closest to pose.
+bool flight_over(const Pose& pose, const Pose& origin, const Pose& target, const Pose& nearest, double nearest_distance,
+                 const FlightRule& rule, double angular_weight);
+
+struct Flight {
+  std::uint32_t state = 0;  // nearest state where the flight ended
+  int steps = 0;
+};
+
+Flight fly_feedback(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const KdTree& tree,
+                    const std::vector<Pose>& states, const Pose& start, const Pose& target, const FlightRule& rule,
+                    CounterRng& rng);
+
+}  // namespace cmdp

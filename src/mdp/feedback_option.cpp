@@ -1,0 +1,31 @@
+#include "cmdp/mdp/feedback_option.hpp"
+
+#include "cmdp/policy/controller.hpp"
+
+namespace cmdp {
+
+bool flight_over(const Pose& pose, const Pose& origin, const Pose& target, const Pose& nearest, double nearest_distance,
+                 const FlightRule& rule, double w) {
+  if (distance(pose, target, w) <= rule.close_radius) return true;
+  // Close to the cloud, at a state that is not part of the neighbourhood it took off from.
+  return nearest_distance <= rule.close_radius && distance(nearest, origin, w) > rule.close_radius;
+}
+
+Flight fly_feedback(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const KdTree& tree,
+                    const std::vector<Pose>& states, const Pose& start, const Pose& target, const FlightRule& rule,
+                    CounterRng& rng) {
+  Pose pose = start;
+  Flight f;
+  for (f.steps = 1; f.steps <= rule.max_steps; ++f.steps) {
+    const Twist u = feedback_command(pose, target);
+    pose = sim.propagate(pose, u, noise.sample(pose, u, rng), scene.physics.dt);
+    double d = 0.0;
+    f.state = tree.nearest(pose, &d);
+    if (scene.goal_index(pose) >= 0 || flight_over(pose, start, target, states[f.state], d, rule, scene.angular_weight))
+      return f;
+  }
+  f.steps = rule.max_steps;
+  return f;
+}
+
+}  // namespace cmdp
