@@ -71,7 +71,7 @@ target_compile_options(cmdp PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(cmdp PRIVATE CMDP_VERSION="${PROJECT_VERSION}")
 set_target_properties(cmdp PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(cmdp_cli apps/cmdp.cpp)
+add_executable(cmdp_cli apps/cmdp.cpp apps/run_method.cpp)
 set_target_properties(cmdp_cli PROPERTIES OUTPUT_NAME cmdp)
 target_link_libraries(cmdp_cli PRIVATE cmdp::cmdp CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(cmdp_cli PRIVATE -Wall -Wextra -Wpedantic)

@@ -21,7 +21,12 @@
 #include "cmdp/scene.hpp"
 #include "cmdp/sim/box2d_simulator.hpp"
 
+#include "run_method.hpp"
+
 using json = nlohmann::ordered_json;
+using cmdp_app::print_summary;
+using cmdp_app::run_method;
+using cmdp_app::RunArgs;
 
 namespace {
 
@@ -125,121 +130,11 @@ int cmd_simulate(const SimulateArgs& a) {
   return 0;
 }
 
-struct RunArgs {
-  std::string scene = "peg_in_hole";
-  std::string method = "full";
-  cmdp::PlanOptions plan;
-  int trials = 500;
-  bool json = false, engine_only = false, quiet = false;
-  double waypoint_margin = 0.03, waypoint_arrive = 0.03;
-  int waypoint_retry = 0;
-  RunArgs() { plan.threads = 0; }
-};
 
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
-int cmd_run(RunArgs a) {
-  const cmdp::Scene scene = cmdp::load_scene(a.scene);
-  a.plan.threads = cmdp::resolve_threads(a.plan.threads);
-  a.plan.sim.analytic_free_space = !a.engine_only;
-  a.plan.progress = cmdp::Progress::wanted(a.quiet);
-  if (a.trials < 1) throw cmdp::InputError("cmdp", 0, "--trials must be at least 1");
-  if (a.plan.samples < 1) throw cmdp::InputError("cmdp", 0, "--samples must be at least 1");
-
-  std::unique_ptr<cmdp::Plan> plan;
-  cmdp::ControllerFactory factory;
-  if (a.method == "full" || a.method == "composite") {
-    plan = a.method == "full" ? cmdp::plan_full(scene, a.plan) : cmdp::plan_composite(scene, a.plan);
-    factory = [&] { return cmdp::make_executor(scene, *plan); };
-  } else if (a.method == "waypoint") {
-    const cmdp::Box2DSimulator sim(scene);
-    cmdp::WaypointPlan wp = cmdp::make_waypoint_plan(scene, sim, -1, a.waypoint_margin);
-    wp.arrive = a.waypoint_arrive;
-    wp.retry_after = a.waypoint_retry;
-    factory = [wp] { return std::make_unique<cmdp::WaypointController>(wp); };
-  } else {
-    throw cmdp::InputError("cmdp", 0, "--method must be full, composite or waypoint, got '" + a.method + "'");
-  }
-
-  cmdp::EvalOptions eo;
-  eo.trials = a.trials;
-  eo.seed = a.plan.seed;
-  eo.threads = a.plan.threads;
-  eo.sim = a.plan.sim;
-  const auto t0 = std::chrono::steady_clock::now();
-  cmdp::Progress bar("evaluation", static_cast<std::uint64_t>(a.trials), a.plan.progress);
-  const cmdp::Evaluation ev = cmdp::evaluate(scene, factory, eo, &bar);
-  bar.finish();
-  const double evaluate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  const cmdp::PlanTiming timing = plan ? plan->timing : cmdp::PlanTiming{};
-  json out;
-  out["scene"] = scene.name;
-  out["method"] = a.method;
-  out["seed"] = a.plan.seed;
-  out["threads"] = a.plan.threads;
-  out["num_states"] = plan ? plan->mdp.num_states() : 0;
-  out["num_primitive_actions"] = plan ? plan->mdp.actions.size() : 0;
-  out["num_options"] = plan ? plan->mdp.option_target.size() : 0;
-  out["sim_calls"] = plan ? plan->stats.calls : 0;
-  out["engine_calls"] = plan ? plan->stats.engine_calls : 0;
-  out["engine_only"] = a.engine_only;
-  out["samples_per_action"] = plan ? a.plan.samples_per_action : 0;
-  out["num_transitions"] = plan ? plan->mdp.num_outcomes() : 0;
-  if (plan && plan->method == "composite") {
-    const auto& cp = a.plan.composite;
-    out["num_surface_points"] = plan->composite.surface_points;
-    out["composite"] = {{"depth", cp.depth},
-                        {"contact_test", cmdp::to_string(cp.test)},
-                        {"accepted_coerced", plan->accepted_coerced},
-                        {"accepted_probe", plan->accepted_probe},
-                        {"decimated", plan->decimated},
-                        {"dropped_rows", plan->composite.dropped_rows},
-                        {"tau", cmdp::to_string(cp.tau)}};
-  }
-  out["timing"] = {{"sampling_s", timing.sampling_s},
-                   {"transitions_s", timing.transitions_s},
-                   {"solve_s", timing.solve_s},
-                   {"plan_s", timing.plan_s},
-                   {"evaluate_s", evaluate_s}};
-  if (plan) {
-    out["solve"] = {{"status", cmdp::to_string(plan->solution.status)},
-                    {"iterations", plan->solution.iterations},
-                    {"residual", plan->solution.residual}};
-  } else {
-    out["solve"] = {{"status", "none"}, {"iterations", 0}, {"residual", 0.0}};
-  }
-  json goals = json::object();
-  for (std::size_t g = 0; g < scene.goals.size(); ++g) goals[scene.goals[g].name] = ev.goal_counts[g];
-  out["evaluation"] = {{"trials", ev.trials},
-                       {"successes", ev.successes},
-                       {"success_rate", ev.success_rate},
-                       {"success_ci95", {ev.ci_lo, ev.ci_hi}},
-                       {"mean_steps", number_or_null(ev.mean_steps)},
-                       {"median_steps", number_or_null(ev.median_steps)},
-                       {"goal_counts", goals},
-                       {"feedback_searches", ev.searches}};
-  if (a.json) {
-    std::cout << out.dump(2) << "\n";
-    return 0;
-  }
-  std::printf("%s, %s", scene.name.c_str(), a.method.c_str());
-  if (plan) {
-    std::printf(": %zu states, %zu actions, %.2fM simulator calls (%.2fM in Box2D)\n", plan->mdp.num_states(),
-                plan->mdp.actions.size(), plan->stats.calls / 1e6, plan->stats.engine_calls / 1e6);
-    if (plan->method == "composite")
-      std::printf("%zu surface points, %zu feedback options\n", plan->composite.surface_points,
-                  plan->mdp.option_target.size());
-    std::printf("plan %.1f s (sampling %.1f, transitions %.1f, solve %.1f); value iteration %s after %d iterations\n",
-                timing.plan_s, timing.sampling_s, timing.transitions_s, timing.solve_s,
-                cmdp::to_string(plan->solution.status), plan->solution.iterations);
-  } else {
-    std::printf(" (no planning)\n");
-  }
-  std::printf("evaluation: %d/%d succeeded (%.1f%%, 95%% CI %.1f-%.1f%%), mean %.2f steps, median %.1f, %.1f s\n",
-              ev.successes, ev.trials, 100 * ev.success_rate, 100 * ev.ci_lo, 100 * ev.ci_hi, ev.mean_steps,
-              ev.median_steps, evaluate_s);
-  if (ev.searches) std::printf("feedback-target searches: %llu\n", static_cast<unsigned long long>(ev.searches));
+int cmd_run(const RunArgs& a) {
+  const json report = run_method(cmdp::load_scene(a.scene), a);
+  if (a.json) std::cout << report.dump(2) << "\n";
+  else print_summary(report);
   return 0;
 }
 
@@ -312,8 +207,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"distance", "measured"}));
   run_cmd->add_option("--samples", run.plan.samples, "sampled states")->capture_default_str();
   run_cmd->add_option("--goal-samples", run.plan.goal_samples, "explicit states per goal region")->capture_default_str();
-  run_cmd->add_option("--sims", run.plan.samples_per_action, "Monte Carlo outcomes per state and action")
-      ->capture_default_str()
+  run_cmd->add_option("--sims", run.plan.samples_per_action,
+                      "Monte Carlo outcomes per state and action (default: 24 full, 12 composite)")
       ->check(CLI::Range(1, 100000));
   run_cmd->add_option("--action-resolution", run.plan.action_resolution, "1: 26 actions, 2: 98, 3: 218")
       ->capture_default_str()

@@ -43,7 +43,7 @@ void BM_PropagateFreeAnalyticSamePose(benchmark::State& state) {
 // Pressing the peg against the left wall of the hole while sliding down: two-point contact.
 void BM_PropagateContact(benchmark::State& state) {
   Box2DSimulator sim(peg());
-  const Pose p{-0.013, 0.2, 0.0};
+  const Pose p{-0.0105, 0.2, 0.0};
   const Twist u{-0.6, -0.8, 0.0};
   for (auto _ : state) benchmark::DoNotOptimize(sim.propagate(p, u, Twist{}, peg().physics.dt));
 }

@@ -125,6 +125,7 @@ std::unique_ptr<Plan> plan_composite(const Scene& scene, const PlanOptions& opt)
   to.reach.max_distance = cp.max_option_distance;
   to.reach.max_targets = cp.max_targets;
   to.flight.close_radius = cp.far_radius;
+  to.flight.contact_depth = (1.0 + cp.depth * sigma) * scene.physics.dt;
   to.flight.max_steps = scene.step_budget;
   to.option_samples = cp.option_samples;
   to.tau = cp.tau;
@@ -136,7 +137,6 @@ std::unique_ptr<Plan> plan_composite(const Scene& scene, const PlanOptions& opt)
   plan->timing.transitions_s = seconds_since(t0);
 
   solve(scene, opt, threads, *plan);
-  plan->executor.free_radius = cp.far_radius;
   plan->executor.flight = to.flight;
   plan->executor.search.occlusion_radius = cp.occlusion_radius;
   plan->timing.plan_s = seconds_since(start);

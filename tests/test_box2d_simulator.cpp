@@ -84,7 +84,7 @@ bool same_bits(const Pose& a, const Pose& b) { return std::memcmp(&a, &b, sizeof
 // The peg upright, deep in the hole, its left side resting against the hole's left wall (skins
 // overlapping by less than Box2D's slop). The wall contact spans the peg's centre of mass, so
 // pushing into the wall produces no torque that would tip the peg over the wall's edge.
-Pose peg_against_left_wall() { return {-0.28 + 0.25 + 0.017, 0.2, 0.0}; }
+Pose peg_against_left_wall() { return {-0.2775 + 0.25 + 0.017, 0.2, 0.0}; }
 
 }  // namespace
 

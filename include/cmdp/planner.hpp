@@ -21,8 +21,8 @@ namespace cmdp {
 struct CompositeParams {
   double depth = 2.0;                 // n: the contact cloud reaches (1 + n sigma) dt above contact
   ContactTest test = ContactTest::Probe;
-  double decimate_radius = 0.02;      // r
-  int decimate_neighbours = 3;        // k (0: no decimation)
+  double decimate_radius = 0.04;      // r
+  int decimate_neighbours = 4;        // k (0: no decimation)
   double far_radius = 0.06;           // NUMTOOFAR distance; also "free space" and "close" for flights
   double too_far_share = 0.5;         // mu
   double occlusion_radius = 0.05;     // Alg. 2 cone radius
@@ -36,7 +36,7 @@ struct PlanOptions {
   std::size_t samples = 25000;       // sampled states (goal states come on top)
   std::size_t goal_samples = 50;     // explicit states per goal region
   int action_resolution = 1;         // 26 primitive actions
-  int samples_per_action = 24;       // M, Monte Carlo outcomes per (state, action)
+  int samples_per_action = 24;       // M, Monte Carlo outcomes per (state, action); the CLI uses 12 for composite
   std::uint64_t seed = 0;
   int threads = 1;
   SimOptions sim;

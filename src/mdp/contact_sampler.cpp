@@ -1,9 +1,9 @@
 #include "cmdp/mdp/contact_sampler.hpp"
 
 #include <mutex>
+#include <cmath>
 #include <stdexcept>
 
-#include "cmdp/nn/kdtree.hpp"
 #include "cmdp/noise.hpp"
 #include "cmdp/rng.hpp"
 
@@ -21,24 +21,29 @@ ContactTest parse_contact_test(const std::string& name) {
 
 const char* to_string(ContactTest t) { return t == ContactTest::Probe ? "probe" : "clearance"; }
 
-std::vector<std::uint32_t> decimate(const std::vector<Pose>& states, double angular_weight, double radius,
-                                    int max_neighbours) {
-  std::vector<std::uint32_t> kept_index;
-  if (max_neighbours <= 0 || radius <= 0) {
-    for (std::uint32_t i = 0; i < states.size(); ++i) kept_index.push_back(i);
-    return kept_index;
-  }
-  const KdTree tree(states, angular_weight);
-  std::vector<char> kept(states.size(), 0);
-  for (std::uint32_t i = 0; i < states.size(); ++i) {
-    int neighbours = 0;
-    for (const auto& [j, d] : tree.within(states[i], radius))
-      if (j < i && kept[j]) ++neighbours;  // only states already kept count
-    if (neighbours > max_neighbours) continue;
-    kept[i] = 1;
-    kept_index.push_back(i);
-  }
-  return kept_index;
+std::int64_t DecimationGrid::key(std::int64_t i, std::int64_t j, std::int64_t k) const {
+  return (i & 0x1FFFFF) | ((j & 0x1FFFFF) << 21) | ((k & 0x1FFFFF) << 42);
+}
+
+int DecimationGrid::count_within(const Pose& p) const {
+  const auto ci = static_cast<std::int64_t>(std::floor(p.x / r_));
+  const auto cj = static_cast<std::int64_t>(std::floor(p.y / r_));
+  const auto ck = static_cast<std::int64_t>(std::floor(w_ * p.theta / r_));
+  int n = 0;
+  for (std::int64_t i = ci - 1; i <= ci + 1; ++i)
+    for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
+      for (std::int64_t k = ck - 1; k <= ck + 1; ++k) {
+        const auto it = cells_.find(key(i, j, k));
+        if (it == cells_.end()) continue;
+        for (const Pose& q : it->second) n += distance(p, q, w_) <= r_ ? 1 : 0;
+      }
+  return n;
+}
+
+void DecimationGrid::insert(const Pose& p) {
+  cells_[key(static_cast<std::int64_t>(std::floor(p.x / r_)), static_cast<std::int64_t>(std::floor(p.y / r_)),
+             static_cast<std::int64_t>(std::floor(w_ * p.theta / r_)))]
+      .push_back(p);
 }
 
 ContactSamples sample_contact_likely(const Scene& scene, const ContactSamplerOptions& opt, SimPool& sims,
@@ -85,19 +90,26 @@ ContactSamples sample_contact_likely(const Scene& scene, const ContactSamplerOpt
   };
 
   ContactSamples out;
-  std::vector<Pose> raw = collect_samples(opt.samples, 2000 * opt.samples + 10000, opt.base.threads, accept, progress,
-                                          &out.sampled.candidates);
-  // Count the kinds of the accepted candidates (those below the last candidate used).
+  const bool decimating = opt.decimate_neighbours > 0 && opt.decimate_radius > 0;
+  DecimationGrid grid(decimating ? opt.decimate_radius : 1.0, scene.angular_weight);
+  const Keeper keep = [&](const Pose& p) {
+    if (!decimating) return true;
+    if (grid.count_within(p) > opt.decimate_neighbours) {
+      ++out.decimated;
+      return false;
+    }
+    grid.insert(p);
+    return true;
+  };
+  out.sampled.states = collect_samples(opt.samples, 2000 * opt.samples + 10000, opt.base.threads, accept, progress,
+                                       &out.sampled.candidates, keep);
+  // Count the kinds of the accepted candidates (those below the last candidate used); decimated
+  // ones count as accepted.
   for (const auto& [c, kind] : kinds) {
     if (c >= out.sampled.candidates) continue;
     (kind == 1 ? out.accepted_coerced : out.accepted_probe)++;
   }
-  const auto kept = decimate(raw, scene.angular_weight, opt.decimate_radius, opt.decimate_neighbours);
-  out.decimated = raw.size() - kept.size();
-  for (std::uint32_t i : kept) {
-    out.sampled.states.push_back(raw[i]);
-    out.sampled.goal.push_back(scene.goal_index(raw[i]));
-  }
+  for (const Pose& p : out.sampled.states) out.sampled.goal.push_back(scene.goal_index(p));
   add_goal_states(scene, opt.base, sims, out.sampled);
   return out;
 }

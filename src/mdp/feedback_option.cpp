@@ -5,10 +5,11 @@
 namespace cmdp {
 
 bool flight_over(const Pose& pose, const Pose& origin, const Pose& target, const Pose& nearest, double nearest_distance,
-                 const FlightRule& rule, double w) {
+                 double clearance, const FlightRule& rule, double w) {
   if (distance(pose, target, w) <= rule.close_radius) return true;
-  // Close to the cloud, at a state that is not part of the neighbourhood it took off from.
-  return nearest_distance <= rule.close_radius && distance(nearest, origin, w) > rule.close_radius;
+  if (distance(pose, origin, w) <= rule.close_radius) return false;  // still taking off
+  return (nearest_distance <= rule.close_radius && distance(nearest, origin, w) > rule.close_radius) ||
+         clearance <= rule.contact_depth;
 }
 
 Flight fly_feedback(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const KdTree& tree,
@@ -21,7 +22,8 @@ Flight fly_feedback(const Scene& scene, const NoiseModel& noise, Box2DSimulator&
     pose = sim.propagate(pose, u, noise.sample(pose, u, rng), scene.physics.dt);
     double d = 0.0;
     f.state = tree.nearest(pose, &d);
-    if (scene.goal_index(pose) >= 0 || flight_over(pose, start, target, states[f.state], d, rule, scene.angular_weight))
+    if (scene.goal_index(pose) >= 0 ||
+        flight_over(pose, start, target, states[f.state], d, sim.clearance(pose), rule, scene.angular_weight))
       return f;
   }
   f.steps = rule.max_steps;

@@ -7,6 +7,18 @@
 
 namespace cmdp {
 
+namespace {
+template <class T>
+std::size_t bytes_of(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+}  // namespace
+
+std::size_t Mdp::bytes() const {
+  return bytes_of(states) + bytes_of(goal) + bytes_of(actions) + bytes_of(option_target) + bytes_of(state_rows) +
+         bytes_of(row_action) + bytes_of(row_outcomes) + bytes_of(next) + bytes_of(prob) + bytes_of(tau);
+}
+
 std::string Mdp::check() const {
   std::ostringstream why;
   const std::size_t S = states.size();

@@ -22,7 +22,7 @@ Pose random_pose(const Region& r, std::uint64_t seed, std::uint64_t stream_id, s
 }
 
 std::vector<Pose> collect_samples(std::size_t count, std::uint64_t max_candidates, int threads, const Acceptor& accept,
-                                  Progress* progress, std::uint64_t* candidates_used) {
+                                  Progress* progress, std::uint64_t* candidates_used, const Keeper& keep) {
   std::vector<Pose> out;
   out.reserve(count);
   const std::uint64_t batch = std::max<std::uint64_t>(1024, count / 4);
@@ -36,7 +36,7 @@ std::vector<Pose> collect_samples(std::size_t count, std::uint64_t max_candidate
     results.assign(n, std::nullopt);
     parallel_for(n, threads, [&](std::size_t i, int worker) { results[i] = accept(begin + i, worker); });
     for (std::uint64_t i = 0; i < n && out.size() < count; ++i) {
-      if (!results[i]) continue;
+      if (!results[i] || (keep && !keep(*results[i]))) continue;
       out.push_back(*results[i]);
       if (progress) progress->tick();
       if (out.size() == count && candidates_used) *candidates_used = begin + i + 1;

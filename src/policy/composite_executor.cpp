@@ -36,8 +36,9 @@ void CompositeExecutor::fly(std::uint32_t target, const Pose& origin) {
 Twist CompositeExecutor::act(const Pose& pose) {
   double d = 0.0;
   const std::uint32_t s = tree_.nearest(pose, &d);
+  const double clearance = geometry_.clearance(pose);
   if (flying_) {
-    const bool over = flight_over(pose, origin_, mdp_.states[target_], mdp_.states[s], d, options_.flight,
+    const bool over = flight_over(pose, origin_, mdp_.states[target_], mdp_.states[s], d, clearance, options_.flight,
                                   scene_.angular_weight) ||
                       flight_steps_ >= options_.flight.max_steps;
     if (!over) {
@@ -46,7 +47,8 @@ Twist CompositeExecutor::act(const Pose& pose) {
     }
     flying_ = false;
   }
-  if (d > options_.free_radius) {  // in free space: find where to rejoin the cloud
+  if (clearance > options_.flight.contact_depth && d > options_.flight.close_radius) {
+    // In free space, away from the cloud: find where to rejoin it.
     ++searches_;
     fly(search(pose), pose);
     ++flight_steps_;

@@ -2,6 +2,7 @@
 // Contact-likely states for the composite MDP (paper III-A, Alg. 1, eq. 5), and spatial decimation.
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "cmdp/mdp/sampler.hpp"
@@ -16,13 +17,13 @@ ContactTest parse_contact_test(const std::string& name);  // "probe" | "clearanc
 const char* to_string(ContactTest t);
 
 struct ContactSamplerOptions {
-  std::size_t samples = 5000;      // contact-likely states before decimation (goal states on top)
+  std::size_t samples = 5000;      // contact-likely states kept (goal states on top)
   double depth = 2.0;              // n: how many sigma the cloud extends above the contact manifold
   ContactTest test = ContactTest::Probe;
   int probe_actions = 16;          // random commands tried per valid candidate
   int probe_steps = 1;             // forward steps per command (the iteration limit of Alg. 1)
-  double decimate_radius = 0.02;   // r: drop a state with more than k kept neighbours within r
-  int decimate_neighbours = 3;     // k; 0 turns decimation off
+  double decimate_radius = 0.04;   // r: drop a candidate with more than k kept states within r
+  int decimate_neighbours = 4;     // k; 0 turns decimation off
   SamplerOptions base;             // seed, threads, goal states, coercion limit
 };
 
@@ -30,15 +31,27 @@ struct ContactSamples {
   SampledStates sampled;
   std::uint64_t accepted_coerced = 0;  // invalid candidates coerced into contact
   std::uint64_t accepted_probe = 0;    // valid candidates that a command brought into contact
-  std::uint64_t decimated = 0;         // removed by decimation
+  std::uint64_t decimated = 0;         // accepted candidates dropped by decimation
 };
 
+// Candidates are decimated as they are accepted, in candidate order, so sampling goes on until
+// `samples` states are kept: dense places (the flat resting manifold, where coercion piles states
+// up) stop growing and the rest of the contact region fills in.
 ContactSamples sample_contact_likely(const Scene& scene, const ContactSamplerOptions& opt, SimPool& sims,
                                      Progress* progress);
 
-// Indices of the states kept by one pass in order: a state is dropped when more than
-// `max_neighbours` already-kept states lie within `radius` (metric distance).
-std::vector<std::uint32_t> decimate(const std::vector<Pose>& states, double angular_weight, double radius,
-                                    int max_neighbours);
+// Spatial decimation: counts already-kept states within a fixed radius (metric distance) with a
+// uniform grid of cells of that size; insert() keeps a state.
+class DecimationGrid {
+ public:
+  DecimationGrid(double radius, double angular_weight) : r_(radius), w_(angular_weight) {}
+  int count_within(const Pose& p) const;
+  void insert(const Pose& p);
+
+ private:
+  std::int64_t key(std::int64_t i, std::int64_t j, std::int64_t k) const;
+  double r_, w_;
+  std::unordered_map<std::int64_t, std::vector<Pose>> cells_;
+};
 
 }  // namespace cmdp

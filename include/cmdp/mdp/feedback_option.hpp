@@ -15,14 +15,17 @@
 namespace cmdp {
 
 struct FlightRule {
-  double close_radius = 0.06;  // "too close to any state": ends the flight
+  double close_radius = 0.06;   // "too close to any state": ends the flight
+  double contact_depth = 0.13;  // clearance at which contact is likely (the cloud's depth)
   int max_steps = 60;
 };
 
-// Whether a flight from `origin` towards `target` is over at `pose`; `nearest`/`nearest_distance`
-// describe the state closest to pose.
+// Whether a flight from `origin` towards `target` is over at `pose`: it reached the target, or,
+// away from where it took off, it came close to a state or into the contact-likely band (the
+// paper's criterion, eq. 5, for which the distance to the nearest state is its proxy).
+// `nearest`/`nearest_distance` describe the state closest to pose, `clearance` is pose's.
 bool flight_over(const Pose& pose, const Pose& origin, const Pose& target, const Pose& nearest, double nearest_distance,
-                 const FlightRule& rule, double angular_weight);
+                 double clearance, const FlightRule& rule, double angular_weight);
 
 struct Flight {
   std::uint32_t state = 0;  // nearest state where the flight ended

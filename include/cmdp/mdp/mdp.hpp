@@ -28,6 +28,8 @@ struct Mdp {
   std::size_t num_rows() const { return row_action.size(); }
   std::size_t num_outcomes() const { return next.size(); }
   bool is_goal(std::size_t s) const { return goal[s] >= 0; }
+  // Memory held by the arrays.
+  std::size_t bytes() const;
 
   // Empty if consistent, else what is wrong (offsets, indices, probabilities summing to 1).
   std::string check() const;

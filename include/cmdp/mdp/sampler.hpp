@@ -31,10 +31,13 @@ struct SamplerOptions {
 // Candidate c (0, 1, 2, ...) -> accepted pose or nothing; called in parallel, one worker per thread.
 using Acceptor = std::function<std::optional<Pose>(std::uint64_t candidate, int worker)>;
 
-// The first `count` accepted candidates in candidate order: the same for any thread count.
-// Throws std::runtime_error if fewer than `count` are accepted in `max_candidates`.
+// Sequential filter over accepted candidates, in candidate order (e.g. decimation as we go).
+using Keeper = std::function<bool(const Pose&)>;
+
+// The first `count` accepted (and kept) candidates in candidate order: the same for any thread
+// count. Throws std::runtime_error if fewer than `count` are found in `max_candidates`.
 std::vector<Pose> collect_samples(std::size_t count, std::uint64_t max_candidates, int threads, const Acceptor& accept,
-                                  Progress* progress, std::uint64_t* candidates_used);
+                                  Progress* progress, std::uint64_t* candidates_used, const Keeper& keep = nullptr);
 
 // A uniform pose in a region, from candidate c of `stream_id` (independent per id).
 Pose random_pose(const Region& r, std::uint64_t seed, std::uint64_t stream_id, std::uint64_t c);

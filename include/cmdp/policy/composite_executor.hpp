@@ -12,20 +12,21 @@
 #include "cmdp/nn/kdtree.hpp"
 #include "cmdp/policy/controller.hpp"
 #include "cmdp/scene.hpp"
+#include "cmdp/sim/box2d_simulator.hpp"
 
 namespace cmdp {
 
 struct ExecutorOptions {
-  double free_radius = 0.06;  // farther than this from every state: free space, search
-  FlightRule flight;          // when a flight ends
+  FlightRule flight;          // when a flight ends; free space = clearance above flight.contact_depth
   ReachableOptions search;    // targets considered by a search
 };
 
 class CompositeExecutor final : public Controller {
  public:
+  // The executor knows the scene's geometry (as a robot's controller would) to tell free space.
   CompositeExecutor(const Scene& scene, const Mdp& mdp, const Solution& solution, const KdTree& tree,
                     const ExecutorOptions& options)
-      : scene_(scene), mdp_(mdp), solution_(solution), tree_(tree), options_(options) {}
+      : scene_(scene), mdp_(mdp), solution_(solution), tree_(tree), options_(options), geometry_(scene) {}
   void reset() override;
   Twist act(const Pose& pose) override;
   std::uint64_t searches() const override { return searches_; }
@@ -42,6 +43,7 @@ class CompositeExecutor final : public Controller {
   const Solution& solution_;
   const KdTree& tree_;
   ExecutorOptions options_;
+  Box2DSimulator geometry_;  // clearance queries only
   bool flying_ = false;
   std::uint32_t target_ = 0;
   Pose origin_;
