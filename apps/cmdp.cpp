@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -138,6 +139,178 @@ int cmd_run(const RunArgs& a) {
   return 0;
 }
 
+// Comma-separated list of numbers for --samples / --depths.
+template <class T>
+std::vector<T> parse_list(const std::string& text, const std::string& option) {
+  std::vector<T> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      size_t used = 0;
+      const double v = std::stod(item, &used);
+      if (used != item.size() || !std::isfinite(v) || v <= 0) throw std::invalid_argument(item);
+      out.push_back(static_cast<T>(v));
+    } catch (const std::exception&) {
+      throw cmdp::InputError("cmdp", 0, option + " expects positive numbers separated by commas, got '" + text + "'");
+    }
+  }
+  if (out.empty()) throw cmdp::InputError("cmdp", 0, option + " needs at least one value");
+  return out;
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  if (!(f << text)) throw cmdp::InputError(path, 0, "cannot write this file");
+}
+
+std::string csv_number(const json& v) {
+  if (v.is_null()) return "";
+  std::ostringstream os;
+  os << v.get<double>();
+  return os.str();
+}
+
+struct TableArgs {
+  RunArgs base;
+  std::string out;
+  bool skip_engine_only = false;
+};
+
+// The paper's Table I: waypoint, full MDP (25000), composite MDP (5000, 2 sigma), and the full MDP
+// run as the paper ran it (every step in the engine), on the same trials.
+int cmd_table(TableArgs a) {
+  const cmdp::Scene scene = cmdp::load_scene(a.base.scene);
+  struct Row {
+    std::string label, method;
+    std::size_t samples;
+    bool engine_only;
+  };
+  std::vector<Row> rows = {{"Waypoint controller", "waypoint", 0, false},
+                           {"Full MDP", "full", 25000, false},
+                           {"Full MDP, engine only", "full", 25000, true},
+                           {"Composite MDP (2-sigma)", "composite", 5000, false}};
+  if (a.skip_engine_only) rows.erase(rows.begin() + 2);
+  json reports = json::array();
+  std::string md = "| Method | # Samples | Computation time (s) | % Success (95% CI) | Mean solution length (steps) |\n"
+                   "|---|---|---|---|---|\n";
+  std::string csv = "method,samples,plan_s,success_rate,ci_lo,ci_hi,mean_steps,num_states,sim_calls,engine_calls\n";
+  for (const Row& row : rows) {
+    RunArgs r = a.base;
+    r.method = row.method;
+    r.engine_only = row.engine_only;
+    if (row.samples) r.plan.samples = row.samples;
+    r.plan.composite.depth = 2.0;
+    std::fprintf(stderr, "table: %s ...\n", row.label.c_str());
+    json rep = run_method(scene, r);
+    rep["label"] = row.label;
+    const auto& e = rep["evaluation"];
+    char line[512];
+    std::snprintf(line, sizeof line, "| %s | %s | %.1f | %.1f (%.1f-%.1f) | %s |\n", row.label.c_str(),
+                  row.samples ? std::to_string(row.samples).c_str() : "-", rep["timing"]["plan_s"].get<double>(),
+                  100 * e["success_rate"].get<double>(), 100 * e["success_ci95"][0].get<double>(),
+                  100 * e["success_ci95"][1].get<double>(),
+                  e["mean_steps"].is_null() ? "-" : csv_number(e["mean_steps"]).c_str());
+    md += line;
+    csv += "\"" + row.label + "\"," + std::to_string(row.samples) + "," + csv_number(rep["timing"]["plan_s"]) + "," +
+           csv_number(e["success_rate"]) + "," + csv_number(e["success_ci95"][0]) + "," +
+           csv_number(e["success_ci95"][1]) + "," + csv_number(e["mean_steps"]) + "," +
+           std::to_string(rep["num_states"].get<std::size_t>()) + "," +
+           std::to_string(rep["sim_calls"].get<std::uint64_t>()) + "," +
+           std::to_string(rep["engine_calls"].get<std::uint64_t>()) + "\n";
+    reports.push_back(rep);
+  }
+  std::printf("%s", md.c_str());
+  const std::string prefix = a.out.empty() ? "table_" + scene.name : a.out;
+  write_text(prefix + ".json", reports.dump(2) + "\n");
+  write_text(prefix + ".csv", csv);
+  write_text(prefix + ".md", md);
+  std::fprintf(stderr, "wrote %s.md, %s.json and %s.csv\n", prefix.c_str(), prefix.c_str(), prefix.c_str());
+  return 0;
+}
+
+struct SweepArgs {
+  RunArgs base;
+  std::string samples = "1000,2000,5000,10000,25000";
+  std::string depths = "1,2,3,4";
+  std::string out;
+  bool no_full = false;
+};
+
+// The paper's Fig. 5 data: composite MDP over samples x depth, plus the full MDP over samples.
+int cmd_sweep(SweepArgs a) {
+  const cmdp::Scene scene = cmdp::load_scene(a.base.scene);
+  const auto samples = parse_list<std::size_t>(a.samples, "--samples");
+  const auto depths = parse_list<double>(a.depths, "--depths");
+  std::string csv = "method,samples,depth,success_rate,mean_steps,plan_s,num_states,feedback_searches\n";
+  const std::string path = a.out.empty() ? "sweep_" + scene.name + ".csv" : a.out;
+  auto add = [&](const std::string& method, std::size_t n, double depth) {
+    RunArgs r = a.base;
+    r.method = method;
+    r.plan.samples = n;
+    r.plan.composite.depth = depth;
+    std::fprintf(stderr, "sweep: %s, %zu samples%s ...\n", method.c_str(), n,
+                 method == "composite" ? (", depth " + csv_number(depth)).c_str() : "");
+    const json rep = run_method(scene, r);
+    const auto& e = rep["evaluation"];
+    csv += method + "," + std::to_string(n) + "," + (method == "composite" ? csv_number(depth) : "") + "," +
+           csv_number(e["success_rate"]) + "," + csv_number(e["mean_steps"]) + "," +
+           csv_number(rep["timing"]["plan_s"]) + "," + std::to_string(rep["num_states"].get<std::size_t>()) + "," +
+           std::to_string(e["feedback_searches"].get<std::uint64_t>()) + "\n";
+    write_text(path, csv);  // after every run: an interrupted sweep keeps what it measured
+  };
+  for (std::size_t n : samples) {
+    for (double d : depths) add("composite", n, d);
+    if (!a.no_full) add("full", n, 0.0);
+  }
+  std::printf("%s", csv.c_str());
+  std::fprintf(stderr, "wrote %s\n", path.c_str());
+  return 0;
+}
+
+struct ScalingArgs {
+  RunArgs base;
+  std::string factors = "1,2,4";
+  std::size_t full_samples = 25000, composite_samples = 5000;
+  std::string out;
+};
+
+// Composite cost scales with the contact surface, the full MDP's with the volume: the workspace is
+// made F times taller (F times the free space above the obstacles; start and goal unchanged), the
+// full MDP gets F times the samples to keep its density, the composite MDP the same sample count.
+int cmd_scaling(ScalingArgs a) {
+  const cmdp::Scene base = cmdp::load_scene(a.base.scene);
+  const auto factors = parse_list<double>(a.factors, "--factors");
+  std::string csv = "factor,method,samples,num_states,plan_s,mdp_bytes,success_rate,mean_steps\n";
+  std::printf("| free space | method | samples | states | plan (s) | MDP memory (MB) | success %% | mean steps |\n"
+              "|---|---|---|---|---|---|---|---|\n");
+  const std::string path = a.out.empty() ? "scaling_" + base.name + ".csv" : a.out;
+  for (double f : factors) {
+    cmdp::Scene scene = base;
+    scene.workspace.y.hi = base.workspace.y.lo + f * base.workspace.y.width();
+    for (const std::string method : {"full", "composite"}) {
+      RunArgs r = a.base;
+      r.method = method;
+      r.plan.samples = method == "full" ? static_cast<std::size_t>(std::llround(f * a.full_samples)) : a.composite_samples;
+      std::fprintf(stderr, "scaling: x%g, %s ...\n", f, method.c_str());
+      const json rep = run_method(scene, r);
+      const auto& e = rep["evaluation"];
+      std::printf("| x%g | %s | %zu | %zu | %.1f | %.1f | %.1f | %.2f |\n", f, method.c_str(), r.plan.samples,
+                  rep["num_states"].get<std::size_t>(), rep["timing"]["plan_s"].get<double>(),
+                  rep["mdp_bytes"].get<std::size_t>() / 1e6, 100 * e["success_rate"].get<double>(),
+                  e["mean_steps"].is_null() ? NAN : e["mean_steps"].get<double>());
+      std::fflush(stdout);
+      csv += csv_number(f) + "," + method + "," + std::to_string(r.plan.samples) + "," +
+             std::to_string(rep["num_states"].get<std::size_t>()) + "," + csv_number(rep["timing"]["plan_s"]) + "," +
+             std::to_string(rep["mdp_bytes"].get<std::size_t>()) + "," + csv_number(e["success_rate"]) + "," +
+             csv_number(e["mean_steps"]) + "\n";
+      write_text(path, csv);
+    }
+  }
+  std::fprintf(stderr, "wrote %s\n", path.c_str());
+  return 0;
+}
+
 struct TuneArgs {
   std::string scene = "peg_in_hole";
   int trials = 500;
@@ -227,6 +400,39 @@ int main(int argc, char** argv) {
                       "waypoint: back up and retry after this many steps without progress (0: never)")
       ->capture_default_str();
 
+  // Options shared by run, table and sweep.
+  auto add_common = [](CLI::App* cmd, RunArgs& r) {
+    cmd->add_option("--scene", r.scene, "scene file or built-in name")->capture_default_str();
+    cmd->add_option("--trials", r.trials, "evaluation trials")->capture_default_str();
+    cmd->add_option("--seed", r.plan.seed, "seed for planning and evaluation")->capture_default_str();
+    cmd->add_option("--threads", r.plan.threads, "worker threads (0: all cores)")->capture_default_str();
+    cmd->add_flag("--quiet", r.quiet, "no progress bars");
+  };
+  TableArgs table;
+  table.base.quiet = true;
+  auto* table_cmd = app.add_subcommand("table", "the paper's Table I: waypoint, full MDP and composite MDP");
+  add_common(table_cmd, table.base);
+  table_cmd->add_option("-o,--out", table.out, "prefix of the .md, .json and .csv files (default: table_SCENE)");
+  table_cmd->add_flag("--skip-engine-only", table.skip_engine_only, "leave out the full MDP run without the free-space path");
+
+  SweepArgs sweep;
+  sweep.base.quiet = true;
+  auto* sweep_cmd = app.add_subcommand("sweep", "the paper's Fig. 5 data: composite over samples x depth, and full");
+  add_common(sweep_cmd, sweep.base);
+  sweep_cmd->add_option("--samples", sweep.samples, "sample counts")->capture_default_str();
+  sweep_cmd->add_option("--depths", sweep.depths, "composite depths n (sigmas)")->capture_default_str();
+  sweep_cmd->add_option("-o,--out", sweep.out, "CSV file (default: sweep_SCENE.csv)");
+  sweep_cmd->add_flag("--no-full", sweep.no_full, "composite runs only");
+
+  ScalingArgs scaling;
+  scaling.base.quiet = true;
+  auto* scaling_cmd = app.add_subcommand("scaling", "plan cost against free-space volume, full vs composite");
+  add_common(scaling_cmd, scaling.base);
+  scaling_cmd->add_option("--factors", scaling.factors, "free-space factors")->capture_default_str();
+  scaling_cmd->add_option("--full-samples", scaling.full_samples, "full MDP samples at factor 1")->capture_default_str();
+  scaling_cmd->add_option("--composite-samples", scaling.composite_samples, "composite samples")->capture_default_str();
+  scaling_cmd->add_option("-o,--out", scaling.out, "CSV file (default: scaling_SCENE.csv)");
+
   TuneArgs tune;
   auto* tune_cmd = app.add_subcommand("tune-waypoint", "grid-search the waypoint controller's parameters");
   tune_cmd->add_option("--scene", tune.scene, "scene file or built-in name")->capture_default_str();
@@ -256,6 +462,9 @@ int main(int argc, char** argv) {
       return cmd_run(run);
     }
     if (app.got_subcommand("tune-waypoint")) return cmd_tune_waypoint(tune);
+    if (app.got_subcommand("table")) return cmd_table(table);
+    if (app.got_subcommand("sweep")) return cmd_sweep(sweep);
+    if (app.got_subcommand("scaling")) return cmd_scaling(scaling);
     if (app.got_subcommand("simulate")) {
       sim.has_sigma = sigma_opt->count() > 0;
       return cmd_simulate(sim);

@@ -1,0 +1,179 @@
+// The composite MDP: Alg. 1 sampling, Alg. 2 reachability, feedback options, end to end.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+
+#include "cmdp/baselines/waypoint.hpp"
+#include "cmdp/eval/evaluate.hpp"
+#include "cmdp/mdp/contact_sampler.hpp"
+#include "cmdp/mdp/feedback_option.hpp"
+#include "cmdp/mdp/reachable.hpp"
+#include "cmdp/planner.hpp"
+
+using namespace cmdp;
+
+namespace {
+std::vector<std::pair<std::uint32_t, double>> sorted_candidates(const std::vector<Pose>& states, const Pose& s0) {
+  std::vector<std::pair<std::uint32_t, double>> c;
+  for (std::uint32_t i = 0; i < states.size(); ++i) c.emplace_back(i, distance(s0, states[i], 1.0));
+  std::sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  return c;
+}
+}  // namespace
+
+TEST(Reachable, OccludedPointsAreExcluded) {
+  // From the origin along +x: a near point at 1 hides the points behind it at 2 and 3 and a point
+  // slightly off the ray at 3; points in other directions stay visible (Fig. 3).
+  const std::vector<Pose> states = {
+      {1.0, 0.0, 0.0},   // 0: visible, hides the +x ray
+      {2.0, 0.0, 0.0},   // 1: hidden by 0
+      {3.0, 0.05, 0.0},  // 2: hidden by 0 (inside its cone)
+      {0.0, 1.5, 0.0},   // 3: visible (+y)
+      {0.0, -2.0, 0.0},  // 4: visible (-y)
+      {0.0, 0.0, 2.0},   // 5: visible (+theta)
+      {2.0, 2.0, 0.0},   // 6: visible (diagonal)
+  };
+  ReachableOptions opt;
+  opt.occlusion_radius = 0.2;
+  auto got = reachable_from(states, 1.0, Pose{}, sorted_candidates(states, Pose{}), opt);
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, (std::vector<std::uint32_t>{0, 3, 4, 5, 6}));
+
+  // A nearer point on the same bearing hides the diagonal one.
+  std::vector<Pose> more = states;
+  more.push_back({0.5, 0.5, 0.0});  // 7: in front of 6
+  got = reachable_from(more, 1.0, Pose{}, sorted_candidates(more, Pose{}), opt);
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, (std::vector<std::uint32_t>{0, 3, 4, 5, 7}));
+
+  // min_distance: close points occlude but are not targets.
+  opt.min_distance = 0.8;
+  got = reachable_from(more, 1.0, Pose{}, sorted_candidates(more, Pose{}), opt);
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, (std::vector<std::uint32_t>{0, 3, 4, 5}));
+}
+
+TEST(Reachable, TreeVersionMatchesTheSortedList) {
+  CounterRng rng(21, Stream::Validation);
+  std::vector<Pose> states(800);
+  for (auto& p : states) p = {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
+  const KdTree tree(states, 0.7);
+  ReachableOptions opt;
+  opt.occlusion_radius = 0.1;
+  opt.max_distance = 0.8;
+  const Pose s0{0.1, -0.2, 0.3};
+  std::vector<std::pair<std::uint32_t, double>> c;
+  for (std::uint32_t i = 0; i < states.size(); ++i) c.emplace_back(i, distance(s0, states[i], 0.7));
+  std::sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  const auto a = reachable_from(states, 0.7, s0, c, opt);
+  const auto b = reachable_states(states, tree, s0, opt);
+  EXPECT_EQ(a, b);
+  EXPECT_GT(a.size(), 10u);
+  EXPECT_LT(a.size(), 400u) << "occlusion must hide many";
+}
+
+TEST(ContactSampler, StatesAreNearContactAndDecimated) {
+  const Scene scene = load_scene("peg_in_hole");
+  SimPool sims(scene, {}, 2);
+  ContactSamplerOptions opt;
+  opt.samples = 1500;
+  opt.base.goal_samples = 10;
+  opt.base.threads = 2;
+  const ContactSamples cs = sample_contact_likely(scene, opt, sims, nullptr);
+  ASSERT_EQ(cs.sampled.states.size(), 1510u);
+  const double depth = (1 + opt.depth * scene.noise.sigma[0]) * scene.physics.dt;
+  for (const Pose& p : cs.sampled.states) {
+    EXPECT_TRUE(sims[0].is_valid(p));
+    // Alg. 1 with one probe step: within one scaled step (translation plus rotation) of contact.
+    EXPECT_LE(sims[0].clearance(p), depth * std::sqrt(1 + std::pow(scene.body_radius(), 2)) + 1e-9);
+  }
+  EXPECT_GT(cs.accepted_coerced, 0u);
+  EXPECT_GT(cs.accepted_probe, 0u);
+  EXPECT_GT(cs.decimated, 0u);
+  // No state has more than k earlier kept states within r.
+  const KdTree tree(cs.sampled.states, scene.angular_weight);
+  for (std::uint32_t i = 0; i < 1500; ++i) {
+    int earlier = 0;
+    for (const auto& [j, d] : tree.within(cs.sampled.states[i], opt.decimate_radius)) earlier += j < i ? 1 : 0;
+    EXPECT_LE(earlier, opt.decimate_neighbours);
+  }
+  // The fast clearance test accepts a comparable cloud.
+  opt.test = ContactTest::Clearance;
+  const ContactSamples fast = sample_contact_likely(scene, opt, sims, nullptr);
+  for (const Pose& p : fast.sampled.states) EXPECT_LE(sims[0].clearance(p), depth + 1e-9);
+}
+
+TEST(FeedbackOption, ReachesItsTargetRegionInMostNoisyRuns) {
+  // A surface point resting on the surface left of the hole, and a target across free space.
+  const Scene scene = load_scene("peg_in_hole");
+  Box2DSimulator sim(scene);
+  const auto noise = make_noise_model(scene);
+  std::vector<Pose> states = {{-1.2, 1.02, 0.0}, {-0.2, 1.6, 0.0}, {0.6, 1.02, 0.0}};
+  const KdTree tree(states, scene.angular_weight);
+  FlightRule rule;
+  rule.close_radius = 0.1;
+  rule.contact_depth = 0.0;  // only states end flights here
+  int reached = 0;
+  for (int m = 0; m < 50; ++m) {
+    CounterRng rng(4, Stream::Options, 0, 1, m);
+    const Flight f = fly_feedback(scene, *noise, sim, tree, states, states[0], states[1], rule, rng);
+    reached += f.state == 1 ? 1 : 0;
+    EXPECT_LE(f.steps, 20);
+  }
+  EXPECT_GE(reached, 45);
+}
+
+TEST(CompositeMdp, IdenticalForOneAndTwoThreads) {
+  const Scene scene = load_scene("peg_in_hole");
+  PlanOptions po;
+  po.samples = 600;
+  po.goal_samples = 10;
+  po.samples_per_action = 4;
+  po.seed = 2;
+  auto run = [&](int threads) {
+    po.threads = threads;
+    return plan_composite(scene, po);
+  };
+  const auto a = run(1), b = run(2);
+  auto same = [](const auto& x, const auto& y) {
+    return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(x[0])) == 0;
+  };
+  EXPECT_EQ(a->mdp.check(), "");
+  EXPECT_GT(a->mdp.option_target.size(), 0u);
+  EXPECT_GT(a->composite.surface_points, 0u);
+  EXPECT_TRUE(same(a->mdp.states, b->mdp.states));
+  EXPECT_TRUE(same(a->mdp.row_action, b->mdp.row_action));
+  EXPECT_TRUE(same(a->mdp.next, b->mdp.next));
+  EXPECT_TRUE(same(a->mdp.prob, b->mdp.prob));
+  EXPECT_TRUE(same(a->mdp.tau, b->mdp.tau));
+  EXPECT_TRUE(same(a->mdp.option_target, b->mdp.option_target));
+  EXPECT_TRUE(same(a->solution.value, b->solution.value));
+  // Option rows are discounted by their duration.
+  bool longer = false;
+  for (std::size_t r = 0; r < a->mdp.num_rows(); ++r)
+    if (a->mdp.row_action[r] < 0)
+      for (auto k = a->mdp.row_outcomes[r]; k < a->mdp.row_outcomes[r + 1]; ++k) longer |= a->mdp.tau[k] > 1.0f;
+  EXPECT_TRUE(longer);
+}
+
+TEST(CompositeMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
+  const Scene scene = load_scene("peg_in_hole");
+  PlanOptions po;
+  po.samples = 3000;
+  po.samples_per_action = 8;
+  po.seed = 6;
+  po.threads = 2;
+  const auto plan = plan_composite(scene, po);
+  EvalOptions eo;
+  eo.trials = 200;
+  eo.seed = 6;
+  eo.threads = 2;
+  const Evaluation composite = evaluate(scene, [&] { return make_executor(scene, *plan); }, eo, nullptr);
+  const Box2DSimulator sim(scene);
+  const WaypointPlan wp = make_waypoint_plan(scene, sim);
+  const Evaluation base = evaluate(scene, [&] { return std::make_unique<WaypointController>(wp); }, eo, nullptr);
+  EXPECT_GE(composite.success_rate, 0.85);
+  EXPECT_GT(composite.ci_lo, base.ci_hi) << composite.success_rate << " vs " << base.success_rate;
+  EXPECT_GT(composite.searches, 0u);
+}
