@@ -352,9 +352,16 @@ int main(int argc, char** argv) {
   simulate->add_flag("--json", sim.json, "print one JSON object");
   simulate->add_flag("--engine-only", sim.engine_only, "run every step through Box2D (no analytic free-space path)");
 
-  RunArgs run;
+  // Options shared by run, table, sweep and scaling.
+  auto add_common = [](CLI::App* cmd, RunArgs& r) {
+    cmd->add_option("--scene", r.scene, "scene file or built-in name")->capture_default_str();
+    cmd->add_option("--trials", r.trials, "evaluation trials")->capture_default_str();
+    cmd->add_option("--seed", r.plan.seed, "seed for planning and evaluation")->capture_default_str();
+    cmd->add_option("--threads", r.plan.threads, "worker threads (0: all cores)")->capture_default_str();
+    cmd->add_flag("--quiet", r.quiet, "no progress bars");
+  };  RunArgs run;
   auto* run_cmd = app.add_subcommand("run", "plan (where the method plans) and evaluate in one process");
-  run_cmd->add_option("--scene", run.scene, "scene file or built-in name")->capture_default_str();
+  add_common(run_cmd, run);
   run_cmd->add_option("--method", run.method, "full | composite | waypoint")->capture_default_str();
   std::string contact_test = "probe", tau = "distance";
   run_cmd->add_option("--depth", run.plan.composite.depth, "composite: cloud depth n (sigmas)")
@@ -378,7 +385,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--tau", tau, "composite: distance (the paper) | measured")
       ->capture_default_str()
       ->check(CLI::IsMember({"distance", "measured"}));
-  run_cmd->add_option("--samples", run.plan.samples, "sampled states")->capture_default_str();
+  run_cmd->add_option("--samples", run.plan.samples, "states (default: 25000 full, 5000 composite)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}));
   run_cmd->add_option("--goal-samples", run.plan.goal_samples, "explicit states per goal region")->capture_default_str();
   run_cmd->add_option("--sims", run.plan.samples_per_action,
                       "Monte Carlo outcomes per state and action (default: 24 full, 12 composite)")
@@ -386,12 +394,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--action-resolution", run.plan.action_resolution, "1: 26 actions, 2: 98, 3: 218")
       ->capture_default_str()
       ->check(CLI::Range(1, 8));
-  run_cmd->add_option("--trials", run.trials, "evaluation trials")->capture_default_str();
-  run_cmd->add_option("--seed", run.plan.seed, "seed for planning and evaluation")->capture_default_str();
-  run_cmd->add_option("--threads", run.plan.threads, "worker threads (0: all cores)")->capture_default_str();
   run_cmd->add_flag("--json", run.json, "print one JSON object");
   run_cmd->add_flag("--engine-only", run.engine_only, "every step through Box2D (no analytic free-space path)");
-  run_cmd->add_flag("--quiet", run.quiet, "no progress bars");
   run_cmd->add_option("--waypoint-margin", run.waypoint_margin, "waypoint: clearance of the pre-insertion waypoint")
       ->capture_default_str();
   run_cmd->add_option("--waypoint-arrive", run.waypoint_arrive, "waypoint: distance at which it is reached")
@@ -400,14 +404,7 @@ int main(int argc, char** argv) {
                       "waypoint: back up and retry after this many steps without progress (0: never)")
       ->capture_default_str();
 
-  // Options shared by run, table and sweep.
-  auto add_common = [](CLI::App* cmd, RunArgs& r) {
-    cmd->add_option("--scene", r.scene, "scene file or built-in name")->capture_default_str();
-    cmd->add_option("--trials", r.trials, "evaluation trials")->capture_default_str();
-    cmd->add_option("--seed", r.plan.seed, "seed for planning and evaluation")->capture_default_str();
-    cmd->add_option("--threads", r.plan.threads, "worker threads (0: all cores)")->capture_default_str();
-    cmd->add_flag("--quiet", r.quiet, "no progress bars");
-  };
+
   TableArgs table;
   table.base.quiet = true;
   auto* table_cmd = app.add_subcommand("table", "the paper's Table I: waypoint, full MDP and composite MDP");

@@ -16,13 +16,14 @@ json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 }  // namespace
 
 int default_sims(const std::string& method) { return method == "composite" ? 12 : 24; }
+std::size_t default_samples(const std::string& method) { return method == "composite" ? 5000 : 25000; }
 
 json run_method(const cmdp::Scene& scene, RunArgs a) {
   a.plan.threads = cmdp::resolve_threads(a.plan.threads);
   a.plan.sim.analytic_free_space = !a.engine_only;
   a.plan.progress = cmdp::Progress::wanted(a.quiet);
   if (a.trials < 1) throw cmdp::InputError("cmdp", 0, "--trials must be at least 1");
-  if (a.plan.samples < 1) throw cmdp::InputError("cmdp", 0, "--samples must be at least 1");
+  if (a.plan.samples == 0) a.plan.samples = default_samples(a.method);
   if (a.plan.samples_per_action <= 0) a.plan.samples_per_action = default_sims(a.method);
 
   std::unique_ptr<cmdp::Plan> plan;

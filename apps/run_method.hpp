@@ -23,11 +23,14 @@ struct RunArgs {
   RunArgs() {
     plan.threads = 0;
     plan.samples_per_action = 0;  // the method's default
+    plan.samples = 0;
   }
 };
 
 // Monte Carlo outcomes per (state, action) when --sims is not given.
 int default_sims(const std::string& method);
+// States when --samples is not given: the paper's Table I counts.
+std::size_t default_samples(const std::string& method);
 
 json run_method(const cmdp::Scene& scene, RunArgs args);
 void print_summary(const json& report);

@@ -10,6 +10,7 @@
 #include "cmdp/mdp/feedback_option.hpp"
 #include "cmdp/mdp/reachable.hpp"
 #include "cmdp/planner.hpp"
+#include "test_support.hpp"
 
 using namespace cmdp;
 
@@ -165,14 +166,9 @@ TEST(CompositeMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
   po.seed = 6;
   po.threads = 2;
   const auto plan = plan_composite(scene, po);
-  EvalOptions eo;
-  eo.trials = 200;
-  eo.seed = 6;
-  eo.threads = 2;
+  const EvalOptions eo = cmdp_test::trials(200, 6);
   const Evaluation composite = evaluate(scene, [&] { return make_executor(scene, *plan); }, eo, nullptr);
-  const Box2DSimulator sim(scene);
-  const WaypointPlan wp = make_waypoint_plan(scene, sim);
-  const Evaluation base = evaluate(scene, [&] { return std::make_unique<WaypointController>(wp); }, eo, nullptr);
+  const Evaluation base = cmdp_test::waypoint_baseline(scene, eo);
   EXPECT_GE(composite.success_rate, 0.85);
   EXPECT_GT(composite.ci_lo, base.ci_hi) << composite.success_rate << " vs " << base.success_rate;
   EXPECT_GT(composite.searches, 0u);

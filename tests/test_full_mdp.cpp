@@ -8,6 +8,7 @@
 #include "cmdp/mdp/sampler.hpp"
 #include "cmdp/planner.hpp"
 #include "cmdp/policy/mdp_policy.hpp"
+#include "test_support.hpp"
 
 using namespace cmdp;
 
@@ -130,15 +131,10 @@ TEST(FullMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
   po.seed = 5;
   po.threads = 2;
   const auto plan = plan_full(scene, po);
-  EvalOptions eo;
-  eo.trials = 200;
-  eo.seed = 5;
-  eo.threads = 2;
+  const EvalOptions eo = cmdp_test::trials(200, 5);
   const Evaluation mdp =
       evaluate(scene, [&] { return std::make_unique<MdpPolicy>(plan->mdp, plan->solution, *plan->tree); }, eo, nullptr);
-  const Box2DSimulator sim(scene);
-  const WaypointPlan wp = make_waypoint_plan(scene, sim);
-  const Evaluation base = evaluate(scene, [&] { return std::make_unique<WaypointController>(wp); }, eo, nullptr);
+  const Evaluation base = cmdp_test::waypoint_baseline(scene, eo);
   EXPECT_GE(mdp.success_rate, 0.85);
   EXPECT_GT(mdp.ci_lo, base.ci_hi) << "the MDP policy " << mdp.success_rate << " vs waypoint " << base.success_rate;
 }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "cmdp/error.hpp"
 #include "cmdp/parallel.hpp"
 #include "cmdp/rng.hpp"
 
@@ -30,8 +31,11 @@ std::vector<Pose> collect_samples(std::size_t count, std::uint64_t max_candidate
   std::vector<std::optional<Pose>> results;
   while (out.size() < count) {
     if (begin >= max_candidates)
-      throw std::runtime_error("only " + std::to_string(out.size()) + " of " + std::to_string(count) +
-                               " states accepted after " + std::to_string(begin) + " candidates");
+      throw InputError("sampling", 0,
+                       "only " + std::to_string(out.size()) + " of " + std::to_string(count) +
+                           " states could be sampled in " + std::to_string(begin) +
+                           " candidates; ask for fewer samples (or, for the composite MDP, a smaller decimation "
+                           "radius or k, or a larger depth)");
     const std::uint64_t n = std::min(batch, max_candidates - begin);
     results.assign(n, std::nullopt);
     parallel_for(n, threads, [&](std::size_t i, int worker) { results[i] = accept(begin + i, worker); });

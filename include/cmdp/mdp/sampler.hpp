@@ -35,7 +35,7 @@ using Acceptor = std::function<std::optional<Pose>(std::uint64_t candidate, int 
 using Keeper = std::function<bool(const Pose&)>;
 
 // The first `count` accepted (and kept) candidates in candidate order: the same for any thread
-// count. Throws std::runtime_error if fewer than `count` are found in `max_candidates`.
+// count. Throws InputError if fewer than `count` are found in `max_candidates`.
 std::vector<Pose> collect_samples(std::size_t count, std::uint64_t max_candidates, int threads, const Acceptor& accept,
                                   Progress* progress, std::uint64_t* candidates_used, const Keeper& keep = nullptr);
 
