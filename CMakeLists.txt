@@ -56,6 +56,7 @@ add_library(cmdp
   src/policy/composite_executor.cpp
   src/policy/mdp_policy.cpp
   src/baselines/waypoint.cpp
+  src/baselines/sarsa.cpp
   src/eval/evaluate.cpp
   src/planner.cpp
   src/progress.cpp

@@ -175,6 +175,7 @@ struct TableArgs {
   RunArgs base;
   std::string out;
   bool skip_engine_only = false;
+  bool skip_sarsa = false;
 };
 
 // The paper's Table I: waypoint, full MDP (25000), composite MDP (5000, 2 sigma), and the full MDP
@@ -189,7 +190,9 @@ int cmd_table(TableArgs a) {
   std::vector<Row> rows = {{"Waypoint controller", "waypoint", 0, false},
                            {"Full MDP", "full", 25000, false},
                            {"Full MDP, engine only", "full", 25000, true},
-                           {"Composite MDP (2-sigma)", "composite", 5000, false}};
+                           {"Composite MDP (2-sigma)", "composite", 5000, false},
+                           {"SARSA (equal simulator budget)", "sarsa", 25000, false}};
+  if (a.skip_sarsa) rows.pop_back();
   if (a.skip_engine_only) rows.erase(rows.begin() + 2);
   json reports = json::array();
   std::string md = "| Method | # Samples | Computation time (s) | % Success (95% CI) | Mean solution length (steps) |\n"
@@ -362,7 +365,16 @@ int main(int argc, char** argv) {
   };  RunArgs run;
   auto* run_cmd = app.add_subcommand("run", "plan (where the method plans) and evaluate in one process");
   add_common(run_cmd, run);
-  run_cmd->add_option("--method", run.method, "full | composite | waypoint")->capture_default_str();
+  run_cmd->add_option("--method", run.method, "full | composite | sarsa | waypoint")->capture_default_str();
+  run_cmd->add_option("--budget", run.plan.sarsa.budget,
+                      "sarsa: simulator calls to learn from (0: as many as the full MDP's transitions)")
+      ->capture_default_str();
+  run_cmd->add_option("--epsilon", run.plan.sarsa.epsilon, "sarsa: exploration rate")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  run_cmd->add_option("--alpha", run.plan.sarsa.alpha, "sarsa: learning rate")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   std::string contact_test = "probe", tau = "distance";
   run_cmd->add_option("--depth", run.plan.composite.depth, "composite: cloud depth n (sigmas)")
       ->capture_default_str()
@@ -370,7 +382,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--contact-test", contact_test, "composite: probe (Alg. 1) | clearance")
       ->capture_default_str()
       ->check(CLI::IsMember({"probe", "clearance"}));
-  run_cmd->add_option("--decimate-radius", run.plan.composite.decimate_radius, "composite: decimation radius r")
+  run_cmd->add_option("--decimate-radius", run.plan.composite.decimate_radius,
+                      "composite: decimation radius r (0: 0.04 sqrt(5000 / samples))")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10.0));
   run_cmd->add_option("--decimate-k", run.plan.composite.decimate_neighbours,
@@ -411,6 +424,7 @@ int main(int argc, char** argv) {
   add_common(table_cmd, table.base);
   table_cmd->add_option("-o,--out", table.out, "prefix of the .md, .json and .csv files (default: table_SCENE)");
   table_cmd->add_flag("--skip-engine-only", table.skip_engine_only, "leave out the full MDP run without the free-space path");
+  table_cmd->add_flag("--skip-sarsa", table.skip_sarsa, "leave out SARSA");
 
   SweepArgs sweep;
   sweep.base.quiet = true;

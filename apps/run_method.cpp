@@ -28,8 +28,10 @@ json run_method(const cmdp::Scene& scene, RunArgs a) {
 
   std::unique_ptr<cmdp::Plan> plan;
   cmdp::ControllerFactory factory;
-  if (a.method == "full" || a.method == "composite") {
-    plan = a.method == "full" ? cmdp::plan_full(scene, a.plan) : cmdp::plan_composite(scene, a.plan);
+  if (a.method == "full" || a.method == "composite" || a.method == "sarsa") {
+    plan = a.method == "full"        ? cmdp::plan_full(scene, a.plan)
+           : a.method == "composite" ? cmdp::plan_composite(scene, a.plan)
+                                     : cmdp::plan_sarsa(scene, a.plan);
     factory = [&] { return cmdp::make_executor(scene, *plan); };
   } else if (a.method == "waypoint") {
     const cmdp::Box2DSimulator sim(scene);
@@ -38,7 +40,7 @@ json run_method(const cmdp::Scene& scene, RunArgs a) {
     wp.retry_after = a.waypoint_retry;
     factory = [wp] { return std::make_unique<cmdp::WaypointController>(wp); };
   } else {
-    throw cmdp::InputError("cmdp", 0, "--method must be full, composite or waypoint, got '" + a.method + "'");
+    throw cmdp::InputError("cmdp", 0, "--method must be full, composite, sarsa or waypoint, got '" + a.method + "'");
   }
 
   cmdp::EvalOptions eo;
@@ -68,6 +70,14 @@ json run_method(const cmdp::Scene& scene, RunArgs a) {
   out["samples_per_action"] = plan ? a.plan.samples_per_action : 0;
   out["num_transitions"] = plan ? plan->mdp.num_outcomes() : 0;
   out["mdp_bytes"] = plan ? plan->mdp.bytes() : 0;
+  if (plan && plan->method == "sarsa") {
+    out["sarsa"] = {{"budget_sim_calls", plan->stats.calls},
+                    {"episodes", plan->episodes},
+                    {"learning_successes", plan->learning_successes},
+                    {"learning_curve", plan->learning_curve},
+                    {"alpha", a.plan.sarsa.alpha},
+                    {"epsilon", a.plan.sarsa.epsilon}};
+  }
   if (plan && plan->method == "composite") {
     const auto& cp = a.plan.composite;
     out["num_surface_points"] = plan->composite.surface_points;

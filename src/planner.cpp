@@ -1,7 +1,10 @@
 #include "cmdp/planner.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
+#include "cmdp/baselines/sarsa.hpp"
 #include "cmdp/mdp/actions.hpp"
 #include "cmdp/mdp/sampler.hpp"
 #include "cmdp/mdp/transitions.hpp"
@@ -46,6 +49,10 @@ TransitionOptions transition_options(const PlanOptions& opt, int threads) {
 }
 
 }  // namespace
+
+double default_decimation_radius(std::size_t samples) {
+  return 0.04 * std::sqrt(5000.0 / static_cast<double>(std::max<std::size_t>(samples, 1)));
+}
 
 std::unique_ptr<Plan> plan_full(const Scene& scene, const PlanOptions& opt) {
   auto plan = std::make_unique<Plan>();
@@ -97,7 +104,7 @@ std::unique_ptr<Plan> plan_composite(const Scene& scene, const PlanOptions& opt)
     co.samples = opt.samples;
     co.depth = cp.depth;
     co.test = cp.test;
-    co.decimate_radius = cp.decimate_radius;
+    co.decimate_radius = cp.decimate_radius > 0 ? cp.decimate_radius : default_decimation_radius(opt.samples);
     co.decimate_neighbours = cp.decimate_neighbours;
     co.base = sampler_options(opt, threads);
     Progress bar("sampling", opt.samples, opt.progress);
@@ -144,7 +151,51 @@ std::unique_ptr<Plan> plan_composite(const Scene& scene, const PlanOptions& opt)
   return plan;
 }
 
+std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const PlanOptions& opt) {
+  auto plan = std::make_unique<Plan>();
+  plan->method = "sarsa";
+  const int threads = resolve_threads(opt.threads);
+  SimPool sims(scene, opt.sim, threads);
+  const auto start = std::chrono::steady_clock::now();
+  {
+    Progress bar("sampling", opt.samples, opt.progress);
+    SampledStates sampled = sample_uniform(scene, sampler_options(opt, threads), sims, &bar);
+    bar.finish();
+    plan->mdp.states = std::move(sampled.states);
+    plan->mdp.goal = std::move(sampled.goal);
+    plan->candidates = sampled.candidates;
+  }
+  plan->mdp.actions = make_action_set(opt.action_resolution);
+  plan->mdp.state_rows.assign(plan->mdp.num_states() + 1, 0);
+  plan->mdp.row_outcomes.assign(1, 0);
+  plan->timing.sampling_s = seconds_since(start);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  plan->tree = std::make_unique<KdTree>(plan->mdp.states, scene.angular_weight);
+  SarsaOptions so;
+  so.alpha = opt.sarsa.alpha;
+  so.epsilon = opt.sarsa.epsilon;
+  so.gamma = scene.gamma;
+  so.max_episode_steps = scene.step_budget;
+  so.seed = opt.seed;
+  so.budget = opt.sarsa.budget ? opt.sarsa.budget : opt.samples * plan->mdp.actions.size() * 24;
+  SceneEnvironment env(scene, plan->mdp.states, *plan->tree, plan->mdp.actions, opt.seed);
+  const SarsaResult r = learn_sarsa(env, so);
+  plan->q = r.q;
+  plan->episodes = r.episodes;
+  plan->learning_successes = r.successes;
+  plan->learning_curve = r.curve;
+  plan->timing.transitions_s = seconds_since(t0);  // the learning phase
+  plan->timing.plan_s = seconds_since(start);
+  plan->stats = sims.total();
+  plan->stats.calls += env.stats().calls;
+  plan->stats.engine_calls += env.stats().engine_calls;
+  plan->solution.status = SolveStatus::Converged;
+  return plan;
+}
+
 std::unique_ptr<Controller> make_executor(const Scene& scene, const Plan& plan) {
+  if (plan.method == "sarsa") return std::make_unique<SarsaPolicy>(plan.q, *plan.tree, plan.mdp.actions);
   if (plan.method == "composite")
     return std::make_unique<CompositeExecutor>(scene, plan.mdp, plan.solution, *plan.tree, plan.executor);
   return std::make_unique<MdpPolicy>(plan.mdp, plan.solution, *plan.tree);

@@ -13,6 +13,7 @@ add_executable(cmdp_tests
   test_value_iteration.cpp
   test_full_mdp.cpp
   test_composite.cpp
+  test_sarsa.cpp
 )
 target_link_libraries(cmdp_tests PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   Eigen3::Eigen)

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cmdp/mdp/composite_transitions.hpp"
 #include "cmdp/mdp/contact_sampler.hpp"
@@ -21,7 +22,7 @@ namespace cmdp {
 struct CompositeParams {
   double depth = 2.0;                 // n: the contact cloud reaches (1 + n sigma) dt above contact
   ContactTest test = ContactTest::Probe;
-  double decimate_radius = 0.04;      // r
+  double decimate_radius = 0.0;       // r; 0: 0.04 sqrt(5000 / samples) (the cloud is mostly a surface)
   int decimate_neighbours = 4;        // k (0: no decimation)
   double far_radius = 0.06;           // NUMTOOFAR distance; also "free space" and "close" for flights
   double too_far_share = 0.5;         // mu
@@ -30,6 +31,13 @@ struct CompositeParams {
   double max_option_distance = 1.5;   // options reach at most this far (metric)
   int option_samples = 8;             // FBSIM runs per option
   TauMode tau = TauMode::Distance;
+};
+
+// SARSA's own parameters; states come from PlanOptions::samples (uniform, as the full MDP's).
+struct SarsaParams {
+  std::uint64_t budget = 0;  // simulator calls; 0: what the full MDP's transitions use (samples x actions x 24)
+  double alpha = 0.1;
+  double epsilon = 0.1;
 };
 
 struct PlanOptions {
@@ -44,6 +52,7 @@ struct PlanOptions {
   double tolerance = 1e-7;           // value iteration stopping threshold
   int max_iterations = 20000;
   CompositeParams composite;
+  SarsaParams sarsa;
 };
 
 struct PlanTiming {
@@ -66,6 +75,10 @@ struct Plan {
   CompositeStats composite;
   std::uint64_t accepted_coerced = 0, accepted_probe = 0, decimated = 0;
   ExecutorOptions executor;
+  // SARSA only:
+  std::vector<double> q;             // learnt action values, states x actions
+  std::uint64_t episodes = 0, learning_successes = 0;
+  std::vector<double> learning_curve;
   Plan() = default;
   Plan(const Plan&) = delete;
   Plan& operator=(const Plan&) = delete;
@@ -73,10 +86,17 @@ struct Plan {
 
 // The full MDP (paper Section II).
 std::unique_ptr<Plan> plan_full(const Scene& scene, const PlanOptions& opt);
+// Decimation radius for a composite cloud of `samples` states when none is given: 0.04 at 5000,
+// shrinking as 1/sqrt(samples) because the cloud is mostly the (2-D) resting manifold.
+double default_decimation_radius(std::size_t samples);
 // The composite MDP (paper Section III).
 std::unique_ptr<Plan> plan_composite(const Scene& scene, const PlanOptions& opt);
 
-// The controller that executes a plan: the nearest-state policy (full) or the composite executor.
+// SARSA (the paper's baseline [9]) over uniformly sampled states.
+std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const PlanOptions& opt);
+
+// The controller that executes a plan: the nearest-state policy (full), the composite executor,
+// or SARSA's greedy policy.
 std::unique_ptr<Controller> make_executor(const Scene& scene, const Plan& plan);
 
 }  // namespace cmdp

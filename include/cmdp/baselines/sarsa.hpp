@@ -1,0 +1,89 @@
+#pragma once
+// SARSA (on-policy TD control, the paper's baseline [9]) over an aggregated state set: a pose is
+// represented by its nearest sampled state; epsilon-greedy over the primitive actions; learning
+// from episodes in the simulator until a budget of simulator calls is spent.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "cmdp/nn/kdtree.hpp"
+#include "cmdp/noise.hpp"
+#include "cmdp/policy/controller.hpp"
+#include "cmdp/scene.hpp"
+#include "cmdp/sim/box2d_simulator.hpp"
+
+namespace cmdp {
+
+// What SARSA learns from: discrete states, reward on reaching the goal.
+class Environment {
+ public:
+  struct Step {
+    std::uint32_t state = 0;
+    double reward = 0.0;
+    bool terminal = false;
+  };
+  virtual ~Environment() = default;
+  virtual std::uint32_t num_states() const = 0;
+  virtual std::uint32_t num_actions() const = 0;
+  virtual std::uint32_t reset(std::uint64_t episode) = 0;
+  virtual Step step(std::uint32_t action) = 0;
+};
+
+struct SarsaOptions {
+  double alpha = 0.1;        // learning rate
+  double gamma = 0.98;
+  double epsilon = 0.1;      // exploration
+  int max_episode_steps = 100;
+  std::uint64_t budget = 1000000;  // environment steps (= simulator calls for a scene)
+  std::uint64_t seed = 0;
+  int curve_points = 10;     // learning curve: success rate over this many equal spans of episodes
+};
+
+struct SarsaResult {
+  std::vector<double> q;     // num_states x num_actions, row major
+  std::uint64_t episodes = 0;
+  std::uint64_t steps = 0;
+  std::uint64_t successes = 0;  // episodes that reached the goal while learning
+  std::vector<double> curve;    // success rate per span of episodes, in order
+};
+
+SarsaResult learn_sarsa(Environment& env, const SarsaOptions& opt);
+
+// A scene as an environment: states are the nearest of `states` to the pose, actions are unit
+// commands, an episode starts in the start region and ends in a goal region (reward 1).
+class SceneEnvironment final : public Environment {
+ public:
+  SceneEnvironment(const Scene& scene, const std::vector<Pose>& states, const KdTree& tree,
+                   const std::vector<Twist>& actions, std::uint64_t seed);
+  std::uint32_t num_states() const override { return static_cast<std::uint32_t>(states_.size()); }
+  std::uint32_t num_actions() const override { return static_cast<std::uint32_t>(actions_.size()); }
+  std::uint32_t reset(std::uint64_t episode) override;
+  Step step(std::uint32_t action) override;
+  const SimStats& stats() const { return sim_.stats(); }
+
+ private:
+  const Scene& scene_;
+  const std::vector<Pose>& states_;
+  const KdTree& tree_;
+  const std::vector<Twist>& actions_;
+  std::uint64_t seed_;
+  Box2DSimulator sim_;
+  std::unique_ptr<NoiseModel> noise_;
+  Pose pose_;
+  std::uint64_t episode_ = 0, t_ = 0;
+};
+
+// Greedy in the learnt Q at the nearest state.
+class SarsaPolicy final : public Controller {
+ public:
+  SarsaPolicy(const std::vector<double>& q, const KdTree& tree, const std::vector<Twist>& actions)
+      : q_(q), tree_(tree), actions_(actions) {}
+  Twist act(const Pose& pose) override;
+
+ private:
+  const std::vector<double>& q_;
+  const KdTree& tree_;
+  const std::vector<Twist>& actions_;
+};
+
+}  // namespace cmdp

@@ -1,0 +1,103 @@
+#include "cmdp/baselines/sarsa.hpp"
+
+#include <algorithm>
+
+#include "cmdp/eval/evaluate.hpp"
+#include "cmdp/rng.hpp"
+
+namespace cmdp {
+namespace {
+
+std::uint32_t greedy(const std::vector<double>& q, std::uint32_t s, std::uint32_t A) {
+  const double* row = q.data() + static_cast<std::size_t>(s) * A;
+  return static_cast<std::uint32_t>(std::max_element(row, row + A) - row);  // first best: deterministic
+}
+
+std::uint32_t epsilon_greedy(const std::vector<double>& q, std::uint32_t s, std::uint32_t A, double eps,
+                             CounterRng& rng) {
+  const double u = rng.uniform();
+  const auto random_action = static_cast<std::uint32_t>(rng.uniform() * A);
+  return u < eps ? std::min(random_action, A - 1) : greedy(q, s, A);
+}
+
+}  // namespace
+
+SarsaResult learn_sarsa(Environment& env, const SarsaOptions& opt) {
+  const std::uint32_t S = env.num_states(), A = env.num_actions();
+  SarsaResult res;
+  res.q.assign(static_cast<std::size_t>(S) * A, 0.0);
+  std::vector<char> episode_success;
+  while (res.steps < opt.budget) {
+    CounterRng rng(opt.seed, Stream::Learning, res.episodes);
+    std::uint32_t s = env.reset(res.episodes);
+    std::uint32_t a = epsilon_greedy(res.q, s, A, opt.epsilon, rng);
+    bool success = false;
+    for (int t = 0; t < opt.max_episode_steps && res.steps < opt.budget; ++t) {
+      const Environment::Step st = env.step(a);
+      ++res.steps;
+      double& qsa = res.q[static_cast<std::size_t>(s) * A + a];
+      if (st.terminal) {
+        qsa += opt.alpha * (st.reward - qsa);
+        success = st.reward > 0;
+        break;
+      }
+      const std::uint32_t a2 = epsilon_greedy(res.q, st.state, A, opt.epsilon, rng);
+      qsa += opt.alpha * (st.reward + opt.gamma * res.q[static_cast<std::size_t>(st.state) * A + a2] - qsa);
+      s = st.state;
+      a = a2;
+    }
+    ++res.episodes;
+    res.successes += success ? 1 : 0;
+    episode_success.push_back(success ? 1 : 0);
+  }
+  const int points = std::max(1, opt.curve_points);
+  for (int p = 0; p < points; ++p) {
+    const std::size_t b = episode_success.size() * p / points, e = episode_success.size() * (p + 1) / points;
+    double k = 0;
+    for (std::size_t i = b; i < e; ++i) k += episode_success[i];
+    res.curve.push_back(e > b ? k / (e - b) : 0.0);
+  }
+  return res;
+}
+
+SceneEnvironment::SceneEnvironment(const Scene& scene, const std::vector<Pose>& states, const KdTree& tree,
+                                   const std::vector<Twist>& actions, std::uint64_t seed)
+    : scene_(scene), states_(states), tree_(tree), actions_(actions), seed_(seed), sim_(scene),
+      noise_(make_noise_model(scene)) {}
+
+std::uint32_t SceneEnvironment::reset(std::uint64_t episode) {
+  episode_ = episode;
+  t_ = 0;
+  // Learning episodes start like evaluation trials but from the Learning stream: SARSA never sees
+  // the starts or the noise it is evaluated on.
+  CounterRng rng(seed_, Stream::Learning, episode, 1);
+  for (;;) {
+    const Pose p{rng.uniform(scene_.start.x.lo, scene_.start.x.hi), rng.uniform(scene_.start.y.lo, scene_.start.y.hi),
+                 rng.uniform(scene_.start.theta.lo, scene_.start.theta.hi)};
+    if (sim_.is_valid(p)) {
+      pose_ = p;
+      break;
+    }
+  }
+  return tree_.nearest(pose_);
+}
+
+Environment::Step SceneEnvironment::step(std::uint32_t action) {
+  CounterRng rng(seed_, Stream::Learning, episode_, 2, t_++);
+  const Twist& u = actions_[action];
+  pose_ = sim_.propagate(pose_, u, noise_->sample(pose_, u, rng), scene_.physics.dt);
+  Step st;
+  st.state = tree_.nearest(pose_);
+  if (scene_.goal_index(pose_) >= 0) {
+    st.reward = 1.0;
+    st.terminal = true;
+  }
+  return st;
+}
+
+Twist SarsaPolicy::act(const Pose& pose) {
+  const auto A = static_cast<std::uint32_t>(actions_.size());
+  return actions_[greedy(q_, tree_.nearest(pose), A)];
+}
+
+}  // namespace cmdp
