@@ -314,6 +314,53 @@ int cmd_scaling(ScalingArgs a) {
   return 0;
 }
 
+struct CorridorArgs {
+  RunArgs base;
+  double sigma = -1.0;  // < 0: the scene's
+};
+
+// The narrow-corridor choice (paper V-B): from the neutral start, which way does the composite
+// policy enter, and what does each way cost when the policy may use only that goal region?
+// With the scene's noise and without noise.
+int cmd_corridor(CorridorArgs a) {
+  cmdp::Scene scene = cmdp::load_scene(a.base.scene);
+  if (scene.goals.size() < 2) throw cmdp::InputError(scene.source, 0, "the corridor study needs two goal regions");
+  a.base.method = "composite";
+  json out;
+  out["scene"] = scene.name;
+  std::printf("| sigma | policy | success %% | angled first %% | mean steps |\n|---|---|---|---|---|\n");
+  std::vector<double> sigmas = {a.sigma >= 0 ? a.sigma : scene.noise.sigma[0], 0.0};
+  for (double sigma : sigmas) {
+    cmdp::Scene s = scene;
+    s.noise.sigma.fill(sigma);
+    json runs = json::object();
+    auto report = [&](const std::string& label, const cmdp::Scene& variant) {
+      std::fprintf(stderr, "corridor: sigma %g, %s ...\n", sigma, label.c_str());
+      const json rep = run_method(variant, a.base);
+      const auto& e = rep["evaluation"];
+      const int successes = e["successes"].get<int>();
+      const int angled = e["goal_counts"].contains("angled_first") ? e["goal_counts"]["angled_first"].get<int>() : 0;
+      const double angled_share = successes ? double(angled) / successes : 0.0;
+      std::printf("| %g | %s | %.1f | %.1f | %.2f |\n", sigma, label.c_str(), 100 * e["success_rate"].get<double>(),
+                  100 * angled_share, e["mean_steps"].is_null() ? NAN : e["mean_steps"].get<double>());
+      std::fflush(stdout);
+      json row = rep["evaluation"];
+      row["angled_first_share"] = angled_share;
+      row["plan_s"] = rep["timing"]["plan_s"];
+      runs[label] = row;
+    };
+    report("both goals", s);
+    for (const auto& g : scene.goals) {
+      cmdp::Scene only = s;
+      only.goals = {g};
+      report("only " + g.name, only);
+    }
+    out[sigma == 0.0 ? "noise_free" : "noisy"] = {{"sigma", sigma}, {"runs", runs}};
+  }
+  if (a.base.json) std::cout << out.dump(2) << "\n";
+  return 0;
+}
+
 struct TuneArgs {
   std::string scene = "peg_in_hole";
   int trials = 500;
@@ -370,6 +417,9 @@ int main(int argc, char** argv) {
                       "sarsa: simulator calls to learn from (0: as many as the full MDP's transitions)")
       ->capture_default_str();
   run_cmd->add_option("--epsilon", run.plan.sarsa.epsilon, "sarsa: exploration rate")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  run_cmd->add_option("--initial-q", run.plan.sarsa.initial_q, "sarsa: initial action values (1: optimistic)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   run_cmd->add_option("--alpha", run.plan.sarsa.alpha, "sarsa: learning rate")
@@ -444,6 +494,15 @@ int main(int argc, char** argv) {
   scaling_cmd->add_option("--composite-samples", scaling.composite_samples, "composite samples")->capture_default_str();
   scaling_cmd->add_option("-o,--out", scaling.out, "CSV file (default: scaling_SCENE.csv)");
 
+  CorridorArgs corridor;
+  corridor.base.scene = "narrow_corridor";
+  corridor.base.quiet = true;
+  auto* corridor_cmd = app.add_subcommand("corridor", "the narrow-corridor choice: which way the composite policy enters");
+  add_common(corridor_cmd, corridor.base);
+  corridor_cmd->add_option("--sigma", corridor.sigma, "noise for the noisy runs (default: the scene's)");
+  corridor_cmd->add_option("--samples", corridor.base.plan.samples, "composite states (default 5000)");
+  corridor_cmd->add_flag("--json", corridor.base.json, "also print the runs as JSON");
+
   TuneArgs tune;
   auto* tune_cmd = app.add_subcommand("tune-waypoint", "grid-search the waypoint controller's parameters");
   tune_cmd->add_option("--scene", tune.scene, "scene file or built-in name")->capture_default_str();
@@ -476,6 +535,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("table")) return cmd_table(table);
     if (app.got_subcommand("sweep")) return cmd_sweep(sweep);
     if (app.got_subcommand("scaling")) return cmd_scaling(scaling);
+    if (app.got_subcommand("corridor")) return cmd_corridor(corridor);
     if (app.got_subcommand("simulate")) {
       sim.has_sigma = sigma_opt->count() > 0;
       return cmd_simulate(sim);

@@ -76,7 +76,8 @@ json run_method(const cmdp::Scene& scene, RunArgs a) {
                     {"learning_successes", plan->learning_successes},
                     {"learning_curve", plan->learning_curve},
                     {"alpha", a.plan.sarsa.alpha},
-                    {"epsilon", a.plan.sarsa.epsilon}};
+                    {"epsilon", a.plan.sarsa.epsilon},
+                    {"initial_q", a.plan.sarsa.initial_q}};
   }
   if (plan && plan->method == "composite") {
     const auto& cp = a.plan.composite;

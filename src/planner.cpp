@@ -175,6 +175,7 @@ std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const PlanOptions& opt) {
   SarsaOptions so;
   so.alpha = opt.sarsa.alpha;
   so.epsilon = opt.sarsa.epsilon;
+  so.initial_q = opt.sarsa.initial_q;
   so.gamma = scene.gamma;
   so.max_episode_steps = scene.step_budget;
   so.seed = opt.seed;

@@ -56,7 +56,8 @@ TEST(Sarsa, LearnsTheOptimalPolicyOfAChain) {
     for (std::uint32_t s = 0; s + 1 < 6; ++s) EXPECT_GT(r.q[2 * s + 1], r.q[2 * s]) << "state " << s << " slip " << slip;
     // Values grow towards the goal, as gamma^(distance) would.
     for (std::uint32_t s = 0; s + 2 < 6; ++s) EXPECT_LT(r.q[2 * s + 1], r.q[2 * (s + 1) + 1]);
-    EXPECT_GT(r.curve.back(), r.curve.front() - 1e-12);
+    ASSERT_EQ(r.curve.size(), 10u);
+    for (double c : r.curve) EXPECT_GT(c, 0.9) << "episodes reach the goal within 200 steps";
   }
 }
 

@@ -38,6 +38,7 @@ struct SarsaParams {
   std::uint64_t budget = 0;  // simulator calls; 0: what the full MDP's transitions use (samples x actions x 24)
   double alpha = 0.1;
   double epsilon = 0.1;
+  double initial_q = 0.0;
 };
 
 struct PlanOptions {

@@ -8,16 +8,23 @@
 namespace cmdp {
 namespace {
 
-std::uint32_t greedy(const std::vector<double>& q, std::uint32_t s, std::uint32_t A) {
+// The best action; ties (e.g. an unvisited state, all zero) are broken by `pick` in [0, 1), so that
+// a tie does not always favour the first action.
+std::uint32_t greedy(const std::vector<double>& q, std::uint32_t s, std::uint32_t A, double pick) {
   const double* row = q.data() + static_cast<std::size_t>(s) * A;
-  return static_cast<std::uint32_t>(std::max_element(row, row + A) - row);  // first best: deterministic
+  const double best = *std::max_element(row, row + A);
+  std::uint32_t ties = 0;
+  for (std::uint32_t a = 0; a < A; ++a) ties += row[a] == best ? 1 : 0;
+  auto k = std::min(static_cast<std::uint32_t>(pick * ties), ties - 1);
+  for (std::uint32_t a = 0; a < A; ++a)
+    if (row[a] == best && k-- == 0) return a;
+  return 0;
 }
 
 std::uint32_t epsilon_greedy(const std::vector<double>& q, std::uint32_t s, std::uint32_t A, double eps,
                              CounterRng& rng) {
-  const double u = rng.uniform();
-  const auto random_action = static_cast<std::uint32_t>(rng.uniform() * A);
-  return u < eps ? std::min(random_action, A - 1) : greedy(q, s, A);
+  const double u = rng.uniform(), pick = rng.uniform();
+  return u < eps ? std::min(static_cast<std::uint32_t>(pick * A), A - 1) : greedy(q, s, A, pick);
 }
 
 }  // namespace
@@ -25,7 +32,7 @@ std::uint32_t epsilon_greedy(const std::vector<double>& q, std::uint32_t s, std:
 SarsaResult learn_sarsa(Environment& env, const SarsaOptions& opt) {
   const std::uint32_t S = env.num_states(), A = env.num_actions();
   SarsaResult res;
-  res.q.assign(static_cast<std::size_t>(S) * A, 0.0);
+  res.q.assign(static_cast<std::size_t>(S) * A, opt.initial_q);
   std::vector<char> episode_success;
   while (res.steps < opt.budget) {
     CounterRng rng(opt.seed, Stream::Learning, res.episodes);
@@ -97,7 +104,10 @@ Environment::Step SceneEnvironment::step(std::uint32_t action) {
 
 Twist SarsaPolicy::act(const Pose& pose) {
   const auto A = static_cast<std::uint32_t>(actions_.size());
-  return actions_[greedy(q_, tree_.nearest(pose), A)];
+  const std::uint32_t s = tree_.nearest(pose);
+  // Ties broken by a fixed hash of the state: the policy stays a function of the state.
+  const double pick = static_cast<double>((static_cast<std::uint64_t>(s) * 2654435761u) % 1000003u) / 1000003.0;
+  return actions_[greedy(q_, s, A, pick)];
 }
 
 }  // namespace cmdp

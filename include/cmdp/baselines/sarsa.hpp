@@ -33,6 +33,7 @@ struct SarsaOptions {
   double alpha = 0.1;        // learning rate
   double gamma = 0.98;
   double epsilon = 0.1;      // exploration
+  double initial_q = 0.0;    // > 0: optimistic initial values, which drive exploration
   int max_episode_steps = 100;
   std::uint64_t budget = 1000000;  // environment steps (= simulator calls for a scene)
   std::uint64_t seed = 0;
