@@ -48,6 +48,17 @@ TransitionOptions transition_options(const PlanOptions& opt, int threads) {
   return to;
 }
 
+// The full MDP's (and SARSA's) states: uniform with coercion, plus goal states; and the actions.
+void sample_uniform_states(const Scene& scene, const PlanOptions& opt, int threads, SimPool& sims, Plan& plan) {
+  Progress bar("sampling", opt.samples, opt.progress);
+  SampledStates sampled = sample_uniform(scene, sampler_options(opt, threads), sims, &bar);
+  bar.finish();
+  plan.mdp.states = std::move(sampled.states);
+  plan.mdp.goal = std::move(sampled.goal);
+  plan.candidates = sampled.candidates;
+  plan.mdp.actions = make_action_set(opt.action_resolution);
+}
+
 }  // namespace
 
 double default_decimation_radius(std::size_t samples) {
@@ -63,15 +74,7 @@ std::unique_ptr<Plan> plan_full(const Scene& scene, const PlanOptions& opt) {
   const auto start = std::chrono::steady_clock::now();
 
   auto t0 = std::chrono::steady_clock::now();
-  {
-    Progress bar("sampling", opt.samples, opt.progress);
-    SampledStates sampled = sample_uniform(scene, sampler_options(opt, threads), sims, &bar);
-    bar.finish();
-    plan->mdp.states = std::move(sampled.states);
-    plan->mdp.goal = std::move(sampled.goal);
-    plan->candidates = sampled.candidates;
-  }
-  plan->mdp.actions = make_action_set(opt.action_resolution);
+  sample_uniform_states(scene, opt, threads, sims, *plan);
   plan->timing.sampling_s = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
@@ -157,15 +160,7 @@ std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const PlanOptions& opt) {
   const int threads = resolve_threads(opt.threads);
   SimPool sims(scene, opt.sim, threads);
   const auto start = std::chrono::steady_clock::now();
-  {
-    Progress bar("sampling", opt.samples, opt.progress);
-    SampledStates sampled = sample_uniform(scene, sampler_options(opt, threads), sims, &bar);
-    bar.finish();
-    plan->mdp.states = std::move(sampled.states);
-    plan->mdp.goal = std::move(sampled.goal);
-    plan->candidates = sampled.candidates;
-  }
-  plan->mdp.actions = make_action_set(opt.action_resolution);
+  sample_uniform_states(scene, opt, threads, sims, *plan);
   plan->mdp.state_rows.assign(plan->mdp.num_states() + 1, 0);
   plan->mdp.row_outcomes.assign(1, 0);
   plan->timing.sampling_s = seconds_since(start);
