@@ -47,15 +47,17 @@ Twist CompositeExecutor::act(const Pose& pose) {
     }
     flying_ = false;
   }
-  if (clearance > options_.flight.contact_depth && d > options_.flight.close_radius) {
-    // In free space, away from the cloud: find where to rejoin it.
+  const std::int64_t row = solution_.policy[s];
+  const bool dead_end = !mdp_.is_goal(s) && (row < 0 || solution_.value[s] <= 0.0);
+  if ((clearance > options_.flight.contact_depth && d > options_.flight.close_radius) || dead_end) {
+    // In free space, away from the cloud (or at a state that knows no way to the goal): find
+    // where to (re)join the cloud.
     ++searches_;
     fly(search(pose), pose);
     ++flight_steps_;
     return feedback_command(pose, mdp_.states[target_]);
   }
-  const std::int64_t row = solution_.policy[s];
-  if (row < 0) return feedback_command(pose, mdp_.states[s]);  // at a goal state, or a dead end
+  if (row < 0) return feedback_command(pose, mdp_.states[s]);  // near a goal state: fly into it
   const std::int32_t a = mdp_.row_action[row];
   if (a >= 0) return mdp_.actions[a];
   fly(mdp_.option_target[-a - 1], mdp_.states[s]);
