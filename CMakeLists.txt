@@ -23,6 +23,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 
 # Built-in scenes are compiled into the library so that `--scene NAME` works from any directory.
@@ -60,6 +62,7 @@ add_library(cmdp
   src/eval/evaluate.cpp
   src/planner.cpp
   src/progress.cpp
+  src/viz/value_plot.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_scenes.cpp
 )
 add_library(cmdp::cmdp ALIAS cmdp)
@@ -67,7 +70,7 @@ target_include_directories(cmdp
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(cmdp SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
-target_link_libraries(cmdp PUBLIC box2d::box2d Threads::Threads PRIVATE yaml-cpp $<BUILD_INTERFACE:nanoflann::nanoflann>)
+target_link_libraries(cmdp PUBLIC box2d::box2d Threads::Threads PRIVATE yaml-cpp $<BUILD_INTERFACE:nanoflann::nanoflann> PkgConfig::CAIRO)
 target_compile_options(cmdp PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(cmdp PRIVATE CMDP_VERSION="${PROJECT_VERSION}")
 set_target_properties(cmdp PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -458,6 +458,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1, 8));
   run_cmd->add_flag("--json", run.json, "print one JSON object");
+  run_cmd->add_option("--plot", run.plot, "write the value function and one executed path (.png or .svg)");
   run_cmd->add_flag("--engine-only", run.engine_only, "every step through Box2D (no analytic free-space path)");
   run_cmd->add_option("--waypoint-margin", run.waypoint_margin, "waypoint: clearance of the pre-insertion waypoint")
       ->capture_default_str();

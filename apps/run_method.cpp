@@ -9,6 +9,7 @@
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/parallel.hpp"
 #include "cmdp/progress.hpp"
+#include "cmdp/viz/value_plot.hpp"
 
 namespace cmdp_app {
 namespace {
@@ -24,6 +25,8 @@ json run_method(const cmdp::Scene& scene, RunArgs a) {
   a.plan.progress = cmdp::Progress::wanted(a.quiet);
   if (a.trials < 1) throw cmdp::InputError("cmdp", 0, "--trials must be at least 1");
   if (a.plan.samples == 0) a.plan.samples = default_samples(a.method);
+  if (!a.plot.empty() && a.method == "waypoint")
+    throw cmdp::InputError("cmdp", 0, "--plot draws a plan's value function: use it with full, composite or sarsa");
   if (a.plan.samples_per_action <= 0) a.plan.samples_per_action = default_sims(a.method);
 
   std::unique_ptr<cmdp::Plan> plan;
@@ -112,10 +115,23 @@ json run_method(const cmdp::Scene& scene, RunArgs a) {
                        {"median_steps", number_or_null(ev.median_steps)},
                        {"goal_counts", goals},
                        {"feedback_searches", ev.searches}};
+  if (!a.plot.empty()) {
+    cmdp::Box2DSimulator sim(scene, a.plan.sim);
+    const auto noise = cmdp::make_noise_model(scene);
+    auto controller = factory();
+    std::vector<cmdp::Pose> path;
+    cmdp::rollout(scene, *noise, *controller, sim, a.plan.seed, 0, &path);
+    cmdp::PlotOptions po;
+    po.title = scene.name + ", " + a.method + " (" + std::to_string(plan->mdp.num_states()) +
+               " states): value, and evaluation trial 0";
+    cmdp::plot_value(a.plot, scene, plan->mdp, plan->solution, path, po);
+    out["plot"] = a.plot;
+  }
   return out;
 }
 
 void print_summary(const json& r) {
+  if (r.contains("plot")) std::printf("plot: %s\n", r["plot"].get<std::string>().c_str());
   const auto& e = r["evaluation"];
   const auto& t = r["timing"];
   const bool planned = r["num_states"].get<std::size_t>() > 0;

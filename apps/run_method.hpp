@@ -20,6 +20,7 @@ struct RunArgs {
   bool json = false, engine_only = false, quiet = false;
   double waypoint_margin = 0.03, waypoint_arrive = 0.03;
   int waypoint_retry = 0;
+  std::string plot;  // PNG/SVG of the value function with one executed path (planning methods)
   RunArgs() {
     plan.threads = 0;
     plan.samples_per_action = 0;  // the method's default

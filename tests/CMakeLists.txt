@@ -14,9 +14,10 @@ add_executable(cmdp_tests
   test_full_mdp.cpp
   test_composite.cpp
   test_sarsa.cpp
+  test_value_plot.cpp
 )
 target_link_libraries(cmdp_tests PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
-  Eigen3::Eigen)
+  Eigen3::Eigen PkgConfig::CAIRO)
 target_compile_options(cmdp_tests PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(cmdp_tests PRIVATE
   CMDP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
