@@ -131,7 +131,6 @@ json run_method(const cmdp::Scene& scene, RunArgs a) {
 }
 
 void print_summary(const json& r) {
-  if (r.contains("plot")) std::printf("plot: %s\n", r["plot"].get<std::string>().c_str());
   const auto& e = r["evaluation"];
   const auto& t = r["timing"];
   const bool planned = r["num_states"].get<std::size_t>() > 0;
@@ -159,6 +158,7 @@ void print_summary(const json& r) {
   if (e["feedback_searches"].get<std::uint64_t>())
     std::printf("feedback-target searches: %llu\n",
                 static_cast<unsigned long long>(e["feedback_searches"].get<std::uint64_t>()));
+  if (r.contains("plot")) std::printf("plot: %s\n", r["plot"].get<std::string>().c_str());
 }
 
 }  // namespace cmdp_app
