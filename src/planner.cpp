@@ -186,6 +186,12 @@ std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const PlanOptions& opt) {
   plan->stats = sims.total();
   plan->stats.calls += env.stats().calls;
   plan->stats.engine_calls += env.stats().engine_calls;
+  // For reports and plots: the greedy value max_a Q(s, a) per state (SARSA has no policy rows).
+  const std::size_t A = plan->mdp.actions.size();
+  plan->solution.value.assign(plan->mdp.num_states(), 0.0);
+  plan->solution.policy.assign(plan->mdp.num_states(), -1);
+  for (std::size_t st = 0; st < plan->mdp.num_states(); ++st)
+    plan->solution.value[st] = *std::max_element(plan->q.begin() + st * A, plan->q.begin() + (st + 1) * A);
   plan->solution.status = SolveStatus::Converged;
   return plan;
 }
