@@ -397,7 +397,7 @@ int main(int argc, char** argv) {
   simulate->add_option("--pose", sim.pose, "start pose X,Y,THETA")->required();
   simulate->add_option("--command", sim.command, "commanded twist VX,VY,OMEGA (unit norm in the paper)")->required();
   simulate->add_option("--steps", sim.steps, "number of steps of length dt")->capture_default_str();
-  simulate->add_option("--seed", sim.seed, "noise seed")->capture_default_str();
+  simulate->add_option("--seed", sim.seed, "noise seed")->capture_default_str()->check(CLI::NonNegativeNumber);
   auto* sigma_opt = simulate->add_option("--sigma", sim.sigma, "override the scene's noise sigma (all axes)");
   simulate->add_flag("--json", sim.json, "print one JSON object");
   simulate->add_flag("--engine-only", sim.engine_only, "run every step through Box2D (no analytic free-space path)");
@@ -406,7 +406,9 @@ int main(int argc, char** argv) {
   auto add_common = [](CLI::App* cmd, RunArgs& r) {
     cmd->add_option("--scene", r.scene, "scene file or built-in name")->capture_default_str();
     cmd->add_option("--trials", r.trials, "evaluation trials")->capture_default_str();
-    cmd->add_option("--seed", r.plan.seed, "seed for planning and evaluation")->capture_default_str();
+    cmd->add_option("--seed", r.plan.seed, "seed for planning and evaluation")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
     cmd->add_option("--threads", r.plan.threads, "worker threads (0: all cores)")->capture_default_str();
     cmd->add_flag("--quiet", r.quiet, "no progress bars");
   };  RunArgs run;
@@ -509,7 +511,8 @@ int main(int argc, char** argv) {
   tune_cmd->add_option("--scene", tune.scene, "scene file or built-in name")->capture_default_str();
   tune_cmd->add_option("--trials", tune.trials, "trials per grid point")->capture_default_str();
   tune_cmd->add_option("--seed", tune.seed, "evaluation seed (use another than the one you report)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   tune_cmd->add_option("--threads", tune.threads, "worker threads (0: all cores)")->capture_default_str();
 
   try {
