@@ -173,3 +173,18 @@ TEST(CompositeMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
   EXPECT_GT(composite.ci_lo, base.ci_hi) << composite.success_rate << " vs " << base.success_rate;
   EXPECT_GT(composite.searches, 0u);
 }
+
+TEST(CompositeMdp, BlockIntoOpeningBeatsTheWaypointController) {
+  const Scene scene = load_scene("block_opening");
+  PlanOptions po;
+  po.samples = 3000;
+  po.samples_per_action = 8;
+  po.seed = 7;
+  po.threads = 2;
+  const auto plan = plan_composite(scene, po);
+  const EvalOptions eo = cmdp_test::trials(150, 7);
+  const Evaluation composite = evaluate(scene, [&] { return make_executor(scene, *plan); }, eo, nullptr);
+  const Evaluation base = cmdp_test::waypoint_baseline(scene, eo);
+  EXPECT_GE(composite.success_rate, 0.8);
+  EXPECT_GT(composite.ci_lo, base.ci_hi) << composite.success_rate << " vs " << base.success_rate;
+}
