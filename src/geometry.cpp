@@ -111,11 +111,18 @@ Polygon counter_clockwise(Polygon p) {
   return p;
 }
 
-Polygon place(const Polygon& local, const Pose& pose) {
+void place_into(const Polygon& local, const Pose& pose, Polygon& out) {
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  out.resize(local.size());
+  for (size_t i = 0; i < local.size(); ++i) {
+    const Vec2& v = local[i];
+    out[i] = {pose.x + c * v.x - s * v.y, pose.y + s * v.x + c * v.y};
+  }
+}
+
+Polygon place(const Polygon& local, const Pose& pose) {
   Polygon out;
-  out.reserve(local.size());
-  for (const Vec2& v : local) out.push_back({pose.x + c * v.x - s * v.y, pose.y + s * v.x + c * v.y});
+  place_into(local, pose, out);
   return out;
 }
 

@@ -30,6 +30,8 @@ Polygon counter_clockwise(Polygon p);
 
 // Body-frame polygon placed at a pose.
 Polygon place(const Polygon& local, const Pose& pose);
+// The same into `out`, reusing its storage (no allocation once it has the capacity): for hot loops.
+void place_into(const Polygon& local, const Pose& pose, Polygon& out);
 
 // Largest separation of two convex counter-clockwise polygons along the edge normals of either
 // (separating-axis theorem). Negative = overlap, and then -value is the exact penetration depth;

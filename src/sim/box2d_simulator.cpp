@@ -53,7 +53,7 @@ double Box2DSimulator::sweep(const Twist& v, double dt) const {
 }
 
 double Box2DSimulator::signed_distance(const Pose& pose) const {
-  for (size_t i = 0; i < placed_.size(); ++i) placed_[i] = place(scene_.body[i], pose);
+  for (size_t i = 0; i < placed_.size(); ++i) place_into(scene_.body[i], pose, placed_[i]);
   double best = std::numeric_limits<double>::infinity();
   const b2Transform xf_body(b2Vec2(static_cast<float>(pose.x), static_cast<float>(pose.y)),
                             b2Rot(static_cast<float>(pose.theta)));
@@ -85,7 +85,7 @@ double Box2DSimulator::signed_distance(const Pose& pose) const {
 
 bool Box2DSimulator::is_valid(const Pose& pose) const {
   for (size_t i = 0; i < placed_.size(); ++i) {
-    placed_[i] = place(scene_.body[i], pose);
+    place_into(scene_.body[i], pose, placed_[i]);
     for (const auto& obstacle : scene_.obstacles)
       if (sat_separation(placed_[i], obstacle) < 0.0) return false;
   }
