@@ -25,6 +25,8 @@ find_package(nanoflann REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # Debian's serial HDF5 (its FindHDF5 needs a C compiler)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 
 # Built-in scenes are compiled into the library so that `--scene NAME` works from any directory.
@@ -55,6 +57,7 @@ add_library(cmdp
   src/mdp/reachable.cpp
   src/mdp/feedback_option.cpp
   src/mdp/composite_transitions.cpp
+  src/mdp/row_builder.cpp
   src/policy/composite_executor.cpp
   src/policy/mdp_policy.cpp
   src/baselines/waypoint.cpp
@@ -63,6 +66,9 @@ add_library(cmdp
   src/planner.cpp
   src/progress.cpp
   src/viz/value_plot.cpp
+  src/artifact.cpp
+  src/interrupt.cpp
+  src/io/hdf5_file.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_scenes.cpp
 )
 add_library(cmdp::cmdp ALIAS cmdp)
@@ -70,16 +76,23 @@ target_include_directories(cmdp
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(cmdp SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
-target_link_libraries(cmdp PUBLIC box2d::box2d Threads::Threads PRIVATE yaml-cpp $<BUILD_INTERFACE:nanoflann::nanoflann> PkgConfig::CAIRO)
+target_link_libraries(cmdp PUBLIC box2d::box2d Threads::Threads PRIVATE yaml-cpp $<BUILD_INTERFACE:nanoflann::nanoflann> PkgConfig::CAIRO
+  PkgConfig::HDF5 OpenSSL::Crypto)
 target_compile_options(cmdp PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(cmdp PRIVATE CMDP_VERSION="${PROJECT_VERSION}")
+# The revision at configure time (re-run cmake to refresh it); recorded in plan files.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE CMDP_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_result)
+if(NOT git_result EQUAL 0 OR CMDP_GIT_REVISION STREQUAL "")
+  set(CMDP_GIT_REVISION unknown)
+endif()
+target_compile_definitions(cmdp PRIVATE CMDP_VERSION="${PROJECT_VERSION}" CMDP_GIT_REVISION="${CMDP_GIT_REVISION}")
 set_target_properties(cmdp PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(cmdp_cli apps/cmdp.cpp apps/run_method.cpp)
+add_executable(cmdp_cli apps/cmdp.cpp apps/run_method.cpp apps/plan_commands.cpp)
 set_target_properties(cmdp_cli PROPERTIES OUTPUT_NAME cmdp)
 target_link_libraries(cmdp_cli PRIVATE cmdp::cmdp CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(cmdp_cli PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(cmdp_cli PRIVATE CMDP_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(cmdp_cli PRIVATE CMDP_VERSION="${PROJECT_VERSION}" CMDP_GIT_REVISION="${CMDP_GIT_REVISION}")
 
 if(CMDP_BUILD_TESTS)
   enable_testing()

@@ -22,6 +22,7 @@
 #include "cmdp/scene.hpp"
 #include "cmdp/sim/box2d_simulator.hpp"
 
+#include "plan_commands.hpp"
 #include "run_method.hpp"
 
 using json = nlohmann::ordered_json;
@@ -384,6 +385,43 @@ int cmd_tune_waypoint(const TuneArgs& a) {
 
 }  // namespace
 
+// Planning options shared by run and plan.
+void add_plan_options(CLI::App* cmd, RunArgs& r, std::string& contact_test, std::string& tau) {
+  cmd->add_option("--depth", r.plan.composite.depth, "composite: cloud depth n (sigmas)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 20.0));
+  cmd->add_option("--contact-test", contact_test, "composite: probe (Alg. 1) | clearance")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"probe", "clearance"}));
+  cmd->add_option("--decimate-radius", r.plan.composite.decimate_radius,
+                      "composite: decimation radius r (0: 0.04 sqrt(5000 / samples))")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--decimate-k", r.plan.composite.decimate_neighbours,
+                      "composite: drop states with more than k neighbours within r (0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  cmd->add_option("--far-radius", r.plan.composite.far_radius, "composite: NUMTOOFAR distance")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 10.0));
+  cmd->add_option("--max-targets", r.plan.composite.max_targets, "composite: options per surface point")
+      ->capture_default_str();
+  cmd->add_option("--tau", tau, "composite: distance (the paper) | measured")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"distance", "measured"}));
+  cmd->add_option("--samples", r.plan.samples, "states (default: 25000 full, 5000 composite)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}));
+  cmd->add_option("--goal-samples", r.plan.goal_samples, "explicit states per goal region")->capture_default_str();
+  cmd->add_option("--sims", r.plan.samples_per_action,
+                      "Monte Carlo outcomes per state and action (default: 24 full, 12 composite)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--action-resolution", r.plan.action_resolution, "1: 26 actions, 2: 98, 3: 218")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 8));
+  cmd->add_flag("--goal-rows", r.plan.goal_rows,
+                "also simulate goal states, so that cmdp resolve can route through the old goal region");
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"cmdp: near-optimal contact-leveraging manipulation policies under action uncertainty"};
   app.set_version_flag("--version", std::string("cmdp ") + CMDP_VERSION);
@@ -428,37 +466,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   std::string contact_test = "probe", tau = "distance";
-  run_cmd->add_option("--depth", run.plan.composite.depth, "composite: cloud depth n (sigmas)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 20.0));
-  run_cmd->add_option("--contact-test", contact_test, "composite: probe (Alg. 1) | clearance")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"probe", "clearance"}));
-  run_cmd->add_option("--decimate-radius", run.plan.composite.decimate_radius,
-                      "composite: decimation radius r (0: 0.04 sqrt(5000 / samples))")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 10.0));
-  run_cmd->add_option("--decimate-k", run.plan.composite.decimate_neighbours,
-                      "composite: drop states with more than k neighbours within r (0: off)")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 1000));
-  run_cmd->add_option("--far-radius", run.plan.composite.far_radius, "composite: NUMTOOFAR distance")
-      ->capture_default_str()
-      ->check(CLI::Range(1e-6, 10.0));
-  run_cmd->add_option("--max-targets", run.plan.composite.max_targets, "composite: options per surface point")
-      ->capture_default_str();
-  run_cmd->add_option("--tau", tau, "composite: distance (the paper) | measured")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"distance", "measured"}));
-  run_cmd->add_option("--samples", run.plan.samples, "states (default: 25000 full, 5000 composite)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}));
-  run_cmd->add_option("--goal-samples", run.plan.goal_samples, "explicit states per goal region")->capture_default_str();
-  run_cmd->add_option("--sims", run.plan.samples_per_action,
-                      "Monte Carlo outcomes per state and action (default: 24 full, 12 composite)")
-      ->check(CLI::Range(1, 100000));
-  run_cmd->add_option("--action-resolution", run.plan.action_resolution, "1: 26 actions, 2: 98, 3: 218")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 8));
+  add_plan_options(run_cmd, run, contact_test, tau);
+  run_cmd->add_option("-o,--output", run.output, "also write the plan file (full, composite)");
   run_cmd->add_flag("--json", run.json, "print one JSON object");
   run_cmd->add_option("--plot", run.plot, "write the value function and one executed path (.png or .svg)");
   run_cmd->add_flag("--engine-only", run.engine_only, "every step through Box2D (no analytic free-space path)");
@@ -470,6 +479,47 @@ int main(int argc, char** argv) {
                       "waypoint: back up and retry after this many steps without progress (0: never)")
       ->capture_default_str();
 
+
+  cmdp_app::PlanArgs plan_args;
+  std::string plan_contact_test = "probe", plan_tau = "distance";
+  auto* plan_cmd = app.add_subcommand("plan", "plan and write the plan file (resumable: Ctrl-C saves, --resume continues)");
+  plan_cmd->add_option("--scene", plan_args.run.scene, "scene file or built-in name")->capture_default_str();
+  plan_cmd->add_option("--method", plan_args.run.method, "full | composite")->capture_default_str();
+  plan_cmd->add_option("--seed", plan_args.run.plan.seed, "planning seed")->capture_default_str()->check(CLI::NonNegativeNumber);
+  plan_cmd->add_option("--threads", plan_args.run.plan.threads, "worker threads (0: all cores)")->capture_default_str();
+  plan_cmd->add_flag("--quiet", plan_args.run.quiet, "no progress bars or summary");
+  plan_cmd->add_flag("--json", plan_args.run.json, "print the plan report as JSON");
+  plan_cmd->add_flag("--engine-only", plan_args.run.engine_only, "every step through Box2D (no analytic free-space path)");
+  plan_cmd->add_option("--chunk-states", plan_args.run.plan.chunk_states, "states per saved chunk of transitions")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
+  add_plan_options(plan_cmd, plan_args.run, plan_contact_test, plan_tau);
+  plan_cmd->add_option("-o,--output", plan_args.run.output, "plan file to write (.h5)");
+  plan_cmd->add_option("--resume", plan_args.resume, "continue the interrupted build in this plan file");
+
+  cmdp_app::EvaluateArgs eval_args;
+  auto* eval_cmd = app.add_subcommand("evaluate", "evaluate a plan file (the same JSON as cmdp run)");
+  eval_cmd->add_option("plan", eval_args.file, "plan file")->required();
+  eval_cmd->add_option("--trials", eval_args.trials, "evaluation trials")->capture_default_str();
+  auto* eval_seed = eval_cmd->add_option("--seed", eval_args.seed, "evaluation seed (default: the plan's)")
+                        ->check(CLI::NonNegativeNumber);
+  eval_cmd->add_option("--threads", eval_args.threads, "worker threads (0: all cores)")->capture_default_str();
+  eval_cmd->add_flag("--json", eval_args.json, "print one JSON object");
+  eval_cmd->add_flag("--quiet", eval_args.quiet, "no progress bars");
+  eval_cmd->add_option("--plot", eval_args.plot, "write the value function and one executed path (.png or .svg)");
+
+  cmdp_app::InfoArgs info_args;
+  auto* info_cmd = app.add_subcommand("info", "what a plan file holds: counts, parameters, provenance, digest");
+  info_cmd->add_option("plan", info_args.file, "plan file")->required();
+  info_cmd->add_flag("--json", info_args.json, "print one JSON object");
+
+  cmdp_app::ResolveArgs resolve_args;
+  auto* resolve_cmd = app.add_subcommand("resolve", "solve a plan file's transitions for another goal (no simulation)");
+  resolve_cmd->add_option("plan", resolve_args.file, "plan file")->required();
+  resolve_cmd->add_option("--goal", resolve_args.goal, "a goal region of the scene by name, or X0,X1,Y0,Y1,T0,T1")->required();
+  resolve_cmd->add_option("-o,--output", resolve_args.output, "plan file to write")->required();
+  resolve_cmd->add_option("--threads", resolve_args.threads, "worker threads (0: all cores)")->capture_default_str();
+  resolve_cmd->add_flag("--json", resolve_args.json, "print one JSON object");
 
   TableArgs table;
   table.base.quiet = true;
@@ -535,6 +585,17 @@ int main(int argc, char** argv) {
       run.plan.composite.tau = cmdp::parse_tau_mode(tau);
       return cmd_run(run);
     }
+    if (app.got_subcommand("plan")) {
+      plan_args.run.plan.composite.test = cmdp::parse_contact_test(plan_contact_test);
+      plan_args.run.plan.composite.tau = cmdp::parse_tau_mode(plan_tau);
+      return cmdp_app::cmd_plan(plan_args);
+    }
+    if (app.got_subcommand("evaluate")) {
+      eval_args.has_seed = eval_seed->count() > 0;
+      return cmdp_app::cmd_evaluate(eval_args);
+    }
+    if (app.got_subcommand("info")) return cmdp_app::cmd_info(info_args);
+    if (app.got_subcommand("resolve")) return cmdp_app::cmd_resolve(resolve_args);
     if (app.got_subcommand("tune-waypoint")) return cmd_tune_waypoint(tune);
     if (app.got_subcommand("table")) return cmd_table(table);
     if (app.got_subcommand("sweep")) return cmd_sweep(sweep);

@@ -1,9 +1,11 @@
 #include "run_method.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
+#include "cmdp/artifact.hpp"
 #include "cmdp/baselines/waypoint.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/eval/evaluate.hpp"
@@ -19,15 +21,122 @@ json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 int default_sims(const std::string& method) { return method == "composite" ? 12 : 24; }
 std::size_t default_samples(const std::string& method) { return method == "composite" ? 5000 : 25000; }
 
-json run_method(const cmdp::Scene& scene, RunArgs a) {
+void prepare(RunArgs& a) {
   a.plan.threads = cmdp::resolve_threads(a.plan.threads);
   a.plan.sim.analytic_free_space = !a.engine_only;
   a.plan.progress = cmdp::Progress::wanted(a.quiet);
   if (a.trials < 1) throw cmdp::InputError("cmdp", 0, "--trials must be at least 1");
   if (a.plan.samples == 0) a.plan.samples = default_samples(a.method);
+  if (a.plan.samples_per_action <= 0) a.plan.samples_per_action = default_sims(a.method);
+}
+
+json plan_report(const cmdp::Scene& scene, const std::string& method, const cmdp::PlanOptions& opt,
+                 const cmdp::Plan* plan) {
+  const cmdp::PlanTiming timing = plan ? plan->timing : cmdp::PlanTiming{};
+  json out;
+  out["scene"] = scene.name;
+  out["method"] = method;
+  out["seed"] = opt.seed;
+  out["threads"] = opt.threads;
+  out["num_states"] = plan ? plan->mdp.num_states() : 0;
+  out["num_goal_states"] = plan ? static_cast<std::size_t>(std::count_if(plan->mdp.goal.begin(), plan->mdp.goal.end(),
+                                                                       [](std::int32_t g) { return g >= 0; }))
+                               : 0;
+  out["num_primitive_actions"] = plan ? plan->mdp.actions.size() : 0;
+  out["num_options"] = plan ? plan->mdp.option_target.size() : 0;
+  out["sim_calls"] = plan ? plan->stats.calls : 0;
+  out["engine_calls"] = plan ? plan->stats.engine_calls : 0;
+  out["engine_only"] = !opt.sim.analytic_free_space;
+  out["samples"] = plan ? opt.samples : 0;
+  out["samples_per_action"] = plan ? opt.samples_per_action : 0;
+  out["num_transitions"] = plan ? plan->mdp.num_outcomes() : 0;
+  out["mdp_bytes"] = plan ? plan->mdp.bytes() : 0;
+  if (plan && plan->method == "sarsa") {
+    out["sarsa"] = {{"budget_sim_calls", plan->stats.calls},
+                    {"episodes", plan->episodes},
+                    {"learning_successes", plan->learning_successes},
+                    {"learning_curve", plan->learning_curve},
+                    {"alpha", opt.sarsa.alpha},
+                    {"epsilon", opt.sarsa.epsilon},
+                    {"initial_q", opt.sarsa.initial_q}};
+  }
+  if (plan && plan->method == "composite") {
+    const auto& cp = opt.composite;
+    out["num_surface_points"] = plan->composite.surface_points;
+    out["composite"] = {{"depth", cp.depth},
+                        {"contact_test", cmdp::to_string(cp.test)},
+                        {"accepted_coerced", plan->accepted_coerced},
+                        {"accepted_probe", plan->accepted_probe},
+                        {"decimated", plan->decimated},
+                        {"dropped_rows", plan->composite.dropped_rows},
+                        {"tau", cmdp::to_string(cp.tau)}};
+  }
+  out["timing"] = {{"sampling_s", timing.sampling_s},
+                   {"transitions_s", timing.transitions_s},
+                   {"solve_s", timing.solve_s},
+                   {"plan_s", timing.plan_s}};
+  if (plan) {
+    out["solve"] = {{"status", cmdp::to_string(plan->solution.status)},
+                    {"iterations", plan->solution.iterations},
+                    {"residual", plan->solution.residual}};
+  } else {
+    out["solve"] = {{"status", "none"}, {"iterations", 0}, {"residual", 0.0}};
+  }
+  return out;
+}
+
+void add_evaluation(json& out, const cmdp::Scene& scene, const cmdp::ControllerFactory& factory, const cmdp::Plan* plan,
+                    const EvalArgs& a) {
+  cmdp::EvalOptions eo;
+  eo.trials = a.trials;
+  eo.seed = a.seed;
+  eo.threads = a.threads;
+  eo.sim = a.sim;
+  const auto t0 = std::chrono::steady_clock::now();
+  cmdp::Progress bar("evaluation", static_cast<std::uint64_t>(a.trials), a.progress);
+  const cmdp::Evaluation ev = cmdp::evaluate(scene, factory, eo, &bar);
+  bar.finish();
+  out["timing"]["evaluate_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  json goals = json::object();
+  for (std::size_t g = 0; g < scene.goals.size(); ++g) goals[scene.goals[g].name] = ev.goal_counts[g];
+  out["evaluation"] = {{"trials", ev.trials},
+                       {"seed", a.seed},
+                       {"successes", ev.successes},
+                       {"success_rate", ev.success_rate},
+                       {"success_ci95", {ev.ci_lo, ev.ci_hi}},
+                       {"mean_steps", number_or_null(ev.mean_steps)},
+                       {"median_steps", number_or_null(ev.median_steps)},
+                       {"goal_counts", goals},
+                       {"feedback_searches", ev.searches}};
+  if (!a.plot.empty()) {
+    cmdp::Box2DSimulator sim(scene, a.sim);
+    const auto noise = cmdp::make_noise_model(scene);
+    auto controller = factory();
+    std::vector<cmdp::Pose> path;
+    cmdp::rollout(scene, *noise, *controller, sim, a.seed, 0, &path);
+    cmdp::PlotOptions po;
+    po.title = scene.name + ", " + out["method"].get<std::string>() + " (" + std::to_string(plan->mdp.num_states()) +
+               " states): value, and evaluation trial 0";
+    cmdp::plot_value(a.plot, scene, plan->mdp, plan->solution, path, po);
+    out["plot"] = a.plot;
+  }
+}
+
+EvalArgs eval_args(const RunArgs& a) {
+  EvalArgs e;
+  e.trials = a.trials;
+  e.seed = a.plan.seed;
+  e.threads = a.plan.threads;
+  e.sim = a.plan.sim;
+  e.progress = a.plan.progress;
+  e.plot = a.plot;
+  return e;
+}
+
+json run_method(const cmdp::Scene& scene, RunArgs a) {
+  prepare(a);
   if (!a.plot.empty() && a.method == "waypoint")
     throw cmdp::InputError("cmdp", 0, "--plot draws a plan's value function: use it with full, composite or sarsa");
-  if (a.plan.samples_per_action <= 0) a.plan.samples_per_action = default_sims(a.method);
 
   std::unique_ptr<cmdp::Plan> plan;
   cmdp::ControllerFactory factory;
@@ -45,89 +154,22 @@ json run_method(const cmdp::Scene& scene, RunArgs a) {
   } else {
     throw cmdp::InputError("cmdp", 0, "--method must be full, composite, sarsa or waypoint, got '" + a.method + "'");
   }
-
-  cmdp::EvalOptions eo;
-  eo.trials = a.trials;
-  eo.seed = a.plan.seed;
-  eo.threads = a.plan.threads;
-  eo.sim = a.plan.sim;
-  const auto t0 = std::chrono::steady_clock::now();
-  cmdp::Progress bar("evaluation", static_cast<std::uint64_t>(a.trials), a.plan.progress);
-  const cmdp::Evaluation ev = cmdp::evaluate(scene, factory, eo, &bar);
-  bar.finish();
-  const double evaluate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  const cmdp::PlanTiming timing = plan ? plan->timing : cmdp::PlanTiming{};
-  json out;
-  out["scene"] = scene.name;
-  out["method"] = a.method;
-  out["seed"] = a.plan.seed;
-  out["threads"] = a.plan.threads;
-  out["num_states"] = plan ? plan->mdp.num_states() : 0;
-  out["num_primitive_actions"] = plan ? plan->mdp.actions.size() : 0;
-  out["num_options"] = plan ? plan->mdp.option_target.size() : 0;
-  out["sim_calls"] = plan ? plan->stats.calls : 0;
-  out["engine_calls"] = plan ? plan->stats.engine_calls : 0;
-  out["engine_only"] = a.engine_only;
-  out["samples"] = plan ? a.plan.samples : 0;
-  out["samples_per_action"] = plan ? a.plan.samples_per_action : 0;
-  out["num_transitions"] = plan ? plan->mdp.num_outcomes() : 0;
-  out["mdp_bytes"] = plan ? plan->mdp.bytes() : 0;
-  if (plan && plan->method == "sarsa") {
-    out["sarsa"] = {{"budget_sim_calls", plan->stats.calls},
-                    {"episodes", plan->episodes},
-                    {"learning_successes", plan->learning_successes},
-                    {"learning_curve", plan->learning_curve},
-                    {"alpha", a.plan.sarsa.alpha},
-                    {"epsilon", a.plan.sarsa.epsilon},
-                    {"initial_q", a.plan.sarsa.initial_q}};
+  if (!a.output.empty()) {
+    if (!plan || plan->method == "sarsa") throw cmdp::InputError("cmdp", 0, "-o writes a plan file: use it with full or composite");
+    cmdp::write_plan_file(a.output, scene, a.plan, *plan, provenance(a.plan.threads));
   }
-  if (plan && plan->method == "composite") {
-    const auto& cp = a.plan.composite;
-    out["num_surface_points"] = plan->composite.surface_points;
-    out["composite"] = {{"depth", cp.depth},
-                        {"contact_test", cmdp::to_string(cp.test)},
-                        {"accepted_coerced", plan->accepted_coerced},
-                        {"accepted_probe", plan->accepted_probe},
-                        {"decimated", plan->decimated},
-                        {"dropped_rows", plan->composite.dropped_rows},
-                        {"tau", cmdp::to_string(cp.tau)}};
-  }
-  out["timing"] = {{"sampling_s", timing.sampling_s},
-                   {"transitions_s", timing.transitions_s},
-                   {"solve_s", timing.solve_s},
-                   {"plan_s", timing.plan_s},
-                   {"evaluate_s", evaluate_s}};
-  if (plan) {
-    out["solve"] = {{"status", cmdp::to_string(plan->solution.status)},
-                    {"iterations", plan->solution.iterations},
-                    {"residual", plan->solution.residual}};
-  } else {
-    out["solve"] = {{"status", "none"}, {"iterations", 0}, {"residual", 0.0}};
-  }
-  json goals = json::object();
-  for (std::size_t g = 0; g < scene.goals.size(); ++g) goals[scene.goals[g].name] = ev.goal_counts[g];
-  out["evaluation"] = {{"trials", ev.trials},
-                       {"successes", ev.successes},
-                       {"success_rate", ev.success_rate},
-                       {"success_ci95", {ev.ci_lo, ev.ci_hi}},
-                       {"mean_steps", number_or_null(ev.mean_steps)},
-                       {"median_steps", number_or_null(ev.median_steps)},
-                       {"goal_counts", goals},
-                       {"feedback_searches", ev.searches}};
-  if (!a.plot.empty()) {
-    cmdp::Box2DSimulator sim(scene, a.plan.sim);
-    const auto noise = cmdp::make_noise_model(scene);
-    auto controller = factory();
-    std::vector<cmdp::Pose> path;
-    cmdp::rollout(scene, *noise, *controller, sim, a.plan.seed, 0, &path);
-    cmdp::PlotOptions po;
-    po.title = scene.name + ", " + a.method + " (" + std::to_string(plan->mdp.num_states()) +
-               " states): value, and evaluation trial 0";
-    cmdp::plot_value(a.plot, scene, plan->mdp, plan->solution, path, po);
-    out["plot"] = a.plot;
-  }
+  json out = plan_report(scene, a.method, a.plan, plan.get());
+  add_evaluation(out, scene, factory, plan.get(), eval_args(a));
+  if (!a.output.empty()) out["plan_file"] = a.output;
   return out;
+}
+
+cmdp::Provenance provenance(int threads) {
+  cmdp::Provenance p;
+  p.cmdp_version = CMDP_VERSION;
+  p.git_revision = CMDP_GIT_REVISION;
+  p.threads = threads;
+  return p;
 }
 
 void print_summary(const json& r) {
@@ -159,6 +201,7 @@ void print_summary(const json& r) {
     std::printf("feedback-target searches: %llu\n",
                 static_cast<unsigned long long>(e["feedback_searches"].get<std::uint64_t>()));
   if (r.contains("plot")) std::printf("plot: %s\n", r["plot"].get<std::string>().c_str());
+  if (r.contains("plan_file")) std::printf("plan file: %s\n", r["plan_file"].get<std::string>().c_str());
 }
 
 }  // namespace cmdp_app

@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "cmdp/artifact.hpp"
+#include "cmdp/eval/evaluate.hpp"
 #include "cmdp/planner.hpp"
 #include "cmdp/scene.hpp"
 
@@ -20,7 +22,8 @@ struct RunArgs {
   bool json = false, engine_only = false, quiet = false;
   double waypoint_margin = 0.03, waypoint_arrive = 0.03;
   int waypoint_retry = 0;
-  std::string plot;  // PNG/SVG of the value function with one executed path (planning methods)
+  std::string plot;    // PNG/SVG of the value function with one executed path (planning methods)
+  std::string output;  // plan file (-o) for full and composite
   RunArgs() {
     plan.threads = 0;
     plan.samples_per_action = 0;  // the method's default
@@ -32,6 +35,29 @@ struct RunArgs {
 int default_sims(const std::string& method);
 // States when --samples is not given: the paper's Table I counts.
 std::size_t default_samples(const std::string& method);
+
+// Resolves the defaults of `args` (threads, samples, sims, progress) and checks trials.
+void prepare(RunArgs& args);
+
+struct EvalArgs {
+  int trials = 500;
+  std::uint64_t seed = 0;
+  int threads = 1;
+  cmdp::SimOptions sim;
+  bool progress = false;
+  std::string plot;
+};
+EvalArgs eval_args(const RunArgs& args);
+
+// The report's planning part (everything but "evaluation"); plan may be null (waypoint).
+json plan_report(const cmdp::Scene& scene, const std::string& method, const cmdp::PlanOptions& opt,
+                 const cmdp::Plan* plan);
+// Evaluates the controllers `factory` makes and adds "evaluation" (and "plot") to the report.
+void add_evaluation(json& report, const cmdp::Scene& scene, const cmdp::ControllerFactory& factory,
+                    const cmdp::Plan* plan, const EvalArgs& args);
+
+// This build's version and revision, for plan files.
+cmdp::Provenance provenance(int threads);
 
 json run_method(const cmdp::Scene& scene, RunArgs args);
 void print_summary(const json& report);

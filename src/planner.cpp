@@ -20,17 +20,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void solve(const Scene& scene, const PlanOptions& opt, int threads, Plan& plan) {
-  const auto t0 = std::chrono::steady_clock::now();
-  SolveOptions so;
-  so.gamma = scene.gamma;
-  so.tolerance = opt.tolerance;
-  so.max_iterations = opt.max_iterations;
-  so.threads = threads;
-  plan.solution = value_iteration(plan.mdp, so);
-  plan.timing.solve_s = seconds_since(t0);
-}
-
 SamplerOptions sampler_options(const PlanOptions& opt, int threads) {
   SamplerOptions so;
   so.samples = opt.samples;
@@ -40,11 +29,11 @@ SamplerOptions sampler_options(const PlanOptions& opt, int threads) {
   return so;
 }
 
-TransitionOptions transition_options(const PlanOptions& opt, int threads) {
+TransitionOptions transition_options(const PlanOptions& opt) {
   TransitionOptions to;
   to.samples_per_action = opt.samples_per_action;
   to.seed = opt.seed;
-  to.threads = threads;
+  to.goal_rows = opt.goal_rows;
   return to;
 }
 
@@ -65,44 +54,37 @@ double default_decimation_radius(std::size_t samples) {
   return 0.04 * std::sqrt(5000.0 / static_cast<double>(std::max<std::size_t>(samples, 1)));
 }
 
-std::unique_ptr<Plan> plan_full(const Scene& scene, const PlanOptions& opt) {
-  auto plan = std::make_unique<Plan>();
-  plan->method = "full";
-  const int threads = resolve_threads(opt.threads);
-  SimPool sims(scene, opt.sim, threads);
-  const auto noise = make_noise_model(scene);
-  const auto start = std::chrono::steady_clock::now();
-
-  auto t0 = std::chrono::steady_clock::now();
-  sample_uniform_states(scene, opt, threads, sims, *plan);
-  plan->timing.sampling_s = seconds_since(t0);
-
-  t0 = std::chrono::steady_clock::now();
-  plan->tree = std::make_unique<KdTree>(plan->mdp.states, scene.angular_weight);
-  {
-    Progress bar("transitions", plan->mdp.num_states(), opt.progress);
-    build_full_transitions(scene, *noise, plan->mdp, *plan->tree, transition_options(opt, threads), sims, &bar);
-    bar.finish();
-  }
-  plan->timing.transitions_s = seconds_since(t0);
-
-  solve(scene, opt, threads, *plan);
-  plan->timing.plan_s = seconds_since(start);
-  plan->stats = sims.total();
-  return plan;
+static CompositeTransitionOptions composite_transition_options(const Scene& scene, const PlanOptions& opt) {
+  const CompositeParams& cp = opt.composite;
+  const double sigma = make_noise_model(scene)->scale();
+  CompositeTransitionOptions to;
+  to.primitive = transition_options(opt);
+  to.far_radius = cp.far_radius;
+  to.too_far_share = cp.too_far_share;
+  to.reach.occlusion_radius = cp.occlusion_radius;
+  to.reach.min_distance = sigma * scene.physics.dt;
+  to.reach.max_distance = cp.max_option_distance;
+  to.reach.max_targets = cp.max_targets;
+  to.flight.close_radius = cp.far_radius;
+  to.flight.contact_depth = (1.0 + cp.depth * sigma) * scene.physics.dt;
+  to.flight.max_steps = scene.step_budget;
+  to.option_samples = cp.option_samples;
+  to.tau = cp.tau;
+  return to;
 }
 
-std::unique_ptr<Plan> plan_composite(const Scene& scene, const PlanOptions& opt) {
+std::unique_ptr<Plan> sample_plan(const Scene& scene, const PlanOptions& opt, const std::string& method) {
+  if (method != "full" && method != "composite")
+    throw std::invalid_argument("sample_plan: method must be full or composite, got '" + method + "'");
   auto plan = std::make_unique<Plan>();
-  plan->method = "composite";
-  const CompositeParams& cp = opt.composite;
+  plan->method = method;
   const int threads = resolve_threads(opt.threads);
   SimPool sims(scene, opt.sim, threads);
-  const auto noise = make_noise_model(scene);
-  const auto start = std::chrono::steady_clock::now();
-
-  auto t0 = std::chrono::steady_clock::now();
-  {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (method == "full") {
+    sample_uniform_states(scene, opt, threads, sims, *plan);
+  } else {
+    const CompositeParams& cp = opt.composite;
     ContactSamplerOptions co;
     co.samples = opt.samples;
     co.depth = cp.depth;
@@ -119,38 +101,70 @@ std::unique_ptr<Plan> plan_composite(const Scene& scene, const PlanOptions& opt)
     plan->accepted_coerced = cs.accepted_coerced;
     plan->accepted_probe = cs.accepted_probe;
     plan->decimated = cs.decimated;
+    plan->mdp.actions = make_action_set(opt.action_resolution);
   }
-  plan->mdp.actions = make_action_set(opt.action_resolution);
   plan->timing.sampling_s = seconds_since(t0);
+  plan->sampling_stats = sims.total();
+  plan->stats = plan->sampling_stats;
+  return plan;
+}
 
-  t0 = std::chrono::steady_clock::now();
-  plan->tree = std::make_unique<KdTree>(plan->mdp.states, scene.angular_weight);
-  const double sigma = noise->scale();
-  CompositeTransitionOptions to;
-  to.primitive = transition_options(opt, threads);
-  to.far_radius = cp.far_radius;
-  to.too_far_share = cp.too_far_share;
-  to.reach.occlusion_radius = cp.occlusion_radius;
-  to.reach.min_distance = sigma * scene.physics.dt;
-  to.reach.max_distance = cp.max_option_distance;
-  to.reach.max_targets = cp.max_targets;
-  to.flight.close_radius = cp.far_radius;
-  to.flight.contact_depth = (1.0 + cp.depth * sigma) * scene.physics.dt;
-  to.flight.max_steps = scene.step_budget;
-  to.option_samples = cp.option_samples;
-  to.tau = cp.tau;
-  {
-    Progress bar("transitions", plan->mdp.num_states(), opt.progress);
-    build_composite_transitions(scene, *noise, plan->mdp, *plan->tree, to, sims, &bar, plan->composite);
-    bar.finish();
+void finish_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, RowJournal* journal,
+                 const std::atomic<bool>* stop) {
+  const int threads = resolve_threads(opt.threads);
+  SimPool sims(scene, opt.sim, threads);
+  const auto noise = make_noise_model(scene);
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!plan.tree) plan.tree = std::make_unique<KdTree>(plan.mdp.states, scene.angular_weight);
+  Progress bar("transitions", plan.mdp.num_states(), opt.progress);
+  RowBuildOptions build;
+  build.chunk_states = opt.chunk_states;
+  build.threads = threads;
+  build.journal = journal;
+  build.stop = stop;
+  build.progress = &bar;
+  SimStats built;
+  if (plan.method == "full") {
+    built = build_full_transitions(scene, *noise, plan.mdp, *plan.tree, transition_options(opt), sims, build);
+  } else {
+    const CompositeTransitionOptions to = composite_transition_options(scene, opt);
+    built = build_composite_transitions(scene, *noise, plan.mdp, *plan.tree, to, sims, build, plan.composite);
   }
-  plan->timing.transitions_s = seconds_since(t0);
+  bar.finish();
+  plan.timing.transitions_s = seconds_since(t0);
+  plan.stats.calls = plan.sampling_stats.calls + built.calls;
+  plan.stats.engine_calls = plan.sampling_stats.engine_calls + built.engine_calls;
+  solve_plan(scene, opt, plan);
+}
 
-  solve(scene, opt, threads, *plan);
-  plan->executor.flight = to.flight;
-  plan->executor.search.occlusion_radius = cp.occlusion_radius;
-  plan->timing.plan_s = seconds_since(start);
-  plan->stats = sims.total();
+void solve_plan(const Scene& scene, const PlanOptions& opt, Plan& plan) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SolveOptions so;
+  so.gamma = scene.gamma;
+  so.tolerance = opt.tolerance;
+  so.max_iterations = opt.max_iterations;
+  so.threads = resolve_threads(opt.threads);
+  plan.solution = value_iteration(plan.mdp, so);
+  plan.timing.solve_s = seconds_since(t0);
+  plan.timing.plan_s = plan.timing.sampling_s + plan.timing.transitions_s + plan.timing.solve_s;
+  set_executor_options(scene, opt, plan);
+}
+
+void set_executor_options(const Scene& scene, const PlanOptions& opt, Plan& plan) {
+  if (plan.method != "composite") return;
+  plan.executor.flight = composite_transition_options(scene, opt).flight;
+  plan.executor.search.occlusion_radius = opt.composite.occlusion_radius;
+}
+
+std::unique_ptr<Plan> plan_full(const Scene& scene, const PlanOptions& opt) {
+  auto plan = sample_plan(scene, opt, "full");
+  finish_plan(scene, opt, *plan, nullptr, nullptr);
+  return plan;
+}
+
+std::unique_ptr<Plan> plan_composite(const Scene& scene, const PlanOptions& opt) {
+  auto plan = sample_plan(scene, opt, "composite");
+  finish_plan(scene, opt, *plan, nullptr, nullptr);
   return plan;
 }
 

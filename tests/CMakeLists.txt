@@ -15,9 +15,10 @@ add_executable(cmdp_tests
   test_composite.cpp
   test_sarsa.cpp
   test_value_plot.cpp
+  test_artifact.cpp
 )
 target_link_libraries(cmdp_tests PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
-  Eigen3::Eigen PkgConfig::CAIRO)
+  Eigen3::Eigen PkgConfig::CAIRO PkgConfig::HDF5)
 target_compile_options(cmdp_tests PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(cmdp_tests PRIVATE
   CMDP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -25,3 +26,15 @@ target_compile_definitions(cmdp_tests PRIVATE
   CMDP_EXE="$<TARGET_FILE:cmdp_cli>")
 add_dependencies(cmdp_tests cmdp_cli)
 gtest_discover_tests(cmdp_tests DISCOVERY_TIMEOUT 60)
+
+# Plan files from the command line: a small plan (fixture), read by h5py, and interrupted builds.
+set(CMDP_SMALL_PLAN ${CMAKE_CURRENT_BINARY_DIR}/small_plan.h5)
+add_test(NAME PlanFile.WriteSmallPlan
+  COMMAND cmdp_cli plan --scene peg_in_hole --method composite --samples 600 --sims 4 --quiet -o ${CMDP_SMALL_PLAN})
+set_tests_properties(PlanFile.WriteSmallPlan PROPERTIES FIXTURES_SETUP small_plan)
+add_test(NAME PlanFile.ReadableWithH5py COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/read_with_h5py.py
+  ${CMDP_SMALL_PLAN})
+set_tests_properties(PlanFile.ReadableWithH5py PROPERTIES FIXTURES_REQUIRED small_plan SKIP_RETURN_CODE 77)
+add_test(NAME PlanFile.InterruptedBuildsResume
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/interrupt_resume.sh $<TARGET_FILE:cmdp_cli>)
+set_tests_properties(PlanFile.InterruptedBuildsResume PROPERTIES RUN_SERIAL TRUE)

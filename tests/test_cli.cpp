@@ -59,3 +59,67 @@ TEST(Cli, BadArgumentsExitWith2) {
   EXPECT_EQ(run("frobnicate").code, 2);
   EXPECT_EQ(run("simulate --scene peg_in_hole --pose 0,1,0 --command 0,0,0 --steps many").code, 2);
 }
+
+namespace {
+// A small composite plan under a name of the test's own (ctest runs tests in parallel processes).
+std::string plan_file_for_cli_tests(const std::string& name) {
+  const std::string p = ::testing::TempDir() + "/cmdp_cli_" + name + ".h5";
+  const CliResult r = run("plan --scene peg_in_hole --method composite --samples 800 --sims 4 --quiet -o " + p);
+  EXPECT_EQ(r.code, 0);
+  return p;
+}
+}  // namespace
+
+TEST(Cli, EvaluateGivesTheSameReportAsRun) {
+  const std::string plan = plan_file_for_cli_tests("evaluate");
+  const CliResult a = run("evaluate " + plan + " --trials 40 --json --quiet");
+  const CliResult b = run("run --scene peg_in_hole --method composite --samples 800 --sims 4 --trials 40 --json --quiet");
+  ASSERT_EQ(a.code, 0);
+  ASSERT_EQ(b.code, 0);
+  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  EXPECT_EQ(ja["evaluation"]["successes"], jb["evaluation"]["successes"]);
+  EXPECT_EQ(ja["evaluation"]["mean_steps"], jb["evaluation"]["mean_steps"]);
+  for (const char* key : {"num_states", "num_options", "num_transitions", "sim_calls", "engine_calls"})
+    EXPECT_EQ(ja[key], jb[key]) << key;
+}
+
+TEST(Cli, ResolveSolvesForAnotherGoalWithoutSimulating) {
+  const std::string plan = plan_file_for_cli_tests("resolve");
+  const std::string same = ::testing::TempDir() + "/cmdp_cli_same_goal.h5";
+  const std::string left = ::testing::TempDir() + "/cmdp_cli_left_goal.h5";
+  // The scene's own goal by name: the same transitions (digest) and the same goal states.
+  CliResult r = run("resolve " + plan + " --goal inserted -o " + same + " --json");
+  ASSERT_EQ(r.code, 0);
+  const auto info = nlohmann::json::parse(run("info --json " + plan).out);
+  const auto info_same = nlohmann::json::parse(run("info --json " + same).out);
+  EXPECT_EQ(info_same["transitions_digest"], info["transitions_digest"]);
+  EXPECT_EQ(info_same["num_goal_states"], info["num_goal_states"]);
+  EXPECT_EQ(info_same["provenance"]["sim_calls"], info["provenance"]["sim_calls"]);
+
+  // A new goal: the peg standing on the surface left of the hole. The resolved policy gets there.
+  r = run("resolve " + plan + " --goal=-1.3,-0.7,0.95,1.1,-0.1,0.1 -o " + left + " --json");
+  ASSERT_EQ(r.code, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["goal_states"].get<int>(), 0);
+  EXPECT_LT(j["resolve_s"].get<double>(), j["original_plan_s"].get<double>());
+  r = run("evaluate " + left + " --trials 60 --json --quiet");
+  ASSERT_EQ(r.code, 0);
+  const auto ev = nlohmann::json::parse(r.out)["evaluation"];
+  EXPECT_GE(ev["success_rate"].get<double>(), 0.8);
+  EXPECT_EQ(ev["goal_counts"]["custom"], ev["successes"]);
+
+  // Goals the stored states cannot serve, and names the scene does not have.
+  EXPECT_EQ(run("resolve " + plan + " --goal 5,6,5,6,0,0.1 -o " + left).code, 2);
+  EXPECT_EQ(run("resolve " + plan + " --goal nowhere -o " + left).code, 2);
+  EXPECT_EQ(run("resolve " + plan + " --goal 1,0,0,1,0,1 -o " + left).code, 2);
+}
+
+// Refusing to overwrite an unfinished build is checked in tests/scripts/interrupt_resume.sh.
+TEST(Cli, PlanChecksItsArguments) {
+  const std::string path = ::testing::TempDir() + "/cmdp_cli_small_full.h5";
+  const CliResult r = run("plan --scene peg_in_hole --method full --samples 200 --sims 2 --quiet -o " + path);
+  ASSERT_EQ(r.code, 0);
+  EXPECT_EQ(run("plan --resume " + path + " --quiet").code, 0);  // complete: nothing to resume
+  EXPECT_EQ(run("plan --scene peg_in_hole --method waypoint -o " + path).code, 2);
+  EXPECT_EQ(run("plan --scene peg_in_hole --method full").code, 2);  // no -o
+}

@@ -1,5 +1,6 @@
 #pragma once
 // The planning pipelines end to end: sample states, index them, build transitions, solve.
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -8,6 +9,7 @@
 #include "cmdp/mdp/composite_transitions.hpp"
 #include "cmdp/mdp/contact_sampler.hpp"
 #include "cmdp/mdp/mdp.hpp"
+#include "cmdp/mdp/row_builder.hpp"
 #include "cmdp/mdp/value_iteration.hpp"
 #include "cmdp/nn/kdtree.hpp"
 #include "cmdp/policy/composite_executor.hpp"
@@ -50,6 +52,8 @@ struct PlanOptions {
   int threads = 1;
   SimOptions sim;
   bool progress = false;             // progress bars on stderr
+  bool goal_rows = false;            // also simulate goal states (see TransitionOptions::goal_rows)
+  std::size_t chunk_states = 256;    // transition build unit: what is saved and resumed (see row_builder.hpp)
   double tolerance = 1e-7;           // value iteration stopping threshold
   int max_iterations = 20000;
   CompositeParams composite;
@@ -70,6 +74,7 @@ struct Plan {
   Solution solution;
   PlanTiming timing;
   SimStats stats;                   // simulator calls made while planning
+  SimStats sampling_stats;          // of those, the calls made while sampling
   std::uint64_t candidates = 0;     // random poses drawn while sampling
   std::string method;               // "full" or "composite"
   // Composite only:
@@ -84,6 +89,17 @@ struct Plan {
   Plan(const Plan&) = delete;
   Plan& operator=(const Plan&) = delete;
 };
+
+// A plan in phases, so that the transition build can be saved and resumed (cmdp plan --resume):
+// sample_plan draws the states ("full": uniform, "composite": contact-likely) and sets the actions;
+// finish_plan builds the transitions (completed chunks to `journal`, loaded from it where saved;
+// throws BuildInterrupted when *stop turns true) and solves; solve_plan runs value iteration only.
+std::unique_ptr<Plan> sample_plan(const Scene& scene, const PlanOptions& opt, const std::string& method);
+void finish_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, RowJournal* journal,
+                 const std::atomic<bool>* stop);
+void solve_plan(const Scene& scene, const PlanOptions& opt, Plan& plan);
+// The composite executor's settings follow from the scene and the options (done by solve_plan).
+void set_executor_options(const Scene& scene, const PlanOptions& opt, Plan& plan);
 
 // The full MDP (paper Section II).
 std::unique_ptr<Plan> plan_full(const Scene& scene, const PlanOptions& opt);

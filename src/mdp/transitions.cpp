@@ -1,6 +1,5 @@
 #include "cmdp/mdp/transitions.hpp"
 
-#include "cmdp/parallel.hpp"
 #include "cmdp/rng.hpp"
 
 namespace cmdp {
@@ -27,21 +26,18 @@ void simulate_action(const Scene& scene, const NoiseModel& noise, Box2DSimulator
   }
 }
 
-void build_full_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
-                            const TransitionOptions& opt, SimPool& sims, Progress* progress) {
-  const std::size_t S = mdp.num_states();
-  std::vector<StateRows> rows(S);
-  parallel_for(S, opt.threads, [&](std::size_t s, int worker) {
-    if (!mdp.is_goal(s)) {
-      std::vector<std::uint32_t> outcomes;
-      for (std::uint32_t a = 0; a < mdp.actions.size(); ++a) {
-        simulate_action(scene, noise, sims[worker], tree, mdp, static_cast<std::uint32_t>(s), a, opt, outcomes, nullptr);
-        rows[s].add_row(static_cast<std::int32_t>(a), outcomes, nullptr);
-      }
+SimStats build_full_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
+                                const TransitionOptions& opt, SimPool& sims, const RowBuildOptions& build) {
+  RowBuildResult built = build_rows(mdp.num_states(), sims, build, [&](std::size_t s, int worker, StateRows& rows) {
+    if (mdp.is_goal(s) && !opt.goal_rows) return;
+    std::vector<std::uint32_t> outcomes;
+    for (std::uint32_t a = 0; a < mdp.actions.size(); ++a) {
+      simulate_action(scene, noise, sims[worker], tree, mdp, static_cast<std::uint32_t>(s), a, opt, outcomes, nullptr);
+      rows.add_row(static_cast<std::int32_t>(a), outcomes, nullptr);
     }
-    if (progress) progress->tick();
   });
-  assemble(mdp, rows);
+  assemble(mdp, built.rows);
+  return built.stats;
 }
 
 }  // namespace cmdp

@@ -19,7 +19,7 @@ TauMode parse_tau_mode(const std::string& name);  // "distance" | "measured"
 const char* to_string(TauMode mode);
 
 struct CompositeTransitionOptions {
-  TransitionOptions primitive;      // M, seed, threads
+  TransitionOptions primitive;      // M, seed
   double far_radius = 0.06;         // an outcome farther than this from every state is "too far"
   double too_far_share = 0.5;       // mu: a row with at least this share too far is dropped
   ReachableOptions reach;           // targets of the options from a surface point
@@ -33,8 +33,10 @@ struct CompositeStats {
   std::size_t dropped_rows = 0;     // primitive rows that pushed into free space
 };
 
-void build_composite_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
-                                 const CompositeTransitionOptions& opt, SimPool& sims, Progress* progress,
-                                 CompositeStats& stats);
+// Every state's rows (goal states as build_full_transitions says); chunked as `build` says.
+// Returns the simulator calls of all chunks, loaded ones included.
+SimStats build_composite_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
+                                     const CompositeTransitionOptions& opt, SimPool& sims, const RowBuildOptions& build,
+                                     CompositeStats& stats);
 
 }  // namespace cmdp

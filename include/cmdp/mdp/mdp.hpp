@@ -1,8 +1,9 @@
 #pragma once
 // A sampled MDP in compressed sparse rows. State s owns the action rows
 // [state_rows[s], state_rows[s+1]); row r has outcomes [row_outcomes[r], row_outcomes[r+1]), each a
-// next state, a probability and a duration tau in steps (discount gamma^tau). Goal states own no
-// rows: they are absorbing, and entering one earns reward 1.
+// next state, a probability and a duration tau in steps (discount gamma^tau). Goal states are
+// absorbing (their rows, if any, are ignored by the solver), and entering one earns reward 1; they
+// have rows only when built with TransitionOptions::goal_rows (to solve for another goal later).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -43,6 +44,7 @@ struct StateRows {
   std::vector<float> prob;
   std::vector<float> tau;
   std::vector<std::uint32_t> option_targets;  // rows with action -(k + 1) use local option k
+  std::uint32_t dropped = 0;                  // composite: primitive rows left out (too far from the cloud)
 
   // Histogram of outcome states (any order, repeats allowed) -> one row, sorted by next state.
   void add_row(std::int32_t action_id, std::vector<std::uint32_t>& outcomes, const std::vector<float>* durations);

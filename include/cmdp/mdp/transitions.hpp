@@ -7,7 +7,7 @@
 #include "cmdp/mdp/mdp.hpp"
 #include "cmdp/nn/kdtree.hpp"
 #include "cmdp/noise.hpp"
-#include "cmdp/progress.hpp"
+#include "cmdp/mdp/row_builder.hpp"
 #include "cmdp/scene.hpp"
 #include "cmdp/sim/sim_pool.hpp"
 
@@ -16,7 +16,10 @@ namespace cmdp {
 struct TransitionOptions {
   int samples_per_action = 16;  // M
   std::uint64_t seed = 0;
-  int threads = 1;
+  // Simulate goal states too. They are absorbing for the goal solved for, so this costs calls
+  // (12% of the full MDP's states on peg_in_hole are goal states) but lets the stored transitions
+  // route through the old goal region when solved for another one (cmdp resolve).
+  bool goal_rows = false;
 };
 
 // The noise of sample m of action a from state s: keyed by (seed, state, action, sample) only.
@@ -30,8 +33,9 @@ void simulate_action(const Scene& scene, const NoiseModel& noise, Box2DSimulator
                      std::vector<std::uint32_t>& outcomes, std::vector<double>* nearest_distance);
 
 // Fills the rows of `mdp` (states, goal and actions set) with every primitive action at every
-// non-goal state. Parallel over states; identical for any thread count.
-void build_full_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
-                            const TransitionOptions& opt, SimPool& sims, Progress* progress);
+// state (goal states only if opt.goal_rows). Chunked as `build` says (resumable); identical for any thread count.
+// Returns the simulator calls of all chunks, loaded ones included.
+SimStats build_full_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
+                                const TransitionOptions& opt, SimPool& sims, const RowBuildOptions& build);
 
 }  // namespace cmdp

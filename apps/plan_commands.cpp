@@ -1,0 +1,350 @@
+#include "plan_commands.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "cmdp/artifact.hpp"
+#include "cmdp/error.hpp"
+#include "cmdp/interrupt.hpp"
+#include "cmdp/parallel.hpp"
+#include "cmdp/progress.hpp"
+
+namespace cmdp_app {
+namespace {
+
+std::size_t count_goal_states(const cmdp::Mdp& m) {
+  return static_cast<std::size_t>(std::count_if(m.goal.begin(), m.goal.end(), [](std::int32_t g) { return g >= 0; }));
+}
+
+std::size_t chunk_count(const cmdp::PlanArtifact& a) {
+  const std::size_t size = a.options.chunk_states;
+  return (a.plan->mdp.num_states() + size - 1) / size;
+}
+
+std::size_t saved_chunks(const std::string& plan_path) {
+  std::size_t n = 0;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(plan_path + ".parts", ec))
+    if (e.path().extension() == ".h5") ++n;
+  return n;
+}
+
+// Builds the transitions of `plan` into `path` with a chunk journal, then writes the complete file.
+int build_and_write(const std::string& path, const cmdp::Scene& scene, const cmdp::PlanOptions& opt, cmdp::Plan& plan,
+                    bool quiet) {
+  cmdp::ChunkDirectory journal(path, cmdp::build_tag(plan, opt));
+  cmdp::install_stop_handlers();
+  const std::size_t chunks = (plan.mdp.num_states() + opt.chunk_states - 1) / opt.chunk_states;
+  std::size_t loaded = 0;
+  try {
+    cmdp::finish_plan(scene, opt, plan, &journal, &cmdp::stop_requested());
+    loaded = chunks - journal.saved();
+  } catch (const cmdp::BuildInterrupted& e) {
+    std::fprintf(stderr,
+                 "\ninterrupted: %zu of %zu chunks of transitions are saved in %s\n"
+                 "resume with: cmdp plan --resume %s\n",
+                 e.saved_chunks, e.total_chunks, journal.directory().c_str(), path.c_str());
+    return 130;
+  }
+  cmdp::Provenance prov = provenance(opt.threads);
+  prov.resumed_chunks = loaded;
+  cmdp::write_plan_file(path, scene, opt, plan, prov);
+  journal.remove_all();
+  if (!quiet && loaded) std::printf("resumed: %zu of %zu chunks came from the interrupted build\n", loaded, chunks);
+  return 0;
+}
+
+void print_plan(const json& r, const std::string& path) {
+  const auto& t = r["timing"];
+  std::printf("%s, %s: %zu states (%zu in the goal), %zu actions, %zu options, %zu transitions, %.2fM simulator calls\n",
+              r["scene"].get<std::string>().c_str(), r["method"].get<std::string>().c_str(),
+              r["num_states"].get<std::size_t>(), r["num_goal_states"].get<std::size_t>(),
+              r["num_primitive_actions"].get<std::size_t>(), r["num_options"].get<std::size_t>(),
+              r["num_transitions"].get<std::size_t>(), r["sim_calls"].get<double>() / 1e6);
+  std::printf("plan %.1f s (sampling %.1f, transitions %.1f, solve %.2f); value iteration %s\n", t["plan_s"].get<double>(),
+              t["sampling_s"].get<double>(), t["transitions_s"].get<double>(), t["solve_s"].get<double>(),
+              r["solve"]["status"].get<std::string>().c_str());
+  std::printf("plan file: %s\n", path.c_str());
+}
+
+cmdp::PlanArtifact read_complete(const std::string& path) {
+  cmdp::PlanArtifact a = cmdp::read_plan_file(path);
+  if (!a.complete)
+    throw cmdp::InputError(path, 0,
+                           "this plan is unfinished (its transition build was interrupted): run 'cmdp plan --resume " +
+                               path + "' first");
+  return a;
+}
+
+// "x0,x1,y0,y1,t0,t1" -> a region, or false if `text` is not six numbers.
+bool parse_region(const std::string& text, cmdp::Region& out) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    try {
+      v.push_back(std::stod(item, &used));
+    } catch (const std::exception&) {
+      return false;
+    }
+    if (used != item.size() || !std::isfinite(v.back())) return false;
+  }
+  if (v.size() != 6) return false;
+  out = cmdp::Region{"custom", {v[0], v[1]}, {v[2], v[3]}, {v[4], v[5]}};
+  return true;
+}
+
+}  // namespace
+
+int cmd_plan(PlanArgs a) {
+  if (!a.resume.empty()) {
+    if (!a.run.output.empty() && a.run.output != a.resume)
+      throw cmdp::InputError("cmdp", 0, "--resume continues the build in place: leave out -o");
+    cmdp::PlanArtifact art = cmdp::read_plan_file(a.resume);
+    if (art.complete) {
+      std::printf("%s is complete: nothing to resume\n", a.resume.c_str());
+      return 0;
+    }
+    art.options.threads = cmdp::resolve_threads(a.run.plan.threads);
+    art.options.progress = cmdp::Progress::wanted(a.run.quiet);
+    if (!a.run.quiet)
+      std::printf("resuming %s: %zu of %zu chunks saved\n", a.resume.c_str(), saved_chunks(a.resume), chunk_count(art));
+    const int rc = build_and_write(a.resume, art.scene, art.options, *art.plan, a.run.quiet);
+    if (rc != 0) return rc;
+    if (!a.run.quiet) print_plan(plan_report(art.scene, art.plan->method, art.options, art.plan.get()), a.resume);
+    return 0;
+  }
+  RunArgs& r = a.run;
+  if (r.output.empty()) throw cmdp::InputError("cmdp", 0, "cmdp plan needs -o PLAN.h5 (or --resume PLAN.h5)");
+  if (r.method != "full" && r.method != "composite")
+    throw cmdp::InputError("cmdp", 0, "cmdp plan makes full or composite plans, got --method '" + r.method + "'");
+  prepare(r);
+  if (std::filesystem::exists(r.output)) {
+    bool partial = false;
+    try {
+      partial = !cmdp::read_plan_file(r.output).complete;
+    } catch (const cmdp::InputError&) {
+      // not a plan (or damaged): overwritten like any output file
+    }
+    if (partial)
+      throw cmdp::InputError(r.output, 0,
+                             "holds an unfinished build: resume it with 'cmdp plan --resume " + r.output +
+                                 "', or delete it and " + r.output + ".parts to start over");
+  }
+  std::error_code ec;
+  std::filesystem::remove_all(r.output + ".parts", ec);  // chunks of an older, overwritten plan
+  const cmdp::Scene scene = cmdp::load_scene(r.scene);
+  auto plan = cmdp::sample_plan(scene, r.plan, r.method);
+  cmdp::write_partial_plan_file(r.output, scene, r.plan, *plan);
+  const int rc = build_and_write(r.output, scene, r.plan, *plan, r.quiet);
+  if (rc != 0) return rc;
+  const json report = plan_report(scene, r.method, r.plan, plan.get());
+  if (r.json) std::cout << report.dump(2) << "\n";
+  else if (!r.quiet) print_plan(report, r.output);
+  return 0;
+}
+
+int cmd_evaluate(const EvaluateArgs& a) {
+  if (a.trials < 1) throw cmdp::InputError("cmdp", 0, "--trials must be at least 1");
+  cmdp::PlanArtifact art = read_complete(a.file);
+  const cmdp::Plan& plan = *art.plan;
+  const cmdp::Scene& scene = art.scene;
+  art.options.threads = art.provenance.threads;
+  json out = plan_report(scene, plan.method, art.options, &plan);
+  out["plan_file"] = a.file;
+  EvalArgs e;
+  e.trials = a.trials;
+  e.seed = a.has_seed ? a.seed : art.options.seed;
+  e.threads = cmdp::resolve_threads(a.threads);
+  e.sim = art.options.sim;
+  e.progress = cmdp::Progress::wanted(a.quiet);
+  e.plot = a.plot;
+  add_evaluation(out, scene, [&] { return cmdp::make_executor(scene, plan); }, &plan, e);
+  if (a.json) std::cout << out.dump(2) << "\n";
+  else print_summary(out);
+  return 0;
+}
+
+int cmd_info(const InfoArgs& a) {
+  const cmdp::PlanArtifact art = cmdp::read_plan_file(a.file);
+  const cmdp::Plan& p = *art.plan;
+  const cmdp::Mdp& m = p.mdp;
+  json out;
+  out["file"] = a.file;
+  out["file_bytes"] = std::filesystem::file_size(a.file);
+  out["format_version"] = cmdp::kArtifactFormatVersion;
+  out["complete"] = art.complete;
+  out["method"] = p.method;
+  out["scene"] = art.scene.name;
+  out["scene_source"] = art.scene.source;
+  json goals = json::array();
+  for (const auto& g : art.scene.goals)
+    goals.push_back({{"name", g.name},
+                     {"x", {g.x.lo, g.x.hi}},
+                     {"y", {g.y.lo, g.y.hi}},
+                     {"theta", {g.theta.lo, g.theta.hi}}});
+  out["goals"] = goals;
+  out["num_states"] = m.num_states();
+  out["num_goal_states"] = count_goal_states(m);
+  out["num_primitive_actions"] = m.actions.size();
+  const cmdp::PlanOptions& o = art.options;
+  out["parameters"] = {{"samples", o.samples},
+                       {"goal_samples", o.goal_samples},
+                       {"samples_per_action", o.samples_per_action},
+                       {"action_resolution", o.action_resolution},
+                       {"seed", o.seed},
+                       {"goal_rows", o.goal_rows},
+                       {"engine_only", !o.sim.analytic_free_space},
+                       {"chunk_states", o.chunk_states}};
+  if (p.method == "composite")
+    out["parameters"]["composite"] = {{"depth", o.composite.depth},
+                                      {"contact_test", cmdp::to_string(o.composite.test)},
+                                      {"decimate_radius", o.composite.decimate_radius},
+                                      {"decimate_k", o.composite.decimate_neighbours},
+                                      {"far_radius", o.composite.far_radius},
+                                      {"max_targets", o.composite.max_targets},
+                                      {"option_samples", o.composite.option_samples},
+                                      {"tau", cmdp::to_string(o.composite.tau)}};
+  if (!art.complete) {
+    out["chunks_saved"] = saved_chunks(a.file);
+    out["chunks_total"] = chunk_count(art);
+    out["resume"] = "cmdp plan --resume " + a.file;
+  } else {
+    out["num_options"] = m.option_target.size();
+    out["num_rows"] = m.num_rows();
+    out["num_transitions"] = m.num_outcomes();
+    out["num_surface_points"] = p.composite.surface_points;
+    out["solve"] = {{"status", cmdp::to_string(p.solution.status)},
+                    {"iterations", p.solution.iterations},
+                    {"residual", p.solution.residual}};
+    out["provenance"] = {{"cmdp_version", art.provenance.cmdp_version},
+                         {"git_revision", art.provenance.git_revision},
+                         {"threads", art.provenance.threads},
+                         {"resumed_chunks", art.provenance.resumed_chunks},
+                         {"sim_calls", p.stats.calls},
+                         {"engine_calls", p.stats.engine_calls},
+                         {"timing", {{"sampling_s", p.timing.sampling_s},
+                                     {"transitions_s", p.timing.transitions_s},
+                                     {"solve_s", p.timing.solve_s},
+                                     {"plan_s", p.timing.plan_s}}}};
+    out["transitions_digest"] = art.digest;
+  }
+  if (a.json) {
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("%s: cmdp plan, format %d, %s\n", a.file.c_str(), cmdp::kArtifactFormatVersion,
+              art.complete ? "complete" : "UNFINISHED");
+  std::printf("scene %s (%s), method %s, seed %llu\n", art.scene.name.c_str(), art.scene.source.c_str(), p.method.c_str(),
+              static_cast<unsigned long long>(o.seed));
+  for (const auto& g : art.scene.goals)
+    std::printf("goal %s: x [%g, %g], y [%g, %g], theta [%g, %g]\n", g.name.c_str(), g.x.lo, g.x.hi, g.y.lo, g.y.hi,
+                g.theta.lo, g.theta.hi);
+  std::printf("%zu states (%zu in the goal), %zu primitive actions, %d outcomes per action\n", m.num_states(),
+              count_goal_states(m), m.actions.size(), o.samples_per_action);
+  if (!art.complete) {
+    std::printf("transitions: %zu of %zu chunks saved; resume with: cmdp plan --resume %s\n",
+                out["chunks_saved"].get<std::size_t>(), out["chunks_total"].get<std::size_t>(), a.file.c_str());
+    return 0;
+  }
+  std::printf("%zu options, %zu rows, %zu transitions; value iteration %s after %d iterations\n", m.option_target.size(),
+              m.num_rows(), m.num_outcomes(), cmdp::to_string(p.solution.status), p.solution.iterations);
+  std::printf("planned in %.1f s with %d threads (%.2fM simulator calls, %.2fM in Box2D), cmdp %s, revision %s\n",
+              p.timing.plan_s, art.provenance.threads, p.stats.calls / 1e6, p.stats.engine_calls / 1e6,
+              art.provenance.cmdp_version.c_str(), art.provenance.git_revision.c_str());
+  if (art.provenance.resumed_chunks)
+    std::printf("resumed: %zu chunks came from an interrupted build\n", art.provenance.resumed_chunks);
+  std::printf("transitions_digest %s\n", art.digest.c_str());
+  std::printf("file size %.1f MB\n", out["file_bytes"].get<double>() / 1e6);
+  return 0;
+}
+
+int cmd_resolve(const ResolveArgs& a) {
+  if (a.output.empty()) throw cmdp::InputError("cmdp", 0, "cmdp resolve needs -o NEW.h5");
+  cmdp::PlanArtifact art = read_complete(a.file);
+  cmdp::Plan& plan = *art.plan;
+  cmdp::Mdp& m = plan.mdp;
+  // The goal: a region of the scene file by name, or six numbers.
+  cmdp::Region goal;
+  if (!parse_region(a.goal, goal)) {
+    const cmdp::Scene original = cmdp::parse_scene(art.scene.text, art.scene.source);
+    std::string names;
+    bool found = false;
+    for (const auto& g : original.goals) {
+      names += (names.empty() ? "" : ", ") + g.name;
+      if (g.name == a.goal) {
+        goal = g;
+        found = true;
+      }
+    }
+    if (!found)
+      throw cmdp::InputError("cmdp", 0, "--goal '" + a.goal + "' is neither a goal region of scene " + original.name +
+                                            " (" + names + ") nor six numbers x0,x1,y0,y1,theta0,theta1");
+  }
+  if (goal.x.lo > goal.x.hi || goal.y.lo > goal.y.hi || goal.theta.lo > goal.theta.hi)
+    throw cmdp::InputError("cmdp", 0, "--goal: each lower bound must not exceed its upper bound");
+  std::size_t inside = 0, dead = 0;
+  std::vector<std::int32_t> flags(m.num_states(), -1);
+  for (std::size_t s = 0; s < m.num_states(); ++s) {
+    if (goal.contains(m.states[s])) {
+      flags[s] = 0;
+      ++inside;
+    } else if (m.is_goal(s) && m.state_rows[s] == m.state_rows[s + 1]) {
+      ++dead;
+    }
+  }
+  if (inside == 0)
+    throw cmdp::InputError("cmdp", 0, "goal region '" + goal.name + "' holds none of the plan's " +
+                                          std::to_string(m.num_states()) +
+                                          " states: the stored transitions cannot reach it (plan again with this goal)");
+  if (dead)
+    std::fprintf(stderr,
+                 "note: %zu states of the old goal have no stored actions (planned without --goal-rows); they are "
+                 "dead ends for the new goal\n",
+                 dead);
+  m.goal = std::move(flags);
+  art.scene.goals = {goal};
+  art.options.threads = cmdp::resolve_threads(a.threads);
+  const double original_plan_s = plan.timing.plan_s;
+  const double original_solve_s = plan.timing.solve_s;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double sampling = plan.timing.sampling_s, transitions = plan.timing.transitions_s;
+  cmdp::solve_plan(art.scene, art.options, plan);
+  const double resolve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The plan's cost stays that of the original build; only the solve is new.
+  plan.timing.sampling_s = sampling;
+  plan.timing.transitions_s = transitions;
+  plan.timing.plan_s = original_plan_s - original_solve_s + plan.timing.solve_s;
+  cmdp::Provenance prov = art.provenance;
+  cmdp::write_plan_file(a.output, art.scene, art.options, plan, prov);
+  json out = {{"file", a.output},
+              {"from", a.file},
+              {"goal", {{"name", goal.name},
+                        {"x", {goal.x.lo, goal.x.hi}},
+                        {"y", {goal.y.lo, goal.y.hi}},
+                        {"theta", {goal.theta.lo, goal.theta.hi}}}},
+              {"goal_states", inside},
+              {"dead_end_states", dead},
+              {"solve", {{"status", cmdp::to_string(plan.solution.status)}, {"iterations", plan.solution.iterations}}},
+              {"resolve_s", resolve_s},
+              {"original_plan_s", original_plan_s},
+              {"ratio", original_plan_s > 0 ? resolve_s / original_plan_s : 0.0}};
+  if (a.json) {
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::printf("resolved %s for goal %s (%zu states inside): value iteration %s after %d iterations\n", a.file.c_str(),
+                goal.name.c_str(), inside, cmdp::to_string(plan.solution.status), plan.solution.iterations);
+    std::printf("resolve %.3f s against the original plan's %.1f s (%.2f%%), no new simulation\n", resolve_s,
+                original_plan_s, 100.0 * out["ratio"].get<double>());
+    std::printf("plan file: %s\n", a.output.c_str());
+  }
+  return 0;
+}
+
+}  // namespace cmdp_app

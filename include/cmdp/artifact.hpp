@@ -1,0 +1,72 @@
+#pragma once
+// Plans as HDF5 files (docs/artifact-format.md): the scene text, every parameter, the states,
+// actions, options, CSR transitions, values, policy, solver status and provenance. A file is
+// "partial" while its transitions are being built: completed chunks then live beside it in
+// PATH.parts/, one small HDF5 file each, written atomically (temporary name, then rename), so a
+// kill -9 loses only the chunks in flight and `cmdp plan --resume PATH` continues the build.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cmdp/mdp/row_builder.hpp"
+#include "cmdp/planner.hpp"
+#include "cmdp/scene.hpp"
+
+namespace cmdp {
+
+constexpr int kArtifactFormatVersion = 1;
+
+struct Provenance {
+  std::string cmdp_version;
+  std::string git_revision;   // at configure time; "unknown" outside a git checkout
+  int threads = 0;            // of the run that finished the plan
+  std::size_t resumed_chunks = 0;  // chunks loaded from an interrupted build
+};
+
+// What a plan file holds. The scene is parsed from its stored text; its goal regions are those
+// the plan was solved for (cmdp resolve replaces them).
+struct PlanArtifact {
+  Scene scene;
+  PlanOptions options;
+  std::unique_ptr<Plan> plan;  // a partial file has states and actions but no rows or solution
+  bool complete = false;
+  Provenance provenance;
+  std::string digest;          // transitions_digest of the stored MDP (complete files)
+};
+
+// SHA-256 (hex) of the states, actions, option targets and CSR arrays: equal for equal transition
+// functions, whatever thread count or interruptions produced them, and whatever goal they were
+// solved for (goal flags and values are not part of it).
+std::string transitions_digest(const Mdp& mdp);
+
+// Writes a complete plan atomically (PATH.tmp, then rename). Throws InputError(path, ...).
+void write_plan_file(const std::string& path, const Scene& scene, const PlanOptions& options, const Plan& plan,
+                     const Provenance& provenance);
+// Writes a partial plan (sampled states, no transitions) to start a resumable build.
+void write_partial_plan_file(const std::string& path, const Scene& scene, const PlanOptions& options, const Plan& plan);
+// Reads and validates a plan file; any problem is an InputError naming the file and what is wrong.
+PlanArtifact read_plan_file(const std::string& path);
+
+// The chunk journal of a partial plan at `plan_path`: PLAN_PATH.parts/chunk-NNNNNN.h5.
+class ChunkDirectory : public RowJournal {
+ public:
+  // `tag` identifies the build (e.g. a digest of the partial file's states and parameters);
+  // chunks with another tag are refused.
+  ChunkDirectory(std::string plan_path, std::string tag);
+  bool load(RowChunk& chunk) override;
+  void save(const RowChunk& chunk) override;
+  std::size_t saved() const { return saved_; }
+  const std::string& directory() const { return dir_; }
+  void remove_all();  // after the complete plan was written
+
+ private:
+  std::string chunk_path(std::size_t index) const;
+  std::string dir_, tag_;
+  std::size_t saved_ = 0;
+};
+
+// The tag a partial plan's chunks carry: a digest of its method, parameters and states.
+std::string build_tag(const Plan& plan, const PlanOptions& options);
+
+}  // namespace cmdp

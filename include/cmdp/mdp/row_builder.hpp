@@ -1,0 +1,62 @@
+#pragma once
+// Builds every state's rows in fixed chunks of consecutive states, so that a long transition build
+// can be saved as it goes and resumed: completed chunks go to a RowJournal, chunks the journal
+// already holds are loaded instead of simulated, and a stop request (SIGINT, SIGTERM) ends the build
+// after the chunks in flight. Chunk boundaries do not depend on the thread count, and neither do
+// the rows, so a resumed build is identical to an uninterrupted one.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <vector>
+
+#include "cmdp/mdp/mdp.hpp"
+#include "cmdp/progress.hpp"
+#include "cmdp/sim/sim_pool.hpp"
+
+namespace cmdp {
+
+struct RowChunk {
+  std::size_t index = 0;             // chunk number: states [index * size, (index + 1) * size)
+  std::size_t begin = 0, end = 0;    // its states
+  std::vector<StateRows> rows;       // end - begin entries
+  SimStats stats;                    // simulator calls spent on these states
+};
+
+// Where completed chunks are kept. load() is called from the thread that runs build_rows, save()
+// from worker threads, one call at a time.
+class RowJournal {
+ public:
+  virtual ~RowJournal() = default;
+  // Fills `chunk` (index, begin, end set) and returns true if this chunk was saved before.
+  virtual bool load(RowChunk& chunk) = 0;
+  virtual void save(const RowChunk& chunk) = 0;
+};
+
+// Thrown when a stop was requested; every completed chunk has been saved.
+class BuildInterrupted : public std::runtime_error {
+ public:
+  BuildInterrupted(std::size_t saved, std::size_t total)
+      : std::runtime_error("transition build interrupted"), saved_chunks(saved), total_chunks(total) {}
+  std::size_t saved_chunks, total_chunks;
+};
+
+struct RowBuildOptions {
+  std::size_t chunk_states = 256;
+  int threads = 1;
+  RowJournal* journal = nullptr;               // none: nothing saved, nothing resumed
+  const std::atomic<bool>* stop = nullptr;     // checked before each state
+  Progress* progress = nullptr;
+};
+
+struct RowBuildResult {
+  std::vector<StateRows> rows;  // one per state
+  SimStats stats;               // calls of all chunks, including those loaded from the journal
+  std::size_t chunks = 0, loaded_chunks = 0;
+};
+
+// fill(s, worker, rows) computes state s's rows with simulator sims[worker].
+using StateRowFiller = std::function<void(std::size_t state, int worker, StateRows& rows)>;
+RowBuildResult build_rows(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill);
+
+}  // namespace cmdp

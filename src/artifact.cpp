@@ -1,0 +1,455 @@
+#include "cmdp/artifact.hpp"
+
+#include <openssl/evp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <sstream>
+#include <type_traits>
+
+#include "cmdp/policy/composite_executor.hpp"
+#include "io/hdf5_file.hpp"
+
+namespace cmdp {
+namespace {
+
+constexpr const char* kFormat = "cmdp-plan";
+constexpr const char* kChunkFormat = "cmdp-plan-chunk";
+
+// Every PlanOptions field that shapes a plan, by name, once: writing and reading both walk it.
+template <class Visitor>
+void visit_parameters(PlanOptions& o, Visitor&& v) {
+  v("samples", o.samples);
+  v("goal_samples", o.goal_samples);
+  v("action_resolution", o.action_resolution);
+  v("samples_per_action", o.samples_per_action);
+  v("seed", o.seed);
+  v("goal_rows", o.goal_rows);
+  v("chunk_states", o.chunk_states);
+  v("tolerance", o.tolerance);
+  v("max_iterations", o.max_iterations);
+  v("analytic_free_space", o.sim.analytic_free_space);
+  v("velocity_iterations", o.sim.velocity_iterations);
+  v("position_iterations", o.sim.position_iterations);
+  v("depth", o.composite.depth);
+  v("contact_test", o.composite.test);
+  v("decimate_radius", o.composite.decimate_radius);
+  v("decimate_neighbours", o.composite.decimate_neighbours);
+  v("far_radius", o.composite.far_radius);
+  v("too_far_share", o.composite.too_far_share);
+  v("occlusion_radius", o.composite.occlusion_radius);
+  v("max_targets", o.composite.max_targets);
+  v("max_option_distance", o.composite.max_option_distance);
+  v("option_samples", o.composite.option_samples);
+  v("tau", o.composite.tau);
+}
+
+void write_parameters(h5::File& f, PlanOptions o) {
+  f.ensure_group("/parameters");
+  visit_parameters(o, [&](const char* name, auto& value) {
+    using T = std::decay_t<decltype(value)>;
+    if constexpr (std::is_same_v<T, bool>) f.set_int("/parameters", name, value ? 1 : 0);
+    else if constexpr (std::is_same_v<T, ContactTest> || std::is_same_v<T, TauMode>) f.set_string("/parameters", name, to_string(value));
+    else if constexpr (std::is_floating_point_v<T>) f.set_double("/parameters", name, value);
+    else if constexpr (std::is_unsigned_v<T>) f.set_uint("/parameters", name, value);
+    else f.set_int("/parameters", name, value);
+  });
+}
+
+PlanOptions read_parameters(const h5::File& f) {
+  PlanOptions o;
+  visit_parameters(o, [&](const char* name, auto& value) {
+    using T = std::decay_t<decltype(value)>;
+    try {
+      if constexpr (std::is_same_v<T, bool>) value = f.get_int("/parameters", name) != 0;
+      else if constexpr (std::is_same_v<T, ContactTest>) value = parse_contact_test(f.get_string("/parameters", name));
+      else if constexpr (std::is_same_v<T, TauMode>) value = parse_tau_mode(f.get_string("/parameters", name));
+      else if constexpr (std::is_floating_point_v<T>) value = f.get_double("/parameters", name);
+      else if constexpr (std::is_unsigned_v<T>) value = static_cast<T>(f.get_uint("/parameters", name));
+      else value = static_cast<T>(f.get_int("/parameters", name));
+    } catch (const std::invalid_argument& e) {
+      f.fail(std::string("parameter ") + name + ": " + e.what());
+    }
+  });
+  if (o.samples_per_action < 1 || o.chunk_states < 1 || o.action_resolution < 1)
+    f.fail("parameters out of range (samples_per_action, chunk_states, action_resolution must be >= 1)");
+  return o;
+}
+
+std::vector<double> flatten(const std::vector<Pose>& poses) {
+  std::vector<double> out;
+  out.reserve(poses.size() * 3);
+  for (const Pose& p : poses) out.insert(out.end(), {p.x, p.y, p.theta});
+  return out;
+}
+std::vector<double> flatten(const std::vector<Twist>& twists) {
+  std::vector<double> out;
+  out.reserve(twists.size() * 3);
+  for (const Twist& t : twists) out.insert(out.end(), {t.vx, t.vy, t.omega});
+  return out;
+}
+
+void write_goals(h5::File& f, const Scene& scene) {
+  std::vector<double> bounds;
+  std::string names;
+  for (const Region& g : scene.goals) {
+    bounds.insert(bounds.end(), {g.x.lo, g.x.hi, g.y.lo, g.y.hi, g.theta.lo, g.theta.hi});
+    names += (names.empty() ? "" : "\n") + g.name;
+  }
+  f.write("/goals/bounds", bounds, 6);
+  f.write_text("/goals/names", names);
+}
+
+std::vector<Region> read_goals(const h5::File& f) {
+  std::vector<double> bounds;
+  const std::size_t G = f.read("/goals/bounds", bounds, 6);
+  std::vector<std::string> names;
+  std::stringstream ss(f.read_text("/goals/names"));
+  for (std::string line; std::getline(ss, line);) names.push_back(line);
+  if (names.size() != G || G == 0) f.fail("/goals: " + std::to_string(G) + " regions but " + std::to_string(names.size()) + " names");
+  std::vector<Region> goals(G);
+  for (std::size_t g = 0; g < G; ++g) {
+    const double* b = &bounds[6 * g];
+    for (int k = 0; k < 6; ++k)
+      if (!std::isfinite(b[k])) f.fail("/goals/bounds holds a number that is not finite");
+    if (b[0] > b[1] || b[2] > b[3] || b[4] > b[5]) f.fail("goal region '" + names[g] + "' has a lower bound above its upper bound");
+    goals[g] = Region{names[g], {b[0], b[1]}, {b[2], b[3]}, {b[4], b[5]}};
+  }
+  return goals;
+}
+
+// The parts shared by partial and complete files.
+void write_common(h5::File& f, const Scene& scene, const PlanOptions& options, const Plan& plan, bool complete) {
+  f.set_string("/", "format", kFormat);
+  f.set_int("/", "format_version", kArtifactFormatVersion);
+  f.set_int("/", "complete", complete ? 1 : 0);
+  f.set_string("/", "method", plan.method);
+  f.write_text("/scene/text", scene.text);
+  f.set_string("/scene", "source", scene.source);
+  f.set_string("/scene", "name", scene.name);
+  write_parameters(f, options);
+  write_goals(f, scene);
+  f.write("/states", flatten(plan.mdp.states), 3);
+  f.write("/goal", plan.mdp.goal);
+  f.write("/actions", flatten(plan.mdp.actions), 3);
+  f.ensure_group("/provenance");
+  f.set_double("/provenance", "sampling_s", plan.timing.sampling_s);
+  f.set_uint("/provenance", "sampling_sim_calls", plan.sampling_stats.calls);
+  f.set_uint("/provenance", "sampling_engine_calls", plan.sampling_stats.engine_calls);
+  f.set_uint("/provenance", "candidates", plan.candidates);
+  f.set_uint("/provenance", "accepted_coerced", plan.accepted_coerced);
+  f.set_uint("/provenance", "accepted_probe", plan.accepted_probe);
+  f.set_uint("/provenance", "decimated", plan.decimated);
+}
+
+void write_to_then_rename(const std::string& path, const std::function<void(h5::File&)>& body) {
+  const std::string tmp = path + ".tmp";
+  {
+    h5::File f = h5::File::create(tmp);
+    body(f);
+    f.close();
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw InputError(path, 0, "cannot replace this file: " + ec.message());
+}
+
+class Sha256 {
+ public:
+  Sha256() : ctx_(EVP_MD_CTX_new()) { EVP_DigestInit_ex(ctx_, EVP_sha256(), nullptr); }
+  ~Sha256() { EVP_MD_CTX_free(ctx_); }
+  template <class T>
+  void add(const std::vector<T>& v) {
+    const std::uint64_t n = v.size() * sizeof(T);
+    EVP_DigestUpdate(ctx_, &n, sizeof n);  // length first: arrays cannot run into each other
+    if (n) EVP_DigestUpdate(ctx_, v.data(), n);
+  }
+  void add(const std::string& s) { add(std::vector<char>(s.begin(), s.end())); }
+  std::string hex() {
+    unsigned char md[EVP_MAX_MD_SIZE];
+    unsigned int len = 0;
+    EVP_DigestFinal_ex(ctx_, md, &len);
+    std::string out;
+    char buf[3];
+    for (unsigned i = 0; i < len; ++i) {
+      std::snprintf(buf, sizeof buf, "%02x", md[i]);
+      out += buf;
+    }
+    return out;
+  }
+
+ private:
+  EVP_MD_CTX* ctx_;
+};
+
+void check_solution(const h5::File& f, const Mdp& mdp, const Solution& sol) {
+  const std::size_t S = mdp.num_states();
+  if (sol.value.size() != S || sol.policy.size() != S)
+    f.fail("/solution: value and policy must have one entry per state (" + std::to_string(S) + ")");
+  for (std::size_t s = 0; s < S; ++s) {
+    if (!std::isfinite(sol.value[s]) || sol.value[s] < 0.0 || sol.value[s] > 1.0 + 1e-9)
+      f.fail("/solution/value of state " + std::to_string(s) + " is out of [0, 1]");
+    const std::int64_t r = sol.policy[s];
+    if (r != -1 && (r < static_cast<std::int64_t>(mdp.state_rows[s]) || r >= static_cast<std::int64_t>(mdp.state_rows[s + 1])))
+      f.fail("/solution/policy of state " + std::to_string(s) + " names row " + std::to_string(r) +
+             ", which is not one of its rows");
+  }
+}
+
+}  // namespace
+
+std::string transitions_digest(const Mdp& mdp) {
+  Sha256 h;
+  h.add(flatten(mdp.states));
+  h.add(flatten(mdp.actions));
+  h.add(mdp.option_target);
+  h.add(mdp.state_rows);
+  h.add(mdp.row_action);
+  h.add(mdp.row_outcomes);
+  h.add(mdp.next);
+  h.add(mdp.prob);
+  h.add(mdp.tau);
+  return h.hex();
+}
+
+void write_partial_plan_file(const std::string& path, const Scene& scene, const PlanOptions& options, const Plan& plan) {
+  write_to_then_rename(path, [&](h5::File& f) { write_common(f, scene, options, plan, false); });
+}
+
+void write_plan_file(const std::string& path, const Scene& scene, const PlanOptions& options, const Plan& plan,
+                     const Provenance& prov) {
+  const Mdp& m = plan.mdp;
+  const std::string digest = transitions_digest(m);
+  write_to_then_rename(path, [&](h5::File& f) {
+    write_common(f, scene, options, plan, true);
+    f.write("/options/target", m.option_target);
+    f.write("/transitions/state_rows", m.state_rows);
+    f.write("/transitions/row_action", m.row_action);
+    f.write("/transitions/row_outcomes", m.row_outcomes);
+    f.write("/transitions/next", m.next);
+    f.write("/transitions/prob", m.prob);
+    f.write("/transitions/tau", m.tau);
+    f.write("/solution/value", plan.solution.value);
+    f.write("/solution/policy", plan.solution.policy);
+    f.set_string("/solution", "status", to_string(plan.solution.status));
+    f.set_int("/solution", "iterations", plan.solution.iterations);
+    f.set_double("/solution", "residual", plan.solution.residual);
+    f.set_double("/solution", "gamma", scene.gamma);
+    f.set_string("/provenance", "cmdp_version", prov.cmdp_version);
+    f.set_string("/provenance", "git_revision", prov.git_revision);
+    f.set_int("/provenance", "threads", prov.threads);
+    f.set_uint("/provenance", "resumed_chunks", prov.resumed_chunks);
+    f.set_double("/provenance", "transitions_s", plan.timing.transitions_s);
+    f.set_double("/provenance", "solve_s", plan.timing.solve_s);
+    f.set_double("/provenance", "plan_s", plan.timing.plan_s);
+    f.set_uint("/provenance", "sim_calls", plan.stats.calls);
+    f.set_uint("/provenance", "engine_calls", plan.stats.engine_calls);
+    f.set_uint("/provenance", "surface_points", plan.composite.surface_points);
+    f.set_uint("/provenance", "dropped_rows", plan.composite.dropped_rows);
+    f.set_string("/provenance", "transitions_digest", digest);
+  });
+}
+
+PlanArtifact read_plan_file(const std::string& path) {
+  const h5::File f = h5::File::open(path);
+  if (!f.has("/", "format") || f.get_string("/", "format") != kFormat)
+    f.fail("an HDF5 file but not a cmdp plan (no format = \"cmdp-plan\" attribute on /)");
+  const std::int64_t version = f.get_int("/", "format_version");
+  if (version != kArtifactFormatVersion)
+    f.fail("format version " + std::to_string(version) + " is not supported (this cmdp reads version " +
+           std::to_string(kArtifactFormatVersion) + ")");
+
+  PlanArtifact a;
+  a.complete = f.get_int("/", "complete") != 0;
+  const std::string method = f.get_string("/", "method");
+  if (method != "full" && method != "composite") f.fail("unknown method '" + method + "'");
+  const std::string scene_source = f.get_string("/scene", "source");
+  try {
+    a.scene = parse_scene(f.read_text("/scene/text"), scene_source);
+  } catch (const InputError& e) {
+    f.fail(std::string("the stored scene does not parse: ") + e.what());
+  }
+  a.scene.goals = read_goals(f);
+  a.options = read_parameters(f);
+
+  a.plan = std::make_unique<Plan>();
+  Plan& p = *a.plan;
+  p.method = method;
+  Mdp& m = p.mdp;
+  std::vector<double> flat;
+  const std::size_t S = f.read("/states", flat, 3);
+  m.states.resize(S);
+  for (std::size_t s = 0; s < S; ++s) m.states[s] = {flat[3 * s], flat[3 * s + 1], flat[3 * s + 2]};
+  for (double v : flat)
+    if (!std::isfinite(v)) f.fail("/states holds a number that is not finite");
+  if (f.read("/goal", m.goal) != S) f.fail("/goal must have one entry per state (" + std::to_string(S) + ")");
+  for (std::int32_t g : m.goal)
+    if (g < -1 || g >= static_cast<std::int32_t>(a.scene.goals.size())) f.fail("/goal names a goal region that does not exist");
+  const std::size_t A = f.read("/actions", flat, 3);
+  if (A == 0) f.fail("/actions is empty");
+  for (std::size_t k = 0; k < A; ++k) m.actions.push_back({flat[3 * k], flat[3 * k + 1], flat[3 * k + 2]});
+
+  p.timing.sampling_s = f.get_double("/provenance", "sampling_s");
+  p.sampling_stats = {f.get_uint("/provenance", "sampling_sim_calls"), f.get_uint("/provenance", "sampling_engine_calls")};
+  p.stats = p.sampling_stats;
+  p.candidates = f.get_uint("/provenance", "candidates");
+  p.accepted_coerced = f.get_uint("/provenance", "accepted_coerced");
+  p.accepted_probe = f.get_uint("/provenance", "accepted_probe");
+  p.decimated = f.get_uint("/provenance", "decimated");
+  if (!a.complete) return a;
+
+  f.read("/options/target", m.option_target);
+  f.read("/transitions/state_rows", m.state_rows);
+  f.read("/transitions/row_action", m.row_action);
+  f.read("/transitions/row_outcomes", m.row_outcomes);
+  f.read("/transitions/next", m.next);
+  f.read("/transitions/prob", m.prob);
+  f.read("/transitions/tau", m.tau);
+  const std::string why = m.check();
+  if (!why.empty()) f.fail("inconsistent transitions: " + why);
+  for (std::uint32_t t : m.option_target)
+    if (t >= S) f.fail("/options/target names state " + std::to_string(t) + " of " + std::to_string(S));
+
+  f.read("/solution/value", p.solution.value);
+  f.read("/solution/policy", p.solution.policy);
+  check_solution(f, m, p.solution);
+  const std::string status = f.get_string("/solution", "status");
+  p.solution.status = status == "converged" ? SolveStatus::Converged : SolveStatus::IterationLimit;
+  p.solution.iterations = static_cast<int>(f.get_int("/solution", "iterations"));
+  p.solution.residual = f.get_double("/solution", "residual");
+
+  a.provenance.cmdp_version = f.get_string("/provenance", "cmdp_version");
+  a.provenance.git_revision = f.get_string("/provenance", "git_revision");
+  a.provenance.threads = static_cast<int>(f.get_int("/provenance", "threads"));
+  a.provenance.resumed_chunks = f.get_uint("/provenance", "resumed_chunks");
+  p.timing.transitions_s = f.get_double("/provenance", "transitions_s");
+  p.timing.solve_s = f.get_double("/provenance", "solve_s");
+  p.timing.plan_s = f.get_double("/provenance", "plan_s");
+  p.stats = {f.get_uint("/provenance", "sim_calls"), f.get_uint("/provenance", "engine_calls")};
+  p.composite.surface_points = f.get_uint("/provenance", "surface_points");
+  p.composite.dropped_rows = f.get_uint("/provenance", "dropped_rows");
+  a.digest = transitions_digest(m);
+  if (f.get_string("/provenance", "transitions_digest") != a.digest)
+    f.fail("the stored transitions_digest does not match the stored arrays (the file was altered)");
+  p.tree = std::make_unique<KdTree>(m.states, a.scene.angular_weight);
+  set_executor_options(a.scene, a.options, p);
+  return a;
+}
+
+std::string build_tag(const Plan& plan, const PlanOptions& options) {
+  Sha256 h;
+  h.add(flatten(plan.mdp.states));
+  h.add(plan.mdp.goal);
+  h.add(flatten(plan.mdp.actions));
+  h.add(plan.method);
+  PlanOptions o = options;
+  std::ostringstream params;
+  params.precision(17);
+  visit_parameters(o, [&](const char* name, auto& value) {
+    using T = std::decay_t<decltype(value)>;
+    if constexpr (std::is_same_v<T, ContactTest> || std::is_same_v<T, TauMode>) params << name << '=' << to_string(value) << ';';
+    else params << name << '=' << value << ';';
+  });
+  h.add(params.str());
+  return h.hex();
+}
+
+ChunkDirectory::ChunkDirectory(std::string plan_path, std::string tag) : dir_(plan_path + ".parts"), tag_(std::move(tag)) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (ec) throw InputError(dir_, 0, "cannot create the directory for saved chunks: " + ec.message());
+}
+
+std::string ChunkDirectory::chunk_path(std::size_t index) const {
+  char name[32];
+  std::snprintf(name, sizeof name, "/chunk-%06zu.h5", index);
+  return dir_ + name;
+}
+
+bool ChunkDirectory::load(RowChunk& chunk) {
+  const std::string path = chunk_path(chunk.index);
+  if (!std::filesystem::exists(path)) return false;
+  const h5::File f = h5::File::open(path);
+  if (!f.has("/", "format") || f.get_string("/", "format") != kChunkFormat) f.fail("not a cmdp chunk file");
+  if (f.get_string("/", "build") != tag_)
+    f.fail("this chunk belongs to another build (other states or parameters); remove " + dir_ + " to start over");
+  if (f.get_uint("/", "begin") != chunk.begin || f.get_uint("/", "end") != chunk.end)
+    f.fail("this chunk covers other states than expected");
+  const std::size_t n = chunk.end - chunk.begin;
+  std::vector<std::uint32_t> rows_per_state, options_per_state, dropped, count, next, targets;
+  std::vector<std::int32_t> action;
+  std::vector<float> prob, tau;
+  if (f.read("/rows_per_state", rows_per_state) != n || f.read("/options_per_state", options_per_state) != n ||
+      f.read("/dropped", dropped) != n)
+    f.fail("per-state arrays do not have one entry per state");
+  const std::size_t R = f.read("/action", action);
+  if (f.read("/count", count) != R) f.fail("/count and /action differ in length");
+  const std::size_t K = f.read("/next", next);
+  if (f.read("/prob", prob) != K || f.read("/tau", tau) != K) f.fail("outcome arrays differ in length");
+  f.read("/option_targets", targets);
+  chunk.rows.assign(n, StateRows{});
+  std::size_t r = 0, k = 0, o = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    StateRows& sr = chunk.rows[i];
+    sr.dropped = dropped[i];
+    if (r + rows_per_state[i] > R || o + options_per_state[i] > targets.size()) f.fail("row counts exceed the stored rows");
+    for (std::uint32_t j = 0; j < rows_per_state[i]; ++j, ++r) {
+      if (k + count[r] > K) f.fail("outcome counts exceed the stored outcomes");
+      sr.action.push_back(action[r]);
+      sr.count.push_back(count[r]);
+      sr.next.insert(sr.next.end(), next.begin() + k, next.begin() + k + count[r]);
+      sr.prob.insert(sr.prob.end(), prob.begin() + k, prob.begin() + k + count[r]);
+      sr.tau.insert(sr.tau.end(), tau.begin() + k, tau.begin() + k + count[r]);
+      k += count[r];
+    }
+    sr.option_targets.assign(targets.begin() + o, targets.begin() + o + options_per_state[i]);
+    o += options_per_state[i];
+  }
+  if (r != R || k != K || o != targets.size()) f.fail("stored rows left over after the last state");
+  chunk.stats = {f.get_uint("/", "sim_calls"), f.get_uint("/", "engine_calls")};
+  return true;
+}
+
+void ChunkDirectory::save(const RowChunk& chunk) {
+  std::vector<std::uint32_t> rows_per_state, options_per_state, dropped, count, next, targets;
+  std::vector<std::int32_t> action;
+  std::vector<float> prob, tau;
+  for (const StateRows& sr : chunk.rows) {
+    rows_per_state.push_back(static_cast<std::uint32_t>(sr.action.size()));
+    options_per_state.push_back(static_cast<std::uint32_t>(sr.option_targets.size()));
+    dropped.push_back(sr.dropped);
+    action.insert(action.end(), sr.action.begin(), sr.action.end());
+    count.insert(count.end(), sr.count.begin(), sr.count.end());
+    next.insert(next.end(), sr.next.begin(), sr.next.end());
+    prob.insert(prob.end(), sr.prob.begin(), sr.prob.end());
+    tau.insert(tau.end(), sr.tau.begin(), sr.tau.end());
+    targets.insert(targets.end(), sr.option_targets.begin(), sr.option_targets.end());
+  }
+  write_to_then_rename(chunk_path(chunk.index), [&](h5::File& f) {
+    f.set_string("/", "format", kChunkFormat);
+    f.set_string("/", "build", tag_);
+    f.set_uint("/", "begin", chunk.begin);
+    f.set_uint("/", "end", chunk.end);
+    f.set_uint("/", "sim_calls", chunk.stats.calls);
+    f.set_uint("/", "engine_calls", chunk.stats.engine_calls);
+    f.write("/rows_per_state", rows_per_state);
+    f.write("/options_per_state", options_per_state);
+    f.write("/dropped", dropped);
+    f.write("/action", action);
+    f.write("/count", count);
+    f.write("/next", next);
+    f.write("/prob", prob);
+    f.write("/tau", tau);
+    f.write("/option_targets", targets);
+  });
+  ++saved_;
+}
+
+void ChunkDirectory::remove_all() {
+  std::error_code ec;
+  std::filesystem::remove_all(dir_, ec);
+}
+
+}  // namespace cmdp

@@ -1,0 +1,254 @@
+#include "io/hdf5_file.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace cmdp::h5 {
+namespace {
+
+// HDF5 prints its error stack to stderr by default; cmdp reports errors itself.
+void silence_hdf5() {
+  static const bool done = [] {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return true;
+  }();
+  (void)done;
+}
+
+// The innermost (most specific) message on HDF5's error stack, e.g. "truncated file: eof = ...".
+std::string hdf5_reason() {
+  std::string reason;
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_UPWARD,
+      [](unsigned, const H5E_error2_t* e, void* out) -> herr_t {
+        auto* r = static_cast<std::string*>(out);
+        if (r->empty() && e->desc && *e->desc) *r = e->desc;
+        return 0;
+      },
+      &reason);
+  H5Eclear2(H5E_DEFAULT);
+  return reason;
+}
+
+std::string parent_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == 0 || slash == std::string::npos ? "/" : path.substr(0, slash);
+}
+
+}  // namespace
+
+Handle& Handle::operator=(Handle&& o) noexcept {
+  if (this != &o) {
+    reset();
+    id_ = o.id_;
+    o.id_ = H5I_INVALID_HID;
+  }
+  return *this;
+}
+
+void Handle::reset() {
+  if (id_ < 0) return;
+  switch (H5Iget_type(id_)) {
+    case H5I_FILE: H5Fclose(id_); break;
+    case H5I_GROUP: H5Gclose(id_); break;
+    case H5I_DATASET: H5Dclose(id_); break;
+    case H5I_DATASPACE: H5Sclose(id_); break;
+    case H5I_DATATYPE: H5Tclose(id_); break;
+    case H5I_ATTR: H5Aclose(id_); break;
+    case H5I_GENPROP_LST: H5Pclose(id_); break;
+    default: break;
+  }
+  id_ = H5I_INVALID_HID;
+}
+
+File File::create(const std::string& path) {
+  silence_hdf5();
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (id < 0) throw InputError(path, 0, "cannot create this file (" + hdf5_reason() + ")");
+  return File(path, id);
+}
+
+File File::open(const std::string& path) {
+  silence_hdf5();
+  if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+    std::fclose(f);
+  } else {
+    throw InputError(path, 0, "cannot open this file (does it exist?)");
+  }
+  const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
+  if (is_hdf5 == 0) throw InputError(path, 0, "not an HDF5 file (no HDF5 signature): not a cmdp plan");
+  if (is_hdf5 < 0) throw InputError(path, 0, "cannot read as HDF5 (" + hdf5_reason() + ")");
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (id < 0)
+    throw InputError(path, 0, "damaged HDF5 file, perhaps truncated (" + hdf5_reason() + ")");
+  return File(path, id);
+}
+
+void File::close() {
+  if (!file_.valid()) return;
+  const herr_t flushed = H5Fflush(file_.get(), H5F_SCOPE_LOCAL);
+  const herr_t closed = H5Fclose(file_.get());
+  Handle released(H5I_INVALID_HID);
+  file_ = std::move(released);
+  if (flushed < 0 || closed < 0) fail("cannot finish writing this file");
+}
+
+void File::fail(const std::string& what) const {
+  const std::string reason = hdf5_reason();
+  throw InputError(path_, 0, reason.empty() ? what : what + " (" + reason + ")");
+}
+
+void File::ensure_group(const std::string& path) {
+  if (path == "/" || exists(path)) return;
+  ensure_group(parent_of(path));
+  Handle g(H5Gcreate2(id(), path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (!g.valid()) fail("cannot create group " + path);
+}
+
+bool File::exists(const std::string& path) const {
+  if (path == "/") return true;
+  if (!exists(parent_of(path))) return false;
+  return H5Lexists(id(), path.c_str(), H5P_DEFAULT) > 0;
+}
+
+void File::write_raw(const std::string& path, hid_t type, const void* data, std::size_t rows, std::size_t columns) {
+  ensure_group(parent_of(path));
+  const hsize_t dims[2] = {rows, columns};
+  Handle space(H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr));
+  Handle dset(H5Dcreate2(id(), path.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (!dset.valid()) fail("cannot create dataset " + path);
+  if (rows * columns > 0 && H5Dwrite(dset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    fail("cannot write dataset " + path);
+}
+
+std::size_t File::shape(const std::string& path, std::size_t columns, H5T_class_t klass) const {
+  if (!exists(path)) fail("missing dataset " + path);
+  Handle dset(H5Dopen2(id(), path.c_str(), H5P_DEFAULT));
+  if (!dset.valid()) fail("cannot open dataset " + path);
+  Handle type(H5Dget_type(dset.get()));
+  if (H5Tget_class(type.get()) != klass)
+    fail("dataset " + path + " has the wrong element type (expected " +
+         (klass == H5T_FLOAT ? "floating point" : "integers") + ")");
+  Handle space(H5Dget_space(dset.get()));
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  hsize_t dims[2] = {0, 0};
+  if (rank < 1 || rank > 2 || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0)
+    fail("dataset " + path + " has an unexpected shape");
+  const std::size_t expected_rank = columns == 1 ? 1 : 2;
+  if (static_cast<std::size_t>(rank) != expected_rank || (rank == 2 && dims[1] != columns))
+    fail("dataset " + path + " has shape " + std::to_string(dims[0]) + (rank == 2 ? " x " + std::to_string(dims[1]) : "") +
+         ", expected " + (columns == 1 ? "one dimension" : "N x " + std::to_string(columns)));
+  return static_cast<std::size_t>(dims[0]);
+}
+
+void File::read_raw(const std::string& path, hid_t type, void* data) const {
+  Handle dset(H5Dopen2(id(), path.c_str(), H5P_DEFAULT));
+  Handle space(H5Dget_space(dset.get()));
+  if (H5Sget_simple_extent_npoints(space.get()) == 0) return;
+  if (H5Dread(dset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    fail("cannot read dataset " + path + ": the file is damaged or truncated");
+}
+
+void File::write_text(const std::string& path, const std::string& text) {
+  ensure_group(parent_of(path));
+  Handle type(H5Tcopy(H5T_C_S1));
+  H5Tset_size(type.get(), std::max<std::size_t>(1, text.size()));
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  Handle space(H5Screate(H5S_SCALAR));
+  Handle dset(H5Dcreate2(id(), path.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (!dset.valid() || H5Dwrite(dset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.c_str()) < 0)
+    fail("cannot write dataset " + path);
+}
+
+std::string File::read_text(const std::string& path) const {
+  if (!exists(path)) fail("missing dataset " + path);
+  Handle dset(H5Dopen2(id(), path.c_str(), H5P_DEFAULT));
+  Handle type(H5Dget_type(dset.get()));
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0)
+    fail("dataset " + path + " is not a fixed-length string");
+  std::string text(H5Tget_size(type.get()), '\0');
+  if (H5Dread(dset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()) < 0)
+    fail("cannot read dataset " + path + ": the file is damaged or truncated");
+  while (!text.empty() && text.back() == '\0') text.pop_back();
+  return text;
+}
+
+void File::set_string(const std::string& object, const std::string& name, const std::string& value) {
+  Handle type(H5Tcopy(H5T_C_S1));
+  H5Tset_size(type.get(), std::max<std::size_t>(1, value.size()));
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  Handle space(H5Screate(H5S_SCALAR));
+  Handle attr(H5Acreate_by_name(id(), object.c_str(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                                H5P_DEFAULT));
+  if (!attr.valid() || H5Awrite(attr.get(), type.get(), value.c_str()) < 0)
+    fail("cannot write attribute " + name + " of " + object);
+}
+
+void File::set_scalar(const std::string& object, const std::string& name, hid_t file_type, hid_t memory_type,
+                      const void* value) {
+  Handle space(H5Screate(H5S_SCALAR));
+  Handle attr(H5Acreate_by_name(id(), object.c_str(), name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                                H5P_DEFAULT));
+  if (!attr.valid() || H5Awrite(attr.get(), memory_type, value) < 0)
+    fail("cannot write attribute " + name + " of " + object);
+}
+
+void File::set_double(const std::string& object, const std::string& name, double value) {
+  set_scalar(object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value);
+}
+void File::set_int(const std::string& object, const std::string& name, std::int64_t value) {
+  set_scalar(object, name, H5T_STD_I64LE, H5T_NATIVE_INT64, &value);
+}
+void File::set_uint(const std::string& object, const std::string& name, std::uint64_t value) {
+  set_scalar(object, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, &value);
+}
+
+bool File::has(const std::string& object, const std::string& name) const {
+  return exists(object) && H5Aexists_by_name(id(), object.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
+Handle File::open_attribute(const std::string& object, const std::string& name, H5T_class_t klass) const {
+  if (!has(object, name)) fail("missing attribute '" + name + "' of " + object);
+  Handle attr(H5Aopen_by_name(id(), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT));
+  if (!attr.valid()) fail("cannot open attribute '" + name + "' of " + object);
+  Handle type(H5Aget_type(attr.get()));
+  Handle space(H5Aget_space(attr.get()));
+  const H5T_class_t have = H5Tget_class(type.get());
+  const bool numeric = klass != H5T_STRING && (have == H5T_INTEGER || have == H5T_FLOAT);
+  if ((have != klass && !numeric) || H5Sget_simple_extent_npoints(space.get()) != 1)
+    fail("attribute '" + name + "' of " + object + " has the wrong type");
+  return attr;
+}
+
+std::string File::get_string(const std::string& object, const std::string& name) const {
+  Handle attr = open_attribute(object, name, H5T_STRING);
+  Handle type(H5Aget_type(attr.get()));
+  if (H5Tis_variable_str(type.get()) > 0) fail("attribute '" + name + "' of " + object + " is not a fixed-length string");
+  std::string value(H5Tget_size(type.get()), '\0');
+  if (H5Aread(attr.get(), type.get(), value.data()) < 0) fail("cannot read attribute '" + name + "' of " + object);
+  while (!value.empty() && value.back() == '\0') value.pop_back();
+  return value;
+}
+
+double File::get_double(const std::string& object, const std::string& name) const {
+  Handle attr = open_attribute(object, name, H5T_FLOAT);
+  double v = 0.0;
+  if (H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v) < 0) fail("cannot read attribute '" + name + "' of " + object);
+  return v;
+}
+
+std::int64_t File::get_int(const std::string& object, const std::string& name) const {
+  Handle attr = open_attribute(object, name, H5T_INTEGER);
+  std::int64_t v = 0;
+  if (H5Aread(attr.get(), H5T_NATIVE_INT64, &v) < 0) fail("cannot read attribute '" + name + "' of " + object);
+  return v;
+}
+
+std::uint64_t File::get_uint(const std::string& object, const std::string& name) const {
+  Handle attr = open_attribute(object, name, H5T_INTEGER);
+  std::uint64_t v = 0;
+  if (H5Aread(attr.get(), H5T_NATIVE_UINT64, &v) < 0) fail("cannot read attribute '" + name + "' of " + object);
+  return v;
+}
+
+}  // namespace cmdp::h5

@@ -1,0 +1,79 @@
+#include "cmdp/mdp/row_builder.hpp"
+
+#include <algorithm>
+#include <mutex>
+
+#include "cmdp/parallel.hpp"
+
+namespace cmdp {
+
+RowBuildResult build_rows(std::size_t S, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill) {
+  const std::size_t size = std::max<std::size_t>(1, opt.chunk_states);
+  RowBuildResult out;
+  out.rows.resize(S);
+  out.chunks = (S + size - 1) / size;
+
+  std::vector<RowChunk> pending;  // chunks still to simulate, in order
+  for (std::size_t c = 0; c < out.chunks; ++c) {
+    RowChunk chunk;
+    chunk.index = c;
+    chunk.begin = c * size;
+    chunk.end = std::min(S, chunk.begin + size);
+    if (opt.journal && opt.journal->load(chunk)) {
+      std::move(chunk.rows.begin(), chunk.rows.end(), out.rows.begin() + chunk.begin);
+      out.stats.calls += chunk.stats.calls;
+      out.stats.engine_calls += chunk.stats.engine_calls;
+      ++out.loaded_chunks;
+      if (opt.progress) opt.progress->tick(chunk.end - chunk.begin);
+    } else {
+      pending.push_back(std::move(chunk));
+    }
+  }
+
+  // Workers take states in order, a few at a time; whoever finishes a chunk's last state saves the
+  // chunk. On a stop request, states not yet started are skipped: the chunks in flight are lost.
+  std::vector<std::size_t> states, chunk_of;
+  std::vector<std::atomic<std::size_t>> remaining(pending.size());
+  for (std::size_t k = 0; k < pending.size(); ++k) {
+    remaining[k].store(pending[k].end - pending[k].begin);
+    for (std::size_t s = pending[k].begin; s < pending[k].end; ++s) {
+      states.push_back(s);
+      chunk_of.push_back(k);
+    }
+  }
+  std::vector<SimStats> per_state(states.size());
+  std::mutex save_mutex;
+  std::size_t saved = out.loaded_chunks;
+  parallel_for(states.size(), std::max(1, opt.threads), [&](std::size_t i, int worker) {
+    if (opt.stop && opt.stop->load()) return;
+    const std::size_t s = states[i];
+    const SimStats before = sims[worker].stats();
+    fill(s, worker, out.rows[s]);
+    const SimStats after = sims[worker].stats();
+    per_state[i].calls = after.calls - before.calls;
+    per_state[i].engine_calls = after.engine_calls - before.engine_calls;
+    if (opt.progress) opt.progress->tick();
+    RowChunk& chunk = pending[chunk_of[i]];
+    if (remaining[chunk_of[i]].fetch_sub(1) != 1) return;
+    const std::size_t first = i - (s - chunk.begin);  // position of the chunk's first state
+    for (std::size_t j = first; j < first + (chunk.end - chunk.begin); ++j) {
+      chunk.stats.calls += per_state[j].calls;
+      chunk.stats.engine_calls += per_state[j].engine_calls;
+    }
+    std::lock_guard<std::mutex> lock(save_mutex);
+    if (opt.journal) {
+      chunk.rows.assign(out.rows.begin() + chunk.begin, out.rows.begin() + chunk.end);
+      opt.journal->save(chunk);
+      chunk.rows = {};
+    }
+    ++saved;
+  });
+  if (opt.stop && opt.stop->load() && saved < out.chunks) throw BuildInterrupted(saved, out.chunks);
+  for (const RowChunk& chunk : pending) {
+    out.stats.calls += chunk.stats.calls;
+    out.stats.engine_calls += chunk.stats.engine_calls;
+  }
+  return out;
+}
+
+}  // namespace cmdp

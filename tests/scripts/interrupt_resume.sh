@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# A plan build stopped by SIGINT (exit 130, resume hint) or by kill -9 resumes to the same
+# transitions_digest as an uninterrupted build with the same seed (this one on another thread count).
+set -euo pipefail
+cmdp=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+args=(plan --scene peg_in_hole --method composite --samples 1500 --sims 6 --seed 3 --chunk-states 16 --quiet)
+
+digest() { "$cmdp" info --json "$1" | sed -n 's/.*"transitions_digest": "\([0-9a-f]*\)".*/\1/p'; }
+wait_for_chunks() {  # $1 = parts dir, $2 = count
+  for _ in $(seq 1 2000); do
+    [ "$(find "$1" -name 'chunk-*.h5' 2>/dev/null | wc -l)" -ge "$2" ] && return 0
+    sleep 0.01
+  done
+  echo "no chunks appeared in $1" >&2
+  return 1
+}
+
+"$cmdp" "${args[@]}" --threads 1 -o "$work/whole.h5"
+reference=$(digest "$work/whole.h5")
+[ -n "$reference" ] || { echo "no digest" >&2; exit 1; }
+
+for signal in INT TERM KILL; do
+  plan="$work/stopped-$signal.h5"
+  "$cmdp" "${args[@]}" --threads 2 -o "$plan" 2>"$work/stderr" &
+  pid=$!
+  wait_for_chunks "$plan.parts" 2
+  kill -s "$signal" "$pid"
+  set +e
+  wait "$pid"
+  rc=$?
+  set -e
+  if [ "$signal" = KILL ]; then
+    [ "$rc" -eq 137 ] || { echo "kill -9: exit $rc" >&2; exit 1; }
+  else
+    [ "$rc" -eq 130 ] || { echo "SIG$signal: exit $rc, expected 130" >&2; cat "$work/stderr" >&2; exit 1; }
+    grep -q "resume with: cmdp plan --resume $plan" "$work/stderr" || { echo "no resume hint" >&2; exit 1; }
+  fi
+  "$cmdp" info "$plan" | grep -q UNFINISHED || { echo "SIG$signal: the plan finished before the signal" >&2; exit 1; }
+  set +e
+  "$cmdp" "${args[@]}" -o "$plan" 2>"$work/stderr"
+  rc=$?
+  set -e
+  [ "$rc" -eq 2 ] && grep -q "holds an unfinished build" "$work/stderr" ||
+    { echo "planning over an unfinished build: exit $rc" >&2; cat "$work/stderr" >&2; exit 1; }
+  set +e
+  "$cmdp" evaluate "$plan" >/dev/null 2>&1
+  rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || { echo "evaluating an unfinished plan: exit $rc, expected 2" >&2; exit 1; }
+  "$cmdp" plan --resume "$plan" --threads 2 --quiet
+  got=$(digest "$plan")
+  [ "$got" = "$reference" ] || { echo "SIG$signal: digest $got after resume, $reference uninterrupted" >&2; exit 1; }
+  [ ! -e "$plan.parts" ] || { echo "chunks left behind" >&2; exit 1; }
+  echo "SIG$signal: resumed, digest matches"
+done

@@ -1,0 +1,374 @@
+// Plan files: round trip, digests across thread counts and interrupted builds, damaged files.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cmdp/artifact.hpp"
+#include "cmdp/error.hpp"
+#include "cmdp/planner.hpp"
+#include "cmdp/scene.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+cmdp::PlanOptions small_options(int threads) {
+  cmdp::PlanOptions po;
+  po.samples = 600;
+  po.goal_samples = 20;
+  po.samples_per_action = 4;
+  po.threads = threads;
+  po.seed = 5;
+  po.chunk_states = 64;
+  return po;
+}
+
+fs::path scratch(const std::string& name) {
+  // One directory per process: ctest runs each test in its own process, in parallel.
+  static const fs::path dir = [] {
+    const fs::path d = fs::path(::testing::TempDir()) / ("cmdp_artifact_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    std::atexit([] {
+      std::error_code ec;
+      fs::remove_all(fs::path(::testing::TempDir()) / ("cmdp_artifact_" + std::to_string(::getpid())), ec);
+    });
+    return d;
+  }();
+  return dir / name;
+}
+
+cmdp::Provenance test_provenance() {
+  cmdp::Provenance p;
+  p.cmdp_version = "test";
+  p.git_revision = "none";
+  p.threads = 2;
+  return p;
+}
+
+struct Built {
+  cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
+  std::unique_ptr<cmdp::Plan> plan;
+  std::string path;
+};
+
+// One small composite plan written once, shared by the tests below.
+const Built& composite_plan() {
+  static const Built b = [] {
+    Built x;
+    x.plan = cmdp::plan_composite(x.scene, small_options(2));
+    x.path = scratch("composite.h5").string();
+    cmdp::write_plan_file(x.path, x.scene, small_options(2), *x.plan, test_provenance());
+    return x;
+  }();
+  return b;
+}
+
+// Modifies a copy of the shared plan file with the HDF5 C API (independently of cmdp's reader).
+std::string damaged_copy(const std::string& name, const std::function<void(hid_t)>& damage) {
+  const std::string path = scratch(name).string();
+  fs::copy_file(composite_plan().path, path, fs::copy_options::overwrite_existing);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  EXPECT_GE(f, 0);
+  damage(f);
+  H5Fclose(f);
+  return path;
+}
+
+template <class T>
+std::vector<T> read_all(hid_t f, const char* name, hid_t type) {
+  const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+  const hid_t s = H5Dget_space(d);
+  std::vector<T> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
+  H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Sclose(s);
+  H5Dclose(d);
+  return v;
+}
+
+template <class T>
+void replace(hid_t f, const char* name, hid_t type, const std::vector<T>& v, int rank = 1, hsize_t columns = 1) {
+  H5Ldelete(f, name, H5P_DEFAULT);
+  const hsize_t dims[2] = {v.size() / columns, columns};
+  const hid_t s = H5Screate_simple(rank, dims, nullptr);
+  const hid_t d = H5Dcreate2(f, name, type, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Dclose(d);
+  H5Sclose(s);
+}
+
+void set_int_attribute(hid_t f, const char* object, const char* name, long long value) {
+  H5Adelete_by_name(f, object, name, H5P_DEFAULT);
+  const hid_t s = H5Screate(H5S_SCALAR);
+  const hid_t a = H5Acreate_by_name(f, object, name, H5T_STD_I64LE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_LLONG, &value);
+  H5Aclose(a);
+  H5Sclose(s);
+}
+
+// The error cmdp gives for `path`, or "" if it reads the file.
+std::string read_error(const std::string& path) {
+  try {
+    cmdp::read_plan_file(path);
+  } catch (const cmdp::InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    return e.what();
+  }
+  return "";
+}
+
+int cli_exit_code(const std::string& args) {
+  const std::string cmd = std::string(CMDP_EXE) + " " + args + " >/dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST(Artifact, RoundTripKeepsEveryArray) {
+  const Built& b = composite_plan();
+  const cmdp::PlanArtifact a = cmdp::read_plan_file(b.path);
+  ASSERT_TRUE(a.complete);
+  const cmdp::Mdp& m = a.plan->mdp;
+  const cmdp::Mdp& o = b.plan->mdp;
+  EXPECT_EQ(a.plan->method, "composite");
+  EXPECT_EQ(a.scene.text, b.scene.text);
+  EXPECT_EQ(a.options.samples, 600u);
+  EXPECT_EQ(a.options.seed, 5u);
+  EXPECT_EQ(a.options.samples_per_action, 4);
+  ASSERT_EQ(m.num_states(), o.num_states());
+  for (std::size_t s = 0; s < m.num_states(); ++s) {
+    EXPECT_EQ(m.states[s].x, o.states[s].x);
+    EXPECT_EQ(m.states[s].theta, o.states[s].theta);
+  }
+  EXPECT_EQ(m.goal, o.goal);
+  EXPECT_EQ(m.option_target, o.option_target);
+  EXPECT_EQ(m.state_rows, o.state_rows);
+  EXPECT_EQ(m.row_action, o.row_action);
+  EXPECT_EQ(m.row_outcomes, o.row_outcomes);
+  EXPECT_EQ(m.next, o.next);
+  EXPECT_EQ(m.prob, o.prob);
+  EXPECT_EQ(m.tau, o.tau);
+  EXPECT_EQ(a.plan->solution.value, b.plan->solution.value);
+  EXPECT_EQ(a.plan->solution.policy, b.plan->solution.policy);
+  EXPECT_EQ(a.plan->stats.calls, b.plan->stats.calls);
+  EXPECT_EQ(a.digest, cmdp::transitions_digest(o));
+  EXPECT_EQ(a.digest.size(), 64u);
+  EXPECT_EQ(a.plan->executor.flight.max_steps, b.plan->executor.flight.max_steps);
+}
+
+TEST(Artifact, DigestIsTheSameForOneAndTwoThreads) {
+  const cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
+  for (const char* method : {"full", "composite"}) {
+    cmdp::PlanOptions one = small_options(1), two = small_options(2);
+    two.chunk_states = 17;  // chunking must not matter either
+    const auto p1 = std::string(method) == "full" ? cmdp::plan_full(scene, one) : cmdp::plan_composite(scene, one);
+    const auto p2 = std::string(method) == "full" ? cmdp::plan_full(scene, two) : cmdp::plan_composite(scene, two);
+    EXPECT_EQ(cmdp::transitions_digest(p1->mdp), cmdp::transitions_digest(p2->mdp)) << method;
+    EXPECT_EQ(p1->stats.calls, p2->stats.calls) << method;
+  }
+}
+
+// A journal that asks to stop once `after` chunks are saved, as a SIGINT would.
+class StoppingJournal : public cmdp::RowJournal {
+ public:
+  StoppingJournal(cmdp::ChunkDirectory& inner, std::atomic<bool>& stop, std::size_t after)
+      : inner_(inner), stop_(stop), after_(after) {}
+  bool load(cmdp::RowChunk& c) override { return inner_.load(c); }
+  void save(const cmdp::RowChunk& c) override {
+    inner_.save(c);
+    if (inner_.saved() >= after_) stop_.store(true);
+  }
+
+ private:
+  cmdp::ChunkDirectory& inner_;
+  std::atomic<bool>& stop_;
+  std::size_t after_;
+};
+
+TEST(Artifact, InterruptedAndResumedBuildHasTheSameDigest) {
+  const cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
+  const std::string path = scratch("resumed.h5").string();
+  fs::remove_all(path + ".parts");
+  const cmdp::PlanOptions opt = small_options(2);
+  auto plan = cmdp::sample_plan(scene, opt, "composite");
+  cmdp::write_partial_plan_file(path, scene, opt, *plan);
+  {
+    cmdp::ChunkDirectory dir(path, cmdp::build_tag(*plan, opt));
+    std::atomic<bool> stop{false};
+    StoppingJournal journal(dir, stop, 3);
+    EXPECT_THROW(cmdp::finish_plan(scene, opt, *plan, &journal, &stop), cmdp::BuildInterrupted);
+  }
+  cmdp::PlanArtifact partial = cmdp::read_plan_file(path);
+  ASSERT_FALSE(partial.complete);
+  partial.options.threads = 1;  // resumed with another thread count
+  cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, partial.options));
+  cmdp::finish_plan(partial.scene, partial.options, *partial.plan, &dir, nullptr);
+  const std::size_t chunks = (partial.plan->mdp.num_states() + opt.chunk_states - 1) / opt.chunk_states;
+  EXPECT_GE(chunks - dir.saved(), 3u);  // the saved chunks were loaded, not simulated again
+  EXPECT_LT(dir.saved(), chunks);
+
+  const auto whole = cmdp::plan_composite(scene, opt);
+  EXPECT_EQ(cmdp::transitions_digest(partial.plan->mdp), cmdp::transitions_digest(whole->mdp));
+  EXPECT_EQ(partial.plan->stats.calls, whole->stats.calls);
+  EXPECT_EQ(partial.plan->solution.value, whole->solution.value);
+}
+
+TEST(Artifact, ChunksOfAnotherBuildAreRefused) {
+  const cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
+  const std::string path = scratch("foreign.h5").string();
+  fs::remove_all(path + ".parts");
+  cmdp::PlanOptions opt = small_options(2);
+  auto plan = cmdp::sample_plan(scene, opt, "full");
+  {
+    cmdp::ChunkDirectory dir(path, cmdp::build_tag(*plan, opt));
+    std::atomic<bool> stop{false};
+    StoppingJournal journal(dir, stop, 1);
+    EXPECT_THROW(cmdp::finish_plan(scene, opt, *plan, &journal, &stop), cmdp::BuildInterrupted);
+  }
+  opt.samples_per_action = 5;  // another build: its chunks must not be mixed in
+  cmdp::ChunkDirectory other(path, cmdp::build_tag(*plan, opt));
+  try {
+    cmdp::finish_plan(scene, opt, *plan, &other, nullptr);
+    FAIL() << "foreign chunk accepted";
+  } catch (const cmdp::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("belongs to another build"), std::string::npos) << e.what();
+  }
+}
+
+struct Damage {
+  const char* name;
+  std::function<std::string()> make;  // returns the damaged file's path
+  const char* expected;               // part of the message
+};
+
+TEST(Artifact, DamagedFilesGetClearErrors) {
+  const std::string good = composite_plan().path;
+  const std::vector<Damage> corpus = {
+      {"not HDF5",
+       [] {
+         const std::string p = scratch("text.h5").string();
+         std::ofstream(p) << "states: [1, 2, 3]\n";
+         return p;
+       },
+       "not an HDF5 file"},
+      {"truncated",
+       [&] {
+         const std::string p = scratch("truncated.h5").string();
+         std::ifstream in(good, std::ios::binary);
+         std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+         std::ofstream(p, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+         return p;
+       },
+       "truncated"},
+      {"empty", [] {
+         const std::string p = scratch("empty.h5").string();
+         std::ofstream{p};
+         return p;
+       },
+       "not an HDF5 file"},
+      {"HDF5 but not a plan",
+       [] {
+         const std::string p = scratch("other.h5").string();
+         const hid_t f = H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+         H5Fclose(f);
+         return p;
+       },
+       "not a cmdp plan"},
+      {"format version",
+       [] { return damaged_copy("version.h5", [](hid_t f) { set_int_attribute(f, "/", "format_version", 99); }); },
+       "format version 99 is not supported"},
+      {"missing dataset",
+       [] { return damaged_copy("missing.h5", [](hid_t f) { H5Ldelete(f, "/transitions/next", H5P_DEFAULT); }); },
+       "missing dataset /transitions/next"},
+      {"missing attribute",
+       [] { return damaged_copy("noattr.h5", [](hid_t f) { H5Adelete_by_name(f, "/parameters", "seed", H5P_DEFAULT); }); },
+       "missing attribute 'seed' of /parameters"},
+      {"offsets out of range",
+       [] {
+         return damaged_copy("offsets.h5", [](hid_t f) {
+           auto v = read_all<std::uint64_t>(f, "/transitions/row_outcomes", H5T_NATIVE_UINT64);
+           v.back() += 7;
+           replace(f, "/transitions/row_outcomes", H5T_NATIVE_UINT64, v);
+         });
+       },
+       "inconsistent transitions"},
+      {"next state out of range",
+       [] {
+         return damaged_copy("next.h5", [](hid_t f) {
+           auto v = read_all<std::uint32_t>(f, "/transitions/next", H5T_NATIVE_UINT32);
+           v[3] = 4000000000u;
+           replace(f, "/transitions/next", H5T_NATIVE_UINT32, v);
+         });
+       },
+       "leads to state"},
+      {"probabilities",
+       [] {
+         return damaged_copy("prob.h5", [](hid_t f) {
+           auto v = read_all<float>(f, "/transitions/prob", H5T_NATIVE_FLOAT);
+           for (float& p : v) p *= 0.9f;
+           replace(f, "/transitions/prob", H5T_NATIVE_FLOAT, v);
+         });
+       },
+       "sum to"},
+      {"shape",
+       [] {
+         return damaged_copy("shape.h5", [](hid_t f) {
+           auto v = read_all<double>(f, "/states", H5T_NATIVE_DOUBLE);
+           v.resize(v.size() / 3 * 2);
+           replace(f, "/states", H5T_NATIVE_DOUBLE, v, 2, 2);
+         });
+       },
+       "/states has shape"},
+      {"element type",
+       [] {
+         return damaged_copy("type.h5", [](hid_t f) {
+           auto v = read_all<float>(f, "/transitions/tau", H5T_NATIVE_FLOAT);
+           std::vector<std::int32_t> ints(v.begin(), v.end());
+           replace(f, "/transitions/tau", H5T_NATIVE_INT32, ints);
+         });
+       },
+       "wrong element type"},
+      {"policy row",
+       [] {
+         return damaged_copy("policy.h5", [](hid_t f) {
+           auto v = read_all<std::int64_t>(f, "/solution/policy", H5T_NATIVE_INT64);
+           for (auto& r : v)
+             if (r >= 0) {
+               r = 1000000000;
+               break;
+             }
+           replace(f, "/solution/policy", H5T_NATIVE_INT64, v);
+         });
+       },
+       "which is not one of its rows"},
+      {"altered arrays",
+       [] {
+         return damaged_copy("altered.h5", [](hid_t f) {
+           auto v = read_all<float>(f, "/transitions/tau", H5T_NATIVE_FLOAT);
+           v[0] += 1.0f;  // still a valid MDP, but not the one the digest describes
+           replace(f, "/transitions/tau", H5T_NATIVE_FLOAT, v);
+         });
+       },
+       "transitions_digest does not match"},
+  };
+  for (const Damage& d : corpus) {
+    const std::string path = d.make();
+    const std::string msg = read_error(path);
+    EXPECT_NE(msg.find(d.expected), std::string::npos) << d.name << ": got '" << msg << "'";
+    EXPECT_NE(msg.find(path), std::string::npos) << d.name << ": the message must name the file";
+    EXPECT_EQ(cli_exit_code("info " + path), 2) << d.name;
+    EXPECT_EQ(cli_exit_code("evaluate --trials 1 " + path), 2) << d.name;
+  }
+  EXPECT_EQ(cli_exit_code("info " + scratch("does-not-exist.h5").string()), 2);
+}
