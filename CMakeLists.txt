@@ -25,7 +25,8 @@ find_package(nanoflann REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # Debian's serial HDF5 (its FindHDF5 needs a C compiler)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+find_package(GIF REQUIRED)  # Debian's serial HDF5 (its FindHDF5 needs a C compiler)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 
@@ -65,7 +66,12 @@ add_library(cmdp
   src/eval/evaluate.cpp
   src/planner.cpp
   src/progress.cpp
+  src/viz/canvas.cpp
   src/viz/value_plot.cpp
+  src/viz/rollout_plot.cpp
+  src/viz/options_plot.cpp
+  src/viz/animation.cpp
+  src/viz/sweep_plot.cpp
   src/artifact.cpp
   src/interrupt.cpp
   src/io/hdf5_file.cpp
@@ -77,7 +83,7 @@ target_include_directories(cmdp
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(cmdp SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
 target_link_libraries(cmdp PUBLIC box2d::box2d Threads::Threads PRIVATE yaml-cpp $<BUILD_INTERFACE:nanoflann::nanoflann> PkgConfig::CAIRO
-  PkgConfig::HDF5 OpenSSL::Crypto)
+  PkgConfig::HDF5 OpenSSL::Crypto GIF::GIF)
 target_compile_options(cmdp PRIVATE -Wall -Wextra -Wpedantic)
 # The revision at configure time (re-run cmake to refresh it); recorded in plan files.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
@@ -88,7 +94,7 @@ endif()
 target_compile_definitions(cmdp PRIVATE CMDP_VERSION="${PROJECT_VERSION}" CMDP_GIT_REVISION="${CMDP_GIT_REVISION}")
 set_target_properties(cmdp PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(cmdp_cli apps/cmdp.cpp apps/run_method.cpp apps/plan_commands.cpp)
+add_executable(cmdp_cli apps/cmdp.cpp apps/run_method.cpp apps/plan_commands.cpp apps/plot_commands.cpp)
 set_target_properties(cmdp_cli PROPERTIES OUTPUT_NAME cmdp)
 target_link_libraries(cmdp_cli PRIVATE cmdp::cmdp CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(cmdp_cli PRIVATE -Wall -Wextra -Wpedantic)

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -21,8 +22,10 @@
 #include "cmdp/rng.hpp"
 #include "cmdp/scene.hpp"
 #include "cmdp/sim/box2d_simulator.hpp"
+#include "cmdp/viz/plots.hpp"
 
 #include "plan_commands.hpp"
+#include "plot_commands.hpp"
 #include "run_method.hpp"
 
 using json = nlohmann::ordered_json;
@@ -175,14 +178,23 @@ std::string csv_number(const json& v) {
 struct TableArgs {
   RunArgs base;
   std::string out;
+  std::string plots;  // directory for each method's value and rollout pictures
   bool skip_engine_only = false;
   bool skip_sarsa = false;
 };
 
 // The paper's Table I: waypoint, full MDP (25000), composite MDP (5000, 2 sigma), and the full MDP
 // run as the paper ran it (every step in the engine), on the same trials.
+// The directory for --plots, created if needed.
+void make_plot_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw cmdp::InputError(dir, 0, "cannot create this directory: " + ec.message());
+}
+
 int cmd_table(TableArgs a) {
   const cmdp::Scene scene = cmdp::load_scene(a.base.scene);
+  if (!a.plots.empty()) make_plot_dir(a.plots);
   struct Row {
     std::string label, method;
     std::size_t samples;
@@ -205,6 +217,11 @@ int cmd_table(TableArgs a) {
     r.engine_only = row.engine_only;
     if (row.samples) r.plan.samples = row.samples;
     r.plan.composite.depth = 2.0;
+    if (!a.plots.empty()) {
+      const std::string stem = a.plots + "/" + scene.name + "_" + row.method + (row.engine_only ? "_engine_only" : "");
+      if (row.method != "waypoint") r.plot = stem + "_value.png";
+      r.rollout_plot = stem + "_rollout.png";
+    }
     std::fprintf(stderr, "table: %s ...\n", row.label.c_str());
     json rep = run_method(scene, r);
     rep["label"] = row.label;
@@ -238,6 +255,7 @@ struct SweepArgs {
   std::string samples = "1000,2000,5000,10000,25000";
   std::string depths = "1,2,3,4";
   std::string out;
+  std::string plots;  // directory for the Fig. 5 picture
   bool no_full = false;
 };
 
@@ -246,6 +264,8 @@ int cmd_sweep(SweepArgs a) {
   const cmdp::Scene scene = cmdp::load_scene(a.base.scene);
   const auto samples = parse_list<std::size_t>(a.samples, "--samples");
   const auto depths = parse_list<double>(a.depths, "--depths");
+  if (!a.plots.empty()) make_plot_dir(a.plots);
+  std::vector<cmdp::SweepPoint> points;
   std::string csv = "method,samples,depth,success_rate,mean_steps,plan_s,num_states,feedback_searches\n";
   const std::string path = a.out.empty() ? "sweep_" + scene.name + ".csv" : a.out;
   auto add = [&](const std::string& method, std::size_t n, double depth) {
@@ -262,6 +282,20 @@ int cmd_sweep(SweepArgs a) {
            csv_number(rep["timing"]["plan_s"]) + "," + std::to_string(rep["num_states"].get<std::size_t>()) + "," +
            std::to_string(e["feedback_searches"].get<std::uint64_t>()) + "\n";
     write_text(path, csv);  // after every run: an interrupted sweep keeps what it measured
+    cmdp::SweepPoint p;
+    p.method = method;
+    p.depth = depth;
+    p.samples = static_cast<double>(n);
+    p.success_rate = e["success_rate"].get<double>();
+    p.mean_steps = e["mean_steps"].is_null() ? std::nan("") : e["mean_steps"].get<double>();
+    points.push_back(p);
+    if (!a.plots.empty()) {
+      cmdp::PlotOptions po;
+      po.width = 900;
+      po.height = 650;
+      po.title = scene.name + ": solution length against samples (the paper's Fig. 5)";
+      cmdp::plot_sweep(a.plots + "/sweep_" + scene.name + ".png", points, po);
+    }
   };
   for (std::size_t n : samples) {
     for (double d : depths) add("composite", n, d);
@@ -470,6 +504,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("-o,--output", run.output, "also write the plan file (full, composite)");
   run_cmd->add_flag("--json", run.json, "print one JSON object");
   run_cmd->add_option("--plot", run.plot, "write the value function and one executed path (.png or .svg)");
+  run_cmd->add_option("--rollout-plot", run.rollout_plot, "write the scene with the body along one executed path");
   run_cmd->add_flag("--engine-only", run.engine_only, "every step through Box2D (no analytic free-space path)");
   run_cmd->add_option("--waypoint-margin", run.waypoint_margin, "waypoint: clearance of the pre-insertion waypoint")
       ->capture_default_str();
@@ -521,6 +556,34 @@ int main(int argc, char** argv) {
   resolve_cmd->add_option("--threads", resolve_args.threads, "worker threads (0: all cores)")->capture_default_str();
   resolve_cmd->add_flag("--json", resolve_args.json, "print one JSON object");
 
+  cmdp_app::PlotArgs plot_args;
+  auto* plot_cmd = app.add_subcommand("plot", "pictures of a plan file: value, rollout, options, animation");
+  plot_cmd->add_option("plan", plot_args.file, "plan file")->required();
+  plot_cmd->add_option("-o,--output", plot_args.output, "picture (.png or .svg; .gif for --kind animation)")->required();
+  plot_cmd->add_option("--kind", plot_args.kind, "value | rollout | options | animation")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"value", "rollout", "options", "animation"}));
+  plot_cmd->add_option("--projection", plot_args.projection, "value: xy | xtheta")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"xy", "xtheta"}));
+  auto* plot_seed = plot_cmd->add_option("--seed", plot_args.seed, "seed of the executed path (default: the plan's)")
+                        ->check(CLI::NonNegativeNumber);
+  plot_cmd->add_option("--trial", plot_args.trial, "which evaluation trial to draw (value, rollout, animation)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
+  plot_cmd->add_option("--width", plot_args.width, "pixels")->capture_default_str()->check(CLI::Range(100, 10000));
+  plot_cmd->add_option("--height", plot_args.height, "pixels")->capture_default_str()->check(CLI::Range(100, 10000));
+  plot_cmd->add_option("--flights", plot_args.flights, "options: noisy flights drawn for one option")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+
+  cmdp_app::PlotSweepArgs plot_sweep_args;
+  auto* plot_sweep_cmd = app.add_subcommand("plot-sweep", "the paper's Fig. 5 from the CSV of cmdp sweep");
+  plot_sweep_cmd->add_option("csv", plot_sweep_args.file, "CSV written by cmdp sweep")->required();
+  plot_sweep_cmd->add_option("-o,--output", plot_sweep_args.output, "picture (.png or .svg)")->required();
+  plot_sweep_cmd->add_option("--width", plot_sweep_args.width, "pixels")->capture_default_str()->check(CLI::Range(100, 10000));
+  plot_sweep_cmd->add_option("--height", plot_sweep_args.height, "pixels")->capture_default_str()->check(CLI::Range(100, 10000));
+
   TableArgs table;
   table.base.quiet = true;
   auto* table_cmd = app.add_subcommand("table", "the paper's Table I: waypoint, full MDP and composite MDP");
@@ -528,6 +591,7 @@ int main(int argc, char** argv) {
   table_cmd->add_option("-o,--out", table.out, "prefix of the .md, .json and .csv files (default: table_SCENE)");
   table_cmd->add_flag("--skip-engine-only", table.skip_engine_only, "leave out the full MDP run without the free-space path");
   table_cmd->add_flag("--skip-sarsa", table.skip_sarsa, "leave out SARSA");
+  table_cmd->add_option("--plots", table.plots, "directory for each method's value and rollout pictures");
 
   SweepArgs sweep;
   sweep.base.quiet = true;
@@ -537,6 +601,7 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--depths", sweep.depths, "composite depths n (sigmas)")->capture_default_str();
   sweep_cmd->add_option("-o,--out", sweep.out, "CSV file (default: sweep_SCENE.csv)");
   sweep_cmd->add_flag("--no-full", sweep.no_full, "composite runs only");
+  sweep_cmd->add_option("--plots", sweep.plots, "directory for the Fig. 5 picture (sweep_SCENE.png)");
 
   ScalingArgs scaling;
   scaling.base.quiet = true;
@@ -595,6 +660,11 @@ int main(int argc, char** argv) {
       return cmdp_app::cmd_evaluate(eval_args);
     }
     if (app.got_subcommand("info")) return cmdp_app::cmd_info(info_args);
+    if (app.got_subcommand("plot")) {
+      plot_args.has_seed = plot_seed->count() > 0;
+      return cmdp_app::cmd_plot(plot_args);
+    }
+    if (app.got_subcommand("plot-sweep")) return cmdp_app::cmd_plot_sweep(plot_sweep_args);
     if (app.got_subcommand("resolve")) return cmdp_app::cmd_resolve(resolve_args);
     if (app.got_subcommand("tune-waypoint")) return cmd_tune_waypoint(tune);
     if (app.got_subcommand("table")) return cmd_table(table);

@@ -11,7 +11,7 @@
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/parallel.hpp"
 #include "cmdp/progress.hpp"
-#include "cmdp/viz/value_plot.hpp"
+#include "cmdp/viz/plots.hpp"
 
 namespace cmdp_app {
 namespace {
@@ -108,17 +108,24 @@ void add_evaluation(json& out, const cmdp::Scene& scene, const cmdp::ControllerF
                        {"median_steps", number_or_null(ev.median_steps)},
                        {"goal_counts", goals},
                        {"feedback_searches", ev.searches}};
+  if (a.plot.empty() && a.rollout_plot.empty()) return;
+  cmdp::Box2DSimulator sim(scene, a.sim);
+  const auto noise = cmdp::make_noise_model(scene);
+  auto controller = factory();
+  std::vector<cmdp::Pose> path;
+  const cmdp::TrialResult trial = cmdp::rollout(scene, *noise, *controller, sim, a.seed, 0, &path);
+  std::string name = scene.name + ", " + out["method"].get<std::string>();
+  if (plan) name += " (" + std::to_string(plan->mdp.num_states()) + " states)";
+  cmdp::PlotOptions po;
   if (!a.plot.empty()) {
-    cmdp::Box2DSimulator sim(scene, a.sim);
-    const auto noise = cmdp::make_noise_model(scene);
-    auto controller = factory();
-    std::vector<cmdp::Pose> path;
-    cmdp::rollout(scene, *noise, *controller, sim, a.seed, 0, &path);
-    cmdp::PlotOptions po;
-    po.title = scene.name + ", " + out["method"].get<std::string>() + " (" + std::to_string(plan->mdp.num_states()) +
-               " states): value, and evaluation trial 0";
+    po.title = name + ": value, and evaluation trial 0";
     cmdp::plot_value(a.plot, scene, plan->mdp, plan->solution, path, po);
     out["plot"] = a.plot;
+  }
+  if (!a.rollout_plot.empty()) {
+    po.title = name + ": evaluation trial 0, " + (trial.success ? "reached the goal" : "failed");
+    cmdp::plot_rollout(a.rollout_plot, scene, path, po);
+    out["rollout_plot"] = a.rollout_plot;
   }
 }
 
@@ -130,6 +137,7 @@ EvalArgs eval_args(const RunArgs& a) {
   e.sim = a.plan.sim;
   e.progress = a.plan.progress;
   e.plot = a.plot;
+  e.rollout_plot = a.rollout_plot;
   return e;
 }
 
@@ -201,6 +209,7 @@ void print_summary(const json& r) {
     std::printf("feedback-target searches: %llu\n",
                 static_cast<unsigned long long>(e["feedback_searches"].get<std::uint64_t>()));
   if (r.contains("plot")) std::printf("plot: %s\n", r["plot"].get<std::string>().c_str());
+  if (r.contains("rollout_plot")) std::printf("rollout plot: %s\n", r["rollout_plot"].get<std::string>().c_str());
   if (r.contains("plan_file")) std::printf("plan file: %s\n", r["plan_file"].get<std::string>().c_str());
 }
 

@@ -24,6 +24,7 @@ struct RunArgs {
   int waypoint_retry = 0;
   std::string plot;    // PNG/SVG of the value function with one executed path (planning methods)
   std::string output;  // plan file (-o) for full and composite
+  std::string rollout_plot;  // PNG/SVG of the scene with the body along one executed path
   RunArgs() {
     plan.threads = 0;
     plan.samples_per_action = 0;  // the method's default
@@ -45,7 +46,8 @@ struct EvalArgs {
   int threads = 1;
   cmdp::SimOptions sim;
   bool progress = false;
-  std::string plot;
+  std::string plot;          // value picture (needs a plan)
+  std::string rollout_plot;  // rollout picture
 };
 EvalArgs eval_args(const RunArgs& args);
 

@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make libbox2d-dev libeigen3-dev libnanoflann-dev libyaml-cpp-dev libcli11-dev
   librandom123-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev libcairo2-dev libhdf5-dev libssl-dev
-  pkg-config python3-h5py)
+  libgif-dev pkg-config python3-h5py)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

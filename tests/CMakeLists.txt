@@ -14,11 +14,11 @@ add_executable(cmdp_tests
   test_full_mdp.cpp
   test_composite.cpp
   test_sarsa.cpp
-  test_value_plot.cpp
+  test_plots.cpp
   test_artifact.cpp
 )
 target_link_libraries(cmdp_tests PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
-  Eigen3::Eigen PkgConfig::CAIRO PkgConfig::HDF5)
+  Eigen3::Eigen PkgConfig::CAIRO PkgConfig::HDF5 GIF::GIF)
 target_compile_options(cmdp_tests PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(cmdp_tests PRIVATE
   CMDP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

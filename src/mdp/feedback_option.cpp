@@ -14,12 +14,14 @@ bool flight_over(const Pose& pose, const Pose& origin, const Pose& target, const
 
 Flight fly_feedback(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const KdTree& tree,
                     const std::vector<Pose>& states, const Pose& start, const Pose& target, const FlightRule& rule,
-                    CounterRng& rng) {
+                    CounterRng& rng, std::vector<Pose>* path) {
   Pose pose = start;
   Flight f;
+  if (path) path->assign(1, start);
   for (f.steps = 1; f.steps <= rule.max_steps; ++f.steps) {
     const Twist u = feedback_command(pose, target);
     pose = sim.propagate(pose, u, noise.sample(pose, u, rng), scene.physics.dt);
+    if (path) path->push_back(pose);
     double d = 0.0;
     f.state = tree.nearest(pose, &d);
     if (scene.goal_index(pose) >= 0 ||

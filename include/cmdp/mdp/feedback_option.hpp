@@ -34,6 +34,6 @@ struct Flight {
 
 Flight fly_feedback(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const KdTree& tree,
                     const std::vector<Pose>& states, const Pose& start, const Pose& target, const FlightRule& rule,
-                    CounterRng& rng);
+                    CounterRng& rng, std::vector<Pose>* path = nullptr);  // path: start and every pose flown
 
 }  // namespace cmdp

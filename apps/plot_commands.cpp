@@ -1,0 +1,144 @@
+#include "plot_commands.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "cmdp/artifact.hpp"
+#include "cmdp/error.hpp"
+#include "cmdp/eval/evaluate.hpp"
+#include "cmdp/mdp/feedback_option.hpp"
+#include "cmdp/noise.hpp"
+#include "cmdp/policy/composite_executor.hpp"
+#include "cmdp/rng.hpp"
+
+namespace cmdp_app {
+namespace {
+
+}  // namespace
+
+int cmd_plot(const PlotArgs& a) {
+  if (a.output.empty()) throw cmdp::InputError("cmdp", 0, "cmdp plot needs -o FILE (.png or .svg; .gif for animation)");
+  if (a.flights < 1 || a.flights > 10000) throw cmdp::InputError("cmdp", 0, "--flights must be between 1 and 10000");
+  cmdp::Projection projection;
+  try {
+    projection = cmdp::parse_projection(a.projection);
+  } catch (const std::invalid_argument& e) {
+    throw cmdp::InputError("cmdp", 0, std::string("--projection: ") + e.what());
+  }
+  cmdp::PlanArtifact art = cmdp::read_plan_file(a.file);
+  if (!art.complete)
+    throw cmdp::InputError(a.file, 0, "this plan is unfinished: run 'cmdp plan --resume " + a.file + "' first");
+  const cmdp::Scene& scene = art.scene;
+  const cmdp::Plan& plan = *art.plan;
+  const std::uint64_t seed = a.has_seed ? a.seed : art.options.seed;
+  cmdp::PlotOptions po;
+  po.width = a.width;
+  po.height = a.height;
+  const std::string name = scene.name + ", " + plan.method + " (" + std::to_string(plan.mdp.num_states()) + " states)";
+
+  cmdp::Box2DSimulator sim(scene, art.options.sim);
+  const auto noise = cmdp::make_noise_model(scene);
+  std::vector<cmdp::Pose> path;
+  cmdp::TrialResult trial;
+  if (a.kind == "value" || a.kind == "rollout" || a.kind == "animation") {
+    auto controller = cmdp::make_executor(scene, plan);
+    trial = cmdp::rollout(scene, *noise, *controller, sim, seed, a.trial, &path);
+  }
+  const std::string outcome = trial.success ? "reached the goal in " + std::to_string(trial.steps) + " steps"
+                                            : "did not reach the goal";
+  if (a.kind == "value") {
+    po.title = name + ": value" + (projection == cmdp::Projection::XTheta ? " (x-theta)" : "") + ", one path";
+    cmdp::plot_value(a.output, scene, plan.mdp, plan.solution, path, po, projection);
+  } else if (a.kind == "rollout") {
+    po.title = name + ": trial " + std::to_string(a.trial) + " (seed " + std::to_string(seed) + "), " + outcome;
+    cmdp::plot_rollout(a.output, scene, path, po);
+  } else if (a.kind == "animation") {
+    po.title = name + ", " + outcome;
+    cmdp::animate_rollout(a.output, scene, path, po);
+  } else if (a.kind == "options") {
+    // The cone (Fig. 2): the executor's first search from trial `a.trial`'s start pose picks a
+    // target; the feedback law flies there `flights` times under noise.
+    const bool has_options = !plan.mdp.option_target.empty();
+    cmdp::OptionCone cone;
+    if (has_options) {
+      const cmdp::CompositeExecutor executor(scene, plan.mdp, plan.solution, *plan.tree, plan.executor);
+      cone.origin = cmdp::start_pose(scene, sim, seed, a.trial);
+      const std::uint32_t target = executor.search(cone.origin);
+      cone.target = plan.mdp.states[target];
+      for (int m = 0; m < a.flights; ++m) {
+        cmdp::CounterRng rng(seed, cmdp::Stream::Validation, static_cast<std::uint64_t>(a.trial), target,
+                             static_cast<std::uint64_t>(m));
+        std::vector<cmdp::Pose> flight;
+        cmdp::fly_feedback(scene, *noise, sim, *plan.tree, plan.mdp.states, cone.origin, cone.target,
+                           plan.executor.flight, rng, &flight);
+        cone.flights.push_back(std::move(flight));
+      }
+    } else {
+      std::fprintf(stderr, "note: %s has no feedback options (a %s plan); the picture says so\n", a.file.c_str(),
+                   plan.method.c_str());
+    }
+    po.title = name + ": feedback options" + (has_options ? ", and " + std::to_string(a.flights) + " flights from a start" : "");
+    cmdp::plot_options(a.output, scene, plan.mdp, has_options ? &cone : nullptr, po);
+  } else {
+    throw cmdp::InputError("cmdp", 0, "--kind must be value, rollout, options or animation, got '" + a.kind + "'");
+  }
+  std::printf("wrote %s\n", a.output.c_str());
+  return 0;
+}
+
+std::vector<cmdp::SweepPoint> read_sweep_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw cmdp::InputError(path, 0, "cannot open this file");
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("method,samples,depth,success_rate,mean_steps", 0) != 0)
+    throw cmdp::InputError(path, 1, "not a cmdp sweep CSV (expected the header 'method,samples,depth,success_rate,mean_steps,...')");
+  std::vector<cmdp::SweepPoint> points;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string item; std::getline(ss, item, ',');) f.push_back(item);
+    if (f.size() < 5) throw cmdp::InputError(path, number, "expected at least 5 comma-separated fields");
+    cmdp::SweepPoint p;
+    p.method = f[0];
+    if (p.method != "full" && p.method != "composite")
+      throw cmdp::InputError(path, number, "method must be full or composite, got '" + f[0] + "'");
+    const auto num = [&](const std::string& s, const char* what, bool allow_empty) {
+      if (s.empty() && allow_empty) return std::nan("");
+      std::size_t used = 0;
+      double v = 0;
+      try {
+        v = std::stod(s, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != s.size()) throw cmdp::InputError(path, number, std::string(what) + " '" + s + "' is not a number");
+      return v;
+    };
+    p.samples = num(f[1], "samples", false);
+    p.depth = p.method == "composite" ? num(f[2], "depth", false) : 0.0;
+    p.success_rate = num(f[3], "success_rate", false);
+    p.mean_steps = num(f[4], "mean_steps", true);
+    if (!(p.samples >= 1) || !(p.success_rate >= 0 && p.success_rate <= 1))
+      throw cmdp::InputError(path, number, "samples must be >= 1 and success_rate in [0, 1]");
+    points.push_back(p);
+  }
+  if (points.empty()) throw cmdp::InputError(path, 0, "no rows after the header");
+  return points;
+}
+
+int cmd_plot_sweep(const PlotSweepArgs& a) {
+  if (a.output.empty()) throw cmdp::InputError("cmdp", 0, "cmdp plot-sweep needs -o FILE.png|.svg");
+  cmdp::PlotOptions po;
+  po.width = a.width;
+  po.height = a.height;
+  cmdp::plot_sweep(a.output, read_sweep_csv(a.file), po);
+  std::printf("wrote %s\n", a.output.c_str());
+  return 0;
+}
+
+}  // namespace cmdp_app

@@ -1,0 +1,31 @@
+#pragma once
+// Pictures from files: `cmdp plot PLAN.h5` and `cmdp plot-sweep SWEEP.csv`.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cmdp/viz/plots.hpp"
+
+namespace cmdp_app {
+
+struct PlotArgs {
+  std::string file, output;
+  std::string kind = "value";        // value | rollout | options | animation
+  std::string projection = "xy";     // value: xy | xtheta
+  std::uint64_t seed = 0;
+  bool has_seed = false;             // default: the plan's seed (the executed path is its evaluation trial)
+  int trial = 0;                     // which evaluation trial is drawn
+  int width = 900, height = 700;
+  int flights = 40;                  // options: noisy flights in the cone
+};
+int cmd_plot(const PlotArgs& args);
+
+struct PlotSweepArgs {
+  std::string file, output;
+  int width = 900, height = 650;
+};
+// Reads the CSV `cmdp sweep` writes; InputError with the line on anything else.
+std::vector<cmdp::SweepPoint> read_sweep_csv(const std::string& path);
+int cmd_plot_sweep(const PlotSweepArgs& args);
+
+}  // namespace cmdp_app

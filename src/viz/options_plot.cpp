@@ -1,0 +1,83 @@
+#include <algorithm>
+
+#include "cmdp/viz/plots.hpp"
+#include "viz/canvas.hpp"
+
+namespace cmdp {
+
+PlotFrame plot_options(const std::string& file, const Scene& scene, const Mdp& mdp, const OptionCone* cone,
+                  const PlotOptions& opt) {
+  viz::Canvas c(file, opt.width, opt.height);
+  cairo_t* cr = c.cr();
+  const Region ext = viz::scene_extent(scene);
+  const viz::Axes a = viz::equal_aspect(80, 50, opt.width - 170.0, opt.height - 60.0, ext.x, ext.y);
+  cairo_save(cr);
+  viz::clip_to(cr, a);
+  viz::draw_obstacles(cr, a, scene);
+  // The cloud, faint, for reference.
+  cairo_set_source_rgba(cr, 0.3, 0.3, 0.3, 0.35);
+  for (const Pose& s : mdp.states) {
+    cairo_arc(cr, a.px(s.x), a.py(s.y), 1.2, 0, 2 * M_PI);
+    cairo_fill(cr);
+  }
+  // Options: surface point -> target, one thin segment each; at most ~2000 drawn (every k-th)
+  // so that the picture stays readable.
+  const std::size_t every = std::max<std::size_t>(1, mdp.option_target.size() / 2000);
+  cairo_set_line_width(cr, 0.7);
+  cairo_set_source_rgba(cr, 0.1, 0.45, 0.8, 0.3);
+  std::size_t k = 0;
+  for (std::size_t s = 0; s < mdp.num_states(); ++s)
+    for (std::uint64_t r = mdp.state_rows[s]; r < mdp.state_rows[s + 1]; ++r) {
+      if (mdp.row_action[r] >= 0 || k++ % every != 0) continue;
+      const Pose& from = mdp.states[s];
+      const Pose& to = mdp.states[mdp.option_target[static_cast<std::size_t>(-mdp.row_action[r] - 1)]];
+      cairo_move_to(cr, a.px(from.x), a.py(from.y));
+      cairo_line_to(cr, a.px(to.x), a.py(to.y));
+      cairo_stroke(cr);
+    }
+  viz::draw_regions(cr, a, scene);
+  if (cone) {
+    cairo_set_line_width(cr, 1.6);
+    cairo_set_source_rgba(cr, 0.9, 0.35, 0.0, 0.75);
+    for (const auto& f : cone->flights) viz::draw_trace(cr, a, f);
+    cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
+    cairo_set_line_width(cr, 1.5);
+    const double dash[] = {4.0, 3.0};
+    cairo_set_dash(cr, dash, 2, 0);
+    viz::draw_body(cr, a, scene, cone->origin, false);
+    viz::draw_body(cr, a, scene, cone->target, false);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_arc(cr, a.px(cone->origin.x), a.py(cone->origin.y), 4, 0, 2 * M_PI);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0.85, 0.1, 0.1);
+    cairo_arc(cr, a.px(cone->target.x), a.py(cone->target.y), 4, 0, 2 * M_PI);
+    cairo_fill(cr);
+  }
+  cairo_restore(cr);
+  viz::frame(cr, a, "x (scene units)", "y (scene units)");
+  viz::title(c, opt.title);
+  viz::legend(cr, a.right + 20, a.top + 20,
+              {{0.1, 0.45, 0.8, false, "option: surface"},
+               {-1, 0, 0, false, "point -> target"},
+               {0.9, 0.35, 0.0, false, "noisy feedback flights"},
+               {-1, 0, 0, false, "to one target (cone)"},
+               {0.0, 0.0, 0.0, true, "their start, target"},
+               {0.85, 0.1, 0.1, false, "goal"},
+               {0.1, 0.3, 0.9, true, "start"}});
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_font_size(cr, 11);
+  viz::text(cr, a.right + 20, a.top + 145, std::to_string(mdp.option_target.size()) + " options");
+  if (every > 1) viz::text(cr, a.right + 20, a.top + 160, "(1 in " + std::to_string(every) + " drawn)");
+  if (mdp.option_target.empty()) {
+    cairo_set_font_size(cr, 18);
+    cairo_set_source_rgb(cr, 0.7, 0.1, 0.1);
+    viz::text(cr, (a.left + a.right) / 2, (a.top + a.bottom) / 2, "this plan has no feedback options", 0.5);
+    cairo_set_font_size(cr, 13);
+    viz::text(cr, (a.left + a.right) / 2, (a.top + a.bottom) / 2 + 22,
+              "(options belong to composite plans; a full MDP has primitive actions only)", 0.5);
+  }
+  c.finish();
+  return a.frame();
+}
+
+}  // namespace cmdp
