@@ -85,6 +85,7 @@ void text(cairo_t* cr, double x, double y, const std::string& s, double align) {
   cairo_text_extents(cr, s.c_str(), &e);
   cairo_move_to(cr, x - align * e.x_advance, y);
   cairo_show_text(cr, s.c_str());
+  cairo_new_path(cr);  // no current point left behind for the next arc or line
 }
 
 std::string number(double v) {

@@ -69,12 +69,15 @@ PlotFrame plot_options(const std::string& file, const Scene& scene, const Mdp& m
   viz::text(cr, a.right + 20, a.top + 145, std::to_string(mdp.option_target.size()) + " options");
   if (every > 1) viz::text(cr, a.right + 20, a.top + 160, "(1 in " + std::to_string(every) + " drawn)");
   if (mdp.option_target.empty()) {
+    const double cx = (a.left + a.right) / 2, cy = (a.top + a.bottom) / 2;
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+    cairo_rectangle(cr, a.left + 10, cy - 30, a.right - a.left - 20, 62);
+    cairo_fill(cr);
     cairo_set_font_size(cr, 18);
     cairo_set_source_rgb(cr, 0.7, 0.1, 0.1);
-    viz::text(cr, (a.left + a.right) / 2, (a.top + a.bottom) / 2, "this plan has no feedback options", 0.5);
-    cairo_set_font_size(cr, 13);
-    viz::text(cr, (a.left + a.right) / 2, (a.top + a.bottom) / 2 + 22,
-              "(options belong to composite plans; a full MDP has primitive actions only)", 0.5);
+    viz::text(cr, cx, cy, "this plan has no feedback options", 0.5);
+    cairo_set_font_size(cr, 12);
+    viz::text(cr, cx, cy + 22, "(options belong to composite plans; a full MDP has primitive actions only)", 0.5);
   }
   c.finish();
   return a.frame();
