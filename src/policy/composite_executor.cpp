@@ -1,6 +1,9 @@
 #include "cmdp/policy/composite_executor.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace cmdp {
 
@@ -9,45 +12,90 @@ void CompositeExecutor::reset() {
   flight_steps_ = 0;
 }
 
+bool CompositeExecutor::flight_is_free(const Pose& from, const Pose& to) const {
+  // The noise-free feedback law flies the straight line in (x, y, theta). Conservative advancement
+  // along it: no body point moves farther than L over the whole line, so from a point of
+  // clearance c the next c / L of the line is free.
+  const double L = std::hypot(to.x - from.x, to.y - from.y) + body_radius_ * std::abs(to.theta - from.theta);
+  if (L <= 0.0) return true;
+  for (double t = 0.0; t < 1.0;) {
+    const Pose p{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y), from.theta + t * (to.theta - from.theta)};
+    if (distance(p, to, scene_.angular_weight) <= options_.flight.close_radius) return true;
+    const double c = geometry_.clearance(p);
+    if (c < 1e-3) return false;  // contact before the target's neighbourhood
+    t += c / L;
+  }
+  return true;
+}
+
 std::uint32_t CompositeExecutor::search(const Pose& pose) const {
   const auto candidates = reachable_states(mdp_.states, tree_, pose, options_.search);
-  std::uint32_t best = tree_.nearest(pose);
-  double best_value = -1.0;
+  std::vector<std::pair<double, std::uint32_t>> ranked;  // (worth, state), best first
+  ranked.reserve(candidates.size());
   for (std::uint32_t t : candidates) {
     const Pose& s = mdp_.states[t];
     const double d = std::sqrt((s.x - pose.x) * (s.x - pose.x) + (s.y - pose.y) * (s.y - pose.y) +
                                (s.theta - pose.theta) * (s.theta - pose.theta));
-    const double worth = std::pow(scene_.gamma, d / scene_.physics.dt) * (mdp_.is_goal(t) ? 1.0 : solution_.value[t]);
-    if (worth > best_value) {
-      best_value = worth;
-      best = t;
-    }
+    ranked.push_back({std::pow(scene_.gamma, d / scene_.physics.dt) * (mdp_.is_goal(t) ? 1.0 : solution_.value[t]), t});
   }
-  return best;
+  if (ranked.empty()) return tree_.nearest(pose);
+  // Ties go to the lower state index: deterministic.
+  std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
+  });
+  // gamma^(distance / dt) prices a flight through free space: a target whose straight flight would
+  // run into an obstacle first (e.g. deep inside a corridor, past its entrance) is not worth that.
+  // From a pose already in contact the check says nothing, and it is skipped.
+  if (options_.free_flights_only && geometry_.clearance(pose) > 0.0)
+    for (const auto& [worth, t] : ranked)
+      if (flight_is_free(pose, mdp_.states[t])) return t;
+  return ranked.front().second;
 }
 
 void CompositeExecutor::fly(std::uint32_t target, const Pose& origin) {
   flying_ = true;
   target_ = target;
   origin_ = origin;
+  last_pose_ = origin;
   flight_steps_ = 0;
+}
+
+std::int64_t CompositeExecutor::best_primitive_row(std::uint32_t s) const {
+  std::int64_t best = -1;
+  double best_q = -1.0;
+  for (std::uint64_t r = mdp_.state_rows[s]; r < mdp_.state_rows[s + 1]; ++r) {
+    if (mdp_.row_action[r] < 0) continue;
+    const double q = row_value(mdp_, r, solution_.value, scene_.gamma);
+    if (q > best_q) {
+      best_q = q;
+      best = static_cast<std::int64_t>(r);
+    }
+  }
+  return best >= 0 ? best : solution_.policy[s];
 }
 
 Twist CompositeExecutor::act(const Pose& pose) {
   double d = 0.0;
   const std::uint32_t s = tree_.nearest(pose, &d);
   const double clearance = geometry_.clearance(pose);
+  bool stuck = false;
   if (flying_) {
-    const bool over = flight_over(pose, origin_, mdp_.states[target_], mdp_.states[s], d, clearance, options_.flight,
+    // A flight pressed against an obstacle inside the friction cone does not move: it is over too
+    // (otherwise it would wait for max_steps), and the state's best primitive action takes over.
+    stuck = flight_steps_ > 0 && distance(pose, last_pose_, scene_.angular_weight) < kStuck;
+    const bool over = stuck ||
+                      flight_over(pose, origin_, mdp_.states[target_], mdp_.states[s], d, clearance, options_.flight,
                                   scene_.angular_weight) ||
                       flight_steps_ >= options_.flight.max_steps;
     if (!over) {
       ++flight_steps_;
+      last_pose_ = pose;
       return feedback_command(pose, mdp_.states[target_]);
     }
     flying_ = false;
   }
-  const std::int64_t row = solution_.policy[s];
+  std::int64_t row = solution_.policy[s];
+  if (stuck) row = best_primitive_row(s);
   const bool dead_end = !mdp_.is_goal(s) && (row < 0 || solution_.value[s] <= 0.0);
   if ((clearance > options_.flight.contact_depth && d > options_.flight.close_radius) || dead_end) {
     // In free space, away from the cloud (or at a state that knows no way to the goal): find
@@ -61,6 +109,7 @@ Twist CompositeExecutor::act(const Pose& pose) {
   const std::int32_t a = mdp_.row_action[row];
   if (a >= 0) return mdp_.actions[a];
   fly(mdp_.option_target[-a - 1], mdp_.states[s]);
+  last_pose_ = pose;
   ++flight_steps_;
   return feedback_command(pose, mdp_.states[target_]);
 }

@@ -19,6 +19,7 @@ namespace cmdp {
 struct ExecutorOptions {
   FlightRule flight;          // when a flight ends; free space = clearance above flight.contact_depth
   ReachableOptions search;    // targets considered by a search
+  bool free_flights_only = true;  // a search takes the best target whose straight flight stays in free space
 };
 
 class CompositeExecutor final : public Controller {
@@ -26,17 +27,23 @@ class CompositeExecutor final : public Controller {
   // The executor knows the scene's geometry (as a robot's controller would) to tell free space.
   CompositeExecutor(const Scene& scene, const Mdp& mdp, const Solution& solution, const KdTree& tree,
                     const ExecutorOptions& options)
-      : scene_(scene), mdp_(mdp), solution_(solution), tree_(tree), options_(options), geometry_(scene) {}
+      : scene_(scene), mdp_(mdp), solution_(solution), tree_(tree), options_(options), geometry_(scene),
+        body_radius_(scene.body_radius()) {}
   void reset() override;
   Twist act(const Pose& pose) override;
   std::uint64_t searches() const override { return searches_; }
 
   // The best feedback target from a free-space pose: argmax over reachable t of
-  // gamma^(|pose - t| / dt) (R(t) + V(t)). Returns the state index.
+  // gamma^(|pose - t| / dt) (R(t) + V(t)) among the targets the noise-free feedback law reaches
+  // without touching an obstacle first (options.free_flights_only). Returns the state index.
   std::uint32_t search(const Pose& pose) const;
+  // The straight flight from `from` stays in free space until it is close to `to`.
+  bool flight_is_free(const Pose& from, const Pose& to) const;
 
  private:
   void fly(std::uint32_t target, const Pose& origin);
+  std::int64_t best_primitive_row(std::uint32_t state) const;
+  static constexpr double kStuck = 1e-3;  // a flight step shorter than this did not move
 
   const Scene& scene_;
   const Mdp& mdp_;
@@ -44,9 +51,10 @@ class CompositeExecutor final : public Controller {
   const KdTree& tree_;
   ExecutorOptions options_;
   Box2DSimulator geometry_;  // clearance queries only
+  double body_radius_;
   bool flying_ = false;
   std::uint32_t target_ = 0;
-  Pose origin_;
+  Pose origin_, last_pose_;
   int flight_steps_ = 0;
   std::uint64_t searches_ = 0;
 };
