@@ -123,3 +123,35 @@ TEST(Cli, PlanChecksItsArguments) {
   EXPECT_EQ(run("plan --scene peg_in_hole --method waypoint -o " + path).code, 2);
   EXPECT_EQ(run("plan --scene peg_in_hole --method full").code, 2);  // no -o
 }
+
+TEST(Cli, PlotDrawsEveryKindFromAPlanFile) {
+  const std::string plan = plan_file_for_cli_tests("plot");
+  const std::string dir = ::testing::TempDir();
+  for (const char* kind : {"value", "rollout", "options"})
+    for (const char* ext : {".png", ".svg"})
+      EXPECT_EQ(run("plot " + plan + " --kind " + kind + " --width 500 --height 400 -o " + dir + "/cli_" + kind + ext).code, 0)
+          << kind << ext;
+  EXPECT_EQ(run("plot " + plan + " --kind value --projection xtheta -o " + dir + "/cli_xtheta.png").code, 0);
+  EXPECT_EQ(run("plot " + plan + " --kind animation --width 300 --height 240 -o " + dir + "/cli_anim.gif").code, 0);
+  EXPECT_EQ(run("plot " + plan + " --kind animation -o " + dir + "/cli_anim.png").code, 2);  // not a GIF
+  EXPECT_EQ(run("plot " + plan + " --kind value -o " + dir + "/cli_value.jpg").code, 2);
+  EXPECT_EQ(run("plot " + plan + " --kind bogus -o " + dir + "/x.png").code, 2);
+}
+
+TEST(Cli, PlotSweepReadsTheSweepCsvAndReportsBadLines) {
+  const std::string dir = ::testing::TempDir();
+  EXPECT_EQ(run("plot-sweep " + std::string(CMDP_SOURCE_DIR) + "/docs/data/sweep_peg_in_hole.csv -o " + dir + "/fig5.png").code, 0);
+  const std::string bad = dir + "/bad_sweep.csv";
+  FILE* f = std::fopen(bad.c_str(), "w");
+  std::fputs("method,samples,depth,success_rate,mean_steps,plan_s\ncomposite,1000,2,0.9,30,1\ncomposite,lots,2,0.9,30,1\n", f);
+  std::fclose(f);
+  const std::string cmd = std::string(CMDP_EXE) + " plot-sweep " + bad + " -o " + dir + "/x.png 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, pipe)) out += buf;
+  const int status = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_NE(out.find("bad_sweep.csv:3:"), std::string::npos) << out;
+  EXPECT_NE(out.find("samples 'lots' is not a number"), std::string::npos) << out;
+}
