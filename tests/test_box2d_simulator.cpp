@@ -194,6 +194,43 @@ TEST(Box2DSimulator, AnalyticFreeSpaceStepMatchesTheEngine) {
   EXPECT_EQ(slow.stats().engine_calls, 500u);
 }
 
+// In contact, a step the simulator declares free (no impulse, no correction in any substep) must
+// be what the engine computes; and the declaration must not be vacuous: it covers lift-offs and
+// slides from states in contact, on every built-in scene.
+TEST(Box2DSimulator, SeparatingContactStepMatchesTheEngine) {
+  for (const char* name : {"peg_in_hole", "block_opening", "narrow_corridor"}) {
+    const Scene scene = load_scene(name);
+    Box2DSimulator fast(scene);
+    SimOptions engine_only;
+    engine_only.analytic_free_space = false;
+    Box2DSimulator slow(scene, engine_only);
+    const auto noise = make_noise_model(scene);
+    CounterRng rng(21, Stream::Validation);
+    int free_in_contact = 0, engine_in_contact = 0, tried = 0;
+    while (free_in_contact < 300 && tried < 200000) {
+      ++tried;
+      // States in contact as the planner has them: random poses coerced out of the obstacles.
+      const CoerceResult c = slow.coerce(random_pose(scene, rng), 50);
+      if (!c.ok || fast.clearance(c.pose) > 0.0) continue;
+      const Twist u = random_unit_command(rng);
+      const Twist w = noise->sample(c.pose, u, rng);
+      const auto before = fast.stats().engine_calls;
+      const Pose a = fast.propagate(c.pose, u, w, scene.physics.dt);
+      const Pose e = slow.propagate(c.pose, u, w, scene.physics.dt);
+      if (fast.stats().engine_calls != before) {
+        ++engine_in_contact;
+        continue;
+      }
+      EXPECT_NEAR(a.x, e.x, 2e-5) << name;
+      EXPECT_NEAR(a.y, e.y, 2e-5) << name;
+      EXPECT_NEAR(a.theta, e.theta, 2e-5) << name;
+      ++free_in_contact;
+    }
+    EXPECT_EQ(free_in_contact, 300) << name;
+    EXPECT_GT(engine_in_contact, 100) << name;  // pressing steps still go to the engine
+  }
+}
+
 TEST(Box2DSimulator, ClearanceAndContactMatchTheGeometry) {
   const Scene scene = load_scene("peg_in_hole");
   Box2DSimulator sim(scene);

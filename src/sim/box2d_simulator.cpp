@@ -1,6 +1,7 @@
 #include "cmdp/sim/box2d_simulator.hpp"
 
 #include <box2d/b2_body.h>
+#include <box2d/b2_collision.h>
 #include <box2d/b2_distance.h>
 #include <box2d/b2_fixture.h>
 #include <box2d/b2_world.h>
@@ -100,9 +101,87 @@ Pose Box2DSimulator::propagate(const Pose& pose, const Twist& command, const Twi
   ++stats_.calls;
   const Twist v = command + noise;
   const Pose free{pose.x + v.vx * dt, pose.y + v.vy * dt, pose.theta + v.omega * dt};  // s' = s + (u + w) dt
-  if (options_.analytic_free_space && free_motion_is_clear(pose, v, dt)) return free;
+  if (options_.analytic_free_space && (free_motion_is_clear(pose, v, dt) || contact_motion_is_free(pose, v, dt)))
+    return free;
   ++stats_.engine_calls;
   return engine_step(pose, v, dt);
+}
+
+int Box2DSimulator::substeps(const Twist& v, double dt) const {
+  const int min_steps = static_cast<int>(std::ceil(scene_.physics.substeps * dt / scene_.physics.dt - 1e-9));
+  return std::max({1, min_steps, static_cast<int>(std::ceil(sweep(v, dt) / kMaxSubstepMotion))});
+}
+
+// Box2D's position solver evaluates the separation of a manifold point (built at the start of a
+// substep) at the substep's end transforms (b2PositionSolverManifold, without the radii).
+static double end_separation(const b2Manifold& m, int q, const b2Transform& xfA, const b2Transform& xfB) {
+  if (m.type == b2Manifold::e_faceA) {
+    const b2Vec2 normal = b2Mul(xfA.q, m.localNormal);
+    const b2Vec2 plane = b2Mul(xfA, m.localPoint);
+    return b2Dot(b2Mul(xfB, m.points[q].localPoint) - plane, normal) - 2.0 * b2_polygonRadius;
+  }
+  const b2Vec2 normal = b2Mul(xfB.q, m.localNormal);
+  const b2Vec2 plane = b2Mul(xfB, m.localPoint);
+  return b2Dot(b2Mul(xfA, m.points[q].localPoint) - plane, normal) - 2.0 * b2_polygonRadius;
+}
+
+// In contact (skins overlapping), a step is still exactly free motion when Box2D would change
+// nothing in any of its substeps. Velocity: at the start of each substep every manifold point
+// separates or slides (normal relative velocity >= 0), so the normal impulse clamps to zero and
+// with it the friction bound. Position: at the substep's end no point is deeper than linearSlop, so
+// Baumgarte's correction is zero. Free motion makes the substep poses known in closed form, so the
+// manifolds are the ones Box2D would build; both fixture orders are checked because the reference
+// face, and so the points, may depend on it. Only obstacles the motion can reach are examined; the
+// first violation ends the check (tests/test_box2d_simulator.cpp compares with the engine).
+bool Box2DSimulator::contact_motion_is_free(const Pose& pose, const Twist& v, double dt) {
+  const double reach = sweep(v, dt) + 2.0 * b2_polygonRadius + kAnalyticMargin;
+  near_.clear();
+  for (std::size_t i = 0; i < placed_.size(); ++i) place_into(scene_.body[i], pose, placed_[i]);
+  for (std::size_t j = 0; j < obstacle_shapes_.size(); ++j)
+    for (std::size_t i = 0; i < placed_.size(); ++i)
+      if (sat_separation(placed_[i], scene_.obstacles[j]) < reach) near_.push_back({i, j});
+  const int n = substeps(v, dt);
+  const double h = dt / n;
+  b2Transform world;
+  world.SetIdentity();
+  const float radius = b2_polygonRadius;
+  const auto transform = [&](double t) {
+    return b2Transform(b2Vec2(static_cast<float>(pose.x + v.vx * t), static_cast<float>(pose.y + v.vy * t)),
+                       b2Rot(static_cast<float>(pose.theta + v.omega * t)));
+  };
+  for (int k = 0; k < n; ++k) {
+    const double t = k * h, a = pose.theta + v.omega * t;
+    const double px = pose.x + v.vx * t, py = pose.y + v.vy * t;
+    const b2Transform xf = transform(t), xf_end = transform(t + h);
+    // The centre of mass and its velocity over this substep, as engine_step sets them.
+    const double cx = px + std::cos(a) * local_com_x_ - std::sin(a) * local_com_y_;
+    const double cy = py + std::sin(a) * local_com_x_ + std::cos(a) * local_com_y_;
+    const double a1 = a + v.omega * h;
+    const double vx = (px + v.vx * h + std::cos(a1) * local_com_x_ - std::sin(a1) * local_com_y_ - cx) / h;
+    const double vy = (py + v.vy * h + std::sin(a1) * local_com_x_ + std::cos(a1) * local_com_y_ - cy) / h;
+    for (const auto& [i, j] : near_) {
+      for (int order = 0; order < 2; ++order) {
+        const bool body_first = order == 0;
+        b2Manifold m;
+        if (body_first) b2CollidePolygons(&m, &body_shapes_[i], xf, &obstacle_shapes_[j], world);
+        else b2CollidePolygons(&m, &obstacle_shapes_[j], world, &body_shapes_[i], xf);
+        if (m.pointCount == 0) continue;
+        b2WorldManifold wm;
+        if (body_first) wm.Initialize(&m, xf, radius, world, radius);
+        else wm.Initialize(&m, world, radius, xf, radius);
+        for (int q = 0; q < m.pointCount; ++q) {
+          const double rx = wm.points[q].x - cx, ry = wm.points[q].y - cy;
+          const double bx = vx - v.omega * ry, by = vy + v.omega * rx;  // body velocity at the point
+          // Normal from A to B; B's velocity relative to A along it must not be negative.
+          const double vn = (body_first ? -1.0 : 1.0) * (bx * wm.normal.x + by * wm.normal.y);
+          if (vn < 0.0) return false;
+          const double end = body_first ? end_separation(m, q, xf_end, world) : end_separation(m, q, world, xf_end);
+          if (end < -b2_linearSlop) return false;
+        }
+      }
+    }
+  }
+  return true;
 }
 
 // Conservative advancement along the free motion: every body point moves at most L = sweep(v, dt)
@@ -169,8 +248,7 @@ Pose Box2DSimulator::engine_step(const Pose& pose, const Twist& v, double dt) {
     body->CreateFixture(&fd);
   }
 
-  const int min_steps = static_cast<int>(std::ceil(scene_.physics.substeps * dt / scene_.physics.dt - 1e-9));
-  const int n = std::max({1, min_steps, static_cast<int>(std::ceil(sweep(v, dt) / kMaxSubstepMotion))});
+  const int n = substeps(v, dt);
   const double h = dt / n;
   for (int i = 0; i < n; ++i) {
     // Velocity of the centre of mass that carries the pivot exactly along the commanded twist over

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "cmdp/scene.hpp"
@@ -12,7 +13,9 @@
 namespace cmdp {
 
 struct SimOptions {
-  bool analytic_free_space = true;  // skip the engine when no obstacle can be reached in the step
+  // Skip the engine when the step is provably free motion: no obstacle can be reached, or every
+  // contact separates or slides without pressing (Box2D would apply no impulse).
+  bool analytic_free_space = true;
   int velocity_iterations = 8;
   int position_iterations = 3;
 };
@@ -38,6 +41,8 @@ class Box2DSimulator final : public Simulator {
  private:
   Pose engine_step(const Pose& pose, const Twist& twist, double dt);
   bool free_motion_is_clear(const Pose& pose, const Twist& v, double dt);
+  bool contact_motion_is_free(const Pose& pose, const Twist& v, double dt);
+  int substeps(const Twist& v, double dt) const;  // Box2D steps an engine call takes
 
   const Scene& scene_;
   SimOptions options_;
@@ -46,6 +51,7 @@ class Box2DSimulator final : public Simulator {
   double local_com_x_ = 0.0, local_com_y_ = 0.0;  // body centre of mass in the body frame
   double body_radius_ = 0.0;
   mutable std::vector<Polygon> placed_;  // scratch for queries; why instances are per thread
+  std::vector<std::pair<std::size_t, std::size_t>> near_;  // scratch: (body part, obstacle) pairs in reach
   // The planner propagates the same pose under many actions and noise draws: remember its clearance.
   Pose memo_pose_{std::nan(""), 0.0, 0.0};
   double memo_clearance_ = 0.0;
