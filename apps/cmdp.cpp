@@ -447,7 +447,7 @@ void add_plan_options(CLI::App* cmd, RunArgs& r, std::string& contact_test, std:
       ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}));
   cmd->add_option("--goal-samples", r.plan.goal_samples, "explicit states per goal region")->capture_default_str();
   cmd->add_option("--sims", r.plan.samples_per_action,
-                      "Monte Carlo outcomes per state and action (default: 24 full, 12 composite)")
+                      "Monte Carlo outcomes per state and action (default: 24 full, 8 composite)")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--action-resolution", r.plan.action_resolution, "1: 26 actions, 2: 98, 3: 218")
       ->capture_default_str()

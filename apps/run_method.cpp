@@ -18,7 +18,7 @@ namespace {
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 }  // namespace
 
-int default_sims(const std::string& method) { return method == "composite" ? 12 : 24; }
+int default_sims(const std::string& method) { return method == "composite" ? 8 : 24; }
 std::size_t default_samples(const std::string& method) { return method == "composite" ? 5000 : 25000; }
 
 void prepare(RunArgs& a) {

@@ -47,7 +47,7 @@ struct PlanOptions {
   std::size_t samples = 25000;       // sampled states (goal states come on top)
   std::size_t goal_samples = 50;     // explicit states per goal region
   int action_resolution = 1;         // 26 primitive actions
-  int samples_per_action = 24;       // M, Monte Carlo outcomes per (state, action); the CLI uses 12 for composite
+  int samples_per_action = 24;       // M, Monte Carlo outcomes per (state, action); the CLI uses 8 for composite
   std::uint64_t seed = 0;
   int threads = 1;
   SimOptions sim;
