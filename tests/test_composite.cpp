@@ -188,3 +188,21 @@ TEST(CompositeMdp, BlockIntoOpeningBeatsTheWaypointController) {
   EXPECT_GE(composite.success_rate, 0.8);
   EXPECT_GT(composite.ci_lo, base.ci_hi) << composite.success_rate << " vs " << base.success_rate;
 }
+
+// The narrow corridor (paper V-B) from its neutral start: the composite policy enters angled side
+// first more often than blunt side first. (The paper's "always" is not reached yet: 66-86% of the
+// successes on seeds 0-2 at 5000 samples; docs/reproducing-the-paper.md.)
+TEST(CompositeMdp, NarrowCorridorPrefersTheAngledSide) {
+  const Scene scene = load_scene("narrow_corridor");
+  ASSERT_EQ(scene.goals.size(), 2u);
+  ASSERT_EQ(scene.goals[0].name, "angled_first");
+  PlanOptions po;
+  po.samples = 5000;
+  po.samples_per_action = 8;
+  po.seed = 0;
+  po.threads = 2;
+  const auto plan = plan_composite(scene, po);
+  const Evaluation ev = evaluate(scene, [&] { return make_executor(scene, *plan); }, cmdp_test::trials(100, 0), nullptr);
+  EXPECT_GE(ev.success_rate, 0.8);
+  EXPECT_GT(ev.goal_counts[0], 2 * ev.goal_counts[1]) << "angled " << ev.goal_counts[0] << ", blunt " << ev.goal_counts[1];
+}
