@@ -10,6 +10,7 @@ namespace cmdp {
 void CompositeExecutor::reset() {
   flying_ = false;
   flight_steps_ = 0;
+  history_.clear();
 }
 
 bool CompositeExecutor::flight_is_free(const Pose& from, const Pose& to) const {
@@ -60,11 +61,11 @@ void CompositeExecutor::fly(std::uint32_t target, const Pose& origin) {
   flight_steps_ = 0;
 }
 
-std::int64_t CompositeExecutor::best_primitive_row(std::uint32_t s) const {
+std::int64_t CompositeExecutor::best_primitive_row(std::uint32_t s, std::int64_t excluded) const {
   std::int64_t best = -1;
   double best_q = -1.0;
   for (std::uint64_t r = mdp_.state_rows[s]; r < mdp_.state_rows[s + 1]; ++r) {
-    if (mdp_.row_action[r] < 0) continue;
+    if (mdp_.row_action[r] < 0 || static_cast<std::int64_t>(r) == excluded) continue;
     const double q = row_value(mdp_, r, solution_.value, scene_.gamma);
     if (q > best_q) {
       best_q = q;
@@ -96,6 +97,18 @@ Twist CompositeExecutor::act(const Pose& pose) {
   }
   std::int64_t row = solution_.policy[s];
   if (stuck) row = best_primitive_row(s);
+  // Without noise a nearest-state policy can loop: back at the pose of two decisions ago (a
+  // two-step cycle), or still at the last one after a primitive action (pushing into a wall).
+  // Take the best other primitive action there instead of repeating the move that looped.
+  for (std::size_t back = 1; back <= history_.size() && !stuck; ++back) {
+    const Decision& h = history_[history_.size() - back];
+    if (h.row >= 0 && distance(pose, h.pose, scene_.angular_weight) < kStuck) {
+      row = best_primitive_row(s, h.row);
+      break;
+    }
+  }
+  history_.push_back({pose, row});
+  if (history_.size() > 2) history_.erase(history_.begin());
   const bool dead_end = !mdp_.is_goal(s) && (row < 0 || solution_.value[s] <= 0.0);
   if ((clearance > options_.flight.contact_depth && d > options_.flight.close_radius) || dead_end) {
     // In free space, away from the cloud (or at a state that knows no way to the goal): find

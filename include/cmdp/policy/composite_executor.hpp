@@ -4,6 +4,7 @@
 // feedback law to it, then take the policy action of the nearest state; a policy option flies to
 // its target the same way. Whenever noise drops the pose back into free space, search again.
 #include <cstdint>
+#include <vector>
 
 #include "cmdp/mdp/feedback_option.hpp"
 #include "cmdp/mdp/mdp.hpp"
@@ -42,7 +43,7 @@ class CompositeExecutor final : public Controller {
 
  private:
   void fly(std::uint32_t target, const Pose& origin);
-  std::int64_t best_primitive_row(std::uint32_t state) const;
+  std::int64_t best_primitive_row(std::uint32_t state, std::int64_t excluded = -1) const;
   static constexpr double kStuck = 1e-3;  // a flight step shorter than this did not move
 
   const Scene& scene_;
@@ -55,6 +56,11 @@ class CompositeExecutor final : public Controller {
   bool flying_ = false;
   std::uint32_t target_ = 0;
   Pose origin_, last_pose_;
+  struct Decision {
+    Pose pose;
+    std::int64_t row;
+  };
+  std::vector<Decision> history_;  // the last two policy decisions (loop detection)
   int flight_steps_ = 0;
   std::uint64_t searches_ = 0;
 };
