@@ -1,6 +1,8 @@
 // Simulator costs: the numbers behind docs/benchmarks.md. Run: build/bench/cmdp_bench
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include "cmdp/noise.hpp"
 #include "cmdp/rng.hpp"
 #include "cmdp/scene.hpp"
@@ -56,6 +58,23 @@ void BM_PropagateCornerContact(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(sim.propagate(p, u, Twist{}, peg().physics.dt));
 }
 
+// A peg resting on the surface lifts off: in contact, but Box2D would apply no impulse, so the
+// simulator proves the step free (manifolds checked per substep) instead of running the engine.
+void lift_off(benchmark::State& state, bool analytic) {
+  SimOptions opt;
+  opt.analytic_free_space = analytic;
+  Box2DSimulator sim(peg(), opt);
+  Pose rest{1.0, 1.2, 0.0};
+  for (int k = 0; k < 5; ++k) rest = sim.propagate(rest, Twist{0, -1, 0}, Twist{}, peg().physics.dt);
+  const Twist u{0.4, 0.8, 0.2};
+  sim.reset_stats();
+  for (auto _ : state) benchmark::DoNotOptimize(sim.propagate(rest, u, Twist{}, peg().physics.dt));
+  state.counters["engine_share"] =
+      static_cast<double>(sim.stats().engine_calls) / static_cast<double>(std::max<std::uint64_t>(1, sim.stats().calls));
+}
+void BM_PropagateLiftOff(benchmark::State& s) { lift_off(s, true); }
+void BM_PropagateLiftOffEngine(benchmark::State& s) { lift_off(s, false); }
+
 void BM_IsValid(benchmark::State& state) {
   Box2DSimulator sim(peg());
   CounterRng rng(1, Stream::Validation);
@@ -87,6 +106,8 @@ BENCHMARK(BM_PropagateFreeEngine);
 BENCHMARK(BM_PropagateFreeAnalyticSamePose);
 BENCHMARK(BM_PropagateContact);
 BENCHMARK(BM_PropagateCornerContact);
+BENCHMARK(BM_PropagateLiftOff);
+BENCHMARK(BM_PropagateLiftOffEngine);
 BENCHMARK(BM_IsValid);
 BENCHMARK(BM_Clearance);
 BENCHMARK(BM_Coerce);
