@@ -125,6 +125,7 @@ int cmd_plan(PlanArgs a) {
   if (r.method != "full" && r.method != "composite")
     throw cmdp::InputError("cmdp", 0, "cmdp plan makes full or composite plans, got --method '" + r.method + "'");
   prepare(r);
+  check_output_directory(r.output);
   if (std::filesystem::exists(r.output)) {
     bool partial = false;
     try {

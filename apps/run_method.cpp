@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "cmdp/artifact.hpp"
 #include "cmdp/baselines/waypoint.hpp"
@@ -141,8 +142,16 @@ EvalArgs eval_args(const RunArgs& a) {
   return e;
 }
 
+void check_output_directory(const std::string& path) {
+  const std::filesystem::path dir = std::filesystem::absolute(path).parent_path();
+  if (!std::filesystem::is_directory(dir))
+    throw cmdp::InputError(path, 0, "cannot write here: directory " + dir.string() + " does not exist");
+}
+
 json run_method(const cmdp::Scene& scene, RunArgs a) {
   prepare(a);
+  for (const std::string* out : {&a.output, &a.plot, &a.rollout_plot})
+    if (!out->empty()) check_output_directory(*out);
   if (!a.plot.empty() && a.method == "waypoint")
     throw cmdp::InputError("cmdp", 0, "--plot draws a plan's value function: use it with full, composite or sarsa");
 

@@ -58,6 +58,9 @@ json plan_report(const cmdp::Scene& scene, const std::string& method, const cmdp
 void add_evaluation(json& report, const cmdp::Scene& scene, const cmdp::ControllerFactory& factory,
                     const cmdp::Plan* plan, const EvalArgs& args);
 
+// An InputError (before any work) if the directory `path` would be written to does not exist.
+void check_output_directory(const std::string& path);
+
 // This build's version and revision, for plan files.
 cmdp::Provenance provenance(int threads);
 

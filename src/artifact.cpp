@@ -146,10 +146,14 @@ void write_common(h5::File& f, const Scene& scene, const PlanOptions& options, c
 
 void write_to_then_rename(const std::string& path, const std::function<void(h5::File&)>& body) {
   const std::string tmp = path + ".tmp";
-  {
+  try {
     h5::File f = h5::File::create(tmp);
     body(f);
     f.close();
+  } catch (const InputError& e) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw InputError(path, 0, "cannot write this file (via " + tmp + "): " + e.reason());
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
