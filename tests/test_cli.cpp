@@ -122,6 +122,8 @@ TEST(Cli, PlanChecksItsArguments) {
   EXPECT_EQ(run("plan --resume " + path + " --quiet").code, 0);  // complete: nothing to resume
   EXPECT_EQ(run("plan --scene peg_in_hole --method waypoint -o " + path).code, 2);
   EXPECT_EQ(run("plan --scene peg_in_hole --method full").code, 2);  // no -o
+  EXPECT_EQ(run("plan --scene peg_in_hole --method full -o /no/such/dir/p.h5").code, 2);  // before sampling
+  EXPECT_EQ(run("run --method full --samples 200 --trials 1 --plot /no/such/dir/v.png").code, 2);
 }
 
 TEST(Cli, PlotDrawsEveryKindFromAPlanFile) {
