@@ -232,6 +232,7 @@ int cmd_info(const InfoArgs& a) {
                          {"engine_calls", p.stats.engine_calls},
                          {"timing", {{"sampling_s", p.timing.sampling_s},
                                      {"transitions_s", p.timing.transitions_s},
+                                     {"transitions_compute_s", p.timing.transitions_compute_s},
                                      {"solve_s", p.timing.solve_s},
                                      {"plan_s", p.timing.plan_s}}}};
     out["transitions_digest"] = art.digest;
@@ -259,6 +260,7 @@ int cmd_info(const InfoArgs& a) {
   std::printf("planned in %.1f s with %d threads (%.2fM simulator calls, %.2fM in Box2D), cmdp %s, revision %s\n",
               p.timing.plan_s, art.provenance.threads, p.stats.calls / 1e6, p.stats.engine_calls / 1e6,
               art.provenance.cmdp_version.c_str(), art.provenance.git_revision.c_str());
+  std::printf("transitions: %.1f thread-seconds in all (every session of the build)\n", p.timing.transitions_compute_s);
   if (art.provenance.resumed_chunks)
     std::printf("resumed: %zu chunks came from an interrupted build\n", art.provenance.resumed_chunks);
   std::printf("transitions_digest %s\n", art.digest.c_str());

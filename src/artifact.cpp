@@ -246,6 +246,7 @@ void write_plan_file(const std::string& path, const Scene& scene, const PlanOpti
     f.set_int("/provenance", "threads", prov.threads);
     f.set_uint("/provenance", "resumed_chunks", prov.resumed_chunks);
     f.set_double("/provenance", "transitions_s", plan.timing.transitions_s);
+    f.set_double("/provenance", "transitions_compute_s", plan.timing.transitions_compute_s);
     f.set_double("/provenance", "solve_s", plan.timing.solve_s);
     f.set_double("/provenance", "plan_s", plan.timing.plan_s);
     f.set_uint("/provenance", "sim_calls", plan.stats.calls);
@@ -329,6 +330,7 @@ PlanArtifact read_plan_file(const std::string& path) {
   a.provenance.threads = static_cast<int>(f.get_int("/provenance", "threads"));
   a.provenance.resumed_chunks = f.get_uint("/provenance", "resumed_chunks");
   p.timing.transitions_s = f.get_double("/provenance", "transitions_s");
+  p.timing.transitions_compute_s = f.get_double("/provenance", "transitions_compute_s");
   p.timing.solve_s = f.get_double("/provenance", "solve_s");
   p.timing.plan_s = f.get_double("/provenance", "plan_s");
   p.stats = {f.get_uint("/provenance", "sim_calls"), f.get_uint("/provenance", "engine_calls")};
@@ -413,6 +415,7 @@ bool ChunkDirectory::load(RowChunk& chunk) {
   }
   if (r != R || k != K || o != targets.size()) f.fail("stored rows left over after the last state");
   chunk.stats = {f.get_uint("/", "sim_calls"), f.get_uint("/", "engine_calls")};
+  chunk.compute_s = f.get_double("/", "compute_s");
   return true;
 }
 
@@ -438,6 +441,7 @@ void ChunkDirectory::save(const RowChunk& chunk) {
     f.set_uint("/", "end", chunk.end);
     f.set_uint("/", "sim_calls", chunk.stats.calls);
     f.set_uint("/", "engine_calls", chunk.stats.engine_calls);
+    f.set_double("/", "compute_s", chunk.compute_s);
     f.write("/rows_per_state", rows_per_state);
     f.write("/options_per_state", options_per_state);
     f.write("/dropped", dropped);

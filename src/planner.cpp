@@ -123,7 +123,7 @@ void finish_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, RowJour
   build.journal = journal;
   build.stop = stop;
   build.progress = &bar;
-  SimStats built;
+  BuildCost built;
   if (plan.method == "full") {
     built = build_full_transitions(scene, *noise, plan.mdp, *plan.tree, transition_options(opt), sims, build);
   } else {
@@ -132,8 +132,9 @@ void finish_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, RowJour
   }
   bar.finish();
   plan.timing.transitions_s = seconds_since(t0);
-  plan.stats.calls = plan.sampling_stats.calls + built.calls;
-  plan.stats.engine_calls = plan.sampling_stats.engine_calls + built.engine_calls;
+  plan.timing.transitions_compute_s = built.compute_s;
+  plan.stats.calls = plan.sampling_stats.calls + built.stats.calls;
+  plan.stats.engine_calls = plan.sampling_stats.engine_calls + built.stats.engine_calls;
   solve_plan(scene, opt, plan);
 }
 

@@ -63,6 +63,7 @@ struct PlanOptions {
 struct PlanTiming {
   double sampling_s = 0.0;
   double transitions_s = 0.0;  // includes building the KD-tree
+  double transitions_compute_s = 0.0;  // thread-seconds of the rows, over every session of a resumed build
   double solve_s = 0.0;
   double plan_s = 0.0;
 };

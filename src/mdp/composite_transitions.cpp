@@ -15,7 +15,7 @@ TauMode parse_tau_mode(const std::string& name) {
 
 const char* to_string(TauMode mode) { return mode == TauMode::Distance ? "distance" : "measured"; }
 
-SimStats build_composite_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
+BuildCost build_composite_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
                                      const CompositeTransitionOptions& opt, SimPool& sims, const RowBuildOptions& build,
                                      CompositeStats& stats) {
   const double dt = scene.physics.dt;
@@ -61,7 +61,7 @@ SimStats build_composite_transitions(const Scene& scene, const NoiseModel& noise
     stats.dropped_rows += r.dropped;
   }
   assemble(mdp, built.rows);
-  return built.stats;
+  return {built.stats, built.compute_s};
 }
 
 }  // namespace cmdp

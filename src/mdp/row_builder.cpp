@@ -1,6 +1,7 @@
 #include "cmdp/mdp/row_builder.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <mutex>
 
 #include "cmdp/parallel.hpp"
@@ -23,6 +24,7 @@ RowBuildResult build_rows(std::size_t S, SimPool& sims, const RowBuildOptions& o
       std::move(chunk.rows.begin(), chunk.rows.end(), out.rows.begin() + chunk.begin);
       out.stats.calls += chunk.stats.calls;
       out.stats.engine_calls += chunk.stats.engine_calls;
+      out.compute_s += chunk.compute_s;
       ++out.loaded_chunks;
       if (opt.progress) opt.progress->tick(chunk.end - chunk.begin);
     } else {
@@ -42,13 +44,16 @@ RowBuildResult build_rows(std::size_t S, SimPool& sims, const RowBuildOptions& o
     }
   }
   std::vector<SimStats> per_state(states.size());
+  std::vector<double> seconds(states.size(), 0.0);
   std::mutex save_mutex;
   std::size_t saved = out.loaded_chunks;
   parallel_for(states.size(), std::max(1, opt.threads), [&](std::size_t i, int worker) {
     if (opt.stop && opt.stop->load()) return;
     const std::size_t s = states[i];
     const SimStats before = sims[worker].stats();
+    const auto t0 = std::chrono::steady_clock::now();
     fill(s, worker, out.rows[s]);
+    seconds[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const SimStats after = sims[worker].stats();
     per_state[i].calls = after.calls - before.calls;
     per_state[i].engine_calls = after.engine_calls - before.engine_calls;
@@ -59,6 +64,7 @@ RowBuildResult build_rows(std::size_t S, SimPool& sims, const RowBuildOptions& o
     for (std::size_t j = first; j < first + (chunk.end - chunk.begin); ++j) {
       chunk.stats.calls += per_state[j].calls;
       chunk.stats.engine_calls += per_state[j].engine_calls;
+      chunk.compute_s += seconds[j];
     }
     std::lock_guard<std::mutex> lock(save_mutex);
     if (opt.journal) {
@@ -72,6 +78,7 @@ RowBuildResult build_rows(std::size_t S, SimPool& sims, const RowBuildOptions& o
   for (const RowChunk& chunk : pending) {
     out.stats.calls += chunk.stats.calls;
     out.stats.engine_calls += chunk.stats.engine_calls;
+    out.compute_s += chunk.compute_s;
   }
   return out;
 }

@@ -26,7 +26,7 @@ void simulate_action(const Scene& scene, const NoiseModel& noise, Box2DSimulator
   }
 }
 
-SimStats build_full_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
+BuildCost build_full_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
                                 const TransitionOptions& opt, SimPool& sims, const RowBuildOptions& build) {
   RowBuildResult built = build_rows(mdp.num_states(), sims, build, [&](std::size_t s, int worker, StateRows& rows) {
     if (mdp.is_goal(s) && !opt.goal_rows) return;
@@ -37,7 +37,7 @@ SimStats build_full_transitions(const Scene& scene, const NoiseModel& noise, Mdp
     }
   });
   assemble(mdp, built.rows);
-  return built.stats;
+  return {built.stats, built.compute_s};
 }
 
 }  // namespace cmdp

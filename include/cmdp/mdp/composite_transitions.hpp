@@ -34,8 +34,8 @@ struct CompositeStats {
 };
 
 // Every state's rows (goal states as build_full_transitions says); chunked as `build` says.
-// Returns the simulator calls of all chunks, loaded ones included.
-SimStats build_composite_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
+// Returns the calls and thread-seconds of all chunks, loaded ones included.
+BuildCost build_composite_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
                                      const CompositeTransitionOptions& opt, SimPool& sims, const RowBuildOptions& build,
                                      CompositeStats& stats);
 

@@ -21,6 +21,7 @@ struct RowChunk {
   std::size_t begin = 0, end = 0;    // its states
   std::vector<StateRows> rows;       // end - begin entries
   SimStats stats;                    // simulator calls spent on these states
+  double compute_s = 0.0;            // thread-seconds spent on them (summed over the states)
 };
 
 // Where completed chunks are kept. load() is called from the thread that runs build_rows, save()
@@ -52,7 +53,14 @@ struct RowBuildOptions {
 struct RowBuildResult {
   std::vector<StateRows> rows;  // one per state
   SimStats stats;               // calls of all chunks, including those loaded from the journal
+  double compute_s = 0.0;       // thread-seconds of all chunks, including loaded ones (earlier sessions)
   std::size_t chunks = 0, loaded_chunks = 0;
+};
+
+// What a transition build cost, loaded chunks included: the same however often it was resumed.
+struct BuildCost {
+  SimStats stats;
+  double compute_s = 0.0;  // thread-seconds
 };
 
 // fill(s, worker, rows) computes state s's rows with simulator sims[worker].

@@ -34,8 +34,8 @@ void simulate_action(const Scene& scene, const NoiseModel& noise, Box2DSimulator
 
 // Fills the rows of `mdp` (states, goal and actions set) with every primitive action at every
 // state (goal states only if opt.goal_rows). Chunked as `build` says (resumable); identical for any thread count.
-// Returns the simulator calls of all chunks, loaded ones included.
-SimStats build_full_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
+// Returns the calls and thread-seconds of all chunks, loaded ones included.
+BuildCost build_full_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
                                 const TransitionOptions& opt, SimPool& sims, const RowBuildOptions& build);
 
 }  // namespace cmdp
