@@ -53,8 +53,11 @@ double Box2DSimulator::sweep(const Twist& v, double dt) const {
   return (std::hypot(v.vx, v.vy) + body_radius_ * std::abs(v.omega)) * dt;
 }
 
-double Box2DSimulator::signed_distance(const Pose& pose) const {
+double Box2DSimulator::signed_distance(const Pose& pose) const { return signed_distance(pose, nullptr); }
+
+double Box2DSimulator::signed_distance(const Pose& pose, std::vector<double>* pair_separation) const {
   for (size_t i = 0; i < placed_.size(); ++i) place_into(scene_.body[i], pose, placed_[i]);
+  if (pair_separation) pair_separation->resize(placed_.size() * scene_.obstacles.size());
   double best = std::numeric_limits<double>::infinity();
   const b2Transform xf_body(b2Vec2(static_cast<float>(pose.x), static_cast<float>(pose.y)),
                             b2Rot(static_cast<float>(pose.theta)));
@@ -63,6 +66,7 @@ double Box2DSimulator::signed_distance(const Pose& pose) const {
   for (size_t i = 0; i < placed_.size(); ++i) {
     for (size_t j = 0; j < scene_.obstacles.size(); ++j) {
       const double sep = sat_separation(placed_[i], scene_.obstacles[j]);
+      if (pair_separation) (*pair_separation)[i * scene_.obstacles.size() + j] = sep;
       if (sep < 0.0) {
         best = std::min(best, sep);  // exact penetration depth
         continue;
@@ -134,12 +138,13 @@ static double end_separation(const b2Manifold& m, int q, const b2Transform& xfA,
 // face, and so the points, may depend on it. Only obstacles the motion can reach are examined; the
 // first violation ends the check (tests/test_box2d_simulator.cpp compares with the engine).
 bool Box2DSimulator::contact_motion_is_free(const Pose& pose, const Twist& v, double dt) {
+  // The pose's separations were remembered with its clearance (free_motion_is_clear ran first).
   const double reach = sweep(v, dt) + 2.0 * b2_polygonRadius + kAnalyticMargin;
   near_.clear();
-  for (std::size_t i = 0; i < placed_.size(); ++i) place_into(scene_.body[i], pose, placed_[i]);
-  for (std::size_t j = 0; j < obstacle_shapes_.size(); ++j)
-    for (std::size_t i = 0; i < placed_.size(); ++i)
-      if (sat_separation(placed_[i], scene_.obstacles[j]) < reach) near_.push_back({i, j});
+  const std::size_t obstacles = obstacle_shapes_.size();
+  for (std::size_t j = 0; j < obstacles; ++j)
+    for (std::size_t i = 0; i < body_shapes_.size(); ++i)
+      if (memo_separation_[i * obstacles + j] < reach) near_.push_back({i, j});
   const int n = substeps(v, dt);
   const double h = dt / n;
   b2Transform world;
@@ -191,7 +196,7 @@ bool Box2DSimulator::contact_motion_is_free(const Pose& pose, const Twist& v, do
 bool Box2DSimulator::free_motion_is_clear(const Pose& pose, const Twist& v, double dt) {
   if (std::memcmp(&pose, &memo_pose_, sizeof(Pose)) != 0) {
     memo_pose_ = pose;
-    memo_clearance_ = clearance(pose);
+    memo_clearance_ = signed_distance(pose, &memo_separation_) - 2.0 * b2_polygonRadius;
   }
   const double L = sweep(v, dt);
   if (memo_clearance_ > L + kAnalyticMargin) return true;

@@ -40,6 +40,9 @@ class Box2DSimulator final : public Simulator {
 
  private:
   Pose engine_step(const Pose& pose, const Twist& twist, double dt);
+  // Also the separating-axis separation of every (body part, obstacle) pair, row-major by part.
+  double signed_distance(const Pose& pose, std::vector<double>* pair_separation) const;
+  // Must run first for a pose: it remembers the pose's clearance and pair separations.
   bool free_motion_is_clear(const Pose& pose, const Twist& v, double dt);
   bool contact_motion_is_free(const Pose& pose, const Twist& v, double dt);
   int substeps(const Twist& v, double dt) const;  // Box2D steps an engine call takes
@@ -55,6 +58,7 @@ class Box2DSimulator final : public Simulator {
   // The planner propagates the same pose under many actions and noise draws: remember its clearance.
   Pose memo_pose_{std::nan(""), 0.0, 0.0};
   double memo_clearance_ = 0.0;
+  std::vector<double> memo_separation_;  // per (body part, obstacle) pair, for contact_motion_is_free
 };
 
 }  // namespace cmdp
