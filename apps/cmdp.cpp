@@ -532,16 +532,16 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("-o,--output", plan_args.run.output, "plan file to write (.h5)");
   plan_cmd->add_option("--resume", plan_args.resume, "continue the interrupted build in this plan file");
 
-  cmdp_app::EvaluateArgs eval_args;
-  auto* eval_cmd = app.add_subcommand("evaluate", "evaluate a plan file (the same JSON as cmdp run)");
-  eval_cmd->add_option("plan", eval_args.file, "plan file")->required();
-  eval_cmd->add_option("--trials", eval_args.trials, "evaluation trials")->capture_default_str();
-  auto* eval_seed = eval_cmd->add_option("--seed", eval_args.seed, "evaluation seed (default: the plan's)")
+  cmdp_app::EvaluateArgs evaluate_args;
+  auto* evaluate_cmd = app.add_subcommand("evaluate", "evaluate a plan file (the same JSON as cmdp run)");
+  evaluate_cmd->add_option("plan", evaluate_args.file, "plan file")->required();
+  evaluate_cmd->add_option("--trials", evaluate_args.trials, "evaluation trials")->capture_default_str();
+  auto* evaluate_seed = evaluate_cmd->add_option("--seed", evaluate_args.seed, "evaluation seed (default: the plan's)")
                         ->check(CLI::NonNegativeNumber);
-  eval_cmd->add_option("--threads", eval_args.threads, "worker threads (0: all cores)")->capture_default_str();
-  eval_cmd->add_flag("--json", eval_args.json, "print one JSON object");
-  eval_cmd->add_flag("--quiet", eval_args.quiet, "no progress bars");
-  eval_cmd->add_option("--plot", eval_args.plot, "write the value function and one executed path (.png or .svg)");
+  evaluate_cmd->add_option("--threads", evaluate_args.threads, "worker threads (0: all cores)")->capture_default_str();
+  evaluate_cmd->add_flag("--json", evaluate_args.json, "print one JSON object");
+  evaluate_cmd->add_flag("--quiet", evaluate_args.quiet, "no progress bars");
+  evaluate_cmd->add_option("--plot", evaluate_args.plot, "write the value function and one executed path (.png or .svg)");
 
   cmdp_app::InfoArgs info_args;
   auto* info_cmd = app.add_subcommand("info", "what a plan file holds: counts, parameters, provenance, digest");
@@ -656,8 +656,8 @@ int main(int argc, char** argv) {
       return cmdp_app::cmd_plan(plan_args);
     }
     if (app.got_subcommand("evaluate")) {
-      eval_args.has_seed = eval_seed->count() > 0;
-      return cmdp_app::cmd_evaluate(eval_args);
+      evaluate_args.has_seed = evaluate_seed->count() > 0;
+      return cmdp_app::cmd_evaluate(evaluate_args);
     }
     if (app.got_subcommand("info")) return cmdp_app::cmd_info(info_args);
     if (app.got_subcommand("plot")) {

@@ -17,14 +17,8 @@
 namespace cmdp_app {
 namespace {
 
-std::size_t count_goal_states(const cmdp::Mdp& m) {
-  return static_cast<std::size_t>(std::count_if(m.goal.begin(), m.goal.end(), [](std::int32_t g) { return g >= 0; }));
-}
-
-std::size_t chunk_count(const cmdp::PlanArtifact& a) {
-  const std::size_t size = a.options.chunk_states;
-  return (a.plan->mdp.num_states() + size - 1) / size;
-}
+// Chunks of a transition build (as build_rows splits it).
+std::size_t chunk_count(std::size_t states, std::size_t chunk_states) { return (states + chunk_states - 1) / chunk_states; }
 
 std::size_t saved_chunks(const std::string& plan_path) {
   std::size_t n = 0;
@@ -39,7 +33,7 @@ int build_and_write(const std::string& path, const cmdp::Scene& scene, const cmd
                     bool quiet) {
   cmdp::ChunkDirectory journal(path, cmdp::build_tag(plan, opt));
   cmdp::install_stop_handlers();
-  const std::size_t chunks = (plan.mdp.num_states() + opt.chunk_states - 1) / opt.chunk_states;
+  const std::size_t chunks = chunk_count(plan.mdp.num_states(), opt.chunk_states);
   std::size_t loaded = 0;
   try {
     cmdp::finish_plan(scene, opt, plan, &journal, &cmdp::stop_requested());
@@ -114,7 +108,7 @@ int cmd_plan(PlanArgs a) {
     art.options.threads = cmdp::resolve_threads(a.run.plan.threads);
     art.options.progress = cmdp::Progress::wanted(a.run.quiet);
     if (!a.run.quiet)
-      std::printf("resuming %s: %zu of %zu chunks saved\n", a.resume.c_str(), saved_chunks(a.resume), chunk_count(art));
+      std::printf("resuming %s: %zu of %zu chunks saved\n", a.resume.c_str(), saved_chunks(a.resume), chunk_count(art.plan->mdp.num_states(), art.options.chunk_states));
     const int rc = build_and_write(a.resume, art.scene, art.options, *art.plan, a.run.quiet);
     if (rc != 0) return rc;
     if (!a.run.quiet) print_plan(plan_report(art.scene, art.plan->method, art.options, art.plan.get()), a.resume);
@@ -192,7 +186,7 @@ int cmd_info(const InfoArgs& a) {
                      {"theta", {g.theta.lo, g.theta.hi}}});
   out["goals"] = goals;
   out["num_states"] = m.num_states();
-  out["num_goal_states"] = count_goal_states(m);
+  out["num_goal_states"] = m.num_goal_states();
   out["num_primitive_actions"] = m.actions.size();
   const cmdp::PlanOptions& o = art.options;
   out["parameters"] = {{"samples", o.samples},
@@ -214,7 +208,7 @@ int cmd_info(const InfoArgs& a) {
                                       {"tau", cmdp::to_string(o.composite.tau)}};
   if (!art.complete) {
     out["chunks_saved"] = saved_chunks(a.file);
-    out["chunks_total"] = chunk_count(art);
+    out["chunks_total"] = chunk_count(art.plan->mdp.num_states(), art.options.chunk_states);
     out["resume"] = "cmdp plan --resume " + a.file;
   } else {
     out["num_options"] = m.option_target.size();
@@ -249,7 +243,7 @@ int cmd_info(const InfoArgs& a) {
     std::printf("goal %s: x [%g, %g], y [%g, %g], theta [%g, %g]\n", g.name.c_str(), g.x.lo, g.x.hi, g.y.lo, g.y.hi,
                 g.theta.lo, g.theta.hi);
   std::printf("%zu states (%zu in the goal), %zu primitive actions, %d outcomes per action\n", m.num_states(),
-              count_goal_states(m), m.actions.size(), o.samples_per_action);
+              m.num_goal_states(), m.actions.size(), o.samples_per_action);
   if (!art.complete) {
     std::printf("transitions: %zu of %zu chunks saved; resume with: cmdp plan --resume %s\n",
                 out["chunks_saved"].get<std::size_t>(), out["chunks_total"].get<std::size_t>(), a.file.c_str());

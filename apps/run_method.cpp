@@ -40,9 +40,7 @@ json plan_report(const cmdp::Scene& scene, const std::string& method, const cmdp
   out["seed"] = opt.seed;
   out["threads"] = opt.threads;
   out["num_states"] = plan ? plan->mdp.num_states() : 0;
-  out["num_goal_states"] = plan ? static_cast<std::size_t>(std::count_if(plan->mdp.goal.begin(), plan->mdp.goal.end(),
-                                                                       [](std::int32_t g) { return g >= 0; }))
-                               : 0;
+  out["num_goal_states"] = plan ? plan->mdp.num_goal_states() : 0;
   out["num_primitive_actions"] = plan ? plan->mdp.actions.size() : 0;
   out["num_options"] = plan ? plan->mdp.option_target.size() : 0;
   out["sim_calls"] = plan ? plan->stats.calls : 0;

@@ -46,6 +46,19 @@ void visit_parameters(PlanOptions& o, Visitor&& v) {
   v("tau", o.composite.tau);
 }
 
+// The option targets and the CSR arrays, with their dataset paths, once: written, read and digested
+// in this order (Mdp or const Mdp).
+template <class M, class Visitor>
+void visit_transition_arrays(M& m, Visitor&& v) {
+  v("/options/target", m.option_target);
+  v("/transitions/state_rows", m.state_rows);
+  v("/transitions/row_action", m.row_action);
+  v("/transitions/row_outcomes", m.row_outcomes);
+  v("/transitions/next", m.next);
+  v("/transitions/prob", m.prob);
+  v("/transitions/tau", m.tau);
+}
+
 void write_parameters(h5::File& f, PlanOptions o) {
   f.ensure_group("/parameters");
   visit_parameters(o, [&](const char* name, auto& value) {
@@ -208,13 +221,7 @@ std::string transitions_digest(const Mdp& mdp) {
   Sha256 h;
   h.add(flatten(mdp.states));
   h.add(flatten(mdp.actions));
-  h.add(mdp.option_target);
-  h.add(mdp.state_rows);
-  h.add(mdp.row_action);
-  h.add(mdp.row_outcomes);
-  h.add(mdp.next);
-  h.add(mdp.prob);
-  h.add(mdp.tau);
+  visit_transition_arrays(mdp, [&](const char*, const auto& array) { h.add(array); });
   return h.hex();
 }
 
@@ -228,13 +235,7 @@ void write_plan_file(const std::string& path, const Scene& scene, const PlanOpti
   const std::string digest = transitions_digest(m);
   write_to_then_rename(path, [&](h5::File& f) {
     write_common(f, scene, options, plan, true);
-    f.write("/options/target", m.option_target);
-    f.write("/transitions/state_rows", m.state_rows);
-    f.write("/transitions/row_action", m.row_action);
-    f.write("/transitions/row_outcomes", m.row_outcomes);
-    f.write("/transitions/next", m.next);
-    f.write("/transitions/prob", m.prob);
-    f.write("/transitions/tau", m.tau);
+    visit_transition_arrays(m, [&](const char* path, const auto& array) { f.write(path, array); });
     f.write("/solution/value", plan.solution.value);
     f.write("/solution/policy", plan.solution.policy);
     f.set_string("/solution", "status", to_string(plan.solution.status));
@@ -305,13 +306,7 @@ PlanArtifact read_plan_file(const std::string& path) {
   p.decimated = f.get_uint("/provenance", "decimated");
   if (!a.complete) return a;
 
-  f.read("/options/target", m.option_target);
-  f.read("/transitions/state_rows", m.state_rows);
-  f.read("/transitions/row_action", m.row_action);
-  f.read("/transitions/row_outcomes", m.row_outcomes);
-  f.read("/transitions/next", m.next);
-  f.read("/transitions/prob", m.prob);
-  f.read("/transitions/tau", m.tau);
+  visit_transition_arrays(m, [&](const char* path, auto& array) { f.read(path, array); });
   const std::string why = m.check();
   if (!why.empty()) f.fail("inconsistent transitions: " + why);
   for (std::uint32_t t : m.option_target)

@@ -189,8 +189,8 @@ TEST(Plots, APlanWithoutOptionsSaysSo) {
   PlotOptions opt;
   plot_options(temp("no_options.svg"), scene, plan->mdp, nullptr, opt);
   const std::string svg = read(temp("no_options.svg"));
-  // Cairo writes text as glyphs; the PNG must differ from a picture with options drawn: the
-  // message is drawn in red across the middle of the plot box.
+  // Cairo writes SVG text as glyph outlines, so the message is checked in the PNG: red pixels
+  // across the middle of the plot box.
   const PlotFrame f = plot_options(temp("no_options.png"), scene, plan->mdp, nullptr, opt);
   const Png png(temp("no_options.png"));
   ASSERT_TRUE(png.ok());

@@ -14,6 +14,10 @@ std::size_t bytes_of(const std::vector<T>& v) {
 }
 }  // namespace
 
+std::size_t Mdp::num_goal_states() const {
+  return static_cast<std::size_t>(std::count_if(goal.begin(), goal.end(), [](std::int32_t g) { return g >= 0; }));
+}
+
 std::size_t Mdp::bytes() const {
   return bytes_of(states) + bytes_of(goal) + bytes_of(actions) + bytes_of(option_target) + bytes_of(state_rows) +
          bytes_of(row_action) + bytes_of(row_outcomes) + bytes_of(next) + bytes_of(prob) + bytes_of(tau);

@@ -25,16 +25,16 @@ Canvas::Canvas(const std::string& file, int width, int height) : file_(file), wi
   if (width < 100 || height < 100 || width > 10000 || height > 10000)
     throw InputError(file, 0, "picture size must be between 100 and 10000 pixels per side");
   svg_ = format_of(file) == Format::Svg;
-  surface_ = svg_ ? cairo_svg_surface_create(file.c_str(), width, height)
-                  : cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
-  cr_ = cairo_create(surface_);
-  cairo_set_source_rgb(cr_, 1, 1, 1);
-  cairo_paint(cr_);
-  cairo_select_font_face(cr_, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  start(svg_ ? cairo_svg_surface_create(file.c_str(), width, height)
+             : cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
 }
 
 Canvas::Canvas(int width, int height) : width_(width), height_(height) {
-  surface_ = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
+  start(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
+}
+
+void Canvas::start(cairo_surface_t* surface) {
+  surface_ = surface;
   cr_ = cairo_create(surface_);
   cairo_set_source_rgb(cr_, 1, 1, 1);
   cairo_paint(cr_);

@@ -31,6 +31,7 @@ class Canvas {
   void finish();  // throws InputError if the file could not be written
 
  private:
+  void start(cairo_surface_t* surface);  // white background, the font
   std::string file_;
   bool svg_ = false;
   int width_, height_;

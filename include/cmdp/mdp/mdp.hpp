@@ -29,6 +29,7 @@ struct Mdp {
   std::size_t num_rows() const { return row_action.size(); }
   std::size_t num_outcomes() const { return next.size(); }
   bool is_goal(std::size_t s) const { return goal[s] >= 0; }
+  std::size_t num_goal_states() const;
   // Memory held by the arrays.
   std::size_t bytes() const;
 
