@@ -59,6 +59,7 @@ add_library(cmdp
   src/mdp/feedback_option.cpp
   src/mdp/composite_transitions.cpp
   src/mdp/row_builder.cpp
+  src/mdp/refinement.cpp
   src/policy/composite_executor.cpp
   src/policy/mdp_policy.cpp
   src/baselines/waypoint.cpp

@@ -419,6 +419,21 @@ int cmd_tune_waypoint(const TuneArgs& a) {
 
 }  // namespace
 
+// Policy-driven refinement of the composite cloud (mdp/refinement.hpp).
+void add_refine_options(CLI::App* cmd, RunArgs& r) {
+  cmd->add_option("--refine", r.plan.composite.refine_rounds,
+                  "composite: refinement rounds (add the poses the policy visits that no state stands for; 0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 20));
+  cmd->add_option("--refine-trials", r.plan.composite.refine_trials, "composite: policy rollouts per refinement round")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--refine-radius", r.plan.composite.refine_radius,
+                  "composite: a visited pose farther than this from every state is added")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-4, 10.0));
+}
+
 // Planning options shared by run and plan.
 void add_plan_options(CLI::App* cmd, RunArgs& r, std::string& contact_test, std::string& tau) {
   cmd->add_option("--depth", r.plan.composite.depth, "composite: cloud depth n (sigmas)")
@@ -443,6 +458,7 @@ void add_plan_options(CLI::App* cmd, RunArgs& r, std::string& contact_test, std:
   cmd->add_option("--tau", tau, "composite: distance (the paper) | measured")
       ->capture_default_str()
       ->check(CLI::IsMember({"distance", "measured"}));
+  add_refine_options(cmd, r);
   cmd->add_option("--samples", r.plan.samples, "states (default: 25000 full, 5000 composite)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}));
   cmd->add_option("--goal-samples", r.plan.goal_samples, "explicit states per goal region")->capture_default_str();
@@ -620,6 +636,7 @@ int main(int argc, char** argv) {
   corridor_cmd->add_option("--sigma", corridor.sigma, "noise for the noisy runs (default: the scene's)");
   corridor_cmd->add_option("--samples", corridor.base.plan.samples, "composite states (default 5000)");
   corridor_cmd->add_flag("--json", corridor.base.json, "also print the runs as JSON");
+  add_refine_options(corridor_cmd, corridor.base);
 
   TuneArgs tune;
   auto* tune_cmd = app.add_subcommand("tune-waypoint", "grid-search the waypoint controller's parameters");

@@ -24,7 +24,7 @@ std::size_t saved_chunks(const std::string& plan_path) {
   std::size_t n = 0;
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(plan_path + ".parts", ec))
-    if (e.path().extension() == ".h5") ++n;
+    if (e.path().extension() == ".h5" && e.path().filename().string().rfind("chunk-", 0) == 0) ++n;  // stage 0
   return n;
 }
 
@@ -33,23 +33,23 @@ int build_and_write(const std::string& path, const cmdp::Scene& scene, const cmd
                     bool quiet) {
   cmdp::ChunkDirectory journal(path, cmdp::build_tag(plan, opt));
   cmdp::install_stop_handlers();
-  const std::size_t chunks = chunk_count(plan.mdp.num_states(), opt.chunk_states);
   std::size_t loaded = 0;
   try {
     cmdp::finish_plan(scene, opt, plan, &journal, &cmdp::stop_requested());
-    loaded = chunks - journal.saved();
+    loaded = journal.loaded();
   } catch (const cmdp::BuildInterrupted& e) {
+    const std::string stage = e.stage ? " (refinement round " + std::to_string(e.stage) + ")" : "";
     std::fprintf(stderr,
-                 "\ninterrupted: %zu of %zu chunks of transitions are saved in %s\n"
+                 "\ninterrupted: %zu of %zu chunks of transitions%s are saved in %s\n"
                  "resume with: cmdp plan --resume %s\n",
-                 e.saved_chunks, e.total_chunks, journal.directory().c_str(), path.c_str());
+                 e.saved_chunks, e.total_chunks, stage.c_str(), journal.directory().c_str(), path.c_str());
     return 130;
   }
   cmdp::Provenance prov = provenance(opt.threads);
   prov.resumed_chunks = loaded;
   cmdp::write_plan_file(path, scene, opt, plan, prov);
   journal.remove_all();
-  if (!quiet && loaded) std::printf("resumed: %zu of %zu chunks came from the interrupted build\n", loaded, chunks);
+  if (!quiet && loaded) std::printf("resumed: %zu chunks came from the interrupted build\n", loaded);
   return 0;
 }
 

@@ -68,7 +68,10 @@ json plan_report(const cmdp::Scene& scene, const std::string& method, const cmdp
                         {"accepted_probe", plan->accepted_probe},
                         {"decimated", plan->decimated},
                         {"dropped_rows", plan->composite.dropped_rows},
-                        {"tau", cmdp::to_string(cp.tau)}};
+                        {"tau", cmdp::to_string(cp.tau)},
+                        {"refine_rounds", cp.refine_rounds},
+                        {"refined_states", plan->refined},
+                        {"refine_s", timing.refine_s}};
   }
   out["timing"] = {{"sampling_s", timing.sampling_s},
                    {"transitions_s", timing.transitions_s},
@@ -199,6 +202,12 @@ void print_summary(const json& r) {
     if (r.contains("num_surface_points"))
       std::printf("%zu surface points, %zu feedback options\n", r["num_surface_points"].get<std::size_t>(),
                   r["num_options"].get<std::size_t>());
+    if (r.contains("composite") && !r["composite"]["refined_states"].empty()) {
+      std::string added;
+      for (const auto& n : r["composite"]["refined_states"]) added += (added.empty() ? "" : ", ") + std::to_string(n.get<std::uint64_t>());
+      std::printf("refinement: states added per round %s (%.1f s of the transitions)\n", added.c_str(),
+                  r["composite"]["refine_s"].get<double>());
+    }
     std::printf("plan %.1f s (sampling %.1f, transitions %.1f, solve %.1f); value iteration %s after %d iterations\n",
                 t["plan_s"].get<double>(), t["sampling_s"].get<double>(), t["transitions_s"].get<double>(),
                 t["solve_s"].get<double>(), r["solve"]["status"].get<std::string>().c_str(),

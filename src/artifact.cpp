@@ -44,6 +44,9 @@ void visit_parameters(PlanOptions& o, Visitor&& v) {
   v("max_option_distance", o.composite.max_option_distance);
   v("option_samples", o.composite.option_samples);
   v("tau", o.composite.tau);
+  v("refine_rounds", o.composite.refine_rounds);
+  v("refine_trials", o.composite.refine_trials);
+  v("refine_radius", o.composite.refine_radius);
 }
 
 // The option targets and the CSR arrays, with their dataset paths, once: written, read and digested
@@ -88,6 +91,8 @@ PlanOptions read_parameters(const h5::File& f) {
   });
   if (o.samples_per_action < 1 || o.chunk_states < 1 || o.action_resolution < 1)
     f.fail("parameters out of range (samples_per_action, chunk_states, action_resolution must be >= 1)");
+  if (o.composite.refine_rounds < 0 || o.composite.refine_trials < 1 || !(o.composite.refine_radius > 0.0))
+    f.fail("parameters out of range (refine_rounds must be >= 0, refine_trials >= 1, refine_radius > 0)");
   return o;
 }
 
@@ -238,6 +243,8 @@ void write_plan_file(const std::string& path, const Scene& scene, const PlanOpti
     visit_transition_arrays(m, [&](const char* path, const auto& array) { f.write(path, array); });
     f.write("/solution/value", plan.solution.value);
     f.write("/solution/policy", plan.solution.policy);
+    f.write("/refined", plan.refined);
+    f.set_double("/provenance", "refine_s", plan.timing.refine_s);
     f.set_string("/solution", "status", to_string(plan.solution.status));
     f.set_int("/solution", "iterations", plan.solution.iterations);
     f.set_double("/solution", "residual", plan.solution.residual);
@@ -326,6 +333,11 @@ PlanArtifact read_plan_file(const std::string& path) {
   a.provenance.resumed_chunks = f.get_uint("/provenance", "resumed_chunks");
   p.timing.transitions_s = f.get_double("/provenance", "transitions_s");
   p.timing.transitions_compute_s = f.get_double("/provenance", "transitions_compute_s");
+  p.timing.refine_s = f.get_double("/provenance", "refine_s");
+  f.read("/refined", p.refined);
+  std::uint64_t refined = 0;
+  for (std::uint64_t n : p.refined) refined += n;
+  if (refined > m.states.size()) f.fail("/refined counts more added states than /states holds");
   p.timing.solve_s = f.get_double("/provenance", "solve_s");
   p.timing.plan_s = f.get_double("/provenance", "plan_s");
   p.stats = {f.get_uint("/provenance", "sim_calls"), f.get_uint("/provenance", "engine_calls")};
@@ -363,14 +375,16 @@ ChunkDirectory::ChunkDirectory(std::string plan_path, std::string tag) : dir_(pl
   if (ec) throw InputError(dir_, 0, "cannot create the directory for saved chunks: " + ec.message());
 }
 
-std::string ChunkDirectory::chunk_path(std::size_t index) const {
-  char name[32];
-  std::snprintf(name, sizeof name, "/chunk-%06zu.h5", index);
+// Stage 0 (the sampled states): chunk-NNNNNN.h5; refinement round k: refine-K-chunk-NNNNNN.h5.
+std::string ChunkDirectory::chunk_path(std::size_t stage, std::size_t index) const {
+  char name[64];
+  if (stage == 0) std::snprintf(name, sizeof name, "/chunk-%06zu.h5", index);
+  else std::snprintf(name, sizeof name, "/refine-%zu-chunk-%06zu.h5", stage, index);
   return dir_ + name;
 }
 
 bool ChunkDirectory::load(RowChunk& chunk) {
-  const std::string path = chunk_path(chunk.index);
+  const std::string path = chunk_path(chunk.stage, chunk.index);
   if (!std::filesystem::exists(path)) return false;
   const h5::File f = h5::File::open(path);
   if (!f.has("/", "format") || f.get_string("/", "format") != kChunkFormat) f.fail("not a cmdp chunk file");
@@ -379,22 +393,26 @@ bool ChunkDirectory::load(RowChunk& chunk) {
   if (f.get_uint("/", "begin") != chunk.begin || f.get_uint("/", "end") != chunk.end)
     f.fail("this chunk covers other states than expected");
   const std::size_t n = chunk.end - chunk.begin;
-  std::vector<std::uint32_t> rows_per_state, options_per_state, dropped, count, next, targets;
+  std::vector<std::uint32_t> rows_per_state, options_per_state, dropped, count, next, targets, raw_per_state;
   std::vector<std::int32_t> action;
-  std::vector<float> prob, tau;
+  std::vector<float> prob, tau, raw;
   if (f.read("/rows_per_state", rows_per_state) != n || f.read("/options_per_state", options_per_state) != n ||
-      f.read("/dropped", dropped) != n)
+      f.read("/dropped", dropped) != n || f.read("/raw_per_state", raw_per_state) != n)
     f.fail("per-state arrays do not have one entry per state");
+  f.read("/raw", raw);
   const std::size_t R = f.read("/action", action);
   if (f.read("/count", count) != R) f.fail("/count and /action differ in length");
   const std::size_t K = f.read("/next", next);
   if (f.read("/prob", prob) != K || f.read("/tau", tau) != K) f.fail("outcome arrays differ in length");
   f.read("/option_targets", targets);
   chunk.rows.assign(n, StateRows{});
-  std::size_t r = 0, k = 0, o = 0;
+  std::size_t r = 0, k = 0, o = 0, w = 0;
   for (std::size_t i = 0; i < n; ++i) {
     StateRows& sr = chunk.rows[i];
     sr.dropped = dropped[i];
+    if (w + raw_per_state[i] > raw.size()) f.fail("raw outcome counts exceed the stored outcomes");
+    sr.raw.assign(raw.begin() + w, raw.begin() + w + raw_per_state[i]);
+    w += raw_per_state[i];
     if (r + rows_per_state[i] > R || o + options_per_state[i] > targets.size()) f.fail("row counts exceed the stored rows");
     for (std::uint32_t j = 0; j < rows_per_state[i]; ++j, ++r) {
       if (k + count[r] > K) f.fail("outcome counts exceed the stored outcomes");
@@ -408,17 +426,20 @@ bool ChunkDirectory::load(RowChunk& chunk) {
     sr.option_targets.assign(targets.begin() + o, targets.begin() + o + options_per_state[i]);
     o += options_per_state[i];
   }
-  if (r != R || k != K || o != targets.size()) f.fail("stored rows left over after the last state");
+  if (r != R || k != K || o != targets.size() || w != raw.size()) f.fail("stored rows left over after the last state");
+  ++loaded_;
   chunk.stats = {f.get_uint("/", "sim_calls"), f.get_uint("/", "engine_calls")};
   chunk.compute_s = f.get_double("/", "compute_s");
   return true;
 }
 
 void ChunkDirectory::save(const RowChunk& chunk) {
-  std::vector<std::uint32_t> rows_per_state, options_per_state, dropped, count, next, targets;
+  std::vector<std::uint32_t> rows_per_state, options_per_state, dropped, count, next, targets, raw_per_state;
   std::vector<std::int32_t> action;
-  std::vector<float> prob, tau;
+  std::vector<float> prob, tau, raw;
   for (const StateRows& sr : chunk.rows) {
+    raw_per_state.push_back(static_cast<std::uint32_t>(sr.raw.size()));
+    raw.insert(raw.end(), sr.raw.begin(), sr.raw.end());
     rows_per_state.push_back(static_cast<std::uint32_t>(sr.action.size()));
     options_per_state.push_back(static_cast<std::uint32_t>(sr.option_targets.size()));
     dropped.push_back(sr.dropped);
@@ -429,7 +450,7 @@ void ChunkDirectory::save(const RowChunk& chunk) {
     tau.insert(tau.end(), sr.tau.begin(), sr.tau.end());
     targets.insert(targets.end(), sr.option_targets.begin(), sr.option_targets.end());
   }
-  write_to_then_rename(chunk_path(chunk.index), [&](h5::File& f) {
+  write_to_then_rename(chunk_path(chunk.stage, chunk.index), [&](h5::File& f) {
     f.set_string("/", "format", kChunkFormat);
     f.set_string("/", "build", tag_);
     f.set_uint("/", "begin", chunk.begin);
@@ -446,6 +467,8 @@ void ChunkDirectory::save(const RowChunk& chunk) {
     f.write("/prob", prob);
     f.write("/tau", tau);
     f.write("/option_targets", targets);
+    f.write("/raw_per_state", raw_per_state);
+    f.write("/raw", raw);
   });
   ++saved_;
 }

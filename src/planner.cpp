@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 
 #include "cmdp/baselines/sarsa.hpp"
 #include "cmdp/mdp/actions.hpp"
+#include "cmdp/mdp/refinement.hpp"
 #include "cmdp/mdp/sampler.hpp"
 #include "cmdp/mdp/transitions.hpp"
 #include "cmdp/noise.hpp"
@@ -109,6 +111,63 @@ std::unique_ptr<Plan> sample_plan(const Scene& scene, const PlanOptions& opt, co
   return plan;
 }
 
+namespace {
+template <class Built>  // RowBuildResult or BuildCost
+void sum_cost(Plan& plan, const Built& built) {
+  plan.stats.calls += built.stats.calls;
+  plan.stats.engine_calls += built.stats.engine_calls;
+  plan.timing.transitions_compute_s += built.compute_s;
+}
+
+// The composite MDP's rows, then refinement rounds: roll the solved policy out, add the visited
+// poses no state stands for, simulate their rows, assign every stored outcome again, solve again.
+void build_composite(const Scene& scene, const PlanOptions& opt, Plan& plan, RowBuildOptions& build, SimPool& sims,
+                     const NoiseModel& noise) {
+  const CompositeTransitionOptions to = composite_transition_options(scene, opt);
+  const CompositeParams& cp = opt.composite;
+  RowBuildResult built = build_composite_rows(scene, noise, plan.mdp, *plan.tree, to, sims, build);
+  if (build.progress) build.progress->finish();
+  sum_cost(plan, built);
+  std::vector<StateRows> rows = std::move(built.rows);
+  plan.composite = composite_stats(rows);
+  plan.refined.clear();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int round = 1; round <= cp.refine_rounds; ++round) {
+    assemble(plan.mdp, rows, /*keep=*/true);
+    solve_plan(scene, opt, plan);
+    RefinementOptions ro;
+    ro.trials = cp.refine_trials;
+    ro.radius = cp.refine_radius;
+    ro.contact_depth = to.flight.contact_depth;
+    ro.seed = opt.seed;
+    ro.round = static_cast<std::size_t>(round);
+    const std::vector<Pose> added =
+        refinement_poses(scene, noise, [&] { return make_executor(scene, plan); }, *plan.tree, sims, ro);
+    plan.refined.push_back(added.size());
+    if (added.empty()) break;
+    const std::size_t old_states = plan.mdp.num_states();
+    plan.tree.reset();
+    plan.mdp.states.insert(plan.mdp.states.end(), added.begin(), added.end());
+    plan.mdp.goal.resize(plan.mdp.num_states(), -1);
+    plan.tree = std::make_unique<KdTree>(plan.mdp.states, scene.angular_weight);
+    build.first_state = old_states;
+    build.stage = static_cast<std::size_t>(round);
+    Progress bar("refinement " + std::to_string(round), added.size(), opt.progress);
+    build.progress = &bar;
+    built = build_composite_rows(scene, noise, plan.mdp, *plan.tree, to, sims, build);
+    bar.finish();
+    sum_cost(plan, built);
+    parallel_for(old_states, build.threads, [&](std::size_t s, int) {
+      reassign_outcomes(plan.mdp, *plan.tree, to, scene.physics.dt, s, rows[s]);
+    }, 64);
+    std::move(built.rows.begin(), built.rows.end(), std::back_inserter(rows));
+    plan.composite = composite_stats(rows);
+  }
+  plan.timing.refine_s = seconds_since(t0);
+  assemble(plan.mdp, rows);
+}
+}  // namespace
+
 void finish_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, RowJournal* journal,
                  const std::atomic<bool>* stop) {
   const int threads = resolve_threads(opt.threads);
@@ -117,24 +176,22 @@ void finish_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, RowJour
   const auto t0 = std::chrono::steady_clock::now();
   if (!plan.tree) plan.tree = std::make_unique<KdTree>(plan.mdp.states, scene.angular_weight);
   Progress bar("transitions", plan.mdp.num_states(), opt.progress);
+  plan.timing.refine_s = 0.0;
   RowBuildOptions build;
   build.chunk_states = opt.chunk_states;
   build.threads = threads;
   build.journal = journal;
   build.stop = stop;
   build.progress = &bar;
-  BuildCost built;
+  plan.stats = plan.sampling_stats;
+  plan.timing.transitions_compute_s = 0.0;
   if (plan.method == "full") {
-    built = build_full_transitions(scene, *noise, plan.mdp, *plan.tree, transition_options(opt), sims, build);
+    sum_cost(plan, build_full_transitions(scene, *noise, plan.mdp, *plan.tree, transition_options(opt), sims, build));
   } else {
-    const CompositeTransitionOptions to = composite_transition_options(scene, opt);
-    built = build_composite_transitions(scene, *noise, plan.mdp, *plan.tree, to, sims, build, plan.composite);
+    build_composite(scene, opt, plan, build, sims, *noise);
   }
   bar.finish();
   plan.timing.transitions_s = seconds_since(t0);
-  plan.timing.transitions_compute_s = built.compute_s;
-  plan.stats.calls = plan.sampling_stats.calls + built.stats.calls;
-  plan.stats.engine_calls = plan.sampling_stats.engine_calls + built.stats.engine_calls;
   solve_plan(scene, opt, plan);
 }
 

@@ -33,6 +33,9 @@ struct CompositeParams {
   double max_option_distance = 1.5;   // options reach at most this far (metric)
   int option_samples = 8;             // FBSIM runs per option
   TauMode tau = TauMode::Distance;
+  int refine_rounds = 2;              // policy-driven refinement rounds (mdp/refinement.hpp); 0: none
+  int refine_trials = 200;            // rollouts per round
+  double refine_radius = 0.02;        // visited poses farther than this from every state are added
 };
 
 // SARSA's own parameters; states come from PlanOptions::samples (uniform, as the full MDP's).
@@ -64,6 +67,7 @@ struct PlanTiming {
   double sampling_s = 0.0;
   double transitions_s = 0.0;  // includes building the KD-tree
   double transitions_compute_s = 0.0;  // thread-seconds of the rows, over every session of a resumed build
+  double refine_s = 0.0;       // of transitions_s, the refinement rounds (rollouts, new rows, reassignment, solves)
   double solve_s = 0.0;
   double plan_s = 0.0;
 };
@@ -81,6 +85,7 @@ struct Plan {
   // Composite only:
   CompositeStats composite;
   std::uint64_t accepted_coerced = 0, accepted_probe = 0, decimated = 0;
+  std::vector<std::uint64_t> refined;  // states added by each refinement round (they follow the sampled ones)
   ExecutorOptions executor;
   // SARSA only:
   std::vector<double> q;             // learnt action values, states x actions
@@ -94,7 +99,9 @@ struct Plan {
 // A plan in phases, so that the transition build can be saved and resumed (cmdp plan --resume):
 // sample_plan draws the states ("full": uniform, "composite": contact-likely) and sets the actions;
 // finish_plan builds the transitions (completed chunks to `journal`, loaded from it where saved;
-// throws BuildInterrupted when *stop turns true) and solves; solve_plan runs value iteration only.
+// throws BuildInterrupted when *stop turns true) and solves, and for the composite MDP refines the
+// cloud (CompositeParams::refine_rounds; each round's new states are journalled as a stage of their
+// own); solve_plan runs value iteration only.
 std::unique_ptr<Plan> sample_plan(const Scene& scene, const PlanOptions& opt, const std::string& method);
 void finish_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, RowJournal* journal,
                  const std::atomic<bool>* stop);

@@ -17,6 +17,7 @@ enum class Stream : std::uint64_t {
   Options = 5,
   Learning = 6,
   Validation = 7,
+  Refinement = 8,
 };
 
 class CounterRng {

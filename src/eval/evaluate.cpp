@@ -28,10 +28,10 @@ void wilson95(int k, int n, double& lo, double& hi) {
   hi = std::min(1.0, centre + half);
 }
 
-Pose start_pose(const Scene& scene, const Box2DSimulator& sim, std::uint64_t seed, int trial) {
+Pose start_pose(const Scene& scene, const Box2DSimulator& sim, std::uint64_t seed, std::uint64_t trial, Stream stream) {
   const Region& r = scene.start;
   for (std::uint64_t attempt = 0; attempt < 100000; ++attempt) {
-    CounterRng rng(seed, Stream::Evaluation, static_cast<std::uint64_t>(trial), kStartDraws, attempt);
+    CounterRng rng(seed, stream, trial, kStartDraws, attempt);
     const double x = rng.uniform(r.x.lo, r.x.hi);
     const double y = rng.uniform(r.y.lo, r.y.hi);
     const double t = rng.uniform(r.theta.lo, r.theta.hi);
@@ -42,15 +42,14 @@ Pose start_pose(const Scene& scene, const Box2DSimulator& sim, std::uint64_t see
 }
 
 TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& controller, Box2DSimulator& sim,
-                    std::uint64_t seed, int trial, std::vector<Pose>* path) {
+                    std::uint64_t seed, std::uint64_t trial, std::vector<Pose>* path, Stream stream) {
   controller.reset();
-  Pose pose = start_pose(scene, sim, seed, trial);
+  Pose pose = start_pose(scene, sim, seed, trial, stream);
   if (path) path->assign(1, pose);
   TrialResult result;
   for (int step = 1; step <= scene.step_budget; ++step) {
     const Twist u = controller.act(pose);
-    CounterRng rng(seed, Stream::Evaluation, static_cast<std::uint64_t>(trial), kStepNoise,
-                   static_cast<std::uint64_t>(step));
+    CounterRng rng(seed, stream, trial, kStepNoise, static_cast<std::uint64_t>(step));
     pose = sim.propagate(pose, u, noise.sample(pose, u, rng), scene.physics.dt);
     if (path) path->push_back(pose);
     result.steps = step;

@@ -15,22 +15,40 @@ TauMode parse_tau_mode(const std::string& name) {
 
 const char* to_string(TauMode mode) { return mode == TauMode::Distance ? "distance" : "measured"; }
 
-BuildCost build_composite_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
-                                     const CompositeTransitionOptions& opt, SimPool& sims, const RowBuildOptions& build,
-                                     CompositeStats& stats) {
+namespace {
+void keep_raw(StateRows& rows, const Pose& p, double steps) {
+  rows.raw.insert(rows.raw.end(), {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.theta),
+                                   static_cast<float>(steps)});
+}
+
+// An option's duration: the paper's DIST(s, s') / dt to the state it ended at, or the steps flown.
+float option_tau(const CompositeTransitionOptions& opt, double dt, const Pose& origin, const Pose& end, double steps) {
+  if (opt.tau == TauMode::Measured) return static_cast<float>(steps);
+  const double d = std::sqrt((end.x - origin.x) * (end.x - origin.x) + (end.y - origin.y) * (end.y - origin.y) +
+                             (end.theta - origin.theta) * (end.theta - origin.theta));
+  return static_cast<float>(std::max(1.0, d / dt));
+}
+}  // namespace
+
+RowBuildResult build_composite_rows(const Scene& scene, const NoiseModel& noise, const Mdp& mdp, const KdTree& tree,
+                                    const CompositeTransitionOptions& opt, SimPool& sims, const RowBuildOptions& build) {
   const double dt = scene.physics.dt;
   const auto fill = [&](std::size_t s, int worker, StateRows& rows) {
     if (mdp.is_goal(s) && !opt.primitive.goal_rows) return;
     Box2DSimulator& sim = sims[worker];
     std::vector<std::uint32_t> outcomes;
     std::vector<double> nearest;
+    std::vector<Pose> poses;
     for (std::uint32_t a = 0; a < mdp.actions.size(); ++a) {
-      simulate_action(scene, noise, sim, tree, mdp, static_cast<std::uint32_t>(s), a, opt.primitive, outcomes, &nearest);
+      simulate_action(scene, noise, sim, tree, mdp, static_cast<std::uint32_t>(s), a, opt.primitive, outcomes, &nearest,
+                      &poses);
       const auto too_far = std::count_if(nearest.begin(), nearest.end(), [&](double d) { return d > opt.far_radius; });
-      if (too_far < opt.too_far_share * static_cast<double>(outcomes.size()))
+      if (too_far < opt.too_far_share * static_cast<double>(outcomes.size())) {
         rows.add_row(static_cast<std::int32_t>(a), outcomes, nullptr);
-      else
+        for (const Pose& p : poses) keep_raw(rows, p, 1.0);
+      } else {
         ++rows.dropped;  // this state is a surface point
+      }
     }
     if (rows.dropped == 0) return;
     const Pose& origin = mdp.states[s];
@@ -41,25 +59,56 @@ BuildCost build_composite_transitions(const Scene& scene, const NoiseModel& nois
         CounterRng rng(opt.primitive.seed, Stream::Options, s, t, static_cast<std::uint64_t>(m));
         const Flight f = fly_feedback(scene, noise, sim, tree, mdp.states, origin, mdp.states[t], opt.flight, rng);
         outcomes.push_back(f.state);
-        if (opt.tau == TauMode::Measured) {
-          taus.push_back(static_cast<float>(f.steps));
-        } else {
-          const Pose& e = mdp.states[f.state];
-          const double d = std::sqrt((e.x - origin.x) * (e.x - origin.x) + (e.y - origin.y) * (e.y - origin.y) +
-                                     (e.theta - origin.theta) * (e.theta - origin.theta));
-          taus.push_back(static_cast<float>(std::max(1.0, d / dt)));
-        }
+        taus.push_back(option_tau(opt, dt, origin, mdp.states[f.state], f.steps));
+        keep_raw(rows, f.pose, f.steps);
       }
       rows.option_targets.push_back(t);
       rows.add_row(-static_cast<std::int32_t>(rows.option_targets.size()), outcomes, &taus);
     }
   };
-  RowBuildResult built = build_rows(mdp.num_states(), sims, build, fill);
-  stats = {};
-  for (const StateRows& r : built.rows) {
+  return build_rows(mdp.num_states(), sims, build, fill);
+}
+
+void reassign_outcomes(const Mdp& mdp, const KdTree& tree, const CompositeTransitionOptions& opt, double dt,
+                       std::size_t s, StateRows& rows) {
+  StateRows fresh;
+  fresh.dropped = rows.dropped;
+  fresh.option_targets = rows.option_targets;
+  fresh.raw = std::move(rows.raw);
+  const Pose& origin = mdp.states[s];
+  std::vector<std::uint32_t> outcomes;
+  std::vector<float> taus;
+  std::size_t k = 0;  // next raw outcome
+  for (std::int32_t a : rows.action) {
+    const std::size_t n = static_cast<std::size_t>(a >= 0 ? opt.primitive.samples_per_action : opt.option_samples);
+    if ((k + n) * 4 > fresh.raw.size()) throw std::logic_error("reassign_outcomes: fewer stored outcomes than rows");
+    outcomes.clear();
+    taus.clear();
+    for (std::size_t m = 0; m < n; ++m, ++k) {
+      const float* r = &fresh.raw[4 * k];
+      const std::uint32_t e = tree.nearest(Pose{r[0], r[1], r[2]});
+      outcomes.push_back(e);
+      taus.push_back(a >= 0 ? 1.0f : option_tau(opt, dt, origin, mdp.states[e], r[3]));
+    }
+    fresh.add_row(a, outcomes, a >= 0 ? nullptr : &taus);
+  }
+  rows = std::move(fresh);
+}
+
+CompositeStats composite_stats(const std::vector<StateRows>& rows) {
+  CompositeStats stats;
+  for (const StateRows& r : rows) {
     stats.surface_points += r.dropped > 0;
     stats.dropped_rows += r.dropped;
   }
+  return stats;
+}
+
+BuildCost build_composite_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
+                                     const CompositeTransitionOptions& opt, SimPool& sims, const RowBuildOptions& build,
+                                     CompositeStats& stats) {
+  RowBuildResult built = build_composite_rows(scene, noise, mdp, tree, opt, sims, build);
+  stats = composite_stats(built.rows);
   assemble(mdp, built.rows);
   return {built.stats, built.compute_s};
 }

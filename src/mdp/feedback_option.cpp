@@ -25,10 +25,13 @@ Flight fly_feedback(const Scene& scene, const NoiseModel& noise, Box2DSimulator&
     double d = 0.0;
     f.state = tree.nearest(pose, &d);
     if (scene.goal_index(pose) >= 0 ||
-        flight_over(pose, start, target, states[f.state], d, sim.clearance(pose), rule, scene.angular_weight))
+        flight_over(pose, start, target, states[f.state], d, sim.clearance(pose), rule, scene.angular_weight)) {
+      f.pose = pose;
       return f;
+    }
   }
   f.steps = rule.max_steps;
+  f.pose = pose;
   return f;
 }
 

@@ -111,7 +111,7 @@ void append(Mdp& mdp, const StateRows& rows) {
   mdp.state_rows.push_back(mdp.row_action.size());
 }
 
-void assemble(Mdp& mdp, std::vector<StateRows>& rows) {
+void assemble(Mdp& mdp, std::vector<StateRows>& rows, bool keep) {
   mdp.state_rows.assign(1, 0);
   mdp.row_outcomes.assign(1, 0);
   mdp.row_action.clear();
@@ -121,7 +121,7 @@ void assemble(Mdp& mdp, std::vector<StateRows>& rows) {
   mdp.option_target.clear();
   for (auto& r : rows) {
     append(mdp, r);
-    r = StateRows{};
+    if (!keep) r = StateRows{};
   }
 }
 

@@ -10,18 +10,20 @@ namespace cmdp {
 
 RowBuildResult build_rows(std::size_t S, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill) {
   const std::size_t size = std::max<std::size_t>(1, opt.chunk_states);
+  const std::size_t first = std::min(opt.first_state, S);
   RowBuildResult out;
-  out.rows.resize(S);
-  out.chunks = (S + size - 1) / size;
+  out.rows.resize(S - first);
+  out.chunks = (S - first + size - 1) / size;
 
   std::vector<RowChunk> pending;  // chunks still to simulate, in order
   for (std::size_t c = 0; c < out.chunks; ++c) {
     RowChunk chunk;
+    chunk.stage = opt.stage;
     chunk.index = c;
-    chunk.begin = c * size;
+    chunk.begin = first + c * size;
     chunk.end = std::min(S, chunk.begin + size);
     if (opt.journal && opt.journal->load(chunk)) {
-      std::move(chunk.rows.begin(), chunk.rows.end(), out.rows.begin() + chunk.begin);
+      std::move(chunk.rows.begin(), chunk.rows.end(), out.rows.begin() + (chunk.begin - first));
       out.stats.calls += chunk.stats.calls;
       out.stats.engine_calls += chunk.stats.engine_calls;
       out.compute_s += chunk.compute_s;
@@ -52,7 +54,7 @@ RowBuildResult build_rows(std::size_t S, SimPool& sims, const RowBuildOptions& o
     const std::size_t s = states[i];
     const SimStats before = sims[worker].stats();
     const auto t0 = std::chrono::steady_clock::now();
-    fill(s, worker, out.rows[s]);
+    fill(s, worker, out.rows[s - first]);
     seconds[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const SimStats after = sims[worker].stats();
     per_state[i].calls = after.calls - before.calls;
@@ -60,21 +62,21 @@ RowBuildResult build_rows(std::size_t S, SimPool& sims, const RowBuildOptions& o
     if (opt.progress) opt.progress->tick();
     RowChunk& chunk = pending[chunk_of[i]];
     if (remaining[chunk_of[i]].fetch_sub(1) != 1) return;
-    const std::size_t first = i - (s - chunk.begin);  // position of the chunk's first state
-    for (std::size_t j = first; j < first + (chunk.end - chunk.begin); ++j) {
+    const std::size_t head = i - (s - chunk.begin);  // position of the chunk's first state
+    for (std::size_t j = head; j < head + (chunk.end - chunk.begin); ++j) {
       chunk.stats.calls += per_state[j].calls;
       chunk.stats.engine_calls += per_state[j].engine_calls;
       chunk.compute_s += seconds[j];
     }
     std::lock_guard<std::mutex> lock(save_mutex);
     if (opt.journal) {
-      chunk.rows.assign(out.rows.begin() + chunk.begin, out.rows.begin() + chunk.end);
+      chunk.rows.assign(out.rows.begin() + (chunk.begin - first), out.rows.begin() + (chunk.end - first));
       opt.journal->save(chunk);
       chunk.rows = {};
     }
     ++saved;
   });
-  if (opt.stop && opt.stop->load() && saved < out.chunks) throw BuildInterrupted(saved, out.chunks);
+  if (opt.stop && opt.stop->load() && saved < out.chunks) throw BuildInterrupted(saved, out.chunks, opt.stage);
   for (const RowChunk& chunk : pending) {
     out.stats.calls += chunk.stats.calls;
     out.stats.engine_calls += chunk.stats.engine_calls;

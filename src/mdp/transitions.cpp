@@ -12,17 +12,20 @@ Twist transition_noise(const NoiseModel& noise, const Pose& s, const Twist& u, s
 
 void simulate_action(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const KdTree& tree,
                      const Mdp& mdp, std::uint32_t state, std::uint32_t action, const TransitionOptions& opt,
-                     std::vector<std::uint32_t>& outcomes, std::vector<double>* nearest_distance) {
+                     std::vector<std::uint32_t>& outcomes, std::vector<double>* nearest_distance,
+                     std::vector<Pose>* poses) {
   const Pose& s = mdp.states[state];
   const Twist& u = mdp.actions[action];
   outcomes.clear();
   if (nearest_distance) nearest_distance->clear();
+  if (poses) poses->clear();
   for (int m = 0; m < opt.samples_per_action; ++m) {
     const Twist w = transition_noise(noise, s, u, opt.seed, state, action, static_cast<std::uint32_t>(m));
     const Pose next = sim.propagate(s, u, w, scene.physics.dt);
     double d = 0.0;
     outcomes.push_back(tree.nearest(next, &d));
     if (nearest_distance) nearest_distance->push_back(d);
+    if (poses) poses->push_back(next);
   }
 }
 

@@ -98,17 +98,30 @@ Twist CompositeExecutor::act(const Pose& pose) {
   std::int64_t row = solution_.policy[s];
   if (stuck) row = best_primitive_row(s);
   // Without noise a nearest-state policy can loop: back at the pose of two decisions ago (a
-  // two-step cycle), or still at the last one after a primitive action (pushing into a wall).
-  // Take the best other primitive action there instead of repeating the move that looped.
+  // two-step cycle), still at the last one after a primitive action (pushing into a wall), or back
+  // at a state it left within the last few decisions, about to repeat the same move (a longer
+  // cycle among nearby states). Take the best other primitive action there instead.
   for (std::size_t back = 1; back <= history_.size() && !stuck; ++back) {
     const Decision& h = history_[history_.size() - back];
-    if (h.row >= 0 && distance(pose, h.pose, scene_.angular_weight) < kStuck) {
+    const bool same_pose = back <= 2 && distance(pose, h.pose, scene_.angular_weight) < kStuck;
+    const bool cycle = back >= 2 && h.state == s && h.row == row && h.row >= 0 &&
+                       history_[history_.size() - 1].state != s;
+    // Wedged: the same primitive action at the same state for the last kJam decisions, each moving
+    // less than a quarter of what it commands.
+    bool jam = back == 1 && h.row >= 0 && h.row == row && mdp_.row_action[row] >= 0 && history_.size() >= kJam - 1;
+    for (std::size_t j = 0; jam && j + 1 < kJam; ++j) {
+      const Decision& a = history_[history_.size() - 1 - j];
+      const Pose& after = j == 0 ? pose : history_[history_.size() - j].pose;
+      const double commanded = mdp_.actions[mdp_.row_action[row]].norm() * scene_.physics.dt;
+      jam = a.state == s && a.row == row && distance(after, a.pose, scene_.angular_weight) < 0.25 * commanded;
+    }
+    if (h.row >= 0 && (same_pose || cycle || jam)) {
       row = best_primitive_row(s, h.row);
       break;
     }
   }
-  history_.push_back({pose, row});
-  if (history_.size() > 2) history_.erase(history_.begin());
+  history_.push_back({pose, row, s});
+  if (history_.size() > kHistory) history_.erase(history_.begin());
   const bool dead_end = !mdp_.is_goal(s) && (row < 0 || solution_.value[s] <= 0.0);
   if ((clearance > options_.flight.contact_depth && d > options_.flight.close_radius) || dead_end) {
     // In free space, away from the cloud (or at a state that knows no way to the goal): find

@@ -8,6 +8,7 @@
 #include "cmdp/noise.hpp"
 #include "cmdp/policy/controller.hpp"
 #include "cmdp/progress.hpp"
+#include "cmdp/rng.hpp"
 #include "cmdp/scene.hpp"
 #include "cmdp/sim/box2d_simulator.hpp"
 
@@ -41,11 +42,14 @@ struct Evaluation {
 void wilson95(int k, int n, double& lo, double& hi);
 
 // The start pose of a trial: uniform in the start region, redrawn until collision-free.
-Pose start_pose(const Scene& scene, const Box2DSimulator& sim, std::uint64_t seed, int trial);
+// `stream` keeps the draws of other users of rollouts (refinement) apart from the evaluation's.
+Pose start_pose(const Scene& scene, const Box2DSimulator& sim, std::uint64_t seed, std::uint64_t trial,
+                Stream stream = Stream::Evaluation);
 
 // One trial; `path` (optional) receives every pose from the start to the end.
 TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& controller, Box2DSimulator& sim,
-                    std::uint64_t seed, int trial, std::vector<Pose>* path = nullptr);
+                    std::uint64_t seed, std::uint64_t trial, std::vector<Pose>* path = nullptr,
+                    Stream stream = Stream::Evaluation);
 
 Evaluation evaluate(const Scene& scene, const ControllerFactory& make_controller, const EvalOptions& opt,
                     Progress* progress);

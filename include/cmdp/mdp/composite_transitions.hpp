@@ -33,8 +33,20 @@ struct CompositeStats {
   std::size_t dropped_rows = 0;     // primitive rows that pushed into free space
 };
 
-// Every state's rows (goal states as build_full_transitions says); chunked as `build` says.
-// Returns the calls and thread-seconds of all chunks, loaded ones included.
+// The rows of states [build.first_state, S) (goal states as build_full_transitions says), chunked
+// as `build` says, each row keeping its unassigned outcomes (StateRows::raw).
+RowBuildResult build_composite_rows(const Scene& scene, const NoiseModel& noise, const Mdp& mdp, const KdTree& tree,
+                                    const CompositeTransitionOptions& opt, SimPool& sims, const RowBuildOptions& build);
+
+// Assigns state s's stored outcomes again, to their nearest states in `tree` (over mdp.states):
+// after refinement added states. Which rows exist (and so which states are surface points and what
+// their options aim at) stays as built.
+void reassign_outcomes(const Mdp& mdp, const KdTree& tree, const CompositeTransitionOptions& opt, double dt,
+                       std::size_t s, StateRows& rows);
+
+CompositeStats composite_stats(const std::vector<StateRows>& rows);
+
+// Every state's rows, assembled into `mdp`. Returns the calls and thread-seconds of all chunks.
 BuildCost build_composite_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
                                      const CompositeTransitionOptions& opt, SimPool& sims, const RowBuildOptions& build,
                                      CompositeStats& stats);

@@ -30,6 +30,7 @@ bool flight_over(const Pose& pose, const Pose& origin, const Pose& target, const
 struct Flight {
   std::uint32_t state = 0;  // nearest state where the flight ended
   int steps = 0;
+  Pose pose;                // where it ended
 };
 
 Flight fly_feedback(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const KdTree& tree,

@@ -46,6 +46,9 @@ struct StateRows {
   std::vector<float> tau;
   std::vector<std::uint32_t> option_targets;  // rows with action -(k + 1) use local option k
   std::uint32_t dropped = 0;                  // composite: primitive rows left out (too far from the cloud)
+  // Composite only: every row's unassigned outcomes in row order, 4 floats each (x, y, theta,
+  // steps), so that a refined cloud can assign them again (see mdp/refinement.hpp).
+  std::vector<float> raw;
 
   // Histogram of outcome states (any order, repeats allowed) -> one row, sorted by next state.
   void add_row(std::int32_t action_id, std::vector<std::uint32_t>& outcomes, const std::vector<float>* durations);
@@ -54,7 +57,8 @@ struct StateRows {
 // Local options become global ones: option k of `rows` gets index mdp.option_target.size() + k.
 void append(Mdp& mdp, const StateRows& rows);
 
-// Replaces the rows of `mdp` by rows[0], rows[1], ... in state order (releasing `rows` as it goes).
-void assemble(Mdp& mdp, std::vector<StateRows>& rows);
+// Replaces the rows of `mdp` by rows[0], rows[1], ... in state order (releasing `rows` as it goes,
+// unless keep).
+void assemble(Mdp& mdp, std::vector<StateRows>& rows, bool keep = false);
 
 }  // namespace cmdp

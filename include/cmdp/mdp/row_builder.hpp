@@ -17,7 +17,8 @@
 namespace cmdp {
 
 struct RowChunk {
-  std::size_t index = 0;             // chunk number: states [index * size, (index + 1) * size)
+  std::size_t stage = 0;             // 0: the sampled states; k: those added by refinement round k
+  std::size_t index = 0;             // chunk number within the stage: its states [first + index * size, ...)
   std::size_t begin = 0, end = 0;    // its states
   std::vector<StateRows> rows;       // end - begin entries
   SimStats stats;                    // simulator calls spent on these states
@@ -37,12 +38,15 @@ class RowJournal {
 // Thrown when a stop was requested; every completed chunk has been saved.
 class BuildInterrupted : public std::runtime_error {
  public:
-  BuildInterrupted(std::size_t saved, std::size_t total)
-      : std::runtime_error("transition build interrupted"), saved_chunks(saved), total_chunks(total) {}
-  std::size_t saved_chunks, total_chunks;
+  BuildInterrupted(std::size_t saved, std::size_t total, std::size_t stage)
+      : std::runtime_error("transition build interrupted"), saved_chunks(saved), total_chunks(total), stage(stage) {}
+  std::size_t saved_chunks, total_chunks;  // of this stage
+  std::size_t stage;
 };
 
 struct RowBuildOptions {
+  std::size_t first_state = 0;                 // build the states [first_state, num_states)
+  std::size_t stage = 0;                       // names the chunks (see RowChunk)
   std::size_t chunk_states = 256;
   int threads = 1;
   RowJournal* journal = nullptr;               // none: nothing saved, nothing resumed
@@ -51,7 +55,7 @@ struct RowBuildOptions {
 };
 
 struct RowBuildResult {
-  std::vector<StateRows> rows;  // one per state
+  std::vector<StateRows> rows;  // one per state built (rows[0] is first_state's)
   SimStats stats;               // calls of all chunks, including those loaded from the journal
   double compute_s = 0.0;       // thread-seconds of all chunks, including loaded ones (earlier sessions)
   std::size_t chunks = 0, loaded_chunks = 0;
@@ -63,7 +67,8 @@ struct BuildCost {
   double compute_s = 0.0;  // thread-seconds
 };
 
-// fill(s, worker, rows) computes state s's rows with simulator sims[worker].
+// fill(s, worker, rows) computes state s's rows with simulator sims[worker], for s in
+// [opt.first_state, num_states).
 using StateRowFiller = std::function<void(std::size_t state, int worker, StateRows& rows)>;
 RowBuildResult build_rows(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill);
 

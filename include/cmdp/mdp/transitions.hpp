@@ -27,10 +27,12 @@ Twist transition_noise(const NoiseModel& noise, const Pose& s, const Twist& u, s
                        std::uint32_t action, std::uint32_t sample);
 
 // Outcomes of M noisy steps of primitive `action` from state `state`, as nearest-state indices.
-// nearest_distance (optional) receives each outcome's distance to its nearest state.
+// nearest_distance (optional) receives each outcome's distance to its nearest state, poses
+// (optional) the outcomes themselves.
 void simulate_action(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const KdTree& tree,
                      const Mdp& mdp, std::uint32_t state, std::uint32_t action, const TransitionOptions& opt,
-                     std::vector<std::uint32_t>& outcomes, std::vector<double>* nearest_distance);
+                     std::vector<std::uint32_t>& outcomes, std::vector<double>* nearest_distance,
+                     std::vector<Pose>* poses = nullptr);
 
 // Fills the rows of `mdp` (states, goal and actions set) with every primitive action at every
 // state (goal states only if opt.goal_rows). Chunked as `build` says (resumable); identical for any thread count.

@@ -59,8 +59,11 @@ class CompositeExecutor final : public Controller {
   struct Decision {
     Pose pose;
     std::int64_t row;
+    std::uint32_t state;
   };
-  std::vector<Decision> history_;  // the last two policy decisions (loop detection)
+  static constexpr std::size_t kHistory = 8;
+  static constexpr std::size_t kJam = 3;
+  std::vector<Decision> history_;  // the last kHistory policy decisions (loop detection)
   int flight_steps_ = 0;
   std::uint64_t searches_ = 0;
 };

@@ -1,0 +1,35 @@
+#pragma once
+// Policy-driven refinement of the composite cloud (ours; the paper samples its states once).
+// Nearest-state aggregation is optimistic where the dynamics change faster than the cloud is
+// dense: a body wedged on an edge moves a little, its outcome is snapped to a neighbouring state
+// that lies further on, and the MDP believes in progress the real body never makes (the peg jammed
+// tilted on the hole's edge, the corridor robot's blunt end caught on the corridor's corner).
+// Refinement rolls the solved policy out from the task's start region, keeps the contact-likely
+// poses it visits that no state represents (farther than `radius` from every state), and adds them
+// to the cloud: their own rows are simulated, every stored outcome is assigned again, and the MDP is
+// solved anew. A pose the robot really reaches then stands for itself.
+#include <cstdint>
+#include <vector>
+
+#include "cmdp/nn/kdtree.hpp"
+#include "cmdp/noise.hpp"
+#include "cmdp/policy/controller.hpp"
+#include "cmdp/scene.hpp"
+#include "cmdp/sim/sim_pool.hpp"
+
+namespace cmdp {
+
+struct RefinementOptions {
+  int trials = 200;             // rollouts of the current policy per round
+  double radius = 0.02;         // a visited pose farther than this from every state is added
+  double contact_depth = 0.13;  // only poses with clearance at most this (the cloud's band)
+  std::uint64_t seed = 0;
+  std::size_t round = 1;        // keys the rollouts' randomness (Stream::Refinement)
+};
+
+// The poses to add, in trial and step order; each at least `radius` from every state and from the
+// poses before it. Goal poses are left out. Identical for any number of workers in `sims`.
+std::vector<Pose> refinement_poses(const Scene& scene, const NoiseModel& noise, const ControllerFactory& make_controller,
+                                   const KdTree& tree, SimPool& sims, const RefinementOptions& opt);
+
+}  // namespace cmdp
