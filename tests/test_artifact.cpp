@@ -179,21 +179,21 @@ TEST(Artifact, DigestIsTheSameForOneAndTwoThreads) {
   }
 }
 
-// A journal that asks to stop once `after` chunks are saved, as a SIGINT would.
+// A journal that asks to stop once `after` chunks of stage `stage` are saved, as a SIGINT would.
 class StoppingJournal : public cmdp::RowJournal {
  public:
-  StoppingJournal(cmdp::ChunkDirectory& inner, std::atomic<bool>& stop, std::size_t after)
-      : inner_(inner), stop_(stop), after_(after) {}
+  StoppingJournal(cmdp::ChunkDirectory& inner, std::atomic<bool>& stop, std::size_t after, std::size_t stage = 0)
+      : inner_(inner), stop_(stop), after_(after), stage_(stage) {}
   bool load(cmdp::RowChunk& c) override { return inner_.load(c); }
   void save(const cmdp::RowChunk& c) override {
     inner_.save(c);
-    if (inner_.saved() >= after_) stop_.store(true);
+    if (c.stage == stage_ && ++saved_ >= after_) stop_.store(true);
   }
 
  private:
   cmdp::ChunkDirectory& inner_;
   std::atomic<bool>& stop_;
-  std::size_t after_;
+  std::size_t after_, stage_, saved_ = 0;
 };
 
 TEST(Artifact, InterruptedAndResumedBuildHasTheSameDigest) {
@@ -214,11 +214,51 @@ TEST(Artifact, InterruptedAndResumedBuildHasTheSameDigest) {
   partial.options.threads = 1;  // resumed with another thread count
   cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, partial.options));
   cmdp::finish_plan(partial.scene, partial.options, *partial.plan, &dir, nullptr);
-  const std::size_t chunks = (partial.plan->mdp.num_states() + opt.chunk_states - 1) / opt.chunk_states;
-  EXPECT_GE(chunks - dir.saved(), 3u);  // the saved chunks were loaded, not simulated again
-  EXPECT_LT(dir.saved(), chunks);
+  EXPECT_EQ(dir.loaded(), 3u);  // the saved chunks were loaded, not simulated again
 
   const auto whole = cmdp::plan_composite(scene, opt);
+  EXPECT_EQ(cmdp::transitions_digest(partial.plan->mdp), cmdp::transitions_digest(whole->mdp));
+  EXPECT_EQ(partial.plan->stats.calls, whole->stats.calls);
+  EXPECT_EQ(partial.plan->solution.value, whole->solution.value);
+}
+
+// Stopped inside the first refinement round: the sampled states' chunks and the round's first
+// chunk are kept, the rollouts are run again (they are deterministic) and the resumed plan equals
+// the uninterrupted one.
+TEST(Artifact, BuildInterruptedDuringRefinementResumes) {
+  const cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
+  const std::string path = scratch("refining.h5").string();
+  fs::remove_all(path + ".parts");
+  cmdp::PlanOptions opt = small_options(2);
+  opt.chunk_states = 16;
+  auto plan = cmdp::sample_plan(scene, opt, "composite");
+  const std::size_t sampled = plan->mdp.num_states();
+  cmdp::write_partial_plan_file(path, scene, opt, *plan);
+  {
+    cmdp::ChunkDirectory dir(path, cmdp::build_tag(*plan, opt));
+    std::atomic<bool> stop{false};
+    StoppingJournal journal(dir, stop, 1, /*stage=*/1);
+    try {
+      cmdp::finish_plan(scene, opt, *plan, &journal, &stop);
+      ADD_FAILURE() << "the build was not interrupted";
+    } catch (const cmdp::BuildInterrupted& e) {
+      EXPECT_EQ(e.stage, 1u);
+      EXPECT_GE(e.saved_chunks, 1u);
+      EXPECT_LT(e.saved_chunks, e.total_chunks);
+    }
+  }
+  cmdp::PlanArtifact partial = cmdp::read_plan_file(path);
+  ASSERT_FALSE(partial.complete);
+  ASSERT_EQ(partial.plan->mdp.num_states(), sampled);  // the partial file holds the sampled states
+  partial.options.threads = 1;
+  cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, partial.options));
+  cmdp::finish_plan(partial.scene, partial.options, *partial.plan, &dir, nullptr);
+  EXPECT_EQ(dir.loaded(), (sampled + opt.chunk_states - 1) / opt.chunk_states + 1);
+
+  const auto whole = cmdp::plan_composite(scene, opt);
+  ASSERT_EQ(whole->refined.size(), 2u);
+  EXPECT_GT(whole->refined[0], 0u);
+  EXPECT_EQ(partial.plan->refined, whole->refined);
   EXPECT_EQ(cmdp::transitions_digest(partial.plan->mdp), cmdp::transitions_digest(whole->mdp));
   EXPECT_EQ(partial.plan->stats.calls, whole->stats.calls);
   EXPECT_EQ(partial.plan->solution.value, whole->solution.value);

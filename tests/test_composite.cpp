@@ -190,8 +190,8 @@ TEST(CompositeMdp, BlockIntoOpeningBeatsTheWaypointController) {
 }
 
 // The narrow corridor (paper V-B) from its neutral start: the composite policy enters angled side
-// first more often than blunt side first. (The paper's "always" is not reached yet: 66-86% of the
-// successes on seeds 0-2 at 5000 samples; docs/reproducing-the-paper.md.)
+// first (the paper: always; measured 500 of 500 at seed 0, docs/reproducing-the-paper.md). A seed
+// other than the documented one, so that the test is not tuned to it.
 TEST(CompositeMdp, NarrowCorridorPrefersTheAngledSide) {
   const Scene scene = load_scene("narrow_corridor");
   ASSERT_EQ(scene.goals.size(), 2u);
@@ -199,10 +199,27 @@ TEST(CompositeMdp, NarrowCorridorPrefersTheAngledSide) {
   PlanOptions po;
   po.samples = 5000;
   po.samples_per_action = 8;
+  po.seed = 3;
+  po.threads = 2;
+  const auto plan = plan_composite(scene, po);
+  const Evaluation ev = evaluate(scene, [&] { return make_executor(scene, *plan); }, cmdp_test::trials(100, 3), nullptr);
+  EXPECT_GE(ev.success_rate, 0.95);
+  EXPECT_GE(ev.goal_counts[0], 0.9 * ev.successes) << "angled " << ev.goal_counts[0] << ", blunt " << ev.goal_counts[1];
+}
+
+// Without noise the nearest-state policy must not wedge or cycle on the corridor's edge (the
+// executor's loop and jam breakers, and refinement): the blunt way, the harder one.
+TEST(CompositeMdp, NoiseFreeCorridorBluntFirstDoesNotJam) {
+  Scene scene = load_scene("narrow_corridor");
+  scene.noise.sigma.fill(0.0);
+  scene.goals = {scene.goals[1]};
+  ASSERT_EQ(scene.goals[0].name, "blunt_first");
+  PlanOptions po;
+  po.samples = 5000;
+  po.samples_per_action = 8;
   po.seed = 0;
   po.threads = 2;
   const auto plan = plan_composite(scene, po);
   const Evaluation ev = evaluate(scene, [&] { return make_executor(scene, *plan); }, cmdp_test::trials(100, 0), nullptr);
-  EXPECT_GE(ev.success_rate, 0.8);
-  EXPECT_GT(ev.goal_counts[0], 2 * ev.goal_counts[1]) << "angled " << ev.goal_counts[0] << ", blunt " << ev.goal_counts[1];
+  EXPECT_GE(ev.success_rate, 0.95);
 }

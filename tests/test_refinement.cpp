@@ -1,0 +1,65 @@
+// Policy-driven refinement of the composite cloud (mdp/refinement.hpp).
+#include <gtest/gtest.h>
+
+#include "cmdp/eval/evaluate.hpp"
+#include "cmdp/planner.hpp"
+#include "test_support.hpp"
+
+using namespace cmdp;
+
+namespace {
+PlanOptions options(std::size_t samples, std::uint64_t seed, int rounds) {
+  PlanOptions po;
+  po.samples = samples;
+  po.samples_per_action = 8;
+  po.seed = seed;
+  po.threads = 2;
+  po.composite.refine_rounds = rounds;
+  return po;
+}
+}  // namespace
+
+// The added states follow the sampled ones and are what refinement promises: contact-likely poses
+// outside the goal, each farther than the radius from every state before it.
+TEST(Refinement, AddsUncoveredContactPosesAfterTheSampledStates) {
+  const Scene scene = load_scene("peg_in_hole");
+  const auto base = plan_composite(scene, options(1500, 2, 0));
+  const auto plan = plan_composite(scene, options(1500, 2, 2));
+  const std::size_t S0 = base->mdp.num_states();
+  ASSERT_EQ(plan->refined.size(), 2u);
+  ASSERT_GT(plan->refined[0], 0u);
+  ASSERT_EQ(plan->mdp.num_states(), S0 + plan->refined[0] + plan->refined[1]);
+  EXPECT_TRUE(plan->mdp.check().empty()) << plan->mdp.check();
+  const Box2DSimulator sim(scene);
+  const double radius = PlanOptions{}.composite.refine_radius;
+  for (std::size_t s = 0; s < S0; ++s) {  // the sampled cloud is kept as it was
+    ASSERT_EQ(plan->mdp.states[s].x, base->mdp.states[s].x);
+    ASSERT_EQ(plan->mdp.states[s].theta, base->mdp.states[s].theta);
+  }
+  for (std::size_t s = S0; s < plan->mdp.num_states(); ++s) {
+    const Pose& p = plan->mdp.states[s];
+    EXPECT_LT(plan->mdp.goal[s], 0);
+    EXPECT_LT(scene.goal_index(p), 0);
+    EXPECT_LE(sim.clearance(p), plan->executor.flight.contact_depth);
+    EXPECT_TRUE(sim.is_valid(p) || sim.clearance(p) > -0.02) << "deep in an obstacle";
+    for (std::size_t t = 0; t < s; ++t)
+      ASSERT_GT(distance(p, plan->mdp.states[t], scene.angular_weight), radius) << s << " is covered by " << t;
+  }
+  // Every added state has rows of its own (primitive actions, and options where it is a surface point).
+  for (std::size_t s = S0; s < plan->mdp.num_states(); ++s)
+    EXPECT_LT(plan->mdp.state_rows[s], plan->mdp.state_rows[s + 1]) << s;
+}
+
+// What refinement is for: a cloud whose policy jams on the hole's edge (seed 104 gives 92% at
+// 5000 states, measured over 300 trials) is repaired by the states its own rollouts visit.
+TEST(Refinement, LiftsAWeakCloudOnPegInHole) {
+  const Scene scene = load_scene("peg_in_hole");
+  const auto base = plan_composite(scene, options(5000, 104, 0));
+  const auto refined = plan_composite(scene, options(5000, 104, 2));
+  const EvalOptions eo = cmdp_test::trials(200, 0);
+  const Evaluation b = evaluate(scene, [&] { return make_executor(scene, *base); }, eo, nullptr);
+  const Evaluation r = evaluate(scene, [&] { return make_executor(scene, *refined); }, eo, nullptr);
+  EXPECT_GE(r.success_rate, 0.98);
+  EXPECT_GT(r.successes, b.successes) << b.success_rate << " -> " << r.success_rate;
+  EXPECT_LT(r.mean_steps, b.mean_steps);
+}
