@@ -199,11 +199,13 @@ int cmd_table(TableArgs a) {
     std::string label, method;
     std::size_t samples;
     bool engine_only;
+    int refine_rounds = -1;  // < 0: as given on the command line
   };
   std::vector<Row> rows = {{"Waypoint controller", "waypoint", 0, false},
                            {"Full MDP", "full", 25000, false},
                            {"Full MDP, engine only", "full", 25000, true},
-                           {"Composite MDP (2-sigma)", "composite", 5000, false},
+                           {"Composite MDP (2-sigma), as the paper (no refinement)", "composite", 5000, false, 0},
+                           {"Composite MDP (2-sigma), refined", "composite", 5000, false},
                            {"SARSA (equal simulator budget)", "sarsa", 25000, false}};
   if (a.skip_sarsa) rows.pop_back();
   if (a.skip_engine_only) rows.erase(rows.begin() + 2);
@@ -216,9 +218,11 @@ int cmd_table(TableArgs a) {
     r.method = row.method;
     r.engine_only = row.engine_only;
     if (row.samples) r.plan.samples = row.samples;
+    if (row.refine_rounds >= 0) r.plan.composite.refine_rounds = row.refine_rounds;
     r.plan.composite.depth = 2.0;
     if (!a.plots.empty()) {
-      const std::string stem = a.plots + "/" + scene.name + "_" + row.method + (row.engine_only ? "_engine_only" : "");
+      const std::string stem = a.plots + "/" + scene.name + "_" + row.method + (row.engine_only ? "_engine_only" : "") +
+                               (row.refine_rounds == 0 ? "_unrefined" : "");
       if (row.method != "waypoint") r.plot = stem + "_value.png";
       r.rollout_plot = stem + "_rollout.png";
     }

@@ -15,7 +15,7 @@
 
 namespace cmdp {
 
-constexpr int kArtifactFormatVersion = 1;
+constexpr int kArtifactFormatVersion = 2;  // 2: refinement (parameters, /refined, refine_s)
 
 struct Provenance {
   std::string cmdp_version;
