@@ -75,6 +75,38 @@ std::int64_t CompositeExecutor::best_primitive_row(std::uint32_t s, std::int64_t
   return best >= 0 ? best : solution_.policy[s];
 }
 
+// Without noise a nearest-state policy can loop. Take the best other primitive action instead of
+// repeating the move of an earlier decision when: back at the pose of one or two decisions ago (a
+// two-step cycle, or pushing into a wall); wedged (the same primitive action at the same state for
+// the last kJam decisions, each moving less than a quarter of what it commands); or back at a state
+// it left within the last kHistory decisions, about to repeat the same move (a longer cycle).
+std::int64_t CompositeExecutor::looping_row(const Pose& pose, std::uint32_t s, std::int64_t row) const {
+  const std::size_t n = history_.size();
+  if (n == 0) return -1;
+  const double w = scene_.angular_weight;
+  const Decision& last = history_.back();
+  if (last.row >= 0 && (distance(pose, last.pose, w) < kStuck || jammed(pose, s, row))) return last.row;
+  for (std::size_t back = 2; back <= n; ++back) {
+    const Decision& h = history_[n - back];
+    if (h.row < 0) continue;
+    if (back == 2 && distance(pose, h.pose, w) < kStuck) return h.row;
+    if (h.state == s && h.row == row && last.state != s) return h.row;
+  }
+  return -1;
+}
+
+bool CompositeExecutor::jammed(const Pose& pose, std::uint32_t s, std::int64_t row) const {
+  if (row < 0 || mdp_.row_action[row] < 0 || history_.size() + 1 < kJam) return false;
+  const double step = mdp_.actions[mdp_.row_action[row]].norm() * scene_.physics.dt;
+  Pose after = pose;
+  for (std::size_t j = 1; j < kJam; ++j) {
+    const Decision& d = history_[history_.size() - j];
+    if (d.state != s || d.row != row || distance(after, d.pose, scene_.angular_weight) >= 0.25 * step) return false;
+    after = d.pose;
+  }
+  return true;
+}
+
 Twist CompositeExecutor::act(const Pose& pose) {
   double d = 0.0;
   const std::uint32_t s = tree_.nearest(pose, &d);
@@ -96,29 +128,11 @@ Twist CompositeExecutor::act(const Pose& pose) {
     flying_ = false;
   }
   std::int64_t row = solution_.policy[s];
-  if (stuck) row = best_primitive_row(s);
-  // Without noise a nearest-state policy can loop: back at the pose of two decisions ago (a
-  // two-step cycle), still at the last one after a primitive action (pushing into a wall), or back
-  // at a state it left within the last few decisions, about to repeat the same move (a longer
-  // cycle among nearby states). Take the best other primitive action there instead.
-  for (std::size_t back = 1; back <= history_.size() && !stuck; ++back) {
-    const Decision& h = history_[history_.size() - back];
-    const bool same_pose = back <= 2 && distance(pose, h.pose, scene_.angular_weight) < kStuck;
-    const bool cycle = back >= 2 && h.state == s && h.row == row && h.row >= 0 &&
-                       history_[history_.size() - 1].state != s;
-    // Wedged: the same primitive action at the same state for the last kJam decisions, each moving
-    // less than a quarter of what it commands.
-    bool jam = back == 1 && h.row >= 0 && h.row == row && mdp_.row_action[row] >= 0 && history_.size() >= kJam - 1;
-    for (std::size_t j = 0; jam && j + 1 < kJam; ++j) {
-      const Decision& a = history_[history_.size() - 1 - j];
-      const Pose& after = j == 0 ? pose : history_[history_.size() - j].pose;
-      const double commanded = mdp_.actions[mdp_.row_action[row]].norm() * scene_.physics.dt;
-      jam = a.state == s && a.row == row && distance(after, a.pose, scene_.angular_weight) < 0.25 * commanded;
-    }
-    if (h.row >= 0 && (same_pose || cycle || jam)) {
-      row = best_primitive_row(s, h.row);
-      break;
-    }
+  if (stuck) {
+    row = best_primitive_row(s);
+  } else {
+    const std::int64_t looped = looping_row(pose, s, row);
+    if (looped >= 0) row = best_primitive_row(s, looped);
   }
   history_.push_back({pose, row, s});
   if (history_.size() > kHistory) history_.erase(history_.begin());

@@ -44,6 +44,9 @@ class CompositeExecutor final : public Controller {
  private:
   void fly(std::uint32_t target, const Pose& origin);
   std::int64_t best_primitive_row(std::uint32_t state, std::int64_t excluded = -1) const;
+  // The row of an earlier decision that taking `row` at state s would repeat in a loop, or -1.
+  std::int64_t looping_row(const Pose& pose, std::uint32_t s, std::int64_t row) const;
+  bool jammed(const Pose& pose, std::uint32_t s, std::int64_t row) const;
   static constexpr double kStuck = 1e-3;  // a flight step shorter than this did not move
 
   const Scene& scene_;
