@@ -111,6 +111,11 @@ Pose Box2DSimulator::propagate(const Pose& pose, const Twist& command, const Twi
   return engine_step(pose, v, dt);
 }
 
+std::pair<double, double> Box2DSimulator::centre_of_mass(double x, double y, double angle) const {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {x + c * local_com_x_ - s * local_com_y_, y + s * local_com_x_ + c * local_com_y_};
+}
+
 int Box2DSimulator::substeps(const Twist& v, double dt) const {
   const int min_steps = static_cast<int>(std::ceil(scene_.physics.substeps * dt / scene_.physics.dt - 1e-9));
   return std::max({1, min_steps, static_cast<int>(std::ceil(sweep(v, dt) / kMaxSubstepMotion))});
@@ -159,11 +164,9 @@ bool Box2DSimulator::contact_motion_is_free(const Pose& pose, const Twist& v, do
     const double px = pose.x + v.vx * t, py = pose.y + v.vy * t;
     const b2Transform xf = transform(t), xf_end = transform(t + h);
     // The centre of mass and its velocity over this substep, as engine_step sets them.
-    const double cx = px + std::cos(a) * local_com_x_ - std::sin(a) * local_com_y_;
-    const double cy = py + std::sin(a) * local_com_x_ + std::cos(a) * local_com_y_;
-    const double a1 = a + v.omega * h;
-    const double vx = (px + v.vx * h + std::cos(a1) * local_com_x_ - std::sin(a1) * local_com_y_ - cx) / h;
-    const double vy = (py + v.vy * h + std::sin(a1) * local_com_x_ + std::cos(a1) * local_com_y_ - cy) / h;
+    const auto [cx, cy] = centre_of_mass(px, py, a);
+    const auto [ex, ey] = centre_of_mass(px + v.vx * h, py + v.vy * h, a + v.omega * h);
+    const double vx = (ex - cx) / h, vy = (ey - cy) / h;
     for (const auto& [i, j] : near_) {
       for (int order = 0; order < 2; ++order) {
         const bool body_first = order == 0;
@@ -260,8 +263,7 @@ Pose Box2DSimulator::engine_step(const Pose& pose, const Twist& v, double dt) {
     // this substep (the chord, not the tangent, so free motion matches s + v dt).
     const b2Vec2 p = body->GetPosition();
     const double a = body->GetAngle() + v.omega * h;
-    const double tx = p.x + v.vx * h + std::cos(a) * local_com_x_ - std::sin(a) * local_com_y_;
-    const double ty = p.y + v.vy * h + std::sin(a) * local_com_x_ + std::cos(a) * local_com_y_;
+    const auto [tx, ty] = centre_of_mass(p.x + v.vx * h, p.y + v.vy * h, a);
     const b2Vec2 c = body->GetWorldCenter();
     body->SetLinearVelocity(b2Vec2(static_cast<float>((tx - c.x) / h), static_cast<float>((ty - c.y) / h)));
     body->SetAngularVelocity(static_cast<float>(v.omega));

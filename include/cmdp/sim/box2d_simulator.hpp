@@ -46,6 +46,8 @@ class Box2DSimulator final : public Simulator {
   bool free_motion_is_clear(const Pose& pose, const Twist& v, double dt);
   bool contact_motion_is_free(const Pose& pose, const Twist& v, double dt);
   int substeps(const Twist& v, double dt) const;  // Box2D steps an engine call takes
+  // World position of the centre of mass when the body's pivot is at (x, y, angle).
+  std::pair<double, double> centre_of_mass(double x, double y, double angle) const;
 
   const Scene& scene_;
   SimOptions options_;
