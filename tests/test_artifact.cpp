@@ -196,6 +196,22 @@ class StoppingJournal : public cmdp::RowJournal {
   std::size_t after_, stage_, saved_ = 0;
 };
 
+// Builds `plan` into `path`'s chunk directory until `after` chunks of `stage` are saved; returns the
+// interruption (its saved count includes the chunks that were in flight when the stop came).
+cmdp::BuildInterrupted build_until_stopped(const cmdp::Scene& scene, const cmdp::PlanOptions& opt, cmdp::Plan& plan,
+                                           const std::string& path, std::size_t after, std::size_t stage) {
+  cmdp::ChunkDirectory dir(path, cmdp::build_tag(plan, opt));
+  std::atomic<bool> stop{false};
+  StoppingJournal journal(dir, stop, after, stage);
+  try {
+    cmdp::finish_plan(scene, opt, plan, &journal, &stop);
+  } catch (const cmdp::BuildInterrupted& e) {
+    return e;
+  }
+  ADD_FAILURE() << "the build was not interrupted";
+  return cmdp::BuildInterrupted(0, 0, stage);
+}
+
 TEST(Artifact, InterruptedAndResumedBuildHasTheSameDigest) {
   const cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
   const std::string path = scratch("resumed.h5").string();
@@ -203,18 +219,16 @@ TEST(Artifact, InterruptedAndResumedBuildHasTheSameDigest) {
   const cmdp::PlanOptions opt = small_options(2);
   auto plan = cmdp::sample_plan(scene, opt, "composite");
   cmdp::write_partial_plan_file(path, scene, opt, *plan);
-  {
-    cmdp::ChunkDirectory dir(path, cmdp::build_tag(*plan, opt));
-    std::atomic<bool> stop{false};
-    StoppingJournal journal(dir, stop, 3);
-    EXPECT_THROW(cmdp::finish_plan(scene, opt, *plan, &journal, &stop), cmdp::BuildInterrupted);
-  }
+  const cmdp::BuildInterrupted stopped = build_until_stopped(scene, opt, *plan, path, 3, 0);
+  EXPECT_EQ(stopped.stage, 0u);
+  EXPECT_GE(stopped.saved_chunks, 3u);
+  EXPECT_LT(stopped.saved_chunks, stopped.total_chunks);
   cmdp::PlanArtifact partial = cmdp::read_plan_file(path);
   ASSERT_FALSE(partial.complete);
   partial.options.threads = 1;  // resumed with another thread count
   cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, partial.options));
   cmdp::finish_plan(partial.scene, partial.options, *partial.plan, &dir, nullptr);
-  EXPECT_EQ(dir.loaded(), 3u);  // the saved chunks were loaded, not simulated again
+  EXPECT_EQ(dir.loaded(), stopped.saved_chunks);  // the saved chunks were loaded, not simulated again
 
   const auto whole = cmdp::plan_composite(scene, opt);
   EXPECT_EQ(cmdp::transitions_digest(partial.plan->mdp), cmdp::transitions_digest(whole->mdp));
@@ -234,26 +248,17 @@ TEST(Artifact, BuildInterruptedDuringRefinementResumes) {
   auto plan = cmdp::sample_plan(scene, opt, "composite");
   const std::size_t sampled = plan->mdp.num_states();
   cmdp::write_partial_plan_file(path, scene, opt, *plan);
-  {
-    cmdp::ChunkDirectory dir(path, cmdp::build_tag(*plan, opt));
-    std::atomic<bool> stop{false};
-    StoppingJournal journal(dir, stop, 1, /*stage=*/1);
-    try {
-      cmdp::finish_plan(scene, opt, *plan, &journal, &stop);
-      ADD_FAILURE() << "the build was not interrupted";
-    } catch (const cmdp::BuildInterrupted& e) {
-      EXPECT_EQ(e.stage, 1u);
-      EXPECT_GE(e.saved_chunks, 1u);
-      EXPECT_LT(e.saved_chunks, e.total_chunks);
-    }
-  }
+  const cmdp::BuildInterrupted stopped = build_until_stopped(scene, opt, *plan, path, 1, /*stage=*/1);
+  EXPECT_EQ(stopped.stage, 1u);
+  EXPECT_GE(stopped.saved_chunks, 1u);
+  EXPECT_LT(stopped.saved_chunks, stopped.total_chunks);
   cmdp::PlanArtifact partial = cmdp::read_plan_file(path);
   ASSERT_FALSE(partial.complete);
   ASSERT_EQ(partial.plan->mdp.num_states(), sampled);  // the partial file holds the sampled states
   partial.options.threads = 1;
   cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, partial.options));
   cmdp::finish_plan(partial.scene, partial.options, *partial.plan, &dir, nullptr);
-  EXPECT_EQ(dir.loaded(), (sampled + opt.chunk_states - 1) / opt.chunk_states + 1);
+  EXPECT_EQ(dir.loaded(), (sampled + opt.chunk_states - 1) / opt.chunk_states + stopped.saved_chunks);
 
   const auto whole = cmdp::plan_composite(scene, opt);
   ASSERT_EQ(whole->refined.size(), 2u);
