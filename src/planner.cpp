@@ -129,7 +129,6 @@ void build_composite(const Scene& scene, const PlanOptions& opt, Plan& plan, Row
   if (build.progress) build.progress->finish();
   sum_cost(plan, built);
   std::vector<StateRows> rows = std::move(built.rows);
-  plan.composite = composite_stats(rows);
   plan.refined.clear();
   const auto t0 = std::chrono::steady_clock::now();
   for (int round = 1; round <= cp.refine_rounds; ++round) {
@@ -141,8 +140,12 @@ void build_composite(const Scene& scene, const PlanOptions& opt, Plan& plan, Row
     ro.contact_depth = to.flight.contact_depth;
     ro.seed = opt.seed;
     ro.round = static_cast<std::size_t>(round);
+    const SimStats before = sims.total();
     const std::vector<Pose> added =
         refinement_poses(scene, noise, [&] { return make_executor(scene, plan); }, *plan.tree, sims, ro);
+    const SimStats after = sims.total();  // the rollouts' calls (deterministic, so a resume counts them alike)
+    plan.stats.calls += after.calls - before.calls;
+    plan.stats.engine_calls += after.engine_calls - before.engine_calls;
     plan.refined.push_back(added.size());
     if (added.empty()) break;
     const std::size_t old_states = plan.mdp.num_states();
@@ -161,8 +164,8 @@ void build_composite(const Scene& scene, const PlanOptions& opt, Plan& plan, Row
       reassign_outcomes(plan.mdp, *plan.tree, to, scene.physics.dt, s, rows[s]);
     }, 64);
     std::move(built.rows.begin(), built.rows.end(), std::back_inserter(rows));
-    plan.composite = composite_stats(rows);
   }
+  plan.composite = composite_stats(rows);
   plan.timing.refine_s = seconds_since(t0);
   assemble(plan.mdp, rows);
 }
