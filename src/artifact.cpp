@@ -470,7 +470,6 @@ void ChunkDirectory::save(const RowChunk& chunk) {
     f.write("/raw_per_state", raw_per_state);
     f.write("/raw", raw);
   });
-  ++saved_;
 }
 
 void ChunkDirectory::remove_all() {

@@ -160,14 +160,9 @@ TEST(CompositeMdp, IdenticalForOneAndTwoThreads) {
 
 TEST(CompositeMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
   const Scene scene = load_scene("peg_in_hole");
-  PlanOptions po;
-  po.samples = 3000;
-  po.samples_per_action = 8;
-  po.seed = 6;
-  po.threads = 2;
-  const auto plan = plan_composite(scene, po);
+  const auto plan = plan_composite(scene, cmdp_test::plan_options(3000, 6));
   const EvalOptions eo = cmdp_test::trials(200, 6);
-  const Evaluation composite = evaluate(scene, [&] { return make_executor(scene, *plan); }, eo, nullptr);
+  const Evaluation composite = cmdp_test::evaluate_plan(scene, *plan, eo);
   const Evaluation base = cmdp_test::waypoint_baseline(scene, eo);
   EXPECT_GE(composite.success_rate, 0.85);
   EXPECT_GT(composite.ci_lo, base.ci_hi) << composite.success_rate << " vs " << base.success_rate;
@@ -176,14 +171,9 @@ TEST(CompositeMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
 
 TEST(CompositeMdp, BlockIntoOpeningBeatsTheWaypointController) {
   const Scene scene = load_scene("block_opening");
-  PlanOptions po;
-  po.samples = 3000;
-  po.samples_per_action = 8;
-  po.seed = 7;
-  po.threads = 2;
-  const auto plan = plan_composite(scene, po);
+  const auto plan = plan_composite(scene, cmdp_test::plan_options(3000, 7));
   const EvalOptions eo = cmdp_test::trials(150, 7);
-  const Evaluation composite = evaluate(scene, [&] { return make_executor(scene, *plan); }, eo, nullptr);
+  const Evaluation composite = cmdp_test::evaluate_plan(scene, *plan, eo);
   const Evaluation base = cmdp_test::waypoint_baseline(scene, eo);
   EXPECT_GE(composite.success_rate, 0.8);
   EXPECT_GT(composite.ci_lo, base.ci_hi) << composite.success_rate << " vs " << base.success_rate;
@@ -196,30 +186,21 @@ TEST(CompositeMdp, NarrowCorridorPrefersTheAngledSide) {
   const Scene scene = load_scene("narrow_corridor");
   ASSERT_EQ(scene.goals.size(), 2u);
   ASSERT_EQ(scene.goals[0].name, "angled_first");
-  PlanOptions po;
-  po.samples = 5000;
-  po.samples_per_action = 8;
-  po.seed = 3;
-  po.threads = 2;
-  const auto plan = plan_composite(scene, po);
-  const Evaluation ev = evaluate(scene, [&] { return make_executor(scene, *plan); }, cmdp_test::trials(100, 3), nullptr);
+  const auto plan = plan_composite(scene, cmdp_test::plan_options(5000, 3));
+  const Evaluation ev = cmdp_test::evaluate_plan(scene, *plan, cmdp_test::trials(100, 3));
   EXPECT_GE(ev.success_rate, 0.95);
   EXPECT_GE(ev.goal_counts[0], 0.9 * ev.successes) << "angled " << ev.goal_counts[0] << ", blunt " << ev.goal_counts[1];
 }
 
 // Without noise the nearest-state policy must not wedge or cycle on the corridor's edge (the
-// executor's loop and jam breakers, and refinement): the blunt way, the harder one.
+// executor's loop and jam breakers, and refinement): the blunt way, the harder one. Measured 100 of
+// 100; with the cycle and jam breakers switched off, 80 of 100.
 TEST(CompositeMdp, NoiseFreeCorridorBluntFirstDoesNotJam) {
   Scene scene = load_scene("narrow_corridor");
   scene.noise.sigma.fill(0.0);
   scene.goals = {scene.goals[1]};
   ASSERT_EQ(scene.goals[0].name, "blunt_first");
-  PlanOptions po;
-  po.samples = 5000;
-  po.samples_per_action = 8;
-  po.seed = 0;
-  po.threads = 2;
-  const auto plan = plan_composite(scene, po);
-  const Evaluation ev = evaluate(scene, [&] { return make_executor(scene, *plan); }, cmdp_test::trials(100, 0), nullptr);
+  const auto plan = plan_composite(scene, cmdp_test::plan_options(5000, 0));
+  const Evaluation ev = cmdp_test::evaluate_plan(scene, *plan, cmdp_test::trials(100, 0));
   EXPECT_GE(ev.success_rate, 0.95);
 }

@@ -125,12 +125,7 @@ TEST(Evaluation, WilsonIntervalAndDeterministicTrials) {
 
 TEST(FullMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
   const Scene scene = load_scene("peg_in_hole");
-  PlanOptions po;
-  po.samples = 8000;
-  po.samples_per_action = 8;
-  po.seed = 5;
-  po.threads = 2;
-  const auto plan = plan_full(scene, po);
+  const auto plan = plan_full(scene, cmdp_test::plan_options(8000, 5));
   const EvalOptions eo = cmdp_test::trials(200, 5);
   const Evaluation mdp =
       evaluate(scene, [&] { return std::make_unique<MdpPolicy>(plan->mdp, plan->solution, *plan->tree); }, eo, nullptr);

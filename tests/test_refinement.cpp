@@ -9,11 +9,7 @@ using namespace cmdp;
 
 namespace {
 PlanOptions options(std::size_t samples, std::uint64_t seed, int rounds) {
-  PlanOptions po;
-  po.samples = samples;
-  po.samples_per_action = 8;
-  po.seed = seed;
-  po.threads = 2;
+  PlanOptions po = cmdp_test::plan_options(samples, seed);
   po.composite.refine_rounds = rounds;
   return po;
 }
@@ -57,8 +53,8 @@ TEST(Refinement, LiftsAWeakCloudOnPegInHole) {
   const auto base = plan_composite(scene, options(5000, 104, 0));
   const auto refined = plan_composite(scene, options(5000, 104, 2));
   const EvalOptions eo = cmdp_test::trials(200, 0);
-  const Evaluation b = evaluate(scene, [&] { return make_executor(scene, *base); }, eo, nullptr);
-  const Evaluation r = evaluate(scene, [&] { return make_executor(scene, *refined); }, eo, nullptr);
+  const Evaluation b = cmdp_test::evaluate_plan(scene, *base, eo);
+  const Evaluation r = cmdp_test::evaluate_plan(scene, *refined, eo);
   EXPECT_GE(r.success_rate, 0.98);
   EXPECT_GT(r.successes, b.successes) << b.success_rate << " -> " << r.success_rate;
   EXPECT_LT(r.mean_steps, b.mean_steps);

@@ -2,6 +2,7 @@
 // Helpers shared by the end-to-end tests.
 #include "cmdp/baselines/waypoint.hpp"
 #include "cmdp/eval/evaluate.hpp"
+#include "cmdp/planner.hpp"
 
 namespace cmdp_test {
 
@@ -18,6 +19,21 @@ inline cmdp::EvalOptions trials(int n, std::uint64_t seed) {
   eo.seed = seed;
   eo.threads = 2;
   return eo;
+}
+
+// The end-to-end tests' planning options: `samples` states, M = 8 outcomes per action, 2 threads.
+inline cmdp::PlanOptions plan_options(std::size_t samples, std::uint64_t seed) {
+  cmdp::PlanOptions po;
+  po.samples = samples;
+  po.samples_per_action = 8;
+  po.seed = seed;
+  po.threads = 2;
+  return po;
+}
+
+// A plan's own executor evaluated on the trials of `opt`.
+inline cmdp::Evaluation evaluate_plan(const cmdp::Scene& scene, const cmdp::Plan& plan, const cmdp::EvalOptions& opt) {
+  return cmdp::evaluate(scene, [&] { return cmdp::make_executor(scene, plan); }, opt, nullptr);
 }
 
 }  // namespace cmdp_test

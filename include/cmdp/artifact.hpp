@@ -56,15 +56,14 @@ class ChunkDirectory : public RowJournal {
   ChunkDirectory(std::string plan_path, std::string tag);
   bool load(RowChunk& chunk) override;
   void save(const RowChunk& chunk) override;
-  std::size_t saved() const { return saved_; }
-  std::size_t loaded() const { return loaded_; }
+  std::size_t loaded() const { return loaded_; }  // chunks found and loaded so far
   const std::string& directory() const { return dir_; }
   void remove_all();  // after the complete plan was written
 
  private:
   std::string chunk_path(std::size_t stage, std::size_t index) const;
   std::string dir_, tag_;
-  std::size_t saved_ = 0, loaded_ = 0;
+  std::size_t loaded_ = 0;
 };
 
 // The tag a partial plan's chunks carry: a digest of its method, parameters and states.

@@ -104,13 +104,4 @@ CompositeStats composite_stats(const std::vector<StateRows>& rows) {
   return stats;
 }
 
-BuildCost build_composite_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
-                                     const CompositeTransitionOptions& opt, SimPool& sims, const RowBuildOptions& build,
-                                     CompositeStats& stats) {
-  RowBuildResult built = build_composite_rows(scene, noise, mdp, tree, opt, sims, build);
-  stats = composite_stats(built.rows);
-  assemble(mdp, built.rows);
-  return {built.stats, built.compute_s};
-}
-
 }  // namespace cmdp

@@ -46,9 +46,4 @@ void reassign_outcomes(const Mdp& mdp, const KdTree& tree, const CompositeTransi
 
 CompositeStats composite_stats(const std::vector<StateRows>& rows);
 
-// Every state's rows, assembled into `mdp`. Returns the calls and thread-seconds of all chunks.
-BuildCost build_composite_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
-                                     const CompositeTransitionOptions& opt, SimPool& sims, const RowBuildOptions& build,
-                                     CompositeStats& stats);
-
 }  // namespace cmdp
