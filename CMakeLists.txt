@@ -65,6 +65,7 @@ add_library(cmdp
   src/baselines/waypoint.cpp
   src/baselines/sarsa.cpp
   src/eval/evaluate.cpp
+  src/eval/noise_free_search.cpp
   src/planner.cpp
   src/progress.cpp
   src/viz/canvas.cpp

@@ -15,6 +15,9 @@
 #include "cmdp/baselines/waypoint.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/eval/evaluate.hpp"
+#include "cmdp/eval/noise_free_search.hpp"
+#include "cmdp/mdp/actions.hpp"
+#include "cmdp/sim/sim_pool.hpp"
 #include "cmdp/parallel.hpp"
 #include "cmdp/planner.hpp"
 #include "cmdp/policy/mdp_policy.hpp"
@@ -199,13 +202,13 @@ int cmd_table(TableArgs a) {
     std::string label, method;
     std::size_t samples;
     bool engine_only;
-    int refine_rounds = -1;  // < 0: as given on the command line
+    bool as_paper = false;  // composite: no refinement, nearest-state outcomes (else as given on the command line)
   };
   std::vector<Row> rows = {{"Waypoint controller", "waypoint", 0, false},
                            {"Full MDP", "full", 25000, false},
                            {"Full MDP, engine only", "full", 25000, true},
-                           {"Composite MDP (2-sigma), as the paper (no refinement)", "composite", 5000, false, 0},
-                           {"Composite MDP (2-sigma), refined", "composite", 5000, false},
+                           {"Composite MDP (2-sigma), as the paper (nearest state, no refinement)", "composite", 5000, false, true},
+                           {"Composite MDP (2-sigma), cmdp (k-nearest outcomes, refined)", "composite", 5000, false},
                            {"SARSA (equal simulator budget)", "sarsa", 25000, false}};
   if (a.skip_sarsa) rows.pop_back();
   if (a.skip_engine_only) rows.erase(rows.begin() + 2);
@@ -218,11 +221,14 @@ int cmd_table(TableArgs a) {
     r.method = row.method;
     r.engine_only = row.engine_only;
     if (row.samples) r.plan.samples = row.samples;
-    if (row.refine_rounds >= 0) r.plan.composite.refine_rounds = row.refine_rounds;
+    if (row.as_paper) {
+      r.plan.composite.refine_rounds = 0;
+      r.plan.composite.assign_k = 1;
+    }
     r.plan.composite.depth = 2.0;
     if (!a.plots.empty()) {
       const std::string stem = a.plots + "/" + scene.name + "_" + row.method + (row.engine_only ? "_engine_only" : "") +
-                               (row.refine_rounds == 0 ? "_unrefined" : "");
+                               (row.as_paper ? "_as_paper" : "");
       if (row.method != "waypoint") r.plot = stem + "_value.png";
       r.rollout_plot = stem + "_rollout.png";
     }
@@ -356,7 +362,32 @@ int cmd_scaling(ScalingArgs a) {
 struct CorridorArgs {
   RunArgs base;
   double sigma = -1.0;  // < 0: the scene's
+  int reference_starts = 20;  // noise-free beam searches per goal region (0: none)
+  std::size_t beam = 1000;
 };
+
+// The noise-free ground truth for the corridor: the beam-search shortest primitive path
+// (eval/noise_free_search.hpp) from the first `starts` evaluation start poses into goal g alone.
+json noise_free_reference(const cmdp::Scene& scene, const CorridorArgs& a, const RunArgs& r, std::size_t g) {
+  cmdp::Scene only = scene;
+  only.goals = {scene.goals[g]};
+  const int threads = cmdp::resolve_threads(r.plan.threads);
+  cmdp::SimPool sims(only, r.plan.sim, threads);
+  const auto actions = cmdp::make_action_set(r.plan.action_resolution);
+  cmdp::BeamSearchOptions bo;
+  bo.beam = a.beam;
+  std::vector<int> steps(static_cast<std::size_t>(a.reference_starts));
+  cmdp::parallel_for(steps.size(), threads, [&](std::size_t t, int worker) {
+    const cmdp::Pose start = cmdp::start_pose(only, sims[worker], r.plan.seed, t);
+    steps[t] = cmdp::noise_free_shortest_path(only, sims[worker], start, actions, bo).steps;
+  }, 1);
+  double sum = 0.0;
+  int found = 0;
+  for (int s : steps)
+    if (s >= 0) sum += s, ++found;
+  return {{"goal", scene.goals[g].name}, {"starts", steps.size()}, {"found", found}, {"beam", a.beam},
+          {"mean_steps", found ? sum / found : NAN}, {"steps", steps}};
+}
 
 // The narrow-corridor choice (paper V-B): from the neutral start, which way does the composite
 // policy enter, and what does each way cost when the policy may use only that goal region?
@@ -395,6 +426,23 @@ int cmd_corridor(CorridorArgs a) {
       report("only " + g.name, only);
     }
     out[sigma == 0.0 ? "noise_free" : "noisy"] = {{"sigma", sigma}, {"runs", runs}};
+  }
+  if (a.reference_starts > 0) {
+    // What the best noise-free primitive path costs each way, from the first trials' starts.
+    RunArgs r = a.base;
+    prepare(r);
+    json refs = json::array();
+    for (std::size_t g = 0; g < scene.goals.size(); ++g) {
+      std::fprintf(stderr, "corridor: noise-free beam search into %s from %d starts ...\n", scene.goals[g].name.c_str(),
+                   a.reference_starts);
+      json ref = noise_free_reference(scene, a, r, g);
+      std::printf("| 0 | best path, only %s (beam search, first %d starts) | %.1f | | %.2f |\n",
+                  scene.goals[g].name.c_str(), a.reference_starts, 100.0 * ref["found"].get<int>() / a.reference_starts,
+                  ref["mean_steps"].get<double>());
+      std::fflush(stdout);
+      refs.push_back(ref);
+    }
+    out["noise_free"]["best_paths"] = refs;
   }
   if (a.base.json) std::cout << out.dump(2) << "\n";
   return 0;
@@ -459,6 +507,11 @@ void add_plan_options(CLI::App* cmd, RunArgs& r, std::string& contact_test, std:
       ->check(CLI::Range(1e-6, 10.0));
   cmd->add_option("--max-targets", r.plan.composite.max_targets, "composite: options per surface point")
       ->capture_default_str();
+  cmd->add_option("--assign-k", r.plan.composite.assign_k,
+                  "composite: each primitive outcome goes to its k nearest states, weighted by inverse distance "
+                  "(1: the nearest state, as the paper)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, cmdp::kMaxAssignK));
   cmd->add_option("--tau", tau, "composite: distance (the paper) | measured")
       ->capture_default_str()
       ->check(CLI::IsMember({"distance", "measured"}));
@@ -640,6 +693,13 @@ int main(int argc, char** argv) {
   corridor_cmd->add_option("--sigma", corridor.sigma, "noise for the noisy runs (default: the scene's)");
   corridor_cmd->add_option("--samples", corridor.base.plan.samples, "composite states (default 5000)");
   corridor_cmd->add_flag("--json", corridor.base.json, "also print the runs as JSON");
+  corridor_cmd->add_option("--reference-starts", corridor.reference_starts,
+                           "noise-free ground truth: beam-search shortest paths from this many starts per goal (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  corridor_cmd->add_option("--beam", corridor.beam, "poses kept per depth by that beam search")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000000));
   add_refine_options(corridor_cmd, corridor.base);
 
   TuneArgs tune;

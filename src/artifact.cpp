@@ -44,6 +44,7 @@ void visit_parameters(PlanOptions& o, Visitor&& v) {
   v("max_option_distance", o.composite.max_option_distance);
   v("option_samples", o.composite.option_samples);
   v("tau", o.composite.tau);
+  v("assign_k", o.composite.assign_k);
   v("refine_rounds", o.composite.refine_rounds);
   v("refine_trials", o.composite.refine_trials);
   v("refine_radius", o.composite.refine_radius);
@@ -93,6 +94,8 @@ PlanOptions read_parameters(const h5::File& f) {
     f.fail("parameters out of range (samples_per_action, chunk_states, action_resolution must be >= 1)");
   if (o.composite.refine_rounds < 0 || o.composite.refine_trials < 1 || !(o.composite.refine_radius > 0.0))
     f.fail("parameters out of range (refine_rounds must be >= 0, refine_trials >= 1, refine_radius > 0)");
+  if (o.composite.assign_k < 1 || o.composite.assign_k > kMaxAssignK)
+    f.fail("parameter assign_k out of range (1 to " + std::to_string(kMaxAssignK) + ")");
   return o;
 }
 

@@ -72,6 +72,7 @@ static CompositeTransitionOptions composite_transition_options(const Scene& scen
   to.flight.max_steps = scene.step_budget;
   to.option_samples = cp.option_samples;
   to.tau = cp.tau;
+  to.assign_k = cp.assign_k;
   return to;
 }
 

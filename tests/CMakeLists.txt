@@ -17,6 +17,7 @@ add_executable(cmdp_tests
   test_plots.cpp
   test_artifact.cpp
   test_refinement.cpp
+  test_noise_free_search.cpp
 )
 target_link_libraries(cmdp_tests PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   Eigen3::Eigen PkgConfig::CAIRO PkgConfig::HDF5 GIF::GIF)

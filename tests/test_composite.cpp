@@ -6,6 +6,7 @@
 
 #include "cmdp/baselines/waypoint.hpp"
 #include "cmdp/eval/evaluate.hpp"
+#include "cmdp/mdp/composite_transitions.hpp"
 #include "cmdp/mdp/contact_sampler.hpp"
 #include "cmdp/mdp/feedback_option.hpp"
 #include "cmdp/mdp/reachable.hpp"
@@ -72,6 +73,31 @@ TEST(Reachable, TreeVersionMatchesTheSortedList) {
   EXPECT_EQ(a, b);
   EXPECT_GT(a.size(), 10u);
   EXPECT_LT(a.size(), 400u) << "occlusion must hide many";
+}
+
+TEST(OutcomeAssignment, NearestStatesWithInverseDistanceMasses) {
+  const std::vector<Pose> states = {{0, 0, 0}, {0.1, 0, 0}, {0.3, 0, 0}, {0, 0.5, 0}};
+  const KdTree tree(states, 1.0);
+  std::vector<std::uint32_t> to;
+  std::vector<float> mass;
+  assign_outcome(tree, Pose{0.06, 0, 0}, 1, to, mass);  // k = 1: the paper's nearest state
+  ASSERT_EQ(to, (std::vector<std::uint32_t>{1}));
+  EXPECT_FLOAT_EQ(mass[0], 1.0f);
+  to.clear();
+  mass.clear();
+  assign_outcome(tree, Pose{0.02, 0, 0}, 3, to, mass);
+  ASSERT_EQ(to, (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_NEAR(mass[0] + mass[1] + mass[2], 1.0, 1e-6);
+  EXPECT_GT(mass[0], mass[1]);
+  EXPECT_GT(mass[1], mass[2]);
+  // 1 / (d + softening): distances 0.02, 0.08, 0.28.
+  const double w0 = 1 / (0.02 + kAssignSoftening), w1 = 1 / (0.08 + kAssignSoftening), w2 = 1 / (0.28 + kAssignSoftening);
+  EXPECT_NEAR(mass[0], w0 / (w0 + w1 + w2), 1e-6);
+  to.clear();
+  mass.clear();
+  assign_outcome(tree, states[2], 3, to, mass);  // on a state: it takes nearly all
+  EXPECT_EQ(to[0], 2u);
+  EXPECT_GT(mass[0], 0.95f);
 }
 
 TEST(ContactSampler, StatesAreNearContactAndDecimated) {
@@ -194,7 +220,8 @@ TEST(CompositeMdp, NarrowCorridorPrefersTheAngledSide) {
 
 // Without noise the nearest-state policy must not wedge or cycle on the corridor's edge (the
 // executor's loop and jam breakers, and refinement): the blunt way, the harder one. Measured 100 of
-// 100; with the cycle and jam breakers switched off, 80 of 100.
+// 100; with the cycle and jam breakers switched off, 80 of 100 (both with nearest-state outcomes,
+// assign_k = 1, before k-nearest assignment became the default).
 TEST(CompositeMdp, NoiseFreeCorridorBluntFirstDoesNotJam) {
   Scene scene = load_scene("narrow_corridor");
   scene.noise.sigma.fill(0.0);

@@ -135,3 +135,24 @@ TEST(ValueIteration, ChainValuesAreGammaToTheDistance) {
   EXPECT_EQ(cut.status, SolveStatus::IterationLimit);
   EXPECT_EQ(cut.iterations, 2);
 }
+
+TEST(StateRows, WeightedOutcomesAreNormalisedAndMerged) {
+  StateRows rows;
+  std::vector<std::uint32_t> out = {7, 3, 7, 5};
+  const std::vector<float> masses = {0.5f, 0.25f, 1.0f, 0.25f};  // two samples' worth, not summing to 1
+  const std::vector<float> durations = {1.0f, 2.0f, 4.0f, 1.0f};
+  rows.add_row(2, out, &durations, &masses);
+  ASSERT_EQ(rows.count.size(), 1u);
+  ASSERT_EQ(rows.count[0], 3u);
+  EXPECT_EQ(rows.next, (std::vector<std::uint32_t>{3, 5, 7}));
+  EXPECT_FLOAT_EQ(rows.prob[0], 0.125f);
+  EXPECT_FLOAT_EQ(rows.prob[1], 0.125f);
+  EXPECT_FLOAT_EQ(rows.prob[2], 0.75f);
+  EXPECT_FLOAT_EQ(rows.tau[2], 3.0f);  // (0.5 * 1 + 1.0 * 4) / 1.5
+  // Without masses every entry counts once, as before.
+  StateRows plain;
+  std::vector<std::uint32_t> again = {7, 3, 7, 5};
+  plain.add_row(2, again, &durations);
+  EXPECT_FLOAT_EQ(plain.prob[2], 0.5f);
+  EXPECT_FLOAT_EQ(plain.tau[2], 2.5f);
+}

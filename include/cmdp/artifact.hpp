@@ -15,7 +15,7 @@
 
 namespace cmdp {
 
-constexpr int kArtifactFormatVersion = 2;  // 2: refinement (parameters, /refined, refine_s)
+constexpr int kArtifactFormatVersion = 3;  // 2: refinement (parameters, /refined, refine_s); 3: assign_k
 
 struct Provenance {
   std::string cmdp_version;

@@ -20,6 +20,8 @@
 
 namespace cmdp {
 
+constexpr int kMaxAssignK = 32;  // CompositeParams::assign_k at most
+
 // The composite MDP's own parameters (paper Section III); see docs/architecture.md for defaults.
 struct CompositeParams {
   double depth = 2.0;                 // n: the contact cloud reaches (1 + n sigma) dt above contact
@@ -33,6 +35,7 @@ struct CompositeParams {
   double max_option_distance = 1.5;   // options reach at most this far (metric)
   int option_samples = 8;             // FBSIM runs per option
   TauMode tau = TauMode::Distance;
+  int assign_k = 3;                   // primitive outcomes go to their k nearest states (1: the nearest, the paper)
   int refine_rounds = 2;              // policy-driven refinement rounds (mdp/refinement.hpp); 0: none
   int refine_trials = 200;            // rollouts per round
   double refine_radius = 0.02;        // visited poses farther than this from every state are added

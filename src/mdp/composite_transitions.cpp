@@ -21,6 +21,16 @@ void keep_raw(StateRows& rows, const Pose& p, double steps) {
                                    static_cast<float>(steps)});
 }
 
+// A primitive action's row from its outcome poses (assigned as opt.assign_k says).
+template <class PoseAt>
+void add_primitive_row(const KdTree& tree, const CompositeTransitionOptions& opt, std::int32_t action, std::size_t n,
+                       PoseAt pose_at, StateRows& rows) {
+  std::vector<std::uint32_t> states;
+  std::vector<float> masses;
+  for (std::size_t m = 0; m < n; ++m) assign_outcome(tree, pose_at(m), opt.assign_k, states, masses);
+  rows.add_row(action, states, nullptr, &masses);
+}
+
 // An option's duration: the paper's DIST(s, s') / dt to the state it ended at, or the steps flown.
 float option_tau(const CompositeTransitionOptions& opt, double dt, const Pose& origin, const Pose& end, double steps) {
   if (opt.tau == TauMode::Measured) return static_cast<float>(steps);
@@ -29,6 +39,22 @@ float option_tau(const CompositeTransitionOptions& opt, double dt, const Pose& o
   return static_cast<float>(std::max(1.0, d / dt));
 }
 }  // namespace
+
+void assign_outcome(const KdTree& tree, const Pose& pose, int k, std::vector<std::uint32_t>& states,
+                    std::vector<float>& masses) {
+  if (k <= 1) {
+    states.push_back(tree.nearest(pose));
+    masses.push_back(1.0f);
+    return;
+  }
+  const auto near = tree.knn(pose, static_cast<std::size_t>(k));
+  double total = 0.0;
+  for (const auto& [s, d] : near) total += 1.0 / (d + kAssignSoftening);
+  for (const auto& [s, d] : near) {
+    states.push_back(s);
+    masses.push_back(static_cast<float>(1.0 / (d + kAssignSoftening) / total));
+  }
+}
 
 RowBuildResult build_composite_rows(const Scene& scene, const NoiseModel& noise, const Mdp& mdp, const KdTree& tree,
                                     const CompositeTransitionOptions& opt, SimPool& sims, const RowBuildOptions& build) {
@@ -44,7 +70,11 @@ RowBuildResult build_composite_rows(const Scene& scene, const NoiseModel& noise,
                       &poses);
       const auto too_far = std::count_if(nearest.begin(), nearest.end(), [&](double d) { return d > opt.far_radius; });
       if (too_far < opt.too_far_share * static_cast<double>(outcomes.size())) {
-        rows.add_row(static_cast<std::int32_t>(a), outcomes, nullptr);
+        if (opt.assign_k <= 1)
+          rows.add_row(static_cast<std::int32_t>(a), outcomes, nullptr);
+        else
+          add_primitive_row(tree, opt, static_cast<std::int32_t>(a), poses.size(), [&](std::size_t m) { return poses[m]; },
+                            rows);
         for (const Pose& p : poses) keep_raw(rows, p, 1.0);
       } else {
         ++rows.dropped;  // this state is a surface point
@@ -82,13 +112,21 @@ void reassign_outcomes(const Mdp& mdp, const KdTree& tree, const CompositeTransi
   for (std::int32_t a : rows.action) {
     const std::size_t n = static_cast<std::size_t>(a >= 0 ? opt.primitive.samples_per_action : opt.option_samples);
     if ((k + n) * 4 > fresh.raw.size()) throw std::logic_error("reassign_outcomes: fewer stored outcomes than rows");
+    const auto raw_pose = [&](std::size_t j) {  // stored outcome j of this state
+      const float* r = &fresh.raw[4 * j];
+      return Pose{r[0], r[1], r[2]};
+    };
+    if (a >= 0 && opt.assign_k > 1) {
+      add_primitive_row(tree, opt, a, n, [&](std::size_t m) { return raw_pose(k + m); }, fresh);
+      k += n;
+      continue;
+    }
     outcomes.clear();
     taus.clear();
     for (std::size_t m = 0; m < n; ++m, ++k) {
-      const float* r = &fresh.raw[4 * k];
-      const std::uint32_t e = tree.nearest(Pose{r[0], r[1], r[2]});
+      const std::uint32_t e = tree.nearest(raw_pose(k));
       outcomes.push_back(e);
-      taus.push_back(a >= 0 ? 1.0f : option_tau(opt, dt, origin, mdp.states[e], r[3]));
+      taus.push_back(a >= 0 ? 1.0f : option_tau(opt, dt, origin, mdp.states[e], fresh.raw[4 * k + 3]));
     }
     fresh.add_row(a, outcomes, a >= 0 ? nullptr : &taus);
   }

@@ -70,25 +70,30 @@ std::string Mdp::check() const {
 }
 
 void StateRows::add_row(std::int32_t action_id, std::vector<std::uint32_t>& outcomes,
-                        const std::vector<float>* durations) {
+                        const std::vector<float>* durations, const std::vector<float>* weights) {
   // Sort outcome indices (and their durations) by next state, then merge runs.
   std::vector<std::size_t> order(outcomes.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return outcomes[a] != outcomes[b] ? outcomes[a] < outcomes[b] : a < b;
   });
-  const float share = 1.0f / static_cast<float>(outcomes.size());
+  const auto mass = [&](std::size_t k) { return weights ? static_cast<double>((*weights)[k]) : 1.0; };
+  double total = 0.0;
+  for (std::size_t k = 0; k < outcomes.size(); ++k) total += mass(k);
   std::uint32_t rows = 0;
   for (std::size_t i = 0; i < order.size();) {
     std::size_t j = i;
-    double tau_sum = 0.0;
+    double m = 0.0, tau_sum = 0.0;
     while (j < order.size() && outcomes[order[j]] == outcomes[order[i]]) {
-      tau_sum += durations ? (*durations)[order[j]] : 1.0;
+      m += mass(order[j]);
+      tau_sum += mass(order[j]) * (durations ? (*durations)[order[j]] : 1.0);
       ++j;
     }
     next.push_back(outcomes[order[i]]);
-    prob.push_back(share * static_cast<float>(j - i));
-    tau.push_back(static_cast<float>(tau_sum / static_cast<double>(j - i)));
+    // Unweighted: (1 / n) * count in float, as before weights existed (same bits, same plans).
+    prob.push_back(weights ? static_cast<float>(m / total)
+                           : 1.0f / static_cast<float>(outcomes.size()) * static_cast<float>(j - i));
+    tau.push_back(static_cast<float>(tau_sum / m));  // unweighted: the plain mean
     ++rows;
     i = j;
   }

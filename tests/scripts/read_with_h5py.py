@@ -14,7 +14,7 @@ except ImportError as e:  # pragma: no cover
 path = sys.argv[1]
 with h5py.File(path, "r") as f:
     assert f.attrs["format"].decode() == "cmdp-plan", f.attrs["format"]
-    assert int(f.attrs["format_version"]) == 2
+    assert int(f.attrs["format_version"]) == 3
     assert int(f.attrs["complete"]) == 1
     states = f["states"][...]
     S = states.shape[0]

@@ -51,7 +51,10 @@ struct StateRows {
   std::vector<float> raw;
 
   // Histogram of outcome states (any order, repeats allowed) -> one row, sorted by next state.
-  void add_row(std::int32_t action_id, std::vector<std::uint32_t>& outcomes, const std::vector<float>* durations);
+  // Each entry carries mass weights[i] (default 1), normalised over the row; a merged entry's
+  // duration is the mass-weighted mean.
+  void add_row(std::int32_t action_id, std::vector<std::uint32_t>& outcomes, const std::vector<float>* durations,
+               const std::vector<float>* weights = nullptr);
 };
 
 // Local options become global ones: option k of `rows` gets index mdp.option_target.size() + k.

@@ -1,0 +1,93 @@
+#include "cmdp/eval/noise_free_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+#include <unordered_map>
+
+namespace cmdp {
+
+namespace {
+double gap(const Interval& i, double v) { return v < i.lo ? i.lo - v : v > i.hi ? v - i.hi : 0.0; }
+
+struct Node {
+  Pose pose;
+  double f;             // depth + lower bound on the steps still needed
+  std::int64_t cell[3];
+  std::size_t parent;   // index into the previous depth's beam
+};
+}  // namespace
+
+BeamSearchResult noise_free_shortest_path(const Scene& scene, Box2DSimulator& sim, const Pose& start,
+                                          const std::vector<Twist>& actions, const BeamSearchOptions& opt) {
+  double max_step = 0.0;  // the farthest one step can move, in the unweighted (x, y, theta) norm
+  for (const Twist& u : actions) max_step = std::max(max_step, std::sqrt(u.vx * u.vx + u.vy * u.vy + u.omega * u.omega));
+  max_step *= scene.physics.dt;
+  const auto lower_bound = [&](const Pose& p) {
+    double best = INFINITY;
+    for (const Region& g : scene.goals)
+      best = std::min(best, std::hypot(gap(g.x, p.x), gap(g.y, p.y), gap(g.theta, p.theta)) / max_step);
+    return best;
+  };
+  const auto cell_of = [&](const Pose& p, std::int64_t* c) {
+    c[0] = std::llround(p.x / opt.cell);
+    c[1] = std::llround(p.y / opt.cell);
+    c[2] = std::llround(p.theta / opt.cell);
+  };
+  struct CellHash {
+    std::size_t operator()(const std::tuple<std::int64_t, std::int64_t, std::int64_t>& c) const {
+      return static_cast<std::size_t>(std::get<0>(c) * 73856093 ^ std::get<1>(c) * 19349663 ^ std::get<2>(c) * 83492791);
+    }
+  };
+
+  BeamSearchResult result;
+  const int max_steps = opt.max_steps > 0 ? opt.max_steps : scene.step_budget;
+  std::vector<std::vector<Node>> beams(1);
+  beams[0].push_back({start, lower_bound(start), {0, 0, 0}, 0});
+  if (scene.goal_index(start) >= 0) {
+    result.steps = 0;
+    result.goal = scene.goal_index(start);
+    result.path = {start};
+    return result;
+  }
+  for (int depth = 1; depth <= max_steps && !beams.back().empty(); ++depth) {
+    const std::vector<Node>& beam = beams.back();
+    std::vector<Node> next;
+    std::unordered_map<std::tuple<std::int64_t, std::int64_t, std::int64_t>, std::size_t, CellHash> seen;
+    for (std::size_t i = 0; i < beam.size(); ++i) {
+      for (const Twist& u : actions) {
+        const Pose q = sim.propagate(beam[i].pose, u, Twist{}, scene.physics.dt);
+        ++result.expansions;
+        if (scene.goal_index(q) >= 0) {
+          // The first goal pose at the smallest depth (beam and action order: deterministic).
+          result.steps = depth;
+          result.goal = scene.goal_index(q);
+          result.path.assign(static_cast<std::size_t>(depth) + 1, Pose{});
+          result.path[depth] = q;
+          std::size_t k = i;
+          for (int d = depth - 1; d >= 0; --d) {
+            result.path[d] = beams[d][k].pose;
+            k = beams[d][k].parent;
+          }
+          return result;
+        }
+        Node n{q, depth + lower_bound(q), {0, 0, 0}, i};
+        cell_of(q, n.cell);
+        const auto key = std::make_tuple(n.cell[0], n.cell[1], n.cell[2]);
+        const auto [it, fresh] = seen.emplace(key, next.size());
+        if (fresh) next.push_back(n);
+        else if (n.f < next[it->second].f) next[it->second] = n;
+      }
+    }
+    // Smallest f first; equal f by cell, so the kept set does not depend on hashing.
+    std::sort(next.begin(), next.end(), [](const Node& a, const Node& b) {
+      if (a.f != b.f) return a.f < b.f;
+      return std::lexicographical_compare(a.cell, a.cell + 3, b.cell, b.cell + 3);
+    });
+    if (next.size() > opt.beam) next.resize(opt.beam);
+    beams.push_back(std::move(next));
+  }
+  return result;
+}
+
+}  // namespace cmdp

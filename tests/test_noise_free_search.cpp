@@ -1,0 +1,99 @@
+// The noise-free beam search (a ground truth for policies) against exhaustive search, and the
+// composite policy against it on the corridor without noise.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "cmdp/eval/noise_free_search.hpp"
+#include "cmdp/mdp/actions.hpp"
+#include "cmdp/parallel.hpp"
+#include "cmdp/sim/sim_pool.hpp"
+#include "cmdp/planner.hpp"
+#include "test_support.hpp"
+
+using namespace cmdp;
+
+namespace {
+// The fewest primitive actions into a goal, trying every sequence up to `depth` (no merging).
+int exhaustive_shortest(const Scene& scene, Box2DSimulator& sim, const Pose& start, const std::vector<Twist>& actions,
+                        int depth) {
+  int best = -1;
+  std::function<void(const Pose&, int)> go = [&](const Pose& p, int d) {
+    if (best >= 0 && d >= best) return;
+    for (const Twist& u : actions) {
+      const Pose q = sim.propagate(p, u, Twist{}, scene.physics.dt);
+      if (scene.goal_index(q) >= 0) {
+        best = d + 1;
+        return;
+      }
+      if (d + 1 < depth) go(q, d + 1);
+    }
+  };
+  go(start, 0);
+  return best;
+}
+}  // namespace
+
+TEST(NoiseFreeSearch, StraightTranslationInFreeSpace) {
+  Scene scene = load_scene("peg_in_hole");
+  scene.goals = {Region{"there", {0.95, 1.05}, {2.2, 2.3}, {-0.3, 0.3}}};
+  Box2DSimulator sim(scene);
+  const auto r = noise_free_shortest_path(scene, sim, Pose{0.0, 2.25, 0.0}, make_action_set(1));
+  EXPECT_EQ(r.steps, 10);  // 0.95 away at 0.1 per step
+  ASSERT_EQ(r.path.size(), 11u);
+  EXPECT_EQ(r.goal, 0);
+  EXPECT_TRUE(scene.goals[0].contains(r.path.back()));
+  EXPECT_FALSE(scene.goals[0].contains(r.path[9]));
+}
+
+// Into the hole from just above it, past the corner: the beam (wide enough not to prune at this
+// depth) finds the same length as trying all 26^d sequences, and its path replays in the engine.
+TEST(NoiseFreeSearch, MatchesExhaustiveSearchIntoTheHole) {
+  const Scene scene = load_scene("peg_in_hole");
+  Box2DSimulator sim(scene);
+  const auto actions = make_action_set(1);
+  const Pose start{0.09, 1.04, 0.06};
+  ASSERT_GT(sim.clearance(start), 0.0);
+  const int exact = exhaustive_shortest(scene, sim, start, actions, 4);
+  ASSERT_GE(exact, 3);  // not a trivial case
+  BeamSearchOptions bo;
+  bo.beam = 100000;
+  const auto r = noise_free_shortest_path(scene, sim, start, actions, bo);
+  EXPECT_EQ(r.steps, exact);
+  bo.beam = 3;  // a narrow beam may miss the best path (or every path), never beat it
+  const int narrow = noise_free_shortest_path(scene, sim, start, actions, bo).steps;
+  EXPECT_TRUE(narrow < 0 || narrow >= exact) << narrow;
+  ASSERT_EQ(r.path.size(), static_cast<std::size_t>(r.steps) + 1);
+  EXPECT_TRUE(scene.goals[0].contains(r.path.back()));
+}
+
+// The corridor without noise, each way alone: the composite policy's steps stay within 2 of the
+// best noise-free path (beam search) from the same starts. Measured (seed 1, these 6 starts): angled
+// 26.8 against 26.7, blunt 28.8 against 28.0. With nearest-state outcomes (assign_k = 1) the angled
+// policy already fails trial 0 here, and took 30.0 / 33.5 steps (angled / blunt, 100 trials).
+TEST(NoiseFreeSearch, CorridorPolicyIsNearTheBestNoiseFreePaths) {
+  Scene scene = load_scene("narrow_corridor");
+  scene.noise.sigma.fill(0.0);
+  const std::size_t starts = 6;
+  for (const Region& goal : scene.goals) {
+    Scene only = scene;
+    only.goals = {goal};
+    const auto plan = plan_composite(only, cmdp_test::plan_options(5000, 1));
+    const Evaluation ev = cmdp_test::evaluate_plan(only, *plan, cmdp_test::trials(starts, 1));
+    SimPool sims(only, SimOptions{}, 2);
+    std::vector<int> best(starts);
+    parallel_for(starts, 2, [&](std::size_t t, int w) {
+      best[t] = noise_free_shortest_path(only, sims[w], start_pose(only, sims[w], 1, t), plan->mdp.actions).steps;
+    }, 1);
+    double best_sum = 0.0, policy_sum = 0.0;
+    for (std::size_t t = 0; t < starts; ++t) {
+      ASSERT_GT(best[t], 0) << goal.name << " start " << t;
+      ASSERT_TRUE(ev.results[t].success) << goal.name << " trial " << t;
+      best_sum += best[t];
+      policy_sum += ev.results[t].steps;
+    }
+    EXPECT_LE(policy_sum / starts, best_sum / starts + 2.0) << goal.name << ": policy " << policy_sum / starts
+                                                            << ", best path " << best_sum / starts;
+  }
+}
