@@ -21,16 +21,6 @@ void keep_raw(StateRows& rows, const Pose& p, double steps) {
                                    static_cast<float>(steps)});
 }
 
-// A primitive action's row from its outcome poses (assigned as opt.assign_k says).
-template <class PoseAt>
-void add_primitive_row(const KdTree& tree, const CompositeTransitionOptions& opt, std::int32_t action, std::size_t n,
-                       PoseAt pose_at, StateRows& rows) {
-  std::vector<std::uint32_t> states;
-  std::vector<float> masses;
-  for (std::size_t m = 0; m < n; ++m) assign_outcome(tree, pose_at(m), opt.assign_k, states, masses);
-  rows.add_row(action, states, nullptr, &masses);
-}
-
 // An option's duration: the paper's DIST(s, s') / dt to the state it ended at, or the steps flown.
 float option_tau(const CompositeTransitionOptions& opt, double dt, const Pose& origin, const Pose& end, double steps) {
   if (opt.tau == TauMode::Measured) return static_cast<float>(steps);
@@ -40,22 +30,6 @@ float option_tau(const CompositeTransitionOptions& opt, double dt, const Pose& o
 }
 }  // namespace
 
-void assign_outcome(const KdTree& tree, const Pose& pose, int k, std::vector<std::uint32_t>& states,
-                    std::vector<float>& masses) {
-  if (k <= 1) {
-    states.push_back(tree.nearest(pose));
-    masses.push_back(1.0f);
-    return;
-  }
-  const auto near = tree.knn(pose, static_cast<std::size_t>(k));
-  double total = 0.0;
-  for (const auto& [s, d] : near) total += 1.0 / (d + kAssignSoftening);
-  for (const auto& [s, d] : near) {
-    states.push_back(s);
-    masses.push_back(static_cast<float>(1.0 / (d + kAssignSoftening) / total));
-  }
-}
-
 RowBuildResult build_composite_rows(const Scene& scene, const NoiseModel& noise, const Mdp& mdp, const KdTree& tree,
                                     const CompositeTransitionOptions& opt, SimPool& sims, const RowBuildOptions& build) {
   const double dt = scene.physics.dt;
@@ -63,18 +37,16 @@ RowBuildResult build_composite_rows(const Scene& scene, const NoiseModel& noise,
     if (mdp.is_goal(s) && !opt.primitive.goal_rows) return;
     Box2DSimulator& sim = sims[worker];
     std::vector<std::uint32_t> outcomes;
-    std::vector<double> nearest;
+    std::vector<float> masses;
     std::vector<Pose> poses;
     for (std::uint32_t a = 0; a < mdp.actions.size(); ++a) {
-      simulate_action(scene, noise, sim, tree, mdp, static_cast<std::uint32_t>(s), a, opt.primitive, outcomes, &nearest,
-                      &poses);
-      const auto too_far = std::count_if(nearest.begin(), nearest.end(), [&](double d) { return d > opt.far_radius; });
-      if (too_far < opt.too_far_share * static_cast<double>(outcomes.size())) {
-        if (opt.assign_k <= 1)
-          rows.add_row(static_cast<std::int32_t>(a), outcomes, nullptr);
-        else
-          add_primitive_row(tree, opt, static_cast<std::int32_t>(a), poses.size(), [&](std::size_t m) { return poses[m]; },
-                            rows);
+      simulate_action(scene, noise, sim, mdp, static_cast<std::uint32_t>(s), a, opt.primitive, poses);
+      outcomes.clear();
+      masses.clear();
+      std::size_t too_far = 0;
+      for (const Pose& p : poses) too_far += assign_outcome(tree, p, opt.assign_k, outcomes, masses) > opt.far_radius;
+      if (static_cast<double>(too_far) < opt.too_far_share * static_cast<double>(poses.size())) {
+        add_assigned_row(rows, static_cast<std::int32_t>(a), opt.assign_k, outcomes, masses);
         for (const Pose& p : poses) keep_raw(rows, p, 1.0);
       } else {
         ++rows.dropped;  // this state is a surface point
@@ -107,7 +79,7 @@ void reassign_outcomes(const Mdp& mdp, const KdTree& tree, const CompositeTransi
   fresh.raw = std::move(rows.raw);
   const Pose& origin = mdp.states[s];
   std::vector<std::uint32_t> outcomes;
-  std::vector<float> taus;
+  std::vector<float> taus, masses;
   std::size_t k = 0;  // next raw outcome
   for (std::int32_t a : rows.action) {
     const std::size_t n = static_cast<std::size_t>(a >= 0 ? opt.primitive.samples_per_action : opt.option_samples);
@@ -116,19 +88,20 @@ void reassign_outcomes(const Mdp& mdp, const KdTree& tree, const CompositeTransi
       const float* r = &fresh.raw[4 * j];
       return Pose{r[0], r[1], r[2]};
     };
-    if (a >= 0 && opt.assign_k > 1) {
-      add_primitive_row(tree, opt, a, n, [&](std::size_t m) { return raw_pose(k + m); }, fresh);
-      k += n;
+    outcomes.clear();
+    masses.clear();
+    taus.clear();
+    if (a >= 0) {
+      for (std::size_t m = 0; m < n; ++m, ++k) assign_outcome(tree, raw_pose(k), opt.assign_k, outcomes, masses);
+      add_assigned_row(fresh, a, opt.assign_k, outcomes, masses);
       continue;
     }
-    outcomes.clear();
-    taus.clear();
-    for (std::size_t m = 0; m < n; ++m, ++k) {
+    for (std::size_t m = 0; m < n; ++m, ++k) {  // an option ends at its nearest state (its duration depends on it)
       const std::uint32_t e = tree.nearest(raw_pose(k));
       outcomes.push_back(e);
-      taus.push_back(a >= 0 ? 1.0f : option_tau(opt, dt, origin, mdp.states[e], fresh.raw[4 * k + 3]));
+      taus.push_back(option_tau(opt, dt, origin, mdp.states[e], fresh.raw[4 * k + 3]));
     }
-    fresh.add_row(a, outcomes, a >= 0 ? nullptr : &taus);
+    fresh.add_row(a, outcomes, &taus);
   }
   rows = std::move(fresh);
 }

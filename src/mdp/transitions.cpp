@@ -10,33 +10,53 @@ Twist transition_noise(const NoiseModel& noise, const Pose& s, const Twist& u, s
   return noise.sample(s, u, rng);
 }
 
-void simulate_action(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const KdTree& tree,
-                     const Mdp& mdp, std::uint32_t state, std::uint32_t action, const TransitionOptions& opt,
-                     std::vector<std::uint32_t>& outcomes, std::vector<double>* nearest_distance,
-                     std::vector<Pose>* poses) {
+void simulate_action(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const Mdp& mdp,
+                     std::uint32_t state, std::uint32_t action, const TransitionOptions& opt, std::vector<Pose>& poses) {
   const Pose& s = mdp.states[state];
   const Twist& u = mdp.actions[action];
-  outcomes.clear();
-  if (nearest_distance) nearest_distance->clear();
-  if (poses) poses->clear();
+  poses.clear();
   for (int m = 0; m < opt.samples_per_action; ++m) {
     const Twist w = transition_noise(noise, s, u, opt.seed, state, action, static_cast<std::uint32_t>(m));
-    const Pose next = sim.propagate(s, u, w, scene.physics.dt);
-    double d = 0.0;
-    outcomes.push_back(tree.nearest(next, &d));
-    if (nearest_distance) nearest_distance->push_back(d);
-    if (poses) poses->push_back(next);
+    poses.push_back(sim.propagate(s, u, w, scene.physics.dt));
   }
+}
+
+double assign_outcome(const KdTree& tree, const Pose& pose, int k, std::vector<std::uint32_t>& states,
+                      std::vector<float>& masses) {
+  double nearest = 0.0;
+  if (k <= 1) {
+    states.push_back(tree.nearest(pose, &nearest));
+    masses.push_back(1.0f);
+    return nearest;
+  }
+  const auto near = tree.knn(pose, static_cast<std::size_t>(k));
+  double total = 0.0;
+  for (const auto& [s, d] : near) total += 1.0 / (d + kAssignSoftening);
+  for (const auto& [s, d] : near) {
+    states.push_back(s);
+    masses.push_back(static_cast<float>(1.0 / (d + kAssignSoftening) / total));
+  }
+  return near.front().second;
+}
+
+void add_assigned_row(StateRows& rows, std::int32_t action, int k, std::vector<std::uint32_t>& states,
+                      const std::vector<float>& masses) {
+  rows.add_row(action, states, nullptr, k > 1 ? &masses : nullptr);
 }
 
 BuildCost build_full_transitions(const Scene& scene, const NoiseModel& noise, Mdp& mdp, const KdTree& tree,
                                 const TransitionOptions& opt, SimPool& sims, const RowBuildOptions& build) {
   RowBuildResult built = build_rows(mdp.num_states(), sims, build, [&](std::size_t s, int worker, StateRows& rows) {
     if (mdp.is_goal(s) && !opt.goal_rows) return;
+    std::vector<Pose> poses;
     std::vector<std::uint32_t> outcomes;
+    std::vector<float> masses;
     for (std::uint32_t a = 0; a < mdp.actions.size(); ++a) {
-      simulate_action(scene, noise, sims[worker], tree, mdp, static_cast<std::uint32_t>(s), a, opt, outcomes, nullptr);
-      rows.add_row(static_cast<std::int32_t>(a), outcomes, nullptr);
+      simulate_action(scene, noise, sims[worker], mdp, static_cast<std::uint32_t>(s), a, opt, poses);
+      outcomes.clear();
+      masses.clear();
+      for (const Pose& p : poses) assign_outcome(tree, p, 1, outcomes, masses);
+      add_assigned_row(rows, static_cast<std::int32_t>(a), 1, outcomes, masses);
     }
   });
   assemble(mdp, built.rows);

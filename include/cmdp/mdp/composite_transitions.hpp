@@ -26,17 +26,8 @@ struct CompositeTransitionOptions {
   FlightRule flight;                // when an option ends
   int option_samples = 8;           // FBSIM runs per option
   TauMode tau = TauMode::Distance;
-  int assign_k = 3;                 // a primitive outcome goes to its k nearest states (see assign_outcome)
+  int assign_k = 3;                 // a primitive outcome goes to its k nearest states (assign_outcome)
 };
-
-// Where one simulated outcome pose goes: its k nearest states, with masses proportional to
-// 1 / (d + kAssignSoftening), summing to 1 (k = 1: the nearest state, as the paper). Snapping to
-// the single nearest state lets value iteration pick the actions whose outcomes happen to snap
-// onto better states (a pose 0.01 short of aligned counted as aligned); spreading the outcome over
-// its neighbourhood averages that error out. Appends to `states` and `masses`.
-constexpr double kAssignSoftening = 1e-3;
-void assign_outcome(const KdTree& tree, const Pose& pose, int k, std::vector<std::uint32_t>& states,
-                    std::vector<float>& masses);
 
 struct CompositeStats {
   std::size_t surface_points = 0;

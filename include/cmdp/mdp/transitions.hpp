@@ -1,6 +1,7 @@
 #pragma once
 // Monte Carlo transition function (paper II-E): for every (state, action), M noisy forward
 // simulations of one dt, each outcome assigned to its nearest state; probability = share of outcomes.
+// (The composite MDP spreads each outcome over its k nearest states: assign_outcome.)
 #include <cstdint>
 #include <vector>
 
@@ -26,13 +27,24 @@ struct TransitionOptions {
 Twist transition_noise(const NoiseModel& noise, const Pose& s, const Twist& u, std::uint64_t seed, std::uint32_t state,
                        std::uint32_t action, std::uint32_t sample);
 
-// Outcomes of M noisy steps of primitive `action` from state `state`, as nearest-state indices.
-// nearest_distance (optional) receives each outcome's distance to its nearest state, poses
-// (optional) the outcomes themselves.
-void simulate_action(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const KdTree& tree,
-                     const Mdp& mdp, std::uint32_t state, std::uint32_t action, const TransitionOptions& opt,
-                     std::vector<std::uint32_t>& outcomes, std::vector<double>* nearest_distance,
-                     std::vector<Pose>* poses = nullptr);
+// The poses of M noisy steps of primitive `action` from state `state` (replaces `poses`).
+void simulate_action(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const Mdp& mdp,
+                     std::uint32_t state, std::uint32_t action, const TransitionOptions& opt, std::vector<Pose>& poses);
+
+// Where one simulated outcome pose goes: its k nearest states, with masses proportional to
+// 1 / (d + kAssignSoftening), summing to 1 (k = 1: the nearest state, mass 1, as the paper).
+// Snapping to the single nearest state lets value iteration pick the actions whose outcomes happen
+// to snap onto better states (a pose 0.01 short of aligned counted as aligned); spreading the
+// outcome over its neighbourhood averages that error out. Appends to `states` and `masses` and
+// returns the distance to the nearest state.
+constexpr double kAssignSoftening = 1e-3;
+double assign_outcome(const KdTree& tree, const Pose& pose, int k, std::vector<std::uint32_t>& states,
+                      std::vector<float>& masses);
+
+// A row from assigned outcomes: unit masses (k = 1) count each entry once, as before masses
+// existed (the same probabilities, bit for bit).
+void add_assigned_row(StateRows& rows, std::int32_t action, int k, std::vector<std::uint32_t>& states,
+                      const std::vector<float>& masses);
 
 // Fills the rows of `mdp` (states, goal and actions set) with every primitive action at every
 // state (goal states only if opt.goal_rows). Chunked as `build` says (resumable); identical for any thread count.
