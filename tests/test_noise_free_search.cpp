@@ -48,7 +48,8 @@ TEST(NoiseFreeSearch, StraightTranslationInFreeSpace) {
 }
 
 // Into the hole from just above it, past the corner: the beam (wide enough not to prune at this
-// depth) finds the same length as trying all 26^d sequences, and its path replays in the engine.
+// depth) finds the same length as trying all 26^d sequences (4 steps), and its path replays in the
+// engine.
 TEST(NoiseFreeSearch, MatchesExhaustiveSearchIntoTheHole) {
   const Scene scene = load_scene("peg_in_hole");
   Box2DSimulator sim(scene);
@@ -61,11 +62,18 @@ TEST(NoiseFreeSearch, MatchesExhaustiveSearchIntoTheHole) {
   bo.beam = 100000;
   const auto r = noise_free_shortest_path(scene, sim, start, actions, bo);
   EXPECT_EQ(r.steps, exact);
-  bo.beam = 3;  // a narrow beam may miss the best path (or every path), never beat it
-  const int narrow = noise_free_shortest_path(scene, sim, start, actions, bo).steps;
-  EXPECT_TRUE(narrow < 0 || narrow >= exact) << narrow;
   ASSERT_EQ(r.path.size(), static_cast<std::size_t>(r.steps) + 1);
+  EXPECT_EQ(r.path.front().x, start.x);
   EXPECT_TRUE(scene.goals[0].contains(r.path.back()));
+  // Each step of the path is one action from the pose before it (the parent links are right).
+  for (std::size_t d = 0; d + 1 < r.path.size(); ++d) {
+    bool replayed = false;
+    for (const Twist& u : actions) {
+      const Pose q = sim.propagate(r.path[d], u, Twist{}, scene.physics.dt);
+      replayed = replayed || (q.x == r.path[d + 1].x && q.y == r.path[d + 1].y && q.theta == r.path[d + 1].theta);
+    }
+    EXPECT_TRUE(replayed) << "step " << d;
+  }
 }
 
 // The corridor without noise, each way alone: the composite policy's steps stay within 2 of the

@@ -1,8 +1,8 @@
 #include "cmdp/eval/noise_free_search.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <tuple>
 #include <unordered_map>
 
 namespace cmdp {
@@ -10,10 +10,17 @@ namespace cmdp {
 namespace {
 double gap(const Interval& i, double v) { return v < i.lo ? i.lo - v : v > i.hi ? v - i.hi : 0.0; }
 
+using Cell = std::array<std::int64_t, 3>;
+struct CellHash {
+  std::size_t operator()(const Cell& c) const {
+    return static_cast<std::size_t>(c[0] * 73856093 ^ c[1] * 19349663 ^ c[2] * 83492791);
+  }
+};
+
 struct Node {
   Pose pose;
   double f;             // depth + lower bound on the steps still needed
-  std::int64_t cell[3];
+  Cell cell;
   std::size_t parent;   // index into the previous depth's beam
 };
 }  // namespace
@@ -29,31 +36,24 @@ BeamSearchResult noise_free_shortest_path(const Scene& scene, Box2DSimulator& si
       best = std::min(best, std::hypot(gap(g.x, p.x), gap(g.y, p.y), gap(g.theta, p.theta)) / max_step);
     return best;
   };
-  const auto cell_of = [&](const Pose& p, std::int64_t* c) {
-    c[0] = std::llround(p.x / opt.cell);
-    c[1] = std::llround(p.y / opt.cell);
-    c[2] = std::llround(p.theta / opt.cell);
-  };
-  struct CellHash {
-    std::size_t operator()(const std::tuple<std::int64_t, std::int64_t, std::int64_t>& c) const {
-      return static_cast<std::size_t>(std::get<0>(c) * 73856093 ^ std::get<1>(c) * 19349663 ^ std::get<2>(c) * 83492791);
-    }
+  const auto cell_of = [&](const Pose& p) {
+    return Cell{std::llround(p.x / opt.cell), std::llround(p.y / opt.cell), std::llround(p.theta / opt.cell)};
   };
 
   BeamSearchResult result;
-  const int max_steps = opt.max_steps > 0 ? opt.max_steps : scene.step_budget;
-  std::vector<std::vector<Node>> beams(1);
-  beams[0].push_back({start, lower_bound(start), {0, 0, 0}, 0});
   if (scene.goal_index(start) >= 0) {
     result.steps = 0;
     result.goal = scene.goal_index(start);
     result.path = {start};
     return result;
   }
+  const int max_steps = opt.max_steps > 0 ? opt.max_steps : scene.step_budget;
+  std::vector<std::vector<Node>> beams(1);  // beams[d]: the poses kept at depth d (for the path back)
+  beams[0].push_back({start, lower_bound(start), cell_of(start), 0});
   for (int depth = 1; depth <= max_steps && !beams.back().empty(); ++depth) {
     const std::vector<Node>& beam = beams.back();
     std::vector<Node> next;
-    std::unordered_map<std::tuple<std::int64_t, std::int64_t, std::int64_t>, std::size_t, CellHash> seen;
+    std::unordered_map<Cell, std::size_t, CellHash> seen;  // cell -> index in next
     for (std::size_t i = 0; i < beam.size(); ++i) {
       for (const Twist& u : actions) {
         const Pose q = sim.propagate(beam[i].pose, u, Twist{}, scene.physics.dt);
@@ -71,18 +71,15 @@ BeamSearchResult noise_free_shortest_path(const Scene& scene, Box2DSimulator& si
           }
           return result;
         }
-        Node n{q, depth + lower_bound(q), {0, 0, 0}, i};
-        cell_of(q, n.cell);
-        const auto key = std::make_tuple(n.cell[0], n.cell[1], n.cell[2]);
-        const auto [it, fresh] = seen.emplace(key, next.size());
+        const Node n{q, depth + lower_bound(q), cell_of(q), i};
+        const auto [it, fresh] = seen.emplace(n.cell, next.size());
         if (fresh) next.push_back(n);
         else if (n.f < next[it->second].f) next[it->second] = n;
       }
     }
     // Smallest f first; equal f by cell, so the kept set does not depend on hashing.
     std::sort(next.begin(), next.end(), [](const Node& a, const Node& b) {
-      if (a.f != b.f) return a.f < b.f;
-      return std::lexicographical_compare(a.cell, a.cell + 3, b.cell, b.cell + 3);
+      return a.f != b.f ? a.f < b.f : a.cell < b.cell;
     });
     if (next.size() > opt.beam) next.resize(opt.beam);
     beams.push_back(std::move(next));
