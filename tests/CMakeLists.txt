@@ -18,6 +18,7 @@ add_executable(cmdp_tests
   test_artifact.cpp
   test_refinement.cpp
   test_noise_free_search.cpp
+  test_golden.cpp
 )
 target_link_libraries(cmdp_tests PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   Eigen3::Eigen PkgConfig::CAIRO PkgConfig::HDF5 GIF::GIF)
