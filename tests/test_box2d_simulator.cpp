@@ -1,5 +1,9 @@
 #include "cmdp/sim/box2d_simulator.hpp"
 
+#include <box2d/b2_body.h>
+#include <box2d/b2_polygon_shape.h>
+#include <box2d/b2_timer.h>
+#include <box2d/b2_world.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -291,4 +295,21 @@ TEST(Box2DSimulator, ResultsDependOnArgumentsOnly) {
     ASSERT_TRUE(same_bits(one[i], again[i])) << i;
     ASSERT_TRUE(same_bits(one[i], two[i])) << i;
   }
+}
+
+// cmdp's b2Timer (box2d_simulator.cpp) replaces libbox2d's: Box2D's step profile stays zero, so no
+// gettimeofday is paid per step. If this fails, the interposition is lost (and plans are slower).
+TEST(Box2DSimulator, StepProfilingIsSwitchedOff) {
+  b2World world(b2Vec2(0.0f, 0.0f));
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  b2Body* body = world.CreateBody(&def);
+  b2PolygonShape box;
+  box.SetAsBox(0.5f, 0.5f);
+  body->CreateFixture(&box, 1.0f);
+  body->SetLinearVelocity(b2Vec2(1.0f, 0.0f));
+  for (int i = 0; i < 100; ++i) world.Step(0.01f, 8, 3);
+  EXPECT_EQ(world.GetProfile().step, 0.0f);
+  EXPECT_EQ(b2Timer().GetMilliseconds(), 0.0f);
+  EXPECT_GT(body->GetPosition().x, 0.5f);  // the world did step
 }

@@ -20,7 +20,6 @@
 
 namespace cmdp {
 
-constexpr int kMaxAssignK = 32;  // CompositeParams::assign_k at most
 
 // The composite MDP's own parameters (paper Section III); see docs/architecture.md for defaults.
 struct CompositeParams {

@@ -6,7 +6,7 @@
 namespace cmdp {
 
 std::vector<std::uint32_t> reachable_from(const std::vector<Pose>& states, double w, const Pose& s0,
-                                          const std::vector<std::pair<std::uint32_t, double>>& candidates,
+                                          std::vector<std::pair<std::uint32_t, double>> candidates,
                                           const ReachableOptions& opt) {
   struct Cone {
     double ux, uy, ut, cosine;
@@ -14,6 +14,11 @@ std::vector<std::uint32_t> reachable_from(const std::vector<Pose>& states, doubl
   std::vector<Cone> cones;
   std::vector<std::uint32_t> visible;
   const double r2 = opt.occlusion_radius * opt.occlusion_radius;
+  // Nearest first, ties to the lower index. (Taking them from a heap instead, in the hope that the
+  // visit ends early, cost more: most visits see most candidates.)
+  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
+    return a.second != b.second ? a.second < b.second : a.first < b.first;
+  });
   for (const auto& [i, d] : candidates) {
     if (d <= 0.0) continue;
     if (d > opt.max_distance) break;
@@ -39,15 +44,15 @@ std::vector<std::uint32_t> reachable_states(const std::vector<Pose>& states, con
                                             const ReachableOptions& opt) {
   std::vector<std::pair<std::uint32_t, double>> candidates;
   if (std::isfinite(opt.max_distance)) {
-    candidates = tree.within(s0, opt.max_distance);
+    double point[3];
+    tree.embed(s0, point);
+    tree.within(point, opt.max_distance, candidates);
   } else {
     candidates.reserve(states.size());
     for (std::uint32_t i = 0; i < states.size(); ++i)
       candidates.emplace_back(i, distance(s0, states[i], tree.angular_weight()));
-    std::sort(candidates.begin(), candidates.end(),
-              [](const auto& a, const auto& b) { return a.second != b.second ? a.second < b.second : a.first < b.first; });
   }
-  return reachable_from(states, tree.angular_weight(), s0, candidates, opt);
+  return reachable_from(states, tree.angular_weight(), s0, std::move(candidates), opt);
 }
 
 }  // namespace cmdp

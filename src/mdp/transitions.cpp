@@ -1,5 +1,7 @@
 #include "cmdp/mdp/transitions.hpp"
 
+#include <algorithm>
+
 #include "cmdp/rng.hpp"
 
 namespace cmdp {
@@ -29,14 +31,18 @@ double assign_outcome(const KdTree& tree, const Pose& pose, int k, std::vector<s
     masses.push_back(1.0f);
     return nearest;
   }
-  const auto near = tree.knn(pose, static_cast<std::size_t>(k));
+  std::uint32_t index[kMaxAssignK];
+  double dist[kMaxAssignK];
+  double point[3];
+  tree.embed(pose, point);
+  const std::size_t n = tree.knn(point, static_cast<std::size_t>(std::min(k, kMaxAssignK)), index, dist);
   double total = 0.0;
-  for (const auto& [s, d] : near) total += 1.0 / (d + kAssignSoftening);
-  for (const auto& [s, d] : near) {
-    states.push_back(s);
-    masses.push_back(static_cast<float>(1.0 / (d + kAssignSoftening) / total));
+  for (std::size_t i = 0; i < n; ++i) total += 1.0 / (dist[i] + kAssignSoftening);
+  for (std::size_t i = 0; i < n; ++i) {
+    states.push_back(index[i]);
+    masses.push_back(static_cast<float>(1.0 / (dist[i] + kAssignSoftening) / total));
   }
-  return near.front().second;
+  return dist[0];
 }
 
 void add_assigned_row(StateRows& rows, std::int32_t action, int k, std::vector<std::uint32_t>& states,

@@ -2,68 +2,131 @@
 
 #include <nanoflann.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace cmdp {
 namespace {
 
-// nanoflann's view of the state array: point i is (x, y, w * theta).
-struct StateAdaptor {
-  const std::vector<Pose>* states;
-  double w;
-  std::size_t kdtree_get_point_count() const { return states->size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t d) const {
-    const Pose& p = (*states)[i];
-    return d == 0 ? p.x : d == 1 ? p.y : w * p.theta;
-  }
+// nanoflann's view of the contiguous point array.
+struct PointAdaptor {
+  const std::vector<double>* points;
+  std::size_t dim;
+  std::size_t kdtree_get_point_count() const { return points->size() / dim; }
+  double kdtree_get_pt(std::size_t i, std::size_t d) const { return (*points)[i * dim + d]; }
   template <class BBox>
   bool kdtree_get_bbox(BBox&) const {
     return false;
   }
 };
 
-using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, StateAdaptor>, StateAdaptor, 3,
-                                                  std::uint32_t>;
+// The index with the dimension fixed at compile time where it is common (faster distance loops).
+struct AnyIndex {
+  virtual ~AnyIndex() = default;
+  virtual void knn(const double* q, std::size_t k, std::uint32_t* idx, double* d2, std::size_t& n) const = 0;
+  virtual void within(const double* q, double r2, std::vector<Neighbour>& out) const = 0;
+};
+
+template <int DIM>
+struct FixedIndex final : AnyIndex {
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointAdaptor>, PointAdaptor,
+                                                   DIM, std::uint32_t>;
+  Tree tree;
+  FixedIndex(const PointAdaptor& a, int dim) : tree(dim, a, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {}
+  void knn(const double* q, std::size_t k, std::uint32_t* idx, double* d2, std::size_t& n) const override {
+    n = tree.knnSearch(q, k, idx, d2);
+  }
+  void within(const double* q, double r2, std::vector<Neighbour>& out) const override {
+    out.clear();
+    tree.radiusSearch(q, r2, out, nanoflann::SearchParams(32, 0.0f, false));
+  }
+};
+
 }  // namespace
 
 struct KdTree::Impl {
-  StateAdaptor adaptor;
-  Index index;
-  Impl(const std::vector<Pose>& states, double w)
-      : adaptor{&states, w}, index(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {}
+  std::vector<double> points;
+  PointAdaptor adaptor;
+  std::unique_ptr<AnyIndex> index;
+  Impl(std::vector<double> p, int dim) : points(std::move(p)), adaptor{&points, static_cast<std::size_t>(dim)} {
+    switch (dim) {
+      case 2: index = std::make_unique<FixedIndex<2>>(adaptor, dim); break;
+      case 3: index = std::make_unique<FixedIndex<3>>(adaptor, dim); break;
+      case 6: index = std::make_unique<FixedIndex<6>>(adaptor, dim); break;
+      default: index = std::make_unique<FixedIndex<-1>>(adaptor, dim); break;
+    }
+  }
 };
 
-KdTree::KdTree(const std::vector<Pose>& states, double angular_weight)
-    : impl_(std::make_unique<Impl>(states, angular_weight)), angular_weight_(angular_weight) {}
+namespace {
+std::vector<double> embed_all(const std::vector<Pose>& states, double w) {
+  std::vector<double> out;
+  out.reserve(states.size() * 3);
+  for (const Pose& p : states) out.insert(out.end(), {p.x, p.y, w * p.theta});
+  return out;
+}
+}  // namespace
+
+KdTree::KdTree(std::vector<double> points, int dim) : dim_(dim) {
+  if (dim < 1 || points.size() % static_cast<std::size_t>(dim) != 0)
+    throw std::invalid_argument("KdTree: the point array is not a whole number of points of that dimension");
+  impl_ = std::make_unique<Impl>(std::move(points), dim);
+}
+
+KdTree::KdTree(const std::vector<Pose>& states, double angular_weight) : KdTree(embed_all(states, angular_weight), 3) {
+  angular_weight_ = angular_weight;
+}
 
 KdTree::~KdTree() = default;
 
 std::size_t KdTree::size() const { return impl_->adaptor.kdtree_get_point_count(); }
 
-std::uint32_t KdTree::nearest(const Pose& q, double* distance) const {
-  const double pt[3] = {q.x, q.y, angular_weight_ * q.theta};
+std::uint32_t KdTree::nearest(const double* q, double* distance) const {
   std::uint32_t idx = 0;
   double d2 = 0.0;
-  impl_->index.knnSearch(pt, 1, &idx, &d2);
+  std::size_t n = 0;
+  impl_->index->knn(q, 1, &idx, &d2, n);
   if (distance) *distance = std::sqrt(d2);
   return idx;
 }
 
-std::vector<std::pair<std::uint32_t, double>> KdTree::knn(const Pose& q, std::size_t k) const {
-  const double pt[3] = {q.x, q.y, angular_weight_ * q.theta};
+std::size_t KdTree::knn(const double* q, std::size_t k, std::uint32_t* index, double* distance) const {
+  std::size_t n = 0;
+  impl_->index->knn(q, k, index, distance, n);
+  for (std::size_t i = 0; i < n; ++i) distance[i] = std::sqrt(distance[i]);
+  return n;
+}
+
+void KdTree::within(const double* q, double radius, std::vector<Neighbour>& out) const {
+  impl_->index->within(q, radius * radius, out);
+  for (auto& f : out) f.second = std::sqrt(f.second);
+}
+
+std::uint32_t KdTree::nearest(const Pose& q, double* distance) const {
+  double pt[3];
+  embed(q, pt);
+  return nearest(pt, distance);
+}
+
+std::vector<Neighbour> KdTree::knn(const Pose& q, std::size_t k) const {
+  double pt[3];
+  embed(q, pt);
   std::vector<std::uint32_t> idx(k);
-  std::vector<double> d2(k);
-  const std::size_t n = impl_->index.knnSearch(pt, k, idx.data(), d2.data());
-  std::vector<std::pair<std::uint32_t, double>> out(n);
-  for (std::size_t i = 0; i < n; ++i) out[i] = {idx[i], std::sqrt(d2[i])};
+  std::vector<double> d(k);
+  const std::size_t n = knn(pt, k, idx.data(), d.data());
+  std::vector<Neighbour> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = {idx[i], d[i]};
   return out;
 }
 
-std::vector<std::pair<std::uint32_t, double>> KdTree::within(const Pose& q, double radius) const {
-  const double pt[3] = {q.x, q.y, angular_weight_ * q.theta};
-  std::vector<std::pair<std::uint32_t, double>> found;
-  impl_->index.radiusSearch(pt, radius * radius, found, nanoflann::SearchParams(32, 0.0f, true));
-  for (auto& f : found) f.second = std::sqrt(f.second);
+std::vector<Neighbour> KdTree::within(const Pose& q, double radius) const {
+  double pt[3];
+  embed(q, pt);
+  std::vector<Neighbour> found;
+  within(pt, radius, found);
+  std::sort(found.begin(), found.end(),
+            [](const Neighbour& a, const Neighbour& b) { return a.second != b.second ? a.second < b.second : a.first < b.first; });
   return found;
 }
 

@@ -4,12 +4,25 @@
 #include <box2d/b2_collision.h>
 #include <box2d/b2_distance.h>
 #include <box2d/b2_fixture.h>
+#include <box2d/b2_timer.h>
 #include <box2d/b2_world.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
+
+// Box2D's step profiling, switched off. b2World::Step times its phases into b2Profile with
+// b2Timer, which on Linux calls gettimeofday: ten or more calls per Box2D step, about a fifth of a
+// composite plan (perf record -g, docs/benchmarks.md). cmdp never reads b2World::GetProfile(), and
+// no result depends on it, so these definitions take the place of libbox2d's: its calls to b2Timer
+// go through the PLT, and the dynamic linker binds them to the first definition in the process --
+// this one, since it is linked into the program (ELF symbol interposition). The profile then reads
+// zeros; tests/test_box2d_simulator.cpp checks that the interposition is in effect. Where it is not
+// (a library loaded with RTLD_LOCAL, say), Box2D keeps its own timers: slower, the same results.
+b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const { return 0.0f; }
 
 namespace cmdp {
 namespace {

@@ -20,10 +20,10 @@ struct ReachableOptions {
   std::size_t max_targets = std::numeric_limits<std::size_t>::max();  // keep the nearest this many
 };
 
-// Unoccluded states among `candidates` (index, distance to s0) sorted by distance. s0 itself and
-// states at distance 0 are skipped.
+// Unoccluded states among `candidates` (index, distance to s0; any order), visited by distance
+// (equal distances: lower index first). s0 itself and states at distance 0 are skipped.
 std::vector<std::uint32_t> reachable_from(const std::vector<Pose>& states, double angular_weight, const Pose& s0,
-                                          const std::vector<std::pair<std::uint32_t, double>>& candidates,
+                                          std::vector<std::pair<std::uint32_t, double>> candidates,
                                           const ReachableOptions& opt);
 
 // The same over every state (within opt.max_distance), using the tree for the candidates.

@@ -38,6 +38,7 @@ void simulate_action(const Scene& scene, const NoiseModel& noise, Box2DSimulator
 // outcome over its neighbourhood averages that error out. Appends to `states` and `masses` and
 // returns the distance to the nearest state.
 constexpr double kAssignSoftening = 1e-3;
+constexpr int kMaxAssignK = 32;  // k at most
 double assign_outcome(const KdTree& tree, const Pose& pose, int k, std::vector<std::uint32_t>& states,
                       std::vector<float>& masses);
 

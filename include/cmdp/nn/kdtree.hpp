@@ -1,7 +1,8 @@
 #pragma once
-// Nearest-neighbour queries over a state array in the scene metric (x, y, w * theta). The tree
-// indexes the caller's array in place (nanoflann adaptor, no copy): keep the array alive and
-// unchanged while the tree is used. Concurrent const queries are safe.
+// Nearest-neighbour queries over points of any dimension in the Euclidean norm (nanoflann). The
+// tree keeps its own contiguous copy of the points (N x dim doubles, row-major), which makes the
+// distance loop a plain array walk; a state space supplies the points (its KD-tree embedding, e.g.
+// (x, y, w * theta) for SE2). Concurrent const queries are safe.
 #include <cstdint>
 #include <memory>
 #include <utility>
@@ -11,26 +12,44 @@
 
 namespace cmdp {
 
+using Neighbour = std::pair<std::uint32_t, double>;  // (index, distance)
+
 class KdTree {
  public:
+  KdTree(std::vector<double> points, int dim);
+  // SE2 states embedded as (x, y, w * theta).
   KdTree(const std::vector<Pose>& states, double angular_weight);
   ~KdTree();
   KdTree(const KdTree&) = delete;
   KdTree& operator=(const KdTree&) = delete;
 
-  // Index of the closest state; `distance` (optional) receives the metric distance.
-  std::uint32_t nearest(const Pose& query, double* distance = nullptr) const;
-  // The k closest states, nearest first: (index, metric distance).
-  std::vector<std::pair<std::uint32_t, double>> knn(const Pose& query, std::size_t k) const;
-  // All states within metric distance `radius`, nearest first.
-  std::vector<std::pair<std::uint32_t, double>> within(const Pose& query, double radius) const;
+  int dim() const { return dim_; }
   std::size_t size() const;
+
+  // Index of the closest point; `distance` (optional) receives the distance.
+  std::uint32_t nearest(const double* query, double* distance = nullptr) const;
+  // The k closest points, nearest first, into index[0..n) and distance[0..n); returns n <= k.
+  // No allocation: for the hot loops.
+  std::size_t knn(const double* query, std::size_t k, std::uint32_t* index, double* distance) const;
+  // Every point within `radius` into `out` (replaced), in no particular order.
+  void within(const double* query, double radius, std::vector<Neighbour>& out) const;
+
+  // The same for SE2 poses (embedded with the tree's angular weight); knn and within sort nearest first.
+  std::uint32_t nearest(const Pose& query, double* distance = nullptr) const;
+  std::vector<Neighbour> knn(const Pose& query, std::size_t k) const;
+  std::vector<Neighbour> within(const Pose& query, double radius) const;
   double angular_weight() const { return angular_weight_; }
+  void embed(const Pose& p, double* out) const {
+    out[0] = p.x;
+    out[1] = p.y;
+    out[2] = angular_weight_ * p.theta;
+  }
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  double angular_weight_;
+  int dim_;
+  double angular_weight_ = 1.0;
 };
 
 }  // namespace cmdp

@@ -1,0 +1,81 @@
+// Nearest-neighbour costs of the composite build: outcome assignment (k = 1 and k = 3) and
+// GETREACHABLE over a real 5000-state contact cloud of peg_in_hole. Run: build/bench/cmdp_bench
+#include <benchmark/benchmark.h>
+
+#include "cmdp/mdp/actions.hpp"
+#include "cmdp/mdp/contact_sampler.hpp"
+#include "cmdp/mdp/reachable.hpp"
+#include "cmdp/mdp/transitions.hpp"
+#include "cmdp/noise.hpp"
+#include "cmdp/nn/kdtree.hpp"
+#include "cmdp/scene.hpp"
+#include "cmdp/sim/sim_pool.hpp"
+
+namespace {
+
+using namespace cmdp;
+
+// The cloud, its tree, and 8 noisy outcomes of every action from the first 200 states.
+struct Cloud {
+  Scene scene = load_scene("peg_in_hole");
+  std::vector<Pose> states;
+  std::unique_ptr<KdTree> tree;
+  std::vector<Pose> outcomes;
+  Cloud() {
+    SimPool sims(scene, SimOptions{}, 2);
+    ContactSamplerOptions co;
+    co.samples = 5000;
+    co.base.threads = 2;
+    states = sample_contact_likely(scene, co, sims, nullptr).sampled.states;
+    tree = std::make_unique<KdTree>(states, scene.angular_weight);
+    Mdp mdp;
+    mdp.states = states;
+    mdp.actions = make_action_set(1);
+    const auto noise = make_noise_model(scene);
+    TransitionOptions to;
+    to.samples_per_action = 8;
+    std::vector<Pose> poses;
+    for (std::uint32_t s = 0; s < 200; ++s)
+      for (std::uint32_t a = 0; a < mdp.actions.size(); ++a) {
+        simulate_action(scene, *noise, sims[0], mdp, s, a, to, poses);
+        outcomes.insert(outcomes.end(), poses.begin(), poses.end());
+      }
+  }
+};
+
+const Cloud& cloud() {
+  static const Cloud c;
+  return c;
+}
+
+void assign(benchmark::State& state, int k) {
+  const Cloud& c = cloud();
+  std::vector<std::uint32_t> next;
+  std::vector<float> mass;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    next.clear();
+    mass.clear();
+    benchmark::DoNotOptimize(assign_outcome(*c.tree, c.outcomes[i++ % c.outcomes.size()], k, next, mass));
+  }
+}
+void BM_AssignOutcomeNearest(benchmark::State& s) { assign(s, 1); }
+void BM_AssignOutcomeK3(benchmark::State& s) { assign(s, 3); }
+
+// The option targets of a surface point: 16 at most, within 1.5.
+void BM_ReachableStates(benchmark::State& state) {
+  const Cloud& c = cloud();
+  ReachableOptions opt;
+  opt.occlusion_radius = 0.05;
+  opt.min_distance = 0.0167;
+  opt.max_distance = 1.5;
+  opt.max_targets = 16;
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(reachable_states(c.states, *c.tree, c.states[i++ % 500], opt));
+}
+
+}  // namespace
+
+BENCHMARK(BM_AssignOutcomeNearest);
+BENCHMARK(BM_AssignOutcomeK3);
+BENCHMARK(BM_ReachableStates);
