@@ -42,12 +42,14 @@ foreach(scene IN LISTS CMDP_SCENES)
 endforeach()
 configure_file(cmake/builtin_scenes.cpp.in ${PROJECT_BINARY_DIR}/generated/builtin_scenes.cpp @ONLY)
 
-add_library(cmdp
+# The library in four targets (docs/architecture.md): the pipeline over the state-space and engine
+# interfaces (core: no Box2D, HDF5 or Cairo), the Box2D engine, plan files, pictures; cmdp::cmdp is
+# all four.
+add_library(cmdp_core STATIC
   src/error.cpp
   src/geometry.cpp
   src/scene.cpp
   src/noise.cpp
-  src/sim/box2d_simulator.cpp
   src/nn/kdtree.cpp
   src/mdp/actions.cpp
   src/mdp/mdp.cpp
@@ -68,33 +70,40 @@ add_library(cmdp
   src/eval/noise_free_search.cpp
   src/planner.cpp
   src/progress.cpp
+  src/interrupt.cpp
+  ${PROJECT_BINARY_DIR}/generated/builtin_scenes.cpp
+)
+target_link_libraries(cmdp_core PUBLIC Threads::Threads PRIVATE yaml-cpp $<BUILD_INTERFACE:nanoflann::nanoflann>)
+target_include_directories(cmdp_core SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
+
+# Box2D behind the engine interface, linked privately: no Box2D type in a public header.
+add_library(cmdp_box2d STATIC src/engines/box2d/box2d_simulator.cpp)
+target_link_libraries(cmdp_box2d PUBLIC cmdp_core PRIVATE box2d::box2d)
+
+add_library(cmdp_io STATIC src/artifact.cpp src/io/hdf5_file.cpp)
+target_link_libraries(cmdp_io PUBLIC cmdp_core PRIVATE PkgConfig::HDF5 OpenSSL::Crypto)
+
+add_library(cmdp_viz STATIC
   src/viz/canvas.cpp
   src/viz/value_plot.cpp
   src/viz/rollout_plot.cpp
   src/viz/options_plot.cpp
   src/viz/animation.cpp
   src/viz/sweep_plot.cpp
-  src/artifact.cpp
-  src/interrupt.cpp
-  src/io/hdf5_file.cpp
-  ${PROJECT_BINARY_DIR}/generated/builtin_scenes.cpp
 )
+target_link_libraries(cmdp_viz PUBLIC cmdp_core PRIVATE PkgConfig::CAIRO GIF::GIF)
+
+add_library(cmdp INTERFACE)
+target_link_libraries(cmdp INTERFACE cmdp_core cmdp_box2d cmdp_io cmdp_viz)
 add_library(cmdp::cmdp ALIAS cmdp)
-target_include_directories(cmdp
-  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_include_directories(cmdp SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
-target_link_libraries(cmdp PUBLIC box2d::box2d Threads::Threads PRIVATE yaml-cpp $<BUILD_INTERFACE:nanoflann::nanoflann> PkgConfig::CAIRO
-  PkgConfig::HDF5 OpenSSL::Crypto GIF::GIF)
-target_compile_options(cmdp PRIVATE -Wall -Wextra -Wpedantic)
-# The revision at configure time (re-run cmake to refresh it); recorded in plan files.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  OUTPUT_VARIABLE CMDP_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_result)
-if(NOT git_result EQUAL 0 OR CMDP_GIT_REVISION STREQUAL "")
-  set(CMDP_GIT_REVISION unknown)
-endif()
-target_compile_definitions(cmdp PRIVATE CMDP_VERSION="${PROJECT_VERSION}" CMDP_GIT_REVISION="${CMDP_GIT_REVISION}")
-set_target_properties(cmdp PROPERTIES POSITION_INDEPENDENT_CODE ON)
+foreach(t cmdp_core cmdp_box2d cmdp_io cmdp_viz)
+  add_library(cmdp::${t} ALIAS ${t})
+  target_include_directories(${t}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(${t} PRIVATE -Wall -Wextra -Wpedantic)
+  set_target_properties(${t} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endforeach()
 
 add_executable(cmdp_cli apps/cmdp.cpp apps/run_method.cpp apps/plan_commands.cpp apps/plot_commands.cpp)
 set_target_properties(cmdp_cli PROPERTIES OUTPUT_NAME cmdp)
@@ -112,7 +121,7 @@ endif()
 
 # Install + exported package: find_package(cmdp CONFIG) gives cmdp::cmdp.
 include(CMakePackageConfigHelpers)
-install(TARGETS cmdp EXPORT cmdpTargets
+install(TARGETS cmdp cmdp_core cmdp_box2d cmdp_io cmdp_viz EXPORT cmdpTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS cmdp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/cmdp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -17,14 +17,14 @@
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/eval/noise_free_search.hpp"
 #include "cmdp/mdp/actions.hpp"
-#include "cmdp/sim/sim_pool.hpp"
+#include "cmdp/engine/sim_pool.hpp"
 #include "cmdp/parallel.hpp"
 #include "cmdp/planner.hpp"
 #include "cmdp/policy/mdp_policy.hpp"
 #include "cmdp/noise.hpp"
 #include "cmdp/rng.hpp"
 #include "cmdp/scene.hpp"
-#include "cmdp/sim/box2d_simulator.hpp"
+#include "cmdp/engines/box2d.hpp"
 #include "cmdp/viz/plots.hpp"
 
 #include "plan_commands.hpp"
@@ -88,9 +88,11 @@ int cmd_simulate(const SimulateArgs& a) {
     scene.noise.sigma.fill(a.sigma);
   }
   const auto noise = cmdp::make_noise_model(scene);
-  cmdp::SimOptions opt;
-  opt.analytic_free_space = !a.engine_only;
-  cmdp::Box2DSimulator sim(scene, opt);
+  cmdp::Box2DDef def;
+  def.analytic_free_space = !a.engine_only;
+  const auto engine = cmdp::make_box2d_engine(scene, def);
+  const auto simulator = engine->make_simulator();
+  cmdp::Simulator& sim = *simulator;
   cmdp::Pose pose{p[0], p[1], p[2]};
   const cmdp::Twist command{c[0], c[1], c[2]};
 
@@ -372,7 +374,10 @@ json noise_free_reference(const cmdp::Scene& scene, const CorridorArgs& a, const
   cmdp::Scene only = scene;
   only.goals = {scene.goals[g]};
   const int threads = cmdp::resolve_threads(r.plan.threads);
-  cmdp::SimPool sims(only, r.plan.sim, threads);
+  cmdp::Box2DDef def;
+  def.analytic_free_space = !r.engine_only;
+  const auto engine = cmdp::make_box2d_engine(only, def);
+  cmdp::SimPool sims(*engine, threads);
   const auto actions = cmdp::make_action_set(r.plan.action_resolution);
   cmdp::BeamSearchOptions bo;
   bo.beam = a.beam;
@@ -461,7 +466,7 @@ int cmd_tune_waypoint(const TuneArgs& a) {
   eo.trials = a.trials;
   eo.seed = a.seed;
   eo.threads = cmdp::resolve_threads(a.threads);
-  const auto grid = cmdp::tune_waypoint(scene, eo, {0.0, 0.03, 0.06, 0.1, 0.2}, {0.03, 0.05, 0.1, 0.2}, {0, 2, 3, 6});
+  const auto grid = cmdp::tune_waypoint(scene, *cmdp::make_box2d_engine(scene), eo, {0.0, 0.03, 0.06, 0.1, 0.2}, {0.03, 0.05, 0.1, 0.2}, {0, 2, 3, 6});
   std::printf("%-8s %-10s %-7s %-6s %9s %10s\n", "margin", "waypoint_y", "arrive", "retry", "success%", "mean_steps");
   for (const auto& c : grid)
     std::printf("%-8.2f %-10.2f %-7.2f %-6d %9.1f %10.2f\n", c.margin, c.plan.waypoint.y, c.plan.arrive,

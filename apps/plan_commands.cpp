@@ -29,13 +29,13 @@ std::size_t saved_chunks(const std::string& plan_path) {
 }
 
 // Builds the transitions of `plan` into `path` with a chunk journal, then writes the complete file.
-int build_and_write(const std::string& path, const cmdp::Scene& scene, const cmdp::PlanOptions& opt, cmdp::Plan& plan,
-                    bool quiet) {
-  cmdp::ChunkDirectory journal(path, cmdp::build_tag(plan, opt));
+int build_and_write(const std::string& path, const cmdp::Scene& scene, const cmdp::Engine& engine,
+                    const cmdp::PlanOptions& opt, cmdp::Plan& plan, bool quiet) {
+  cmdp::ChunkDirectory journal(path, cmdp::build_tag(plan, engine.info(), opt));
   cmdp::install_stop_handlers();
   std::size_t loaded = 0;
   try {
-    cmdp::finish_plan(scene, opt, plan, &journal, &cmdp::stop_requested());
+    cmdp::finish_plan(scene, engine, opt, plan, &journal, &cmdp::stop_requested());
     loaded = journal.loaded();
   } catch (const cmdp::BuildInterrupted& e) {
     const std::string stage = e.stage ? " (refinement round " + std::to_string(e.stage) + ")" : "";
@@ -47,7 +47,7 @@ int build_and_write(const std::string& path, const cmdp::Scene& scene, const cmd
   }
   cmdp::Provenance prov = provenance(opt.threads);
   prov.resumed_chunks = loaded;
-  cmdp::write_plan_file(path, scene, opt, plan, prov);
+  cmdp::write_plan_file(path, scene, engine.info(), opt, plan, prov);
   journal.remove_all();
   if (!quiet && loaded) std::printf("resumed: %zu chunks came from the interrupted build\n", loaded);
   return 0;
@@ -109,9 +109,11 @@ int cmd_plan(PlanArgs a) {
     art.options.progress = cmdp::Progress::wanted(a.run.quiet);
     if (!a.run.quiet)
       std::printf("resuming %s: %zu of %zu chunks saved\n", a.resume.c_str(), saved_chunks(a.resume), chunk_count(art.plan->mdp.num_states(), art.options.chunk_states));
-    const int rc = build_and_write(a.resume, art.scene, art.options, *art.plan, a.run.quiet);
+    const auto engine = cmdp::make_box2d_engine(art.scene, art.engine, a.resume);
+    const int rc = build_and_write(a.resume, art.scene, *engine, art.options, *art.plan, a.run.quiet);
     if (rc != 0) return rc;
-    if (!a.run.quiet) print_plan(plan_report(art.scene, art.plan->method, art.options, art.plan.get()), a.resume);
+    if (!a.run.quiet)
+      print_plan(plan_report(art.scene, *engine, art.plan->method, art.options, art.plan.get()), a.resume);
     return 0;
   }
   RunArgs& r = a.run;
@@ -135,11 +137,12 @@ int cmd_plan(PlanArgs a) {
   std::error_code ec;
   std::filesystem::remove_all(r.output + ".parts", ec);  // chunks of an older, overwritten plan
   const cmdp::Scene scene = cmdp::load_scene(r.scene);
-  auto plan = cmdp::sample_plan(scene, r.plan, r.method);
-  cmdp::write_partial_plan_file(r.output, scene, r.plan, *plan);
-  const int rc = build_and_write(r.output, scene, r.plan, *plan, r.quiet);
+  const auto engine = cmdp::make_box2d_engine(scene, r.engine);
+  auto plan = cmdp::sample_plan(scene, *engine, r.plan, r.method);
+  cmdp::write_partial_plan_file(r.output, scene, engine->info(), r.plan, *plan);
+  const int rc = build_and_write(r.output, scene, *engine, r.plan, *plan, r.quiet);
   if (rc != 0) return rc;
-  const json report = plan_report(scene, r.method, r.plan, plan.get());
+  const json report = plan_report(scene, *engine, r.method, r.plan, plan.get());
   if (r.json) std::cout << report.dump(2) << "\n";
   else if (!r.quiet) print_plan(report, r.output);
   return 0;
@@ -151,16 +154,16 @@ int cmd_evaluate(const EvaluateArgs& a) {
   const cmdp::Plan& plan = *art.plan;
   const cmdp::Scene& scene = art.scene;
   art.options.threads = art.provenance.threads;
-  json out = plan_report(scene, plan.method, art.options, &plan);
+  const auto engine = cmdp::make_box2d_engine(scene, art.engine, a.file);
+  json out = plan_report(scene, *engine, plan.method, art.options, &plan);
   out["plan_file"] = a.file;
   EvalArgs e;
   e.trials = a.trials;
   e.seed = a.has_seed ? a.seed : art.options.seed;
   e.threads = cmdp::resolve_threads(a.threads);
-  e.sim = art.options.sim;
   e.progress = cmdp::Progress::wanted(a.quiet);
   e.plot = a.plot;
-  add_evaluation(out, scene, [&] { return cmdp::make_executor(scene, plan); }, &plan, e);
+  add_evaluation(out, scene, *engine, [&] { return cmdp::make_executor(scene, *engine, plan); }, &plan, e);
   if (a.json) std::cout << out.dump(2) << "\n";
   else print_summary(out);
   return 0;
@@ -195,7 +198,7 @@ int cmd_info(const InfoArgs& a) {
                        {"action_resolution", o.action_resolution},
                        {"seed", o.seed},
                        {"goal_rows", o.goal_rows},
-                       {"engine_only", !o.sim.analytic_free_space},
+                       {"engine", art.engine.name},
                        {"chunk_states", o.chunk_states}};
   if (p.method == "composite")
     out["parameters"]["composite"] = {{"depth", o.composite.depth},
@@ -319,7 +322,7 @@ int cmd_resolve(const ResolveArgs& a) {
   plan.timing.transitions_s = transitions;
   plan.timing.plan_s = original_plan_s - original_solve_s + plan.timing.solve_s;
   cmdp::Provenance prov = art.provenance;
-  cmdp::write_plan_file(a.output, art.scene, art.options, plan, prov);
+  cmdp::write_plan_file(a.output, art.scene, art.engine, art.options, plan, prov);
   json out = {{"file", a.output},
               {"from", a.file},
               {"goal", {{"name", goal.name},

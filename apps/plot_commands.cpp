@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cmdp/artifact.hpp"
+#include "cmdp/engines/box2d.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/mdp/feedback_option.hpp"
@@ -40,12 +41,14 @@ int cmd_plot(const PlotArgs& a) {
   po.height = a.height;
   const std::string name = scene.name + ", " + plan.method + " (" + std::to_string(plan.mdp.num_states()) + " states)";
 
-  cmdp::Box2DSimulator sim(scene, art.options.sim);
+  const auto engine = cmdp::make_box2d_engine(scene, art.engine, a.file);
+  const auto simulator = engine->make_simulator();
+  cmdp::Simulator& sim = *simulator;
   const auto noise = cmdp::make_noise_model(scene);
   std::vector<cmdp::Pose> path;
   cmdp::TrialResult trial;
   if (a.kind == "value" || a.kind == "rollout" || a.kind == "animation") {
-    auto controller = cmdp::make_executor(scene, plan);
+    auto controller = cmdp::make_executor(scene, *engine, plan);
     trial = cmdp::rollout(scene, *noise, *controller, sim, seed, a.trial, &path);
   }
   const std::string outcome = trial.success ? "reached the goal in " + std::to_string(trial.steps) + " steps"
@@ -65,7 +68,8 @@ int cmd_plot(const PlotArgs& a) {
     const bool has_options = !plan.mdp.option_target.empty();
     cmdp::OptionCone cone;
     if (has_options) {
-      const cmdp::CompositeExecutor executor(scene, plan.mdp, plan.solution, *plan.tree, plan.executor);
+      const cmdp::CompositeExecutor executor(scene, engine->make_checker(), plan.mdp, plan.solution, *plan.tree,
+                                             plan.executor);
       cone.origin = cmdp::start_pose(scene, sim, seed, a.trial);
       const std::uint32_t target = executor.search(cone.origin);
       cone.target = plan.mdp.states[target];

@@ -24,15 +24,15 @@ std::size_t default_samples(const std::string& method) { return method == "compo
 
 void prepare(RunArgs& a) {
   a.plan.threads = cmdp::resolve_threads(a.plan.threads);
-  a.plan.sim.analytic_free_space = !a.engine_only;
+  a.engine.analytic_free_space = !a.engine_only;
   a.plan.progress = cmdp::Progress::wanted(a.quiet);
   if (a.trials < 1) throw cmdp::InputError("cmdp", 0, "--trials must be at least 1");
   if (a.plan.samples == 0) a.plan.samples = default_samples(a.method);
   if (a.plan.samples_per_action <= 0) a.plan.samples_per_action = default_sims(a.method);
 }
 
-json plan_report(const cmdp::Scene& scene, const std::string& method, const cmdp::PlanOptions& opt,
-                 const cmdp::Plan* plan) {
+json plan_report(const cmdp::Scene& scene, const cmdp::Engine& engine, const std::string& method,
+                 const cmdp::PlanOptions& opt, const cmdp::Plan* plan) {
   const cmdp::PlanTiming timing = plan ? plan->timing : cmdp::PlanTiming{};
   json out;
   out["scene"] = scene.name;
@@ -45,7 +45,7 @@ json plan_report(const cmdp::Scene& scene, const std::string& method, const cmdp
   out["num_options"] = plan ? plan->mdp.option_target.size() : 0;
   out["sim_calls"] = plan ? plan->stats.calls : 0;
   out["engine_calls"] = plan ? plan->stats.engine_calls : 0;
-  out["engine_only"] = !opt.sim.analytic_free_space;
+  out["engine_only"] = !engine.analytic_free_space();
   out["samples"] = plan ? opt.samples : 0;
   out["samples_per_action"] = plan ? opt.samples_per_action : 0;
   out["num_transitions"] = plan ? plan->mdp.num_outcomes() : 0;
@@ -87,16 +87,15 @@ json plan_report(const cmdp::Scene& scene, const std::string& method, const cmdp
   return out;
 }
 
-void add_evaluation(json& out, const cmdp::Scene& scene, const cmdp::ControllerFactory& factory, const cmdp::Plan* plan,
-                    const EvalArgs& a) {
+void add_evaluation(json& out, const cmdp::Scene& scene, const cmdp::Engine& engine,
+                    const cmdp::ControllerFactory& factory, const cmdp::Plan* plan, const EvalArgs& a) {
   cmdp::EvalOptions eo;
   eo.trials = a.trials;
   eo.seed = a.seed;
   eo.threads = a.threads;
-  eo.sim = a.sim;
   const auto t0 = std::chrono::steady_clock::now();
   cmdp::Progress bar("evaluation", static_cast<std::uint64_t>(a.trials), a.progress);
-  const cmdp::Evaluation ev = cmdp::evaluate(scene, factory, eo, &bar);
+  const cmdp::Evaluation ev = cmdp::evaluate(scene, engine, factory, eo, &bar);
   bar.finish();
   out["timing"]["evaluate_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   json goals = json::object();
@@ -111,7 +110,8 @@ void add_evaluation(json& out, const cmdp::Scene& scene, const cmdp::ControllerF
                        {"goal_counts", goals},
                        {"feedback_searches", ev.searches}};
   if (a.plot.empty() && a.rollout_plot.empty()) return;
-  cmdp::Box2DSimulator sim(scene, a.sim);
+  const auto simulator = engine.make_simulator();
+  cmdp::Simulator& sim = *simulator;
   const auto noise = cmdp::make_noise_model(scene);
   auto controller = factory();
   std::vector<cmdp::Pose> path;
@@ -136,7 +136,6 @@ EvalArgs eval_args(const RunArgs& a) {
   e.trials = a.trials;
   e.seed = a.plan.seed;
   e.threads = a.plan.threads;
-  e.sim = a.plan.sim;
   e.progress = a.plan.progress;
   e.plot = a.plot;
   e.rollout_plot = a.rollout_plot;
@@ -156,16 +155,16 @@ json run_method(const cmdp::Scene& scene, RunArgs a) {
   if (!a.plot.empty() && a.method == "waypoint")
     throw cmdp::InputError("cmdp", 0, "--plot draws a plan's value function: use it with full, composite or sarsa");
 
+  const auto engine = cmdp::make_box2d_engine(scene, a.engine);
   std::unique_ptr<cmdp::Plan> plan;
   cmdp::ControllerFactory factory;
   if (a.method == "full" || a.method == "composite" || a.method == "sarsa") {
-    plan = a.method == "full"        ? cmdp::plan_full(scene, a.plan)
-           : a.method == "composite" ? cmdp::plan_composite(scene, a.plan)
-                                     : cmdp::plan_sarsa(scene, a.plan);
-    factory = [&] { return cmdp::make_executor(scene, *plan); };
+    plan = a.method == "full"        ? cmdp::plan_full(scene, *engine, a.plan)
+           : a.method == "composite" ? cmdp::plan_composite(scene, *engine, a.plan)
+                                     : cmdp::plan_sarsa(scene, *engine, a.plan);
+    factory = [&] { return cmdp::make_executor(scene, *engine, *plan); };
   } else if (a.method == "waypoint") {
-    const cmdp::Box2DSimulator sim(scene);
-    cmdp::WaypointPlan wp = cmdp::make_waypoint_plan(scene, sim, -1, a.waypoint_margin);
+    cmdp::WaypointPlan wp = cmdp::make_waypoint_plan(scene, *engine->make_checker(), -1, a.waypoint_margin);
     wp.arrive = a.waypoint_arrive;
     wp.retry_after = a.waypoint_retry;
     factory = [wp] { return std::make_unique<cmdp::WaypointController>(wp); };
@@ -174,10 +173,10 @@ json run_method(const cmdp::Scene& scene, RunArgs a) {
   }
   if (!a.output.empty()) {
     if (!plan || plan->method == "sarsa") throw cmdp::InputError("cmdp", 0, "-o writes a plan file: use it with full or composite");
-    cmdp::write_plan_file(a.output, scene, a.plan, *plan, provenance(a.plan.threads));
+    cmdp::write_plan_file(a.output, scene, engine->info(), a.plan, *plan, provenance(a.plan.threads));
   }
-  json out = plan_report(scene, a.method, a.plan, plan.get());
-  add_evaluation(out, scene, factory, plan.get(), eval_args(a));
+  json out = plan_report(scene, *engine, a.method, a.plan, plan.get());
+  add_evaluation(out, scene, *engine, factory, plan.get(), eval_args(a));
   if (!a.output.empty()) out["plan_file"] = a.output;
   return out;
 }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cmdp/artifact.hpp"
+#include "cmdp/engines/box2d.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/planner.hpp"
 #include "cmdp/scene.hpp"
@@ -18,6 +19,7 @@ struct RunArgs {
   std::string scene = "peg_in_hole";
   std::string method = "full";  // full | composite | waypoint
   cmdp::PlanOptions plan;
+  cmdp::Box2DDef engine;  // engine_only turns its analytic free-space steps off
   int trials = 500;
   bool json = false, engine_only = false, quiet = false;
   double waypoint_margin = 0.03, waypoint_arrive = 0.03;
@@ -44,7 +46,6 @@ struct EvalArgs {
   int trials = 500;
   std::uint64_t seed = 0;
   int threads = 1;
-  cmdp::SimOptions sim;
   bool progress = false;
   std::string plot;          // value picture (needs a plan)
   std::string rollout_plot;  // rollout picture
@@ -52,11 +53,11 @@ struct EvalArgs {
 EvalArgs eval_args(const RunArgs& args);
 
 // The report's planning part (everything but "evaluation"); plan may be null (waypoint).
-json plan_report(const cmdp::Scene& scene, const std::string& method, const cmdp::PlanOptions& opt,
-                 const cmdp::Plan* plan);
+json plan_report(const cmdp::Scene& scene, const cmdp::Engine& engine, const std::string& method,
+                 const cmdp::PlanOptions& opt, const cmdp::Plan* plan);
 // Evaluates the controllers `factory` makes and adds "evaluation" (and "plot") to the report.
-void add_evaluation(json& report, const cmdp::Scene& scene, const cmdp::ControllerFactory& factory,
-                    const cmdp::Plan* plan, const EvalArgs& args);
+void add_evaluation(json& report, const cmdp::Scene& scene, const cmdp::Engine& engine,
+                    const cmdp::ControllerFactory& factory, const cmdp::Plan* plan, const EvalArgs& args);
 
 // An InputError (before any work) if the directory `path` would be written to does not exist.
 void check_output_directory(const std::string& path);

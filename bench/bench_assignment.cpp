@@ -8,8 +8,9 @@
 #include "cmdp/mdp/transitions.hpp"
 #include "cmdp/noise.hpp"
 #include "cmdp/nn/kdtree.hpp"
+#include "cmdp/engines/box2d.hpp"
 #include "cmdp/scene.hpp"
-#include "cmdp/sim/sim_pool.hpp"
+#include "cmdp/engine/sim_pool.hpp"
 
 namespace {
 
@@ -22,7 +23,8 @@ struct Cloud {
   std::unique_ptr<KdTree> tree;
   std::vector<Pose> outcomes;
   Cloud() {
-    SimPool sims(scene, SimOptions{}, 2);
+    const auto engine = make_box2d_engine(scene);
+    SimPool sims(*engine, 2);
     ContactSamplerOptions co;
     co.samples = 5000;
     co.base.threads = 2;

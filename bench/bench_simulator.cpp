@@ -6,7 +6,7 @@
 #include "cmdp/noise.hpp"
 #include "cmdp/rng.hpp"
 #include "cmdp/scene.hpp"
-#include "cmdp/sim/box2d_simulator.hpp"
+#include "engines/box2d/box2d_simulator.hpp"
 
 namespace {
 
@@ -20,7 +20,7 @@ const Scene& peg() {
 // Free space, well above the surface, with analytic free-space steps on or off. A new pose each
 // call, so the simulator's clearance memo does not help.
 void propagate_free(benchmark::State& state, bool analytic) {
-  SimOptions opt;
+  Box2DDef opt;
   opt.analytic_free_space = analytic;
   Box2DSimulator sim(peg(), opt);
   CounterRng rng(2, Stream::Validation);
@@ -61,7 +61,7 @@ void BM_PropagateCornerContact(benchmark::State& state) {
 // A peg resting on the surface lifts off: in contact, but Box2D would apply no impulse, so the
 // simulator proves the step free (manifolds checked per substep) instead of running the engine.
 void lift_off(benchmark::State& state, bool analytic) {
-  SimOptions opt;
+  Box2DDef opt;
   opt.analytic_free_space = analytic;
   Box2DSimulator sim(peg(), opt);
   Pose rest{1.0, 1.2, 0.0};

@@ -30,9 +30,6 @@ void visit_parameters(PlanOptions& o, Visitor&& v) {
   v("chunk_states", o.chunk_states);
   v("tolerance", o.tolerance);
   v("max_iterations", o.max_iterations);
-  v("analytic_free_space", o.sim.analytic_free_space);
-  v("velocity_iterations", o.sim.velocity_iterations);
-  v("position_iterations", o.sim.position_iterations);
   v("depth", o.composite.depth);
   v("contact_test", o.composite.test);
   v("decimate_radius", o.composite.decimate_radius);
@@ -141,8 +138,23 @@ std::vector<Region> read_goals(const h5::File& f) {
   return goals;
 }
 
+void write_engine(h5::File& f, const EngineInfo& engine) {
+  f.ensure_group("/engine");
+  f.set_string("/engine", "name", engine.name);
+  for (const auto& [name, value] : engine.parameters) f.set_double("/engine", name.c_str(), value);
+}
+
+EngineInfo read_engine(const h5::File& f) {
+  EngineInfo e;
+  e.name = f.get_string("/engine", "name");
+  for (const std::string& name : f.attribute_names("/engine"))
+    if (name != "name") e.parameters.emplace_back(name, f.get_double("/engine", name.c_str()));
+  return e;
+}
+
 // The parts shared by partial and complete files.
-void write_common(h5::File& f, const Scene& scene, const PlanOptions& options, const Plan& plan, bool complete) {
+void write_common(h5::File& f, const Scene& scene, const EngineInfo& engine, const PlanOptions& options,
+                  const Plan& plan, bool complete) {
   f.set_string("/", "format", kFormat);
   f.set_int("/", "format_version", kArtifactFormatVersion);
   f.set_int("/", "complete", complete ? 1 : 0);
@@ -151,6 +163,7 @@ void write_common(h5::File& f, const Scene& scene, const PlanOptions& options, c
   f.set_string("/scene", "source", scene.source);
   f.set_string("/scene", "name", scene.name);
   write_parameters(f, options);
+  write_engine(f, engine);
   write_goals(f, scene);
   f.write("/states", flatten(plan.mdp.states), 3);
   f.write("/goal", plan.mdp.goal);
@@ -233,16 +246,17 @@ std::string transitions_digest(const Mdp& mdp) {
   return h.hex();
 }
 
-void write_partial_plan_file(const std::string& path, const Scene& scene, const PlanOptions& options, const Plan& plan) {
-  write_to_then_rename(path, [&](h5::File& f) { write_common(f, scene, options, plan, false); });
+void write_partial_plan_file(const std::string& path, const Scene& scene, const EngineInfo& engine,
+                             const PlanOptions& options, const Plan& plan) {
+  write_to_then_rename(path, [&](h5::File& f) { write_common(f, scene, engine, options, plan, false); });
 }
 
-void write_plan_file(const std::string& path, const Scene& scene, const PlanOptions& options, const Plan& plan,
-                     const Provenance& prov) {
+void write_plan_file(const std::string& path, const Scene& scene, const EngineInfo& engine, const PlanOptions& options,
+                     const Plan& plan, const Provenance& prov) {
   const Mdp& m = plan.mdp;
   const std::string digest = transitions_digest(m);
   write_to_then_rename(path, [&](h5::File& f) {
-    write_common(f, scene, options, plan, true);
+    write_common(f, scene, engine, options, plan, true);
     visit_transition_arrays(m, [&](const char* path, const auto& array) { f.write(path, array); });
     f.write("/solution/value", plan.solution.value);
     f.write("/solution/policy", plan.solution.policy);
@@ -289,6 +303,7 @@ PlanArtifact read_plan_file(const std::string& path) {
   }
   a.scene.goals = read_goals(f);
   a.options = read_parameters(f);
+  a.engine = read_engine(f);
 
   a.plan = std::make_unique<Plan>();
   Plan& p = *a.plan;
@@ -354,7 +369,7 @@ PlanArtifact read_plan_file(const std::string& path) {
   return a;
 }
 
-std::string build_tag(const Plan& plan, const PlanOptions& options) {
+std::string build_tag(const Plan& plan, const EngineInfo& engine, const PlanOptions& options) {
   Sha256 h;
   h.add(flatten(plan.mdp.states));
   h.add(plan.mdp.goal);
@@ -368,6 +383,8 @@ std::string build_tag(const Plan& plan, const PlanOptions& options) {
     if constexpr (std::is_same_v<T, ContactTest> || std::is_same_v<T, TauMode>) params << name << '=' << to_string(value) << ';';
     else params << name << '=' << value << ';';
   });
+  params << "engine=" << engine.name << ';';
+  for (const auto& [name, value] : engine.parameters) params << name << '=' << value << ';';
   h.add(params.str());
   return h.hex();
 }

@@ -14,7 +14,7 @@
 #include "cmdp/parallel.hpp"
 #include "cmdp/policy/mdp_policy.hpp"
 #include "cmdp/progress.hpp"
-#include "cmdp/sim/sim_pool.hpp"
+#include "cmdp/engine/sim_pool.hpp"
 
 namespace cmdp {
 namespace {
@@ -76,13 +76,14 @@ static CompositeTransitionOptions composite_transition_options(const Scene& scen
   return to;
 }
 
-std::unique_ptr<Plan> sample_plan(const Scene& scene, const PlanOptions& opt, const std::string& method) {
+std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt,
+                                  const std::string& method) {
   if (method != "full" && method != "composite")
     throw std::invalid_argument("sample_plan: method must be full or composite, got '" + method + "'");
   auto plan = std::make_unique<Plan>();
   plan->method = method;
   const int threads = resolve_threads(opt.threads);
-  SimPool sims(scene, opt.sim, threads);
+  SimPool sims(engine, threads);
   const auto t0 = std::chrono::steady_clock::now();
   if (method == "full") {
     sample_uniform_states(scene, opt, threads, sims, *plan);
@@ -122,8 +123,8 @@ void sum_cost(Plan& plan, const Built& built) {
 
 // The composite MDP's rows, then refinement rounds: roll the solved policy out, add the visited
 // poses no state stands for, simulate their rows, assign every stored outcome again, solve again.
-void build_composite(const Scene& scene, const PlanOptions& opt, Plan& plan, RowBuildOptions& build, SimPool& sims,
-                     const NoiseModel& noise) {
+void build_composite(const Scene& scene, const Engine& engine, const PlanOptions& opt, Plan& plan,
+                     RowBuildOptions& build, SimPool& sims, const NoiseModel& noise) {
   const CompositeTransitionOptions to = composite_transition_options(scene, opt);
   const CompositeParams& cp = opt.composite;
   RowBuildResult built = build_composite_rows(scene, noise, plan.mdp, *plan.tree, to, sims, build);
@@ -143,7 +144,7 @@ void build_composite(const Scene& scene, const PlanOptions& opt, Plan& plan, Row
     ro.round = static_cast<std::size_t>(round);
     const SimStats before = sims.total();
     const std::vector<Pose> added =
-        refinement_poses(scene, noise, [&] { return make_executor(scene, plan); }, *plan.tree, sims, ro);
+        refinement_poses(scene, noise, [&] { return make_executor(scene, engine, plan); }, *plan.tree, sims, ro);
     const SimStats after = sims.total();  // the rollouts' calls (deterministic, so a resume counts them alike)
     plan.stats.calls += after.calls - before.calls;
     plan.stats.engine_calls += after.engine_calls - before.engine_calls;
@@ -172,10 +173,10 @@ void build_composite(const Scene& scene, const PlanOptions& opt, Plan& plan, Row
 }
 }  // namespace
 
-void finish_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, RowJournal* journal,
+void finish_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Plan& plan, RowJournal* journal,
                  const std::atomic<bool>* stop) {
   const int threads = resolve_threads(opt.threads);
-  SimPool sims(scene, opt.sim, threads);
+  SimPool sims(engine, threads);
   const auto noise = make_noise_model(scene);
   const auto t0 = std::chrono::steady_clock::now();
   if (!plan.tree) plan.tree = std::make_unique<KdTree>(plan.mdp.states, scene.angular_weight);
@@ -192,7 +193,7 @@ void finish_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, RowJour
   if (plan.method == "full") {
     sum_cost(plan, build_full_transitions(scene, *noise, plan.mdp, *plan.tree, transition_options(opt), sims, build));
   } else {
-    build_composite(scene, opt, plan, build, sims, *noise);
+    build_composite(scene, engine, opt, plan, build, sims, *noise);
   }
   bar.finish();
   plan.timing.transitions_s = seconds_since(t0);
@@ -218,23 +219,23 @@ void set_executor_options(const Scene& scene, const PlanOptions& opt, Plan& plan
   plan.executor.search.occlusion_radius = opt.composite.occlusion_radius;
 }
 
-std::unique_ptr<Plan> plan_full(const Scene& scene, const PlanOptions& opt) {
-  auto plan = sample_plan(scene, opt, "full");
-  finish_plan(scene, opt, *plan, nullptr, nullptr);
+std::unique_ptr<Plan> plan_full(const Scene& scene, const Engine& engine, const PlanOptions& opt) {
+  auto plan = sample_plan(scene, engine, opt, "full");
+  finish_plan(scene, engine, opt, *plan, nullptr, nullptr);
   return plan;
 }
 
-std::unique_ptr<Plan> plan_composite(const Scene& scene, const PlanOptions& opt) {
-  auto plan = sample_plan(scene, opt, "composite");
-  finish_plan(scene, opt, *plan, nullptr, nullptr);
+std::unique_ptr<Plan> plan_composite(const Scene& scene, const Engine& engine, const PlanOptions& opt) {
+  auto plan = sample_plan(scene, engine, opt, "composite");
+  finish_plan(scene, engine, opt, *plan, nullptr, nullptr);
   return plan;
 }
 
-std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const PlanOptions& opt) {
+std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const Engine& engine, const PlanOptions& opt) {
   auto plan = std::make_unique<Plan>();
   plan->method = "sarsa";
   const int threads = resolve_threads(opt.threads);
-  SimPool sims(scene, opt.sim, threads);
+  SimPool sims(engine, threads);
   const auto start = std::chrono::steady_clock::now();
   sample_uniform_states(scene, opt, threads, sims, *plan);
   plan->mdp.state_rows.assign(plan->mdp.num_states() + 1, 0);
@@ -251,7 +252,7 @@ std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const PlanOptions& opt) {
   so.max_episode_steps = scene.step_budget;
   so.seed = opt.seed;
   so.budget = opt.sarsa.budget ? opt.sarsa.budget : opt.samples * plan->mdp.actions.size() * 24;
-  SceneEnvironment env(scene, plan->mdp.states, *plan->tree, plan->mdp.actions, opt.seed);
+  SceneEnvironment env(scene, engine, plan->mdp.states, *plan->tree, plan->mdp.actions, opt.seed);
   const SarsaResult r = learn_sarsa(env, so);
   plan->q = r.q;
   plan->episodes = r.episodes;
@@ -272,10 +273,11 @@ std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const PlanOptions& opt) {
   return plan;
 }
 
-std::unique_ptr<Controller> make_executor(const Scene& scene, const Plan& plan) {
+std::unique_ptr<Controller> make_executor(const Scene& scene, const Engine& engine, const Plan& plan) {
   if (plan.method == "sarsa") return std::make_unique<SarsaPolicy>(plan.q, *plan.tree, plan.mdp.actions);
   if (plan.method == "composite")
-    return std::make_unique<CompositeExecutor>(scene, plan.mdp, plan.solution, *plan.tree, plan.executor);
+    return std::make_unique<CompositeExecutor>(scene, engine.make_checker(), plan.mdp, plan.solution, *plan.tree,
+                                               plan.executor);
   return std::make_unique<MdpPolicy>(plan.mdp, plan.solution, *plan.tree);
 }
 

@@ -21,8 +21,10 @@ add_executable(cmdp_tests
   test_golden.cpp
 )
 target_link_libraries(cmdp_tests PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
-  Eigen3::Eigen PkgConfig::CAIRO PkgConfig::HDF5 GIF::GIF)
+  box2d::box2d Eigen3::Eigen PkgConfig::CAIRO PkgConfig::HDF5 GIF::GIF)
 target_compile_options(cmdp_tests PRIVATE -Wall -Wextra -Wpedantic)
+# The Box2D engine tests reach its private header (src/engines/box2d), and Box2D itself.
+target_include_directories(cmdp_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(cmdp_tests PRIVATE
   CMDP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CMDP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

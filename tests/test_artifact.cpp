@@ -1,5 +1,7 @@
 // Plan files: round trip, digests across thread counts and interrupted builds, damaged files.
 #include <gtest/gtest.h>
+
+#include "cmdp/engines/box2d.hpp"
 #include <hdf5.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -21,6 +23,9 @@
 namespace fs = std::filesystem;
 
 namespace {
+
+// The engine information every plan of these tests records: Box2D with its defaults.
+const cmdp::EngineInfo kBox2D = cmdp::make_box2d_engine(cmdp::load_scene("peg_in_hole"))->info();
 
 cmdp::PlanOptions small_options(int threads) {
   cmdp::PlanOptions po;
@@ -65,9 +70,9 @@ struct Built {
 const Built& composite_plan() {
   static const Built b = [] {
     Built x;
-    x.plan = cmdp::plan_composite(x.scene, small_options(2));
+    x.plan = cmdp::plan_composite(x.scene, *cmdp::make_box2d_engine(x.scene), small_options(2));
     x.path = scratch("composite.h5").string();
-    cmdp::write_plan_file(x.path, x.scene, small_options(2), *x.plan, test_provenance());
+    cmdp::write_plan_file(x.path, x.scene, kBox2D, small_options(2), *x.plan, test_provenance());
     return x;
   }();
   return b;
@@ -172,8 +177,8 @@ TEST(Artifact, DigestIsTheSameForOneAndTwoThreads) {
   for (const char* method : {"full", "composite"}) {
     cmdp::PlanOptions one = small_options(1), two = small_options(2);
     two.chunk_states = 17;  // chunking must not matter either
-    const auto p1 = std::string(method) == "full" ? cmdp::plan_full(scene, one) : cmdp::plan_composite(scene, one);
-    const auto p2 = std::string(method) == "full" ? cmdp::plan_full(scene, two) : cmdp::plan_composite(scene, two);
+    const auto p1 = std::string(method) == "full" ? cmdp::plan_full(scene, *cmdp::make_box2d_engine(scene), one) : cmdp::plan_composite(scene, *cmdp::make_box2d_engine(scene), one);
+    const auto p2 = std::string(method) == "full" ? cmdp::plan_full(scene, *cmdp::make_box2d_engine(scene), two) : cmdp::plan_composite(scene, *cmdp::make_box2d_engine(scene), two);
     EXPECT_EQ(cmdp::transitions_digest(p1->mdp), cmdp::transitions_digest(p2->mdp)) << method;
     EXPECT_EQ(p1->stats.calls, p2->stats.calls) << method;
   }
@@ -200,11 +205,11 @@ class StoppingJournal : public cmdp::RowJournal {
 // interruption (its saved count includes the chunks that were in flight when the stop came).
 cmdp::BuildInterrupted build_until_stopped(const cmdp::Scene& scene, const cmdp::PlanOptions& opt, cmdp::Plan& plan,
                                            const std::string& path, std::size_t after, std::size_t stage) {
-  cmdp::ChunkDirectory dir(path, cmdp::build_tag(plan, opt));
+  cmdp::ChunkDirectory dir(path, cmdp::build_tag(plan, kBox2D, opt));
   std::atomic<bool> stop{false};
   StoppingJournal journal(dir, stop, after, stage);
   try {
-    cmdp::finish_plan(scene, opt, plan, &journal, &stop);
+    cmdp::finish_plan(scene, *cmdp::make_box2d_engine(scene), opt, plan, &journal, &stop);
   } catch (const cmdp::BuildInterrupted& e) {
     return e;
   }
@@ -217,8 +222,8 @@ TEST(Artifact, InterruptedAndResumedBuildHasTheSameDigest) {
   const std::string path = scratch("resumed.h5").string();
   fs::remove_all(path + ".parts");
   const cmdp::PlanOptions opt = small_options(2);
-  auto plan = cmdp::sample_plan(scene, opt, "composite");
-  cmdp::write_partial_plan_file(path, scene, opt, *plan);
+  auto plan = cmdp::sample_plan(scene, *cmdp::make_box2d_engine(scene), opt, "composite");
+  cmdp::write_partial_plan_file(path, scene, kBox2D, opt, *plan);
   const cmdp::BuildInterrupted stopped = build_until_stopped(scene, opt, *plan, path, 3, 0);
   EXPECT_EQ(stopped.stage, 0u);
   EXPECT_GE(stopped.saved_chunks, 3u);
@@ -226,11 +231,11 @@ TEST(Artifact, InterruptedAndResumedBuildHasTheSameDigest) {
   cmdp::PlanArtifact partial = cmdp::read_plan_file(path);
   ASSERT_FALSE(partial.complete);
   partial.options.threads = 1;  // resumed with another thread count
-  cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, partial.options));
-  cmdp::finish_plan(partial.scene, partial.options, *partial.plan, &dir, nullptr);
+  cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, kBox2D, partial.options));
+  cmdp::finish_plan(partial.scene, *cmdp::make_box2d_engine(partial.scene, partial.engine, "test"), partial.options, *partial.plan, &dir, nullptr);
   EXPECT_EQ(dir.loaded(), stopped.saved_chunks);  // the saved chunks were loaded, not simulated again
 
-  const auto whole = cmdp::plan_composite(scene, opt);
+  const auto whole = cmdp::plan_composite(scene, *cmdp::make_box2d_engine(scene), opt);
   EXPECT_EQ(cmdp::transitions_digest(partial.plan->mdp), cmdp::transitions_digest(whole->mdp));
   EXPECT_EQ(partial.plan->stats.calls, whole->stats.calls);
   EXPECT_EQ(partial.plan->solution.value, whole->solution.value);
@@ -245,9 +250,9 @@ TEST(Artifact, BuildInterruptedDuringRefinementResumes) {
   fs::remove_all(path + ".parts");
   cmdp::PlanOptions opt = small_options(2);
   opt.chunk_states = 16;
-  auto plan = cmdp::sample_plan(scene, opt, "composite");
+  auto plan = cmdp::sample_plan(scene, *cmdp::make_box2d_engine(scene), opt, "composite");
   const std::size_t sampled = plan->mdp.num_states();
-  cmdp::write_partial_plan_file(path, scene, opt, *plan);
+  cmdp::write_partial_plan_file(path, scene, kBox2D, opt, *plan);
   const cmdp::BuildInterrupted stopped = build_until_stopped(scene, opt, *plan, path, 1, /*stage=*/1);
   EXPECT_EQ(stopped.stage, 1u);
   EXPECT_GE(stopped.saved_chunks, 1u);
@@ -256,11 +261,11 @@ TEST(Artifact, BuildInterruptedDuringRefinementResumes) {
   ASSERT_FALSE(partial.complete);
   ASSERT_EQ(partial.plan->mdp.num_states(), sampled);  // the partial file holds the sampled states
   partial.options.threads = 1;
-  cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, partial.options));
-  cmdp::finish_plan(partial.scene, partial.options, *partial.plan, &dir, nullptr);
+  cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, kBox2D, partial.options));
+  cmdp::finish_plan(partial.scene, *cmdp::make_box2d_engine(partial.scene, partial.engine, "test"), partial.options, *partial.plan, &dir, nullptr);
   EXPECT_EQ(dir.loaded(), (sampled + opt.chunk_states - 1) / opt.chunk_states + stopped.saved_chunks);
 
-  const auto whole = cmdp::plan_composite(scene, opt);
+  const auto whole = cmdp::plan_composite(scene, *cmdp::make_box2d_engine(scene), opt);
   ASSERT_EQ(whole->refined.size(), 2u);
   EXPECT_GT(whole->refined[0], 0u);
   EXPECT_EQ(partial.plan->refined, whole->refined);
@@ -274,17 +279,17 @@ TEST(Artifact, ChunksOfAnotherBuildAreRefused) {
   const std::string path = scratch("foreign.h5").string();
   fs::remove_all(path + ".parts");
   cmdp::PlanOptions opt = small_options(2);
-  auto plan = cmdp::sample_plan(scene, opt, "full");
+  auto plan = cmdp::sample_plan(scene, *cmdp::make_box2d_engine(scene), opt, "full");
   {
-    cmdp::ChunkDirectory dir(path, cmdp::build_tag(*plan, opt));
+    cmdp::ChunkDirectory dir(path, cmdp::build_tag(*plan, kBox2D, opt));
     std::atomic<bool> stop{false};
     StoppingJournal journal(dir, stop, 1);
-    EXPECT_THROW(cmdp::finish_plan(scene, opt, *plan, &journal, &stop), cmdp::BuildInterrupted);
+    EXPECT_THROW(cmdp::finish_plan(scene, *cmdp::make_box2d_engine(scene), opt, *plan, &journal, &stop), cmdp::BuildInterrupted);
   }
   opt.samples_per_action = 5;  // another build: its chunks must not be mixed in
-  cmdp::ChunkDirectory other(path, cmdp::build_tag(*plan, opt));
+  cmdp::ChunkDirectory other(path, cmdp::build_tag(*plan, kBox2D, opt));
   try {
-    cmdp::finish_plan(scene, opt, *plan, &other, nullptr);
+    cmdp::finish_plan(scene, *cmdp::make_box2d_engine(scene), opt, *plan, &other, nullptr);
     FAIL() << "foreign chunk accepted";
   } catch (const cmdp::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("belongs to another build"), std::string::npos) << e.what();

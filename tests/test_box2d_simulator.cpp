@@ -1,4 +1,4 @@
-#include "cmdp/sim/box2d_simulator.hpp"
+#include "engines/box2d/box2d_simulator.hpp"
 
 #include <box2d/b2_body.h>
 #include <box2d/b2_polygon_shape.h>
@@ -10,6 +10,7 @@
 #include <cstring>
 #include <memory>
 
+#include "cmdp/error.hpp"
 #include "cmdp/noise.hpp"
 #include "cmdp/parallel.hpp"
 #include "cmdp/rng.hpp"
@@ -176,7 +177,7 @@ TEST(Box2DSimulator, CoercesPenetratingPosesOut) {
 TEST(Box2DSimulator, AnalyticFreeSpaceStepMatchesTheEngine) {
   const Scene scene = load_scene("peg_in_hole");
   Box2DSimulator fast(scene);
-  SimOptions engine_only;
+  Box2DDef engine_only;
   engine_only.analytic_free_space = false;
   Box2DSimulator slow(scene, engine_only);
   const auto noise = make_noise_model(scene);
@@ -205,7 +206,7 @@ TEST(Box2DSimulator, SeparatingContactStepMatchesTheEngine) {
   for (const char* name : {"peg_in_hole", "block_opening", "narrow_corridor"}) {
     const Scene scene = load_scene(name);
     Box2DSimulator fast(scene);
-    SimOptions engine_only;
+    Box2DDef engine_only;
     engine_only.analytic_free_space = false;
     Box2DSimulator slow(scene, engine_only);
     const auto noise = make_noise_model(scene);
@@ -239,7 +240,7 @@ TEST(Box2DSimulator, ClearanceAndContactMatchTheGeometry) {
   const Scene scene = load_scene("peg_in_hole");
   Box2DSimulator sim(scene);
   // Peg bottom 0.5 above the surface: the gap between skins is 0.5 - 2 x skin.
-  EXPECT_NEAR(sim.clearance(Pose{1.0, 1.5, 0.0}), 0.5 - 2 * polygon_skin(), 1e-5);
+  EXPECT_NEAR(sim.clearance(Pose{1.0, 1.5, 0.0}), 0.5 - 2 * box2d_polygon_skin(), 1e-5);
   EXPECT_FALSE(sim.in_contact(Pose{1.0, 1.5, 0.0}));
   EXPECT_TRUE(sim.in_contact(Pose{1.0, 1.5, 0.0}, 0.5));
   // Pressed down onto the surface, it rests touching but valid.
@@ -247,7 +248,7 @@ TEST(Box2DSimulator, ClearanceAndContactMatchTheGeometry) {
   for (int k = 0; k < 5; ++k) p = sim.propagate(p, Twist{0, -1, 0}, Twist{}, scene.physics.dt);
   EXPECT_TRUE(sim.is_valid(p));
   EXPECT_TRUE(sim.in_contact(p));
-  EXPECT_NEAR(p.y, 1.0 + 2 * polygon_skin(), 0.01);
+  EXPECT_NEAR(p.y, 1.0 + 2 * box2d_polygon_skin(), 0.01);
   // Signed distance agrees with a brute-force distance for separated poses.
   CounterRng rng(14, Stream::Validation);
   for (int i = 0; i < 300; ++i) {
@@ -312,4 +313,21 @@ TEST(Box2DSimulator, StepProfilingIsSwitchedOff) {
   EXPECT_EQ(world.GetProfile().step, 0.0f);
   EXPECT_EQ(b2Timer().GetMilliseconds(), 0.0f);
   EXPECT_GT(body->GetPosition().x, 0.5f);  // the world did step
+}
+
+// A plan file names its engine: the same Box2D definition comes back from it, anything else is a
+// located error.
+TEST(Box2DEngine, RemadeFromWhatAPlanFileRecords) {
+  const Scene scene = load_scene("peg_in_hole");
+  Box2DDef def;
+  def.analytic_free_space = false;
+  def.velocity_iterations = 12;
+  const EngineInfo info = make_box2d_engine(scene, def)->info();
+  EXPECT_EQ(info.name, "box2d");
+  const auto again = make_box2d_engine(scene, info, "plan.h5");
+  EXPECT_FALSE(again->analytic_free_space());
+  EXPECT_EQ(again->info().parameters, info.parameters);
+  EXPECT_THROW(make_box2d_engine(scene, EngineInfo{"bullet", {}}, "plan.h5"), InputError);
+  EXPECT_THROW(make_box2d_engine(scene, EngineInfo{"box2d", {{"velocity_iterations", 0.5}}}, "plan.h5"), InputError);
+  EXPECT_THROW(make_box2d_engine(scene, EngineInfo{"box2d", {{"gravity", 1.0}}}, "plan.h5"), InputError);
 }

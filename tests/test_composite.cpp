@@ -1,6 +1,9 @@
 // The composite MDP: Alg. 1 sampling, Alg. 2 reachability, feedback options, end to end.
 #include <gtest/gtest.h>
 
+#include "cmdp/engines/box2d.hpp"
+#include "engines/box2d/box2d_simulator.hpp"
+
 #include <algorithm>
 #include <cstring>
 
@@ -102,7 +105,7 @@ TEST(OutcomeAssignment, NearestStatesWithInverseDistanceMasses) {
 
 TEST(ContactSampler, StatesAreNearContactAndDecimated) {
   const Scene scene = load_scene("peg_in_hole");
-  SimPool sims(scene, {}, 2);
+  SimPool sims(*make_box2d_engine(scene), 2);
   ContactSamplerOptions opt;
   opt.samples = 1500;
   opt.base.goal_samples = 10;
@@ -160,7 +163,7 @@ TEST(CompositeMdp, IdenticalForOneAndTwoThreads) {
   po.seed = 2;
   auto run = [&](int threads) {
     po.threads = threads;
-    return plan_composite(scene, po);
+    return plan_composite(scene, *cmdp::make_box2d_engine(scene), po);
   };
   const auto a = run(1), b = run(2);
   auto same = [](const auto& x, const auto& y) {
@@ -186,7 +189,7 @@ TEST(CompositeMdp, IdenticalForOneAndTwoThreads) {
 
 TEST(CompositeMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto plan = plan_composite(scene, cmdp_test::plan_options(3000, 6));
+  const auto plan = plan_composite(scene, *cmdp::make_box2d_engine(scene), cmdp_test::plan_options(3000, 6));
   const EvalOptions eo = cmdp_test::trials(200, 6);
   const Evaluation composite = cmdp_test::evaluate_plan(scene, *plan, eo);
   const Evaluation base = cmdp_test::waypoint_baseline(scene, eo);
@@ -197,7 +200,7 @@ TEST(CompositeMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
 
 TEST(CompositeMdp, BlockIntoOpeningBeatsTheWaypointController) {
   const Scene scene = load_scene("block_opening");
-  const auto plan = plan_composite(scene, cmdp_test::plan_options(3000, 7));
+  const auto plan = plan_composite(scene, *cmdp::make_box2d_engine(scene), cmdp_test::plan_options(3000, 7));
   const EvalOptions eo = cmdp_test::trials(150, 7);
   const Evaluation composite = cmdp_test::evaluate_plan(scene, *plan, eo);
   const Evaluation base = cmdp_test::waypoint_baseline(scene, eo);
@@ -212,7 +215,7 @@ TEST(CompositeMdp, NarrowCorridorPrefersTheAngledSide) {
   const Scene scene = load_scene("narrow_corridor");
   ASSERT_EQ(scene.goals.size(), 2u);
   ASSERT_EQ(scene.goals[0].name, "angled_first");
-  const auto plan = plan_composite(scene, cmdp_test::plan_options(5000, 3));
+  const auto plan = plan_composite(scene, *cmdp::make_box2d_engine(scene), cmdp_test::plan_options(5000, 3));
   const Evaluation ev = cmdp_test::evaluate_plan(scene, *plan, cmdp_test::trials(100, 3));
   EXPECT_GE(ev.success_rate, 0.95);
   EXPECT_GE(ev.goal_counts[0], 0.9 * ev.successes) << "angled " << ev.goal_counts[0] << ", blunt " << ev.goal_counts[1];
@@ -227,7 +230,7 @@ TEST(CompositeMdp, NoiseFreeCorridorBluntFirstDoesNotJam) {
   scene.noise.sigma.fill(0.0);
   scene.goals = {scene.goals[1]};
   ASSERT_EQ(scene.goals[0].name, "blunt_first");
-  const auto plan = plan_composite(scene, cmdp_test::plan_options(5000, 0));
+  const auto plan = plan_composite(scene, *cmdp::make_box2d_engine(scene), cmdp_test::plan_options(5000, 0));
   const Evaluation ev = cmdp_test::evaluate_plan(scene, *plan, cmdp_test::trials(100, 0));
   EXPECT_GE(ev.success_rate, 0.95);
 }

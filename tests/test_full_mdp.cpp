@@ -1,6 +1,9 @@
 // The full MDP pipeline on real scenes: sampling, transitions, determinism, end to end.
 #include <gtest/gtest.h>
 
+#include "cmdp/engines/box2d.hpp"
+#include "engines/box2d/box2d_simulator.hpp"
+
 #include <cstring>
 
 #include "cmdp/baselines/waypoint.hpp"
@@ -28,7 +31,7 @@ PlanOptions small_plan(int threads) {
 
 TEST(Sampler, StatesAreValidInTheWorkspaceAndGoalStatesAreTagged) {
   const Scene scene = load_scene("peg_in_hole");
-  SimPool sims(scene, {}, 2);
+  SimPool sims(*make_box2d_engine(scene), 2);
   SamplerOptions opt;
   opt.samples = 2000;
   opt.goal_samples = 30;
@@ -52,7 +55,7 @@ TEST(Sampler, StatesAreValidInTheWorkspaceAndGoalStatesAreTagged) {
 
 TEST(FullMdp, RowsAreDistributionsAndFreeSpaceMovesLikeTheCommand) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto plan = plan_full(scene, small_plan(2));
+  const auto plan = plan_full(scene, *cmdp::make_box2d_engine(scene), small_plan(2));
   const Mdp& m = plan->mdp;
   EXPECT_EQ(m.check(), "");
   EXPECT_EQ(m.actions.size(), 26u);
@@ -80,8 +83,8 @@ TEST(FullMdp, RowsAreDistributionsAndFreeSpaceMovesLikeTheCommand) {
 
 TEST(FullMdp, IdenticalForOneAndTwoThreads) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto a = plan_full(scene, small_plan(1));
-  const auto b = plan_full(scene, small_plan(2));
+  const auto a = plan_full(scene, *cmdp::make_box2d_engine(scene), small_plan(1));
+  const auto b = plan_full(scene, *cmdp::make_box2d_engine(scene), small_plan(2));
   auto same = [](const auto& x, const auto& y) {
     return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(x[0])) == 0;
   };
@@ -113,7 +116,7 @@ TEST(Evaluation, WilsonIntervalAndDeterministicTrials) {
   eo.seed = 9;
   auto run = [&](int threads) {
     eo.threads = threads;
-    return evaluate(scene, [&] { return std::make_unique<WaypointController>(wp); }, eo, nullptr);
+    return evaluate(scene, *cmdp::make_box2d_engine(scene), [&] { return std::make_unique<WaypointController>(wp); }, eo, nullptr);
   };
   const Evaluation one = run(1), two = run(2);
   for (int t = 0; t < eo.trials; ++t) {
@@ -125,10 +128,10 @@ TEST(Evaluation, WilsonIntervalAndDeterministicTrials) {
 
 TEST(FullMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto plan = plan_full(scene, cmdp_test::plan_options(8000, 5));
+  const auto plan = plan_full(scene, *cmdp::make_box2d_engine(scene), cmdp_test::plan_options(8000, 5));
   const EvalOptions eo = cmdp_test::trials(200, 5);
   const Evaluation mdp =
-      evaluate(scene, [&] { return std::make_unique<MdpPolicy>(plan->mdp, plan->solution, *plan->tree); }, eo, nullptr);
+      evaluate(scene, *cmdp::make_box2d_engine(scene), [&] { return std::make_unique<MdpPolicy>(plan->mdp, plan->solution, *plan->tree); }, eo, nullptr);
   const Evaluation base = cmdp_test::waypoint_baseline(scene, eo);
   EXPECT_GE(mdp.success_rate, 0.85);
   EXPECT_GT(mdp.ci_lo, base.ci_hi) << "the MDP policy " << mdp.success_rate << " vs waypoint " << base.success_rate;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cmdp/artifact.hpp"
+#include "cmdp/engines/box2d.hpp"
 #include "cmdp/planner.hpp"
 #include "test_support.hpp"
 
@@ -35,7 +36,8 @@ cmdp::PlanOptions golden_options(const std::string& method) {
 std::unique_ptr<cmdp::Plan> golden_plan(const cmdp::Scene& scene, const std::string& method, int threads) {
   cmdp::PlanOptions po = golden_options(method);
   po.threads = threads;
-  return method == "full" ? cmdp::plan_full(scene, po) : cmdp::plan_composite(scene, po);
+  const auto engine = cmdp::make_box2d_engine(scene);
+  return method == "full" ? cmdp::plan_full(scene, *engine, po) : cmdp::plan_composite(scene, *engine, po);
 }
 
 // Pinned at 7af06c4 (the last commit before the architecture work of issue 13).
@@ -109,7 +111,7 @@ TEST(GoldenDigest, BaselinesAreUnchanged) {
     } else {
       cmdp::PlanOptions po = cmdp_test::plan_options(1500, 0);
       po.sarsa.budget = 100000;
-      const auto plan = cmdp::plan_sarsa(scene, po);
+      const auto plan = cmdp::plan_sarsa(scene, *cmdp::make_box2d_engine(scene), po);
       episodes = plan->episodes;
       q_hash = fnv1a(plan->q);
       ev = cmdp_test::evaluate_plan(scene, *plan, cmdp_test::trials(kTrials, 0));

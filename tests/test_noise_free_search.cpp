@@ -2,13 +2,16 @@
 // composite policy against it on the corridor without noise.
 #include <gtest/gtest.h>
 
+#include "cmdp/engines/box2d.hpp"
+#include "engines/box2d/box2d_simulator.hpp"
+
 #include <cmath>
 #include <functional>
 
 #include "cmdp/eval/noise_free_search.hpp"
 #include "cmdp/mdp/actions.hpp"
 #include "cmdp/parallel.hpp"
-#include "cmdp/sim/sim_pool.hpp"
+#include "cmdp/engine/sim_pool.hpp"
 #include "cmdp/planner.hpp"
 #include "test_support.hpp"
 
@@ -87,9 +90,9 @@ TEST(NoiseFreeSearch, CorridorPolicyIsNearTheBestNoiseFreePaths) {
   for (const Region& goal : scene.goals) {
     Scene only = scene;
     only.goals = {goal};
-    const auto plan = plan_composite(only, cmdp_test::plan_options(5000, 1));
+    const auto plan = plan_composite(only, *cmdp::make_box2d_engine(only), cmdp_test::plan_options(5000, 1));
     const Evaluation ev = cmdp_test::evaluate_plan(only, *plan, cmdp_test::trials(starts, 1));
-    SimPool sims(only, SimOptions{}, 2);
+    SimPool sims(*cmdp::make_box2d_engine(only), 2);
     std::vector<int> best(starts);
     parallel_for(starts, 2, [&](std::size_t t, int w) {
       best[t] = noise_free_shortest_path(only, sims[w], start_pose(only, sims[w], 1, t), plan->mdp.actions).steps;

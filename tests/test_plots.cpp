@@ -6,6 +6,8 @@
 #include <gif_lib.h>
 #include <gtest/gtest.h>
 
+#include "cmdp/engines/box2d.hpp"
+
 #include <array>
 #include <fstream>
 #include <string>
@@ -68,11 +70,12 @@ ScenePlan small_composite(const std::string& name) {
   po.samples_per_action = 2;
   po.threads = 2;
   po.composite.option_samples = 2;
-  sp.plan = plan_composite(sp.scene, po);
-  Box2DSimulator sim(sp.scene);
+  const auto engine = make_box2d_engine(sp.scene);
+  sp.plan = plan_composite(sp.scene, *engine, po);
+  const auto sim = engine->make_simulator();
   const auto noise = make_noise_model(sp.scene);
-  auto controller = make_executor(sp.scene, *sp.plan);
-  rollout(sp.scene, *noise, *controller, sim, 0, 0, &sp.path);
+  auto controller = make_executor(sp.scene, *engine, *sp.plan);
+  rollout(sp.scene, *noise, *controller, *sim, 0, 0, &sp.path);
   return sp;
 }
 
@@ -184,7 +187,7 @@ TEST(Plots, APlanWithoutOptionsSaysSo) {
   po.goal_samples = 5;
   po.samples_per_action = 2;
   po.threads = 2;
-  const auto plan = plan_full(scene, po);
+  const auto plan = plan_full(scene, *cmdp::make_box2d_engine(scene), po);
   ASSERT_TRUE(plan->mdp.option_target.empty());
   PlotOptions opt;
   plot_options(temp("no_options.svg"), scene, plan->mdp, nullptr, opt);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cmdp/engines/box2d.hpp"
+
 #include "cmdp/planner.hpp"
 
 using namespace cmdp;
@@ -68,7 +70,7 @@ TEST(Sarsa, ScenePlanIsDeterministicAndSpendsItsBudget) {
   po.goal_samples = 10;
   po.seed = 4;
   po.sarsa.budget = 20000;
-  const auto a = plan_sarsa(scene, po), b = plan_sarsa(scene, po);
+  const auto a = plan_sarsa(scene, *cmdp::make_box2d_engine(scene), po), b = plan_sarsa(scene, *cmdp::make_box2d_engine(scene), po);
   EXPECT_EQ(a->q, b->q);
   EXPECT_EQ(a->episodes, b->episodes);
   EXPECT_GE(a->stats.calls, 20000u);

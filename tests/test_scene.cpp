@@ -10,7 +10,7 @@
 
 #include "cmdp/error.hpp"
 #include "cmdp/rng.hpp"
-#include "cmdp/sim/box2d_simulator.hpp"
+#include "cmdp/engines/box2d.hpp"
 
 using namespace cmdp;
 namespace fs = std::filesystem;
@@ -61,7 +61,9 @@ TEST(Scene, BuiltinScenesLoadWithValidStartRegions) {
     const Scene s = load_scene(b.name);
     EXPECT_EQ(s.name, b.name);
     EXPECT_FALSE(s.goals.empty());
-    Box2DSimulator sim(s);
+    const auto engine = make_box2d_engine(s);
+    const auto checker = engine->make_checker();
+    const GeometryChecker& sim = *checker;
     CounterRng rng(5, Stream::Validation);
     int valid = 0;
     for (int i = 0; i < 400; ++i) {

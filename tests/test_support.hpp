@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the end-to-end tests.
 #include "cmdp/baselines/waypoint.hpp"
+#include "cmdp/engines/box2d.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/planner.hpp"
 
@@ -8,9 +9,9 @@ namespace cmdp_test {
 
 // The default waypoint controller evaluated on the same trials as `opt`.
 inline cmdp::Evaluation waypoint_baseline(const cmdp::Scene& scene, const cmdp::EvalOptions& opt) {
-  const cmdp::Box2DSimulator sim(scene);
-  const cmdp::WaypointPlan wp = cmdp::make_waypoint_plan(scene, sim);
-  return cmdp::evaluate(scene, [&] { return std::make_unique<cmdp::WaypointController>(wp); }, opt, nullptr);
+  const auto engine = cmdp::make_box2d_engine(scene);
+  const cmdp::WaypointPlan wp = cmdp::make_waypoint_plan(scene, *engine->make_checker());
+  return cmdp::evaluate(scene, *engine, [&] { return std::make_unique<cmdp::WaypointController>(wp); }, opt, nullptr);
 }
 
 inline cmdp::EvalOptions trials(int n, std::uint64_t seed) {
@@ -33,7 +34,7 @@ inline cmdp::PlanOptions plan_options(std::size_t samples, std::uint64_t seed) {
 
 // A plan's own executor evaluated on the trials of `opt`.
 inline cmdp::Evaluation evaluate_plan(const cmdp::Scene& scene, const cmdp::Plan& plan, const cmdp::EvalOptions& opt) {
-  return cmdp::evaluate(scene, [&] { return cmdp::make_executor(scene, plan); }, opt, nullptr);
+  return cmdp::evaluate(scene, *cmdp::make_box2d_engine(scene), [&] { return cmdp::make_executor(scene, *cmdp::make_box2d_engine(scene), plan); }, opt, nullptr);
 }
 
 }  // namespace cmdp_test

@@ -15,7 +15,9 @@
 
 namespace cmdp {
 
-constexpr int kArtifactFormatVersion = 3;  // 2: refinement (parameters, /refined, refine_s); 3: assign_k
+// 2: refinement (parameters, /refined, refine_s); 3: assign_k; 4: the engine in /engine (name and its
+// definition's parameters; before, Box2D's options were among /parameters)
+constexpr int kArtifactFormatVersion = 4;
 
 struct Provenance {
   std::string cmdp_version;
@@ -29,6 +31,7 @@ struct Provenance {
 struct PlanArtifact {
   Scene scene;
   PlanOptions options;
+  EngineInfo engine;           // the engine that built it: make the same one to evaluate or resume
   std::unique_ptr<Plan> plan;  // a partial file has states and actions but no rows or solution
   bool complete = false;
   Provenance provenance;
@@ -41,10 +44,11 @@ struct PlanArtifact {
 std::string transitions_digest(const Mdp& mdp);
 
 // Writes a complete plan atomically (PATH.tmp, then rename). Throws InputError(path, ...).
-void write_plan_file(const std::string& path, const Scene& scene, const PlanOptions& options, const Plan& plan,
-                     const Provenance& provenance);
+void write_plan_file(const std::string& path, const Scene& scene, const EngineInfo& engine, const PlanOptions& options,
+                     const Plan& plan, const Provenance& provenance);
 // Writes a partial plan (sampled states, no transitions) to start a resumable build.
-void write_partial_plan_file(const std::string& path, const Scene& scene, const PlanOptions& options, const Plan& plan);
+void write_partial_plan_file(const std::string& path, const Scene& scene, const EngineInfo& engine,
+                             const PlanOptions& options, const Plan& plan);
 // Reads and validates a plan file; any problem is an InputError naming the file and what is wrong.
 PlanArtifact read_plan_file(const std::string& path);
 
@@ -66,7 +70,7 @@ class ChunkDirectory : public RowJournal {
   std::size_t loaded_ = 0;
 };
 
-// The tag a partial plan's chunks carry: a digest of its method, parameters and states.
-std::string build_tag(const Plan& plan, const PlanOptions& options);
+// The tag a partial plan's chunks carry: a digest of its method, engine, parameters and states.
+std::string build_tag(const Plan& plan, const EngineInfo& engine, const PlanOptions& options);
 
 }  // namespace cmdp

@@ -15,8 +15,7 @@
 #include "cmdp/policy/composite_executor.hpp"
 #include "cmdp/policy/controller.hpp"
 #include "cmdp/scene.hpp"
-#include "cmdp/sim/simulator.hpp"
-#include "cmdp/sim/box2d_simulator.hpp"
+#include "cmdp/engine/simulator.hpp"
 
 namespace cmdp {
 
@@ -55,7 +54,6 @@ struct PlanOptions {
   int samples_per_action = 24;       // M, Monte Carlo outcomes per (state, action); the CLI uses 8 for composite
   std::uint64_t seed = 0;
   int threads = 1;
-  SimOptions sim;
   bool progress = false;             // progress bars on stderr
   bool goal_rows = false;            // also simulate goal states (see TransitionOptions::goal_rows)
   std::size_t chunk_states = 256;    // transition build unit: what is saved and resumed (see row_builder.hpp)
@@ -104,26 +102,29 @@ struct Plan {
 // throws BuildInterrupted when *stop turns true) and solves, and for the composite MDP refines the
 // cloud (CompositeParams::refine_rounds; each round's new states are journalled as a stage of their
 // own); solve_plan runs value iteration only.
-std::unique_ptr<Plan> sample_plan(const Scene& scene, const PlanOptions& opt, const std::string& method);
-void finish_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, RowJournal* journal,
+// Every simulation runs in simulators made from `engine` (one per worker thread).
+std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt,
+                                  const std::string& method);
+void finish_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Plan& plan, RowJournal* journal,
                  const std::atomic<bool>* stop);
 void solve_plan(const Scene& scene, const PlanOptions& opt, Plan& plan);
 // The composite executor's settings follow from the scene and the options (done by solve_plan).
 void set_executor_options(const Scene& scene, const PlanOptions& opt, Plan& plan);
 
 // The full MDP (paper Section II).
-std::unique_ptr<Plan> plan_full(const Scene& scene, const PlanOptions& opt);
+std::unique_ptr<Plan> plan_full(const Scene& scene, const Engine& engine, const PlanOptions& opt);
 // Decimation radius for a composite cloud of `samples` states when none is given: 0.04 at 5000,
 // shrinking as 1/sqrt(samples) because the cloud is mostly the (2-D) resting manifold.
 double default_decimation_radius(std::size_t samples);
 // The composite MDP (paper Section III).
-std::unique_ptr<Plan> plan_composite(const Scene& scene, const PlanOptions& opt);
+std::unique_ptr<Plan> plan_composite(const Scene& scene, const Engine& engine, const PlanOptions& opt);
 
 // SARSA (the paper's baseline [9]) over uniformly sampled states.
-std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const PlanOptions& opt);
+std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const Engine& engine, const PlanOptions& opt);
 
 // The controller that executes a plan: the nearest-state policy (full), the composite executor,
 // or SARSA's greedy policy.
-std::unique_ptr<Controller> make_executor(const Scene& scene, const Plan& plan);
+// `engine` gives the composite executor its geometry checker.
+std::unique_ptr<Controller> make_executor(const Scene& scene, const Engine& engine, const Plan& plan);
 
 }  // namespace cmdp

@@ -67,9 +67,9 @@ SarsaResult learn_sarsa(Environment& env, const SarsaOptions& opt) {
   return res;
 }
 
-SceneEnvironment::SceneEnvironment(const Scene& scene, const std::vector<Pose>& states, const KdTree& tree,
-                                   const std::vector<Twist>& actions, std::uint64_t seed)
-    : scene_(scene), states_(states), tree_(tree), actions_(actions), seed_(seed), sim_(scene),
+SceneEnvironment::SceneEnvironment(const Scene& scene, const Engine& engine, const std::vector<Pose>& states,
+                                   const KdTree& tree, const std::vector<Twist>& actions, std::uint64_t seed)
+    : scene_(scene), states_(states), tree_(tree), actions_(actions), seed_(seed), sim_(engine.make_simulator()),
       noise_(make_noise_model(scene)) {}
 
 std::uint32_t SceneEnvironment::reset(std::uint64_t episode) {
@@ -81,7 +81,7 @@ std::uint32_t SceneEnvironment::reset(std::uint64_t episode) {
   for (;;) {
     const Pose p{rng.uniform(scene_.start.x.lo, scene_.start.x.hi), rng.uniform(scene_.start.y.lo, scene_.start.y.hi),
                  rng.uniform(scene_.start.theta.lo, scene_.start.theta.hi)};
-    if (sim_.is_valid(p)) {
+    if (sim_->is_valid(p)) {
       pose_ = p;
       break;
     }
@@ -92,7 +92,7 @@ std::uint32_t SceneEnvironment::reset(std::uint64_t episode) {
 Environment::Step SceneEnvironment::step(std::uint32_t action) {
   CounterRng rng(seed_, Stream::Learning, episode_, 2, t_++);
   const Twist& u = actions_[action];
-  pose_ = sim_.propagate(pose_, u, noise_->sample(pose_, u, rng), scene_.physics.dt);
+  pose_ = sim_->propagate(pose_, u, noise_->sample(pose_, u, rng), scene_.physics.dt);
   Step st;
   st.state = tree_.nearest(pose_);
   if (scene_.goal_index(pose_) >= 0) {

@@ -6,7 +6,7 @@
 
 namespace cmdp {
 
-WaypointPlan make_waypoint_plan(const Scene& scene, const Box2DSimulator& sim, int goal_index, double margin) {
+WaypointPlan make_waypoint_plan(const Scene& scene, const GeometryChecker& sim, int goal_index, double margin) {
   if (goal_index < 0) {
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t g = 0; g < scene.goals.size(); ++g) {
@@ -54,21 +54,21 @@ Twist WaypointController::act(const Pose& pose) {
 
 namespace cmdp {
 
-std::vector<WaypointCandidate> tune_waypoint(const Scene& scene, const EvalOptions& eval,
+std::vector<WaypointCandidate> tune_waypoint(const Scene& scene, const Engine& engine, const EvalOptions& eval,
                                              const std::vector<double>& margins, const std::vector<double>& arrivals,
                                              const std::vector<int>& retries) {
-  const Box2DSimulator sim(scene);
+  const auto geometry = engine.make_checker();
   std::vector<WaypointCandidate> out;
   for (double margin : margins)
     for (double arrive : arrivals)
       for (int retry : retries) {
         WaypointCandidate c;
         c.margin = margin;
-        c.plan = make_waypoint_plan(scene, sim, -1, margin);
+        c.plan = make_waypoint_plan(scene, *geometry, -1, margin);
         c.plan.arrive = arrive;
         c.plan.retry_after = retry;
         const WaypointPlan plan = c.plan;
-        c.evaluation = evaluate(scene, [plan] { return std::make_unique<WaypointController>(plan); }, eval, nullptr);
+        c.evaluation = evaluate(scene, engine, [plan] { return std::make_unique<WaypointController>(plan); }, eval, nullptr);
         c.evaluation.results.clear();
         out.push_back(std::move(c));
       }

@@ -7,7 +7,7 @@
 
 #include "cmdp/parallel.hpp"
 #include "cmdp/rng.hpp"
-#include "cmdp/sim/sim_pool.hpp"
+#include "cmdp/engine/sim_pool.hpp"
 
 namespace cmdp {
 namespace {
@@ -28,7 +28,7 @@ void wilson95(int k, int n, double& lo, double& hi) {
   hi = std::min(1.0, centre + half);
 }
 
-Pose start_pose(const Scene& scene, const Box2DSimulator& sim, std::uint64_t seed, std::uint64_t trial, Stream stream) {
+Pose start_pose(const Scene& scene, const GeometryChecker& sim, std::uint64_t seed, std::uint64_t trial, Stream stream) {
   const Region& r = scene.start;
   for (std::uint64_t attempt = 0; attempt < 100000; ++attempt) {
     CounterRng rng(seed, stream, trial, kStartDraws, attempt);
@@ -41,7 +41,7 @@ Pose start_pose(const Scene& scene, const Box2DSimulator& sim, std::uint64_t see
   throw std::runtime_error("no collision-free start pose found in the start region");
 }
 
-TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& controller, Box2DSimulator& sim,
+TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& controller, Simulator& sim,
                     std::uint64_t seed, std::uint64_t trial, std::vector<Pose>* path, Stream stream) {
   controller.reset();
   Pose pose = start_pose(scene, sim, seed, trial, stream);
@@ -63,10 +63,10 @@ TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& con
   return result;
 }
 
-Evaluation evaluate(const Scene& scene, const ControllerFactory& make_controller, const EvalOptions& opt,
-                    Progress* progress) {
+Evaluation evaluate(const Scene& scene, const Engine& engine, const ControllerFactory& make_controller,
+                    const EvalOptions& opt, Progress* progress) {
   const int threads = std::max(1, std::min(opt.threads, opt.trials));
-  SimPool sims(scene, opt.sim, threads);
+  SimPool sims(engine, threads);
   std::vector<std::unique_ptr<Controller>> controllers;
   for (int t = 0; t < threads; ++t) controllers.push_back(make_controller());
   const auto noise = make_noise_model(scene);

@@ -25,7 +25,7 @@ struct Node {
 };
 }  // namespace
 
-BeamSearchResult noise_free_shortest_path(const Scene& scene, Box2DSimulator& sim, const Pose& start,
+BeamSearchResult noise_free_shortest_path(const Scene& scene, Simulator& sim, const Pose& start,
                                           const std::vector<Twist>& actions, const BeamSearchOptions& opt) {
   double max_step = 0.0;  // the farthest one step can move, in the unweighted (x, y, theta) norm
   for (const Twist& u : actions) max_step = std::max(max_step, std::sqrt(u.vx * u.vx + u.vy * u.vy + u.omega * u.omega));

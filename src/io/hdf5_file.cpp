@@ -207,6 +207,19 @@ bool File::has(const std::string& object, const std::string& name) const {
   return exists(object) && H5Aexists_by_name(id(), object.c_str(), name.c_str(), H5P_DEFAULT) > 0;
 }
 
+std::vector<std::string> File::attribute_names(const std::string& object) const {
+  if (!exists(object)) fail("missing " + object);
+  std::vector<std::string> names;
+  const auto collect = [](hid_t, const char* name, const H5A_info_t*, void* out) -> herr_t {
+    static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+    return 0;
+  };
+  hsize_t index = 0;
+  if (H5Aiterate_by_name(id(), object.c_str(), H5_INDEX_NAME, H5_ITER_INC, &index, collect, &names, H5P_DEFAULT) < 0)
+    fail("cannot list the attributes of " + object);
+  return names;
+}
+
 Handle File::open_attribute(const std::string& object, const std::string& name, H5T_class_t klass) const {
   if (!has(object, name)) fail("missing attribute '" + name + "' of " + object);
   Handle attr(H5Aopen_by_name(id(), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT));

@@ -80,6 +80,8 @@ class File {
   void set_int(const std::string& object, const std::string& name, std::int64_t value);
   void set_uint(const std::string& object, const std::string& name, std::uint64_t value);
   bool has(const std::string& object, const std::string& name) const;
+  // The names of an object's attributes, in HDF5's name order; InputError if the object is missing.
+  std::vector<std::string> attribute_names(const std::string& object) const;
   std::string get_string(const std::string& object, const std::string& name) const;
   double get_double(const std::string& object, const std::string& name) const;
   std::int64_t get_int(const std::string& object, const std::string& name) const;

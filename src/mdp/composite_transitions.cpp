@@ -35,7 +35,7 @@ RowBuildResult build_composite_rows(const Scene& scene, const NoiseModel& noise,
   const double dt = scene.physics.dt;
   const auto fill = [&](std::size_t s, int worker, StateRows& rows) {
     if (mdp.is_goal(s) && !opt.primitive.goal_rows) return;
-    Box2DSimulator& sim = sims[worker];
+    Simulator& sim = sims[worker];
     std::vector<std::uint32_t> outcomes;
     std::vector<float> masses;
     std::vector<Pose> poses;

@@ -56,7 +56,7 @@ ContactSamples sample_contact_likely(const Scene& scene, const ContactSamplerOpt
   std::mutex kinds_mutex;
   const Acceptor accept = [&](std::uint64_t c, int worker) -> std::optional<Pose> {
     const Pose p = random_pose(scene.workspace, opt.base.seed, kWorkspaceStream, c);
-    Box2DSimulator& sim = sims[worker];
+    Simulator& sim = sims[worker];
     auto tag = [&](char kind) {
       std::lock_guard<std::mutex> lock(kinds_mutex);
       kinds.emplace_back(c, kind);

@@ -12,7 +12,7 @@ bool flight_over(const Pose& pose, const Pose& origin, const Pose& target, const
          clearance <= rule.contact_depth;
 }
 
-Flight fly_feedback(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const KdTree& tree,
+Flight fly_feedback(const Scene& scene, const NoiseModel& noise, Simulator& sim, const KdTree& tree,
                     const std::vector<Pose>& states, const Pose& start, const Pose& target, const FlightRule& rule,
                     CounterRng& rng, std::vector<Pose>* path) {
   Pose pose = start;

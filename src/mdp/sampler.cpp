@@ -73,7 +73,7 @@ SampledStates sample_uniform(const Scene& scene, const SamplerOptions& opt, SimP
   SampledStates out;
   const Acceptor accept = [&](std::uint64_t c, int worker) -> std::optional<Pose> {
     const Pose p = random_pose(scene.workspace, opt.seed, kWorkspaceStream, c);
-    Box2DSimulator& sim = sims[worker];
+    Simulator& sim = sims[worker];
     if (sim.is_valid(p)) return p;
     const CoerceResult r = sim.coerce(p, opt.coerce_iterations);
     if (r.ok && scene.workspace.contains(r.pose)) return r.pose;  // now in contact: the samples that matter

@@ -12,7 +12,7 @@ Twist transition_noise(const NoiseModel& noise, const Pose& s, const Twist& u, s
   return noise.sample(s, u, rng);
 }
 
-void simulate_action(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const Mdp& mdp,
+void simulate_action(const Scene& scene, const NoiseModel& noise, Simulator& sim, const Mdp& mdp,
                      std::uint32_t state, std::uint32_t action, const TransitionOptions& opt, std::vector<Pose>& poses) {
   const Pose& s = mdp.states[state];
   const Twist& u = mdp.actions[action];

@@ -22,7 +22,7 @@ bool CompositeExecutor::flight_is_free(const Pose& from, const Pose& to) const {
   for (double t = 0.0; t < 1.0;) {
     const Pose p{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y), from.theta + t * (to.theta - from.theta)};
     if (distance(p, to, scene_.angular_weight) <= options_.flight.close_radius) return true;
-    const double c = geometry_.clearance(p);
+    const double c = geometry_->clearance(p);
     if (c < 1e-3) return false;  // contact before the target's neighbourhood
     t += c / L;
   }
@@ -47,7 +47,7 @@ std::uint32_t CompositeExecutor::search(const Pose& pose) const {
   // gamma^(distance / dt) prices a flight through free space: a target whose straight flight would
   // run into an obstacle first (e.g. deep inside a corridor, past its entrance) is not worth that.
   // From a pose already in contact the check says nothing, and it is skipped.
-  if (options_.free_flights_only && geometry_.clearance(pose) > 0.0)
+  if (options_.free_flights_only && geometry_->clearance(pose) > 0.0)
     for (const auto& [worth, t] : ranked)
       if (flight_is_free(pose, mdp_.states[t])) return t;
   return ranked.front().second;
@@ -110,7 +110,7 @@ bool CompositeExecutor::jammed(const Pose& pose, std::uint32_t s, std::int64_t r
 Twist CompositeExecutor::act(const Pose& pose) {
   double d = 0.0;
   const std::uint32_t s = tree_.nearest(pose, &d);
-  const double clearance = geometry_.clearance(pose);
+  const double clearance = geometry_->clearance(pose);
   bool stuck = false;
   if (flying_) {
     // A flight pressed against an obstacle inside the friction cone does not move: it is over too

@@ -10,7 +10,7 @@
 #include "cmdp/noise.hpp"
 #include "cmdp/policy/controller.hpp"
 #include "cmdp/scene.hpp"
-#include "cmdp/sim/box2d_simulator.hpp"
+#include "cmdp/engine/simulator.hpp"
 
 namespace cmdp {
 
@@ -54,13 +54,13 @@ SarsaResult learn_sarsa(Environment& env, const SarsaOptions& opt);
 // commands, an episode starts in the start region and ends in a goal region (reward 1).
 class SceneEnvironment final : public Environment {
  public:
-  SceneEnvironment(const Scene& scene, const std::vector<Pose>& states, const KdTree& tree,
+  SceneEnvironment(const Scene& scene, const Engine& engine, const std::vector<Pose>& states, const KdTree& tree,
                    const std::vector<Twist>& actions, std::uint64_t seed);
   std::uint32_t num_states() const override { return static_cast<std::uint32_t>(states_.size()); }
   std::uint32_t num_actions() const override { return static_cast<std::uint32_t>(actions_.size()); }
   std::uint32_t reset(std::uint64_t episode) override;
   Step step(std::uint32_t action) override;
-  const SimStats& stats() const { return sim_.stats(); }
+  const SimStats& stats() const { return sim_->stats(); }
 
  private:
   const Scene& scene_;
@@ -68,7 +68,7 @@ class SceneEnvironment final : public Environment {
   const KdTree& tree_;
   const std::vector<Twist>& actions_;
   std::uint64_t seed_;
-  Box2DSimulator sim_;
+  std::unique_ptr<Simulator> sim_;
   std::unique_ptr<NoiseModel> noise_;
   Pose pose_;
   std::uint64_t episode_ = 0, t_ = 0;

@@ -4,7 +4,7 @@
 // paper) it backs up to the waypoint and tries again when the descent stalls, jammed on an edge.
 #include "cmdp/policy/controller.hpp"
 #include "cmdp/scene.hpp"
-#include "cmdp/sim/box2d_simulator.hpp"
+#include "cmdp/engine/simulator.hpp"
 
 namespace cmdp {
 
@@ -19,7 +19,7 @@ struct WaypointPlan {
 // Goal region `goal_index` (or, when -1, the one whose centre is nearest the start region's
 // centre) and its waypoint: raised from the goal centre in steps of 0.01 until clearance >= margin.
 // The defaults are the best of the grid `cmdp tune-waypoint` searches on peg_in_hole.
-WaypointPlan make_waypoint_plan(const Scene& scene, const Box2DSimulator& sim, int goal_index = -1,
+WaypointPlan make_waypoint_plan(const Scene& scene, const GeometryChecker& sim, int goal_index = -1,
                                 double margin = 0.03);
 
 class WaypointController final : public Controller {
@@ -52,7 +52,7 @@ struct WaypointCandidate {
 // Evaluates the waypoint controller over a grid of margins (waypoint heights), arrival tolerances
 // and retry settings; best success rate first (ties: fewer mean steps). Tune on a seed other than
 // the one you report.
-std::vector<WaypointCandidate> tune_waypoint(const Scene& scene, const EvalOptions& eval,
+std::vector<WaypointCandidate> tune_waypoint(const Scene& scene, const Engine& engine, const EvalOptions& eval,
                                              const std::vector<double>& margins, const std::vector<double>& arrivals,
                                              const std::vector<int>& retries);
 

@@ -10,7 +10,7 @@
 #include "cmdp/progress.hpp"
 #include "cmdp/rng.hpp"
 #include "cmdp/scene.hpp"
-#include "cmdp/sim/box2d_simulator.hpp"
+#include "cmdp/engine/simulator.hpp"
 
 namespace cmdp {
 
@@ -18,7 +18,6 @@ struct EvalOptions {
   int trials = 500;
   std::uint64_t seed = 0;
   int threads = 1;
-  SimOptions sim;
 };
 
 struct TrialResult {
@@ -43,15 +42,16 @@ void wilson95(int k, int n, double& lo, double& hi);
 
 // The start pose of a trial: uniform in the start region, redrawn until collision-free.
 // `stream` keeps the draws of other users of rollouts (refinement) apart from the evaluation's.
-Pose start_pose(const Scene& scene, const Box2DSimulator& sim, std::uint64_t seed, std::uint64_t trial,
+Pose start_pose(const Scene& scene, const GeometryChecker& sim, std::uint64_t seed, std::uint64_t trial,
                 Stream stream = Stream::Evaluation);
 
 // One trial; `path` (optional) receives every pose from the start to the end.
-TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& controller, Box2DSimulator& sim,
+TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& controller, Simulator& sim,
                     std::uint64_t seed, std::uint64_t trial, std::vector<Pose>* path = nullptr,
                     Stream stream = Stream::Evaluation);
 
-Evaluation evaluate(const Scene& scene, const ControllerFactory& make_controller, const EvalOptions& opt,
-                    Progress* progress);
+// The trials run in simulators made from `engine` (one per thread).
+Evaluation evaluate(const Scene& scene, const Engine& engine, const ControllerFactory& make_controller,
+                    const EvalOptions& opt, Progress* progress);
 
 }  // namespace cmdp

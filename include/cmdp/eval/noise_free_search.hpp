@@ -11,7 +11,7 @@
 
 #include "cmdp/pose.hpp"
 #include "cmdp/scene.hpp"
-#include "cmdp/sim/box2d_simulator.hpp"
+#include "cmdp/engine/simulator.hpp"
 
 namespace cmdp {
 
@@ -28,7 +28,7 @@ struct BeamSearchResult {
   std::uint64_t expansions = 0; // propagate() calls
 };
 
-BeamSearchResult noise_free_shortest_path(const Scene& scene, Box2DSimulator& sim, const Pose& start,
+BeamSearchResult noise_free_shortest_path(const Scene& scene, Simulator& sim, const Pose& start,
                                           const std::vector<Twist>& actions, const BeamSearchOptions& options = {});
 
 }  // namespace cmdp

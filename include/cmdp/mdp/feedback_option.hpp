@@ -10,7 +10,7 @@
 #include "cmdp/noise.hpp"
 #include "cmdp/rng.hpp"
 #include "cmdp/scene.hpp"
-#include "cmdp/sim/box2d_simulator.hpp"
+#include "cmdp/engine/simulator.hpp"
 
 namespace cmdp {
 
@@ -33,7 +33,7 @@ struct Flight {
   Pose pose;                // where it ended
 };
 
-Flight fly_feedback(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const KdTree& tree,
+Flight fly_feedback(const Scene& scene, const NoiseModel& noise, Simulator& sim, const KdTree& tree,
                     const std::vector<Pose>& states, const Pose& start, const Pose& target, const FlightRule& rule,
                     CounterRng& rng, std::vector<Pose>* path = nullptr);  // path: start and every pose flown
 

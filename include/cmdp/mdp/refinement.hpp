@@ -15,7 +15,7 @@
 #include "cmdp/noise.hpp"
 #include "cmdp/policy/controller.hpp"
 #include "cmdp/scene.hpp"
-#include "cmdp/sim/sim_pool.hpp"
+#include "cmdp/engine/sim_pool.hpp"
 
 namespace cmdp {
 

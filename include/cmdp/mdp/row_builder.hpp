@@ -12,7 +12,7 @@
 
 #include "cmdp/mdp/mdp.hpp"
 #include "cmdp/progress.hpp"
-#include "cmdp/sim/sim_pool.hpp"
+#include "cmdp/engine/sim_pool.hpp"
 
 namespace cmdp {
 

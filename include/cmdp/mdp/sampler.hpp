@@ -10,7 +10,7 @@
 #include "cmdp/pose.hpp"
 #include "cmdp/progress.hpp"
 #include "cmdp/scene.hpp"
-#include "cmdp/sim/sim_pool.hpp"
+#include "cmdp/engine/sim_pool.hpp"
 
 namespace cmdp {
 

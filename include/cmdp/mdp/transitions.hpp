@@ -10,7 +10,7 @@
 #include "cmdp/noise.hpp"
 #include "cmdp/mdp/row_builder.hpp"
 #include "cmdp/scene.hpp"
-#include "cmdp/sim/sim_pool.hpp"
+#include "cmdp/engine/sim_pool.hpp"
 
 namespace cmdp {
 
@@ -28,7 +28,7 @@ Twist transition_noise(const NoiseModel& noise, const Pose& s, const Twist& u, s
                        std::uint32_t action, std::uint32_t sample);
 
 // The poses of M noisy steps of primitive `action` from state `state` (replaces `poses`).
-void simulate_action(const Scene& scene, const NoiseModel& noise, Box2DSimulator& sim, const Mdp& mdp,
+void simulate_action(const Scene& scene, const NoiseModel& noise, Simulator& sim, const Mdp& mdp,
                      std::uint32_t state, std::uint32_t action, const TransitionOptions& opt, std::vector<Pose>& poses);
 
 // Where one simulated outcome pose goes: its k nearest states, with masses proportional to

@@ -4,6 +4,7 @@
 // feedback law to it, then take the policy action of the nearest state; a policy option flies to
 // its target the same way. Whenever noise drops the pose back into free space, search again.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "cmdp/mdp/feedback_option.hpp"
@@ -13,7 +14,7 @@
 #include "cmdp/nn/kdtree.hpp"
 #include "cmdp/policy/controller.hpp"
 #include "cmdp/scene.hpp"
-#include "cmdp/sim/box2d_simulator.hpp"
+#include "cmdp/engine/simulator.hpp"
 
 namespace cmdp {
 
@@ -25,10 +26,11 @@ struct ExecutorOptions {
 
 class CompositeExecutor final : public Controller {
  public:
-  // The executor knows the scene's geometry (as a robot's controller would) to tell free space.
-  CompositeExecutor(const Scene& scene, const Mdp& mdp, const Solution& solution, const KdTree& tree,
-                    const ExecutorOptions& options)
-      : scene_(scene), mdp_(mdp), solution_(solution), tree_(tree), options_(options), geometry_(scene),
+  // The executor knows the scene's geometry (as a robot's controller would) to tell free space:
+  // `geometry` answers clearance queries (no simulation).
+  CompositeExecutor(const Scene& scene, std::unique_ptr<GeometryChecker> geometry, const Mdp& mdp,
+                    const Solution& solution, const KdTree& tree, const ExecutorOptions& options)
+      : scene_(scene), mdp_(mdp), solution_(solution), tree_(tree), options_(options), geometry_(std::move(geometry)),
         body_radius_(scene.body_radius()) {}
   void reset() override;
   Twist act(const Pose& pose) override;
@@ -54,7 +56,7 @@ class CompositeExecutor final : public Controller {
   const Solution& solution_;
   const KdTree& tree_;
   ExecutorOptions options_;
-  Box2DSimulator geometry_;  // clearance queries only
+  std::unique_ptr<GeometryChecker> geometry_;
   double body_radius_;
   bool flying_ = false;
   std::uint32_t target_ = 0;

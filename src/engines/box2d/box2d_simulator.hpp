@@ -1,5 +1,8 @@
 #pragma once
-// Box2D 2.4.1 implementation of Simulator (see docs/architecture.md, "Physics").
+// Box2D 2.4.1 behind the engine interface (see docs/architecture.md, "Physics"). Private to the
+// cmdp::box2d target (and its tests): the Box2DEngine is the compiled model (shapes, centre of
+// mass, a copy of the scene), each Box2DSimulator the per-thread part made from it (with a copy of
+// the model, so that no simulator or checker outlives what it refers to).
 #include <box2d/b2_polygon_shape.h>
 
 #include <cmath>
@@ -7,29 +10,43 @@
 #include <utility>
 #include <vector>
 
-#include "cmdp/scene.hpp"
-#include "cmdp/sim/simulator.hpp"
+#include "cmdp/engines/box2d.hpp"
 
 namespace cmdp {
 
-struct SimOptions {
-  // Skip the engine when the step is provably free motion: no obstacle can be reached, or every
-  // contact separates or slides without pressing (Box2D would apply no impulse).
-  bool analytic_free_space = true;
-  int velocity_iterations = 8;
-  int position_iterations = 3;
+class Box2DEngine final : public Engine {
+ public:
+  Box2DEngine(const Scene& scene, const Box2DDef& def);
+  std::unique_ptr<Simulator> make_simulator() const override;
+  std::unique_ptr<GeometryChecker> make_checker() const override;
+  EngineInfo info() const override;
+  bool analytic_free_space() const override { return def_.analytic_free_space; }
+
+  const Scene& scene() const { return scene_; }
+  const Box2DDef& def() const { return def_; }
+  const std::vector<b2PolygonShape>& body_shapes() const { return body_shapes_; }
+  const std::vector<b2PolygonShape>& obstacle_shapes() const { return obstacle_shapes_; }
+  double local_com_x() const { return local_com_x_; }
+  double local_com_y() const { return local_com_y_; }
+  double body_radius() const { return body_radius_; }
+
+ private:
+  Scene scene_;
+  Box2DDef def_;
+  std::vector<b2PolygonShape> body_shapes_;
+  std::vector<b2PolygonShape> obstacle_shapes_;
+  double local_com_x_ = 0.0, local_com_y_ = 0.0;  // body centre of mass in the body frame
+  double body_radius_ = 0.0;
 };
 
-// Thickness of Box2D's polygon skin on each shape (b2_polygonRadius).
-double polygon_skin();
-
+// Keeps its own copy of the engine's compiled model: it does not refer to the engine once made.
 class Box2DSimulator final : public Simulator {
  public:
-  explicit Box2DSimulator(const Scene& scene, SimOptions options = {});
+  explicit Box2DSimulator(const Box2DEngine& engine);
+  explicit Box2DSimulator(const Scene& scene, const Box2DDef& def = {}) : Box2DSimulator(Box2DEngine(scene, def)) {}
 
   Pose propagate(const Pose& pose, const Twist& command, const Twist& noise, double dt) override;
   bool is_valid(const Pose& pose) const override;
-  bool in_contact(const Pose& pose, double tolerance = 0.0) const override;
   double clearance(const Pose& pose) const override;
   CoerceResult coerce(const Pose& pose, int max_iterations) override;
 
@@ -49,12 +66,8 @@ class Box2DSimulator final : public Simulator {
   // World position of the centre of mass when the body's pivot is at (x, y, angle).
   std::pair<double, double> centre_of_mass(double x, double y, double angle) const;
 
-  const Scene& scene_;
-  SimOptions options_;
-  std::vector<b2PolygonShape> body_shapes_;
-  std::vector<b2PolygonShape> obstacle_shapes_;
-  double local_com_x_ = 0.0, local_com_y_ = 0.0;  // body centre of mass in the body frame
-  double body_radius_ = 0.0;
+  const Box2DEngine engine_;  // a copy (shapes and scene): cheap, made once per thread
+  const Scene& scene_;        // engine_'s
   mutable std::vector<Polygon> placed_;  // scratch for queries; why instances are per thread
   std::vector<std::pair<std::size_t, std::size_t>> near_;  // scratch: (body part, obstacle) pairs in reach
   // The planner propagates the same pose under many actions and noise draws: remember its clearance.

@@ -1,4 +1,4 @@
-#include "cmdp/sim/box2d_simulator.hpp"
+#include "box2d_simulator.hpp"
 
 #include <box2d/b2_body.h>
 #include <box2d/b2_collision.h>
@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+
+#include "cmdp/error.hpp"
 
 // Box2D's step profiling, switched off. b2World::Step times its phases into b2Profile with
 // b2Timer, which on Linux calls gettimeofday: ten or more calls per Box2D step, about a fifth of a
@@ -43,11 +45,11 @@ b2PolygonShape make_shape(const Polygon& p) {
 
 }  // namespace
 
-double polygon_skin() { return b2_polygonRadius; }
+double box2d_polygon_skin() { return b2_polygonRadius; }
 
-Box2DSimulator::Box2DSimulator(const Scene& scene, SimOptions options) : scene_(scene), options_(options) {
+Box2DEngine::Box2DEngine(const Scene& scene, const Box2DDef& def) : scene_(scene), def_(def) {
   double mass = 0.0;
-  for (const auto& p : scene.body) {
+  for (const auto& p : scene_.body) {
     body_shapes_.push_back(make_shape(p));
     b2MassData md;
     body_shapes_.back().ComputeMass(&md, 1.0f);
@@ -57,13 +59,43 @@ Box2DSimulator::Box2DSimulator(const Scene& scene, SimOptions options) : scene_(
   }
   local_com_x_ /= mass;
   local_com_y_ /= mass;
-  for (const auto& p : scene.obstacles) obstacle_shapes_.push_back(make_shape(p));
-  body_radius_ = scene.body_radius();
-  placed_.resize(scene.body.size());
+  for (const auto& p : scene_.obstacles) obstacle_shapes_.push_back(make_shape(p));
+  body_radius_ = scene_.body_radius();
+}
+
+std::unique_ptr<Simulator> Box2DEngine::make_simulator() const { return std::make_unique<Box2DSimulator>(*this); }
+std::unique_ptr<GeometryChecker> Box2DEngine::make_checker() const { return std::make_unique<Box2DSimulator>(*this); }
+
+EngineInfo Box2DEngine::info() const {
+  return {"box2d",
+          {{"analytic_free_space", def_.analytic_free_space ? 1.0 : 0.0},
+           {"velocity_iterations", static_cast<double>(def_.velocity_iterations)},
+           {"position_iterations", static_cast<double>(def_.position_iterations)}}};
+}
+
+std::unique_ptr<Engine> make_box2d_engine(const Scene& scene, const Box2DDef& def) {
+  return std::make_unique<Box2DEngine>(scene, def);
+}
+
+std::unique_ptr<Engine> make_box2d_engine(const Scene& scene, const EngineInfo& info, const std::string& source) {
+  if (info.name != "box2d") throw InputError(source, 0, "engine '" + info.name + "' is not one this cmdp has (box2d)");
+  Box2DDef def;
+  for (const auto& [name, value] : info.parameters) {
+    const bool whole = std::isfinite(value) && value == std::floor(value) && value >= 1 && value <= 1000;
+    if (name == "analytic_free_space" && (value == 0.0 || value == 1.0)) def.analytic_free_space = value != 0.0;
+    else if (name == "velocity_iterations" && whole) def.velocity_iterations = static_cast<int>(value);
+    else if (name == "position_iterations" && whole) def.position_iterations = static_cast<int>(value);
+    else throw InputError(source, 0, "box2d engine parameter " + name + " = " + std::to_string(value) + " is not one of Box2D's or out of range");
+  }
+  return make_box2d_engine(scene, def);
+}
+
+Box2DSimulator::Box2DSimulator(const Box2DEngine& engine) : engine_(engine), scene_(engine_.scene()) {
+  placed_.resize(scene_.body.size());
 }
 
 double Box2DSimulator::sweep(const Twist& v, double dt) const {
-  return (std::hypot(v.vx, v.vy) + body_radius_ * std::abs(v.omega)) * dt;
+  return (std::hypot(v.vx, v.vy) + engine_.body_radius() * std::abs(v.omega)) * dt;
 }
 
 double Box2DSimulator::signed_distance(const Pose& pose) const { return signed_distance(pose, nullptr); }
@@ -86,8 +118,8 @@ double Box2DSimulator::signed_distance(const Pose& pose, std::vector<double>* pa
       }
       if (sep >= best) continue;  // sep bounds the distance from below
       b2DistanceInput in;
-      in.proxyA.Set(&body_shapes_[i], 0);
-      in.proxyB.Set(&obstacle_shapes_[j], 0);
+      in.proxyA.Set(&engine_.body_shapes()[i], 0);
+      in.proxyB.Set(&engine_.obstacle_shapes()[j], 0);
       in.transformA = xf_body;
       in.transformB = xf_world;
       in.useRadii = false;
@@ -112,13 +144,12 @@ bool Box2DSimulator::is_valid(const Pose& pose) const {
 
 double Box2DSimulator::clearance(const Pose& pose) const { return signed_distance(pose) - 2.0 * b2_polygonRadius; }
 
-bool Box2DSimulator::in_contact(const Pose& pose, double tolerance) const { return clearance(pose) <= tolerance; }
 
 Pose Box2DSimulator::propagate(const Pose& pose, const Twist& command, const Twist& noise, double dt) {
   ++stats_.calls;
   const Twist v = command + noise;
   const Pose free{pose.x + v.vx * dt, pose.y + v.vy * dt, pose.theta + v.omega * dt};  // s' = s + (u + w) dt
-  if (options_.analytic_free_space && (free_motion_is_clear(pose, v, dt) || contact_motion_is_free(pose, v, dt)))
+  if (engine_.def().analytic_free_space && (free_motion_is_clear(pose, v, dt) || contact_motion_is_free(pose, v, dt)))
     return free;
   ++stats_.engine_calls;
   return engine_step(pose, v, dt);
@@ -126,7 +157,7 @@ Pose Box2DSimulator::propagate(const Pose& pose, const Twist& command, const Twi
 
 std::pair<double, double> Box2DSimulator::centre_of_mass(double x, double y, double angle) const {
   const double c = std::cos(angle), s = std::sin(angle);
-  return {x + c * local_com_x_ - s * local_com_y_, y + s * local_com_x_ + c * local_com_y_};
+  return {x + c * engine_.local_com_x() - s * engine_.local_com_y(), y + s * engine_.local_com_x() + c * engine_.local_com_y()};
 }
 
 int Box2DSimulator::substeps(const Twist& v, double dt) const {
@@ -159,9 +190,9 @@ bool Box2DSimulator::contact_motion_is_free(const Pose& pose, const Twist& v, do
   // The pose's separations were remembered with its clearance (free_motion_is_clear ran first).
   const double reach = sweep(v, dt) + 2.0 * b2_polygonRadius + kAnalyticMargin;
   near_.clear();
-  const std::size_t obstacles = obstacle_shapes_.size();
+  const std::size_t obstacles = engine_.obstacle_shapes().size();
   for (std::size_t j = 0; j < obstacles; ++j)
-    for (std::size_t i = 0; i < body_shapes_.size(); ++i)
+    for (std::size_t i = 0; i < engine_.body_shapes().size(); ++i)
       if (memo_separation_[i * obstacles + j] < reach) near_.push_back({i, j});
   const int n = substeps(v, dt);
   const double h = dt / n;
@@ -184,8 +215,8 @@ bool Box2DSimulator::contact_motion_is_free(const Pose& pose, const Twist& v, do
       for (int order = 0; order < 2; ++order) {
         const bool body_first = order == 0;
         b2Manifold m;
-        if (body_first) b2CollidePolygons(&m, &body_shapes_[i], xf, &obstacle_shapes_[j], world);
-        else b2CollidePolygons(&m, &obstacle_shapes_[j], world, &body_shapes_[i], xf);
+        if (body_first) b2CollidePolygons(&m, &engine_.body_shapes()[i], xf, &engine_.obstacle_shapes()[j], world);
+        else b2CollidePolygons(&m, &engine_.obstacle_shapes()[j], world, &engine_.body_shapes()[i], xf);
         if (m.pointCount == 0) continue;
         b2WorldManifold wm;
         if (body_first) wm.Initialize(&m, xf, radius, world, radius);
@@ -250,7 +281,7 @@ Pose Box2DSimulator::engine_step(const Pose& pose, const Twist& v, double dt) {
 
   b2BodyDef ground_def;
   b2Body* ground = world.CreateBody(&ground_def);
-  for (const auto& shape : obstacle_shapes_) {
+  for (const auto& shape : engine_.obstacle_shapes()) {
     b2FixtureDef fd;
     fd.shape = &shape;
     fd.friction = friction;
@@ -261,7 +292,7 @@ Pose Box2DSimulator::engine_step(const Pose& pose, const Twist& v, double dt) {
   body_def.position.Set(static_cast<float>(pose.x), static_cast<float>(pose.y));
   body_def.angle = static_cast<float>(pose.theta);
   b2Body* body = world.CreateBody(&body_def);
-  for (const auto& shape : body_shapes_) {
+  for (const auto& shape : engine_.body_shapes()) {
     b2FixtureDef fd;
     fd.shape = &shape;
     fd.density = 1.0f;
@@ -280,7 +311,7 @@ Pose Box2DSimulator::engine_step(const Pose& pose, const Twist& v, double dt) {
     const b2Vec2 c = body->GetWorldCenter();
     body->SetLinearVelocity(b2Vec2(static_cast<float>((tx - c.x) / h), static_cast<float>((ty - c.y) / h)));
     body->SetAngularVelocity(static_cast<float>(v.omega));
-    world.Step(static_cast<float>(h), options_.velocity_iterations, options_.position_iterations);
+    world.Step(static_cast<float>(h), engine_.def().velocity_iterations, engine_.def().position_iterations);
   }
   const b2Vec2 p = body->GetPosition();
   return {p.x, p.y, body->GetAngle()};
