@@ -198,8 +198,10 @@ int cmd_info(const InfoArgs& a) {
                        {"action_resolution", o.action_resolution},
                        {"seed", o.seed},
                        {"goal_rows", o.goal_rows},
-                       {"engine", art.engine.name},
                        {"chunk_states", o.chunk_states}};
+  json engine = {{"name", art.engine.name}};
+  for (const auto& [name, value] : art.engine.parameters) engine[name] = value;
+  out["engine"] = engine;
   if (p.method == "composite")
     out["parameters"]["composite"] = {{"depth", o.composite.depth},
                                       {"contact_test", cmdp::to_string(o.composite.test)},
