@@ -105,6 +105,13 @@ foreach(t cmdp_core cmdp_box2d cmdp_io cmdp_viz)
   set_target_properties(${t} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endforeach()
 
+# The revision at configure time (re-run cmake to refresh it); recorded in plan files.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE CMDP_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_result)
+if(NOT git_result EQUAL 0 OR CMDP_GIT_REVISION STREQUAL "")
+  set(CMDP_GIT_REVISION unknown)
+endif()
+
 add_executable(cmdp_cli apps/cmdp.cpp apps/run_method.cpp apps/plan_commands.cpp apps/plot_commands.cpp)
 set_target_properties(cmdp_cli PROPERTIES OUTPUT_NAME cmdp)
 target_link_libraries(cmdp_cli PRIVATE cmdp::cmdp CLI11::CLI11 nlohmann_json::nlohmann_json)

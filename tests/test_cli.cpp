@@ -95,6 +95,12 @@ TEST(Cli, ResolveSolvesForAnotherGoalWithoutSimulating) {
   EXPECT_EQ(info_same["transitions_digest"], info["transitions_digest"]);
   EXPECT_EQ(info_same["num_goal_states"], info["num_goal_states"]);
   EXPECT_EQ(info_same["provenance"]["sim_calls"], info["provenance"]["sim_calls"]);
+  // Provenance names the build: a 12-digit revision, or "unknown" outside a git checkout.
+  const std::string revision = info["provenance"]["git_revision"];
+  EXPECT_TRUE(revision == "unknown" ||
+              (revision.size() == 12 && revision.find_first_not_of("0123456789abcdef") == std::string::npos))
+      << "git_revision '" << revision << "'";
+  EXPECT_EQ(info["engine"]["name"], "box2d");
 
   // A new goal: the peg standing on the surface left of the hole. The resolved policy gets there.
   r = run("resolve " + plan + " --goal=-1.3,-0.7,0.95,1.1,-0.1,0.1 -o " + left + " --json");
