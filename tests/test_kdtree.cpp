@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 #include "cmdp/rng.hpp"
 
@@ -58,4 +60,43 @@ TEST(KdTree, KnnAndRadiusMatchBruteForce) {
     for (std::size_t k = 1; k < within.size(); ++k) EXPECT_LE(within[k - 1].second, within[k].second);
     for (const auto& m : within) EXPECT_NEAR(m.second, all[m.first], 1e-9);
   }
+}
+
+// The tree is generic in the dimension (a state space supplies the points): 2, 6 (fixed at compile
+// time) and 7 (dynamic) against brute force, and pose queries only on a tree made from poses.
+TEST(KdTree, AnyDimensionMatchesBruteForce) {
+  for (int dim : {2, 6, 7}) {
+    CounterRng rng(10 + dim, Stream::Validation);
+    const std::size_t n = 1500;
+    std::vector<double> points(n * dim);
+    for (double& v : points) v = rng.uniform(-1, 1);
+    const KdTree tree(points, dim);
+    ASSERT_EQ(tree.size(), n);
+    std::vector<double> q(dim);
+    for (int trial = 0; trial < 50; ++trial) {
+      for (double& v : q) v = rng.uniform(-1.2, 1.2);
+      std::vector<double> all(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        double d2 = 0.0;
+        for (int d = 0; d < dim; ++d) d2 += (q[d] - points[i * dim + d]) * (q[d] - points[i * dim + d]);
+        all[i] = std::sqrt(d2);
+      }
+      std::vector<double> sorted = all;
+      std::sort(sorted.begin(), sorted.end());
+      std::uint32_t index[5];
+      double dist[5];
+      ASSERT_EQ(tree.knn(q.data(), 5, index, dist), 5u);
+      for (int k = 0; k < 5; ++k) {
+        EXPECT_NEAR(dist[k], sorted[k], 1e-12) << dim;
+        EXPECT_NEAR(all[index[k]], sorted[k], 1e-12) << dim;
+      }
+      double d0 = 0.0;
+      EXPECT_EQ(tree.nearest(q.data(), &d0), index[0]);
+      std::vector<Neighbour> within;
+      tree.within(q.data(), 0.5 * (sorted[9] + sorted[10]), within);
+      EXPECT_EQ(within.size(), 10u) << dim;
+    }
+    EXPECT_THROW(tree.nearest(Pose{}), std::logic_error);
+  }
+  EXPECT_THROW(KdTree(std::vector<double>(7), 3), std::invalid_argument);
 }

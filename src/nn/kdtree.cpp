@@ -76,9 +76,14 @@ KdTree::KdTree(std::vector<double> points, int dim) : dim_(dim) {
 
 KdTree::KdTree(const std::vector<Pose>& states, double angular_weight) : KdTree(embed_all(states, angular_weight), 3) {
   angular_weight_ = angular_weight;
+  poses_ = true;
 }
 
 KdTree::~KdTree() = default;
+
+void KdTree::not_made_from_poses() {
+  throw std::logic_error("KdTree: a pose query on a tree that was not made from poses");
+}
 
 std::size_t KdTree::size() const { return impl_->adaptor.kdtree_get_point_count(); }
 

@@ -34,21 +34,25 @@ class KdTree {
   // Every point within `radius` into `out` (replaced), in no particular order.
   void within(const double* query, double radius, std::vector<Neighbour>& out) const;
 
-  // The same for SE2 poses (embedded with the tree's angular weight); knn and within sort nearest first.
+  // The same for SE2 poses (embedded with the tree's angular weight; only for a tree made from
+  // poses, else std::logic_error); knn and within sort nearest first.
   std::uint32_t nearest(const Pose& query, double* distance = nullptr) const;
   std::vector<Neighbour> knn(const Pose& query, std::size_t k) const;
   std::vector<Neighbour> within(const Pose& query, double radius) const;
   double angular_weight() const { return angular_weight_; }
   void embed(const Pose& p, double* out) const {
+    if (!poses_) not_made_from_poses();
     out[0] = p.x;
     out[1] = p.y;
     out[2] = angular_weight_ * p.theta;
   }
 
  private:
+  [[noreturn]] static void not_made_from_poses();  // out of line: keeps embed() small in hot loops
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int dim_;
+  bool poses_ = false;  // made from SE2 poses: the Pose overloads apply
   double angular_weight_ = 1.0;
 };
 
