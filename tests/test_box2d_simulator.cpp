@@ -328,6 +328,23 @@ TEST(Box2DEngine, RemadeFromWhatAPlanFileRecords) {
   EXPECT_FALSE(again->analytic_free_space());
   EXPECT_EQ(again->info().parameters, info.parameters);
   EXPECT_THROW(make_box2d_engine(scene, EngineInfo{"bullet", {}}, "plan.h5"), InputError);
-  EXPECT_THROW(make_box2d_engine(scene, EngineInfo{"box2d", {{"velocity_iterations", 0.5}}}, "plan.h5"), InputError);
-  EXPECT_THROW(make_box2d_engine(scene, EngineInfo{"box2d", {{"gravity", 1.0}}}, "plan.h5"), InputError);
+  const auto refused = [&](EngineInfo bad, const std::string& why) {
+    try {
+      make_box2d_engine(scene, bad, "plan.h5");
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "plan.h5");
+      EXPECT_NE(e.reason().find(why), std::string::npos) << e.reason();
+      return;
+    }
+    ADD_FAILURE() << "accepted: " << why;
+  };
+  EngineInfo bad = info;
+  bad.parameters[1].second = 0.5;
+  refused(bad, "velocity_iterations = 0.5");
+  bad = info;
+  bad.parameters.pop_back();
+  refused(bad, "position_iterations is missing");  // no silent default
+  bad = info;
+  bad.parameters.emplace_back("gravity", 1.0);
+  refused(bad, "unknown");
 }

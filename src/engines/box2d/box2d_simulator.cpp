@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "cmdp/error.hpp"
 
@@ -66,11 +67,22 @@ Box2DEngine::Box2DEngine(const Scene& scene, const Box2DDef& def) : scene_(scene
 std::unique_ptr<Simulator> Box2DEngine::make_simulator() const { return std::make_unique<Box2DSimulator>(*this); }
 std::unique_ptr<GeometryChecker> Box2DEngine::make_checker() const { return std::make_unique<Box2DSimulator>(*this); }
 
+namespace {
+// Every Box2DDef field by name, once: what a plan file records and what is read back from it.
+template <class Def, class Visitor>
+void visit_def(Def& def, Visitor&& v) {
+  v("analytic_free_space", def.analytic_free_space);
+  v("velocity_iterations", def.velocity_iterations);
+  v("position_iterations", def.position_iterations);
+}
+}  // namespace
+
 EngineInfo Box2DEngine::info() const {
-  return {"box2d",
-          {{"analytic_free_space", def_.analytic_free_space ? 1.0 : 0.0},
-           {"velocity_iterations", static_cast<double>(def_.velocity_iterations)},
-           {"position_iterations", static_cast<double>(def_.position_iterations)}}};
+  EngineInfo info{"box2d", {}};
+  visit_def(def_, [&](const char* name, const auto& value) {
+    info.parameters.emplace_back(name, static_cast<double>(value));
+  });
+  return info;
 }
 
 std::unique_ptr<Engine> make_box2d_engine(const Scene& scene, const Box2DDef& def) {
@@ -80,13 +92,23 @@ std::unique_ptr<Engine> make_box2d_engine(const Scene& scene, const Box2DDef& de
 std::unique_ptr<Engine> make_box2d_engine(const Scene& scene, const EngineInfo& info, const std::string& source) {
   if (info.name != "box2d") throw InputError(source, 0, "engine '" + info.name + "' is not one this cmdp has (box2d)");
   Box2DDef def;
-  for (const auto& [name, value] : info.parameters) {
-    const bool whole = std::isfinite(value) && value == std::floor(value) && value >= 1 && value <= 1000;
-    if (name == "analytic_free_space" && (value == 0.0 || value == 1.0)) def.analytic_free_space = value != 0.0;
-    else if (name == "velocity_iterations" && whole) def.velocity_iterations = static_cast<int>(value);
-    else if (name == "position_iterations" && whole) def.position_iterations = static_cast<int>(value);
-    else throw InputError(source, 0, "box2d engine parameter " + name + " = " + std::to_string(value) + " is not one of Box2D's or out of range");
-  }
+  std::size_t found = 0;
+  visit_def(def, [&](const char* name, auto& field) {
+    using Field = std::decay_t<decltype(field)>;
+    const std::string what = std::string("box2d engine parameter ") + name;
+    const auto it = std::find_if(info.parameters.begin(), info.parameters.end(),
+                                 [&](const auto& p) { return p.first == name; });
+    if (it == info.parameters.end()) throw InputError(source, 0, what + " is missing");
+    const double v = it->second;
+    const bool ok = std::is_same_v<Field, bool> ? (v == 0.0 || v == 1.0)
+                                                : (std::isfinite(v) && v == std::floor(v) && v >= 1 && v <= 1000);
+    if (!ok) throw InputError(source, 0, what + " = " + std::to_string(v) + " is out of range");
+    field = static_cast<Field>(v);
+    ++found;
+  });
+  if (found != info.parameters.size())
+    throw InputError(source, 0, "the box2d engine has " + std::to_string(found) + " parameters, the file names " +
+                                    std::to_string(info.parameters.size()) + " (an unknown one among them)");
   return make_box2d_engine(scene, def);
 }
 
@@ -157,7 +179,8 @@ Pose Box2DSimulator::propagate(const Pose& pose, const Twist& command, const Twi
 
 std::pair<double, double> Box2DSimulator::centre_of_mass(double x, double y, double angle) const {
   const double c = std::cos(angle), s = std::sin(angle);
-  return {x + c * engine_.local_com_x() - s * engine_.local_com_y(), y + s * engine_.local_com_x() + c * engine_.local_com_y()};
+  const double lx = engine_.local_com_x(), ly = engine_.local_com_y();
+  return {x + c * lx - s * ly, y + s * lx + c * ly};
 }
 
 int Box2DSimulator::substeps(const Twist& v, double dt) const {
