@@ -466,7 +466,8 @@ int cmd_tune_waypoint(const TuneArgs& a) {
   eo.trials = a.trials;
   eo.seed = a.seed;
   eo.threads = cmdp::resolve_threads(a.threads);
-  const auto grid = cmdp::tune_waypoint(scene, *cmdp::make_box2d_engine(scene), eo, {0.0, 0.03, 0.06, 0.1, 0.2}, {0.03, 0.05, 0.1, 0.2}, {0, 2, 3, 6});
+  const auto grid = cmdp::tune_waypoint(scene, *cmdp::make_box2d_engine(scene), eo, {0.0, 0.03, 0.06, 0.1, 0.2},
+                                        {0.03, 0.05, 0.1, 0.2}, {0, 2, 3, 6});
   std::printf("%-8s %-10s %-7s %-6s %9s %10s\n", "margin", "waypoint_y", "arrive", "retry", "success%", "mean_steps");
   for (const auto& c : grid)
     std::printf("%-8.2f %-10.2f %-7.2f %-6d %9.1f %10.2f\n", c.margin, c.plan.waypoint.y, c.plan.arrive,

@@ -244,6 +244,13 @@ int cmd_info(const InfoArgs& a) {
               art.complete ? "complete" : "UNFINISHED");
   std::printf("scene %s (%s), method %s, seed %llu\n", art.scene.name.c_str(), art.scene.source.c_str(), p.method.c_str(),
               static_cast<unsigned long long>(o.seed));
+  std::string engine_text = art.engine.name;
+  for (const auto& [name, value] : art.engine.parameters) {
+    char v[32];
+    std::snprintf(v, sizeof v, "%g", value);
+    engine_text += " " + name + "=" + v;
+  }
+  std::printf("engine %s\n", engine_text.c_str());
   for (const auto& g : art.scene.goals)
     std::printf("goal %s: x [%g, %g], y [%g, %g], theta [%g, %g]\n", g.name.c_str(), g.x.lo, g.x.hi, g.y.lo, g.y.hi,
                 g.theta.lo, g.theta.hi);

@@ -174,11 +174,14 @@ TEST(Artifact, RoundTripKeepsEveryArray) {
 
 TEST(Artifact, DigestIsTheSameForOneAndTwoThreads) {
   const cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
+  const auto engine = cmdp::make_box2d_engine(scene);
   for (const char* method : {"full", "composite"}) {
     cmdp::PlanOptions one = small_options(1), two = small_options(2);
     two.chunk_states = 17;  // chunking must not matter either
-    const auto p1 = std::string(method) == "full" ? cmdp::plan_full(scene, *cmdp::make_box2d_engine(scene), one) : cmdp::plan_composite(scene, *cmdp::make_box2d_engine(scene), one);
-    const auto p2 = std::string(method) == "full" ? cmdp::plan_full(scene, *cmdp::make_box2d_engine(scene), two) : cmdp::plan_composite(scene, *cmdp::make_box2d_engine(scene), two);
+    const auto plan = [&](const cmdp::PlanOptions& po) {
+      return std::string(method) == "full" ? cmdp::plan_full(scene, *engine, po) : cmdp::plan_composite(scene, *engine, po);
+    };
+    const auto p1 = plan(one), p2 = plan(two);
     EXPECT_EQ(cmdp::transitions_digest(p1->mdp), cmdp::transitions_digest(p2->mdp)) << method;
     EXPECT_EQ(p1->stats.calls, p2->stats.calls) << method;
   }
@@ -232,7 +235,8 @@ TEST(Artifact, InterruptedAndResumedBuildHasTheSameDigest) {
   ASSERT_FALSE(partial.complete);
   partial.options.threads = 1;  // resumed with another thread count
   cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, kBox2D, partial.options));
-  cmdp::finish_plan(partial.scene, *cmdp::make_box2d_engine(partial.scene, partial.engine, "test"), partial.options, *partial.plan, &dir, nullptr);
+  cmdp::finish_plan(partial.scene, *cmdp::make_box2d_engine(partial.scene, partial.engine, path), partial.options,
+                    *partial.plan, &dir, nullptr);
   EXPECT_EQ(dir.loaded(), stopped.saved_chunks);  // the saved chunks were loaded, not simulated again
 
   const auto whole = cmdp::plan_composite(scene, *cmdp::make_box2d_engine(scene), opt);
@@ -262,7 +266,8 @@ TEST(Artifact, BuildInterruptedDuringRefinementResumes) {
   ASSERT_EQ(partial.plan->mdp.num_states(), sampled);  // the partial file holds the sampled states
   partial.options.threads = 1;
   cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, kBox2D, partial.options));
-  cmdp::finish_plan(partial.scene, *cmdp::make_box2d_engine(partial.scene, partial.engine, "test"), partial.options, *partial.plan, &dir, nullptr);
+  cmdp::finish_plan(partial.scene, *cmdp::make_box2d_engine(partial.scene, partial.engine, path), partial.options,
+                    *partial.plan, &dir, nullptr);
   EXPECT_EQ(dir.loaded(), (sampled + opt.chunk_states - 1) / opt.chunk_states + stopped.saved_chunks);
 
   const auto whole = cmdp::plan_composite(scene, *cmdp::make_box2d_engine(scene), opt);
@@ -284,7 +289,8 @@ TEST(Artifact, ChunksOfAnotherBuildAreRefused) {
     cmdp::ChunkDirectory dir(path, cmdp::build_tag(*plan, kBox2D, opt));
     std::atomic<bool> stop{false};
     StoppingJournal journal(dir, stop, 1);
-    EXPECT_THROW(cmdp::finish_plan(scene, *cmdp::make_box2d_engine(scene), opt, *plan, &journal, &stop), cmdp::BuildInterrupted);
+    EXPECT_THROW(cmdp::finish_plan(scene, *cmdp::make_box2d_engine(scene), opt, *plan, &journal, &stop),
+                 cmdp::BuildInterrupted);
   }
   opt.samples_per_action = 5;  // another build: its chunks must not be mixed in
   cmdp::ChunkDirectory other(path, cmdp::build_tag(*plan, kBox2D, opt));

@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include "cmdp/engines/box2d.hpp"
-#include "engines/box2d/box2d_simulator.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -137,7 +136,8 @@ TEST(ContactSampler, StatesAreNearContactAndDecimated) {
 TEST(FeedbackOption, ReachesItsTargetRegionInMostNoisyRuns) {
   // A surface point resting on the surface left of the hole, and a target across free space.
   const Scene scene = load_scene("peg_in_hole");
-  Box2DSimulator sim(scene);
+  const auto simulator = make_box2d_engine(scene)->make_simulator();
+  Simulator& sim = *simulator;
   const auto noise = make_noise_model(scene);
   std::vector<Pose> states = {{-1.2, 1.02, 0.0}, {-0.2, 1.6, 0.0}, {0.6, 1.02, 0.0}};
   const KdTree tree(states, scene.angular_weight);

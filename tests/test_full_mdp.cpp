@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include "cmdp/engines/box2d.hpp"
-#include "engines/box2d/box2d_simulator.hpp"
 
 #include <cstring>
 
@@ -109,14 +108,14 @@ TEST(Evaluation, WilsonIntervalAndDeterministicTrials) {
   EXPECT_NEAR(hi, 0.1611, 1e-3);
 
   const Scene scene = load_scene("peg_in_hole");
-  const Box2DSimulator sim(scene);
-  const WaypointPlan wp = make_waypoint_plan(scene, sim);
+  const auto engine = make_box2d_engine(scene);
+  const WaypointPlan wp = make_waypoint_plan(scene, *engine->make_checker());
   EvalOptions eo;
   eo.trials = 40;
   eo.seed = 9;
   auto run = [&](int threads) {
     eo.threads = threads;
-    return evaluate(scene, *cmdp::make_box2d_engine(scene), [&] { return std::make_unique<WaypointController>(wp); }, eo, nullptr);
+    return evaluate(scene, *engine, [&] { return std::make_unique<WaypointController>(wp); }, eo, nullptr);
   };
   const Evaluation one = run(1), two = run(2);
   for (int t = 0; t < eo.trials; ++t) {
@@ -128,10 +127,11 @@ TEST(Evaluation, WilsonIntervalAndDeterministicTrials) {
 
 TEST(FullMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto plan = plan_full(scene, *cmdp::make_box2d_engine(scene), cmdp_test::plan_options(8000, 5));
+  const auto engine = make_box2d_engine(scene);
+  const auto plan = plan_full(scene, *engine, cmdp_test::plan_options(8000, 5));
   const EvalOptions eo = cmdp_test::trials(200, 5);
-  const Evaluation mdp =
-      evaluate(scene, *cmdp::make_box2d_engine(scene), [&] { return std::make_unique<MdpPolicy>(plan->mdp, plan->solution, *plan->tree); }, eo, nullptr);
+  const Evaluation mdp = evaluate(
+      scene, *engine, [&] { return std::make_unique<MdpPolicy>(plan->mdp, plan->solution, *plan->tree); }, eo, nullptr);
   const Evaluation base = cmdp_test::waypoint_baseline(scene, eo);
   EXPECT_GE(mdp.success_rate, 0.85);
   EXPECT_GT(mdp.ci_lo, base.ci_hi) << "the MDP policy " << mdp.success_rate << " vs waypoint " << base.success_rate;

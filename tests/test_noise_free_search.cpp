@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include "cmdp/engines/box2d.hpp"
-#include "engines/box2d/box2d_simulator.hpp"
 
 #include <cmath>
 #include <functional>
@@ -19,7 +18,7 @@ using namespace cmdp;
 
 namespace {
 // The fewest primitive actions into a goal, trying every sequence up to `depth` (no merging).
-int exhaustive_shortest(const Scene& scene, Box2DSimulator& sim, const Pose& start, const std::vector<Twist>& actions,
+int exhaustive_shortest(const Scene& scene, Simulator& sim, const Pose& start, const std::vector<Twist>& actions,
                         int depth) {
   int best = -1;
   std::function<void(const Pose&, int)> go = [&](const Pose& p, int d) {
@@ -41,7 +40,8 @@ int exhaustive_shortest(const Scene& scene, Box2DSimulator& sim, const Pose& sta
 TEST(NoiseFreeSearch, StraightTranslationInFreeSpace) {
   Scene scene = load_scene("peg_in_hole");
   scene.goals = {Region{"there", {0.95, 1.05}, {2.2, 2.3}, {-0.3, 0.3}}};
-  Box2DSimulator sim(scene);
+  const auto simulator = make_box2d_engine(scene)->make_simulator();
+  Simulator& sim = *simulator;
   const auto r = noise_free_shortest_path(scene, sim, Pose{0.0, 2.25, 0.0}, make_action_set(1));
   EXPECT_EQ(r.steps, 10);  // 0.95 away at 0.1 per step
   ASSERT_EQ(r.path.size(), 11u);
@@ -55,7 +55,8 @@ TEST(NoiseFreeSearch, StraightTranslationInFreeSpace) {
 // engine.
 TEST(NoiseFreeSearch, MatchesExhaustiveSearchIntoTheHole) {
   const Scene scene = load_scene("peg_in_hole");
-  Box2DSimulator sim(scene);
+  const auto simulator = make_box2d_engine(scene)->make_simulator();
+  Simulator& sim = *simulator;
   const auto actions = make_action_set(1);
   const Pose start{0.09, 1.04, 0.06};
   ASSERT_GT(sim.clearance(start), 0.0);

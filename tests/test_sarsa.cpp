@@ -70,7 +70,8 @@ TEST(Sarsa, ScenePlanIsDeterministicAndSpendsItsBudget) {
   po.goal_samples = 10;
   po.seed = 4;
   po.sarsa.budget = 20000;
-  const auto a = plan_sarsa(scene, *cmdp::make_box2d_engine(scene), po), b = plan_sarsa(scene, *cmdp::make_box2d_engine(scene), po);
+  const auto engine = cmdp::make_box2d_engine(scene);
+  const auto a = plan_sarsa(scene, *engine, po), b = plan_sarsa(scene, *engine, po);
   EXPECT_EQ(a->q, b->q);
   EXPECT_EQ(a->episodes, b->episodes);
   EXPECT_GE(a->stats.calls, 20000u);

@@ -34,7 +34,8 @@ inline cmdp::PlanOptions plan_options(std::size_t samples, std::uint64_t seed) {
 
 // A plan's own executor evaluated on the trials of `opt`.
 inline cmdp::Evaluation evaluate_plan(const cmdp::Scene& scene, const cmdp::Plan& plan, const cmdp::EvalOptions& opt) {
-  return cmdp::evaluate(scene, *cmdp::make_box2d_engine(scene), [&] { return cmdp::make_executor(scene, *cmdp::make_box2d_engine(scene), plan); }, opt, nullptr);
+  const auto engine = cmdp::make_box2d_engine(scene);
+  return cmdp::evaluate(scene, *engine, [&] { return cmdp::make_executor(scene, *engine, plan); }, opt, nullptr);
 }
 
 }  // namespace cmdp_test

@@ -68,7 +68,8 @@ std::vector<WaypointCandidate> tune_waypoint(const Scene& scene, const Engine& e
         c.plan.arrive = arrive;
         c.plan.retry_after = retry;
         const WaypointPlan plan = c.plan;
-        c.evaluation = evaluate(scene, engine, [plan] { return std::make_unique<WaypointController>(plan); }, eval, nullptr);
+        c.evaluation =
+            evaluate(scene, engine, [plan] { return std::make_unique<WaypointController>(plan); }, eval, nullptr);
         c.evaluation.results.clear();
         out.push_back(std::move(c));
       }

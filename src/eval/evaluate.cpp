@@ -28,7 +28,8 @@ void wilson95(int k, int n, double& lo, double& hi) {
   hi = std::min(1.0, centre + half);
 }
 
-Pose start_pose(const Scene& scene, const GeometryChecker& sim, std::uint64_t seed, std::uint64_t trial, Stream stream) {
+Pose start_pose(const Scene& scene, const GeometryChecker& sim, std::uint64_t seed, std::uint64_t trial,
+                Stream stream) {
   const Region& r = scene.start;
   for (std::uint64_t attempt = 0; attempt < 100000; ++attempt) {
     CounterRng rng(seed, stream, trial, kStartDraws, attempt);

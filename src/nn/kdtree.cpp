@@ -130,8 +130,9 @@ std::vector<Neighbour> KdTree::within(const Pose& q, double radius) const {
   embed(q, pt);
   std::vector<Neighbour> found;
   within(pt, radius, found);
-  std::sort(found.begin(), found.end(),
-            [](const Neighbour& a, const Neighbour& b) { return a.second != b.second ? a.second < b.second : a.first < b.first; });
+  std::sort(found.begin(), found.end(), [](const Neighbour& a, const Neighbour& b) {
+    return a.second != b.second ? a.second < b.second : a.first < b.first;
+  });
   return found;
 }
 
