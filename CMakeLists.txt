@@ -42,9 +42,8 @@ foreach(scene IN LISTS CMDP_SCENES)
 endforeach()
 configure_file(cmake/builtin_scenes.cpp.in ${PROJECT_BINARY_DIR}/generated/builtin_scenes.cpp @ONLY)
 
-# The library in four targets (docs/architecture.md): the pipeline over the state-space and engine
-# interfaces (core: no Box2D, HDF5 or Cairo), the Box2D engine, plan files, pictures; cmdp::cmdp is
-# all four.
+# The library in four targets (docs/architecture.md): the pipeline over the engine interface (core:
+# no Box2D, HDF5 or Cairo), the Box2D engine, plan files, pictures; cmdp::cmdp is all four.
 add_library(cmdp_core STATIC
   src/error.cpp
   src/geometry.cpp

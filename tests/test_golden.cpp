@@ -28,9 +28,7 @@ constexpr int kTrials = 60;
 // The methods' library defaults at small sizes: full 1500 states with M = 8, composite 600 states
 // with M = 8 (refinement and k-nearest assignment as by default).
 cmdp::PlanOptions golden_options(const std::string& method) {
-  cmdp::PlanOptions po = cmdp_test::plan_options(method == "full" ? 1500 : 600, 0);
-  po.samples_per_action = 8;
-  return po;
+  return cmdp_test::plan_options(method == "full" ? 1500 : 600, 0);  // M = 8, 2 threads
 }
 
 std::unique_ptr<cmdp::Plan> golden_plan(const cmdp::Scene& scene, const std::string& method, int threads) {
