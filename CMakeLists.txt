@@ -48,6 +48,8 @@ add_library(cmdp_core STATIC
   src/error.cpp
   src/geometry.cpp
   src/scene.cpp
+  src/space/state_space.cpp
+  src/space/se2.cpp
   src/noise.cpp
   src/nn/kdtree.cpp
   src/mdp/actions.cpp

@@ -85,7 +85,7 @@ int cmd_simulate(const SimulateArgs& a) {
   if (a.steps < 0) throw cmdp::InputError("cmdp", 0, "--steps must not be negative");
   if (a.has_sigma) {
     if (!(a.sigma >= 0) || !std::isfinite(a.sigma)) throw cmdp::InputError("cmdp", 0, "--sigma must be a finite number >= 0");
-    scene.noise.sigma.fill(a.sigma);
+    scene.noise.sigma.assign(scene.noise.sigma.size(), a.sigma);
   }
   const auto noise = cmdp::make_noise_model(scene);
   cmdp::Box2DDef def;
@@ -100,9 +100,7 @@ int cmd_simulate(const SimulateArgs& a) {
   auto record = [&](int k, bool engine) {
     json row;
     row["step"] = k;
-    row["x"] = pose.x;
-    row["y"] = pose.y;
-    row["theta"] = pose.theta;
+    for (int i = 0; i < scene.space->dim(); ++i) row[scene.space->axis_name(i)] = pose[i];
     row["valid"] = sim.is_valid(pose);
     row["in_contact"] = sim.in_contact(pose);
     row["clearance"] = sim.clearance(pose);
@@ -125,7 +123,9 @@ int cmd_simulate(const SimulateArgs& a) {
     out["seed"] = a.seed;
     out["dt"] = scene.physics.dt;
     out["sigma"] = scene.noise.sigma;
-    out["command"] = {command.vx, command.vy, command.omega};
+    json cmd = json::array();
+    for (int i = 0; i < scene.space->twist_dim(); ++i) cmd.push_back(command[i]);
+    out["command"] = cmd;
     out["steps"] = steps;
     std::cout << out.dump(2) << "\n";
   } else {
@@ -337,7 +337,8 @@ int cmd_scaling(ScalingArgs a) {
   const std::string path = a.out.empty() ? "scaling_" + base.name + ".csv" : a.out;
   for (double f : factors) {
     cmdp::Scene scene = base;
-    scene.workspace.y.hi = base.workspace.y.lo + f * base.workspace.y.width();
+    const cmdp::Interval& height = base.workspace.axis[cmdp::se2::kY];  // free space grows upwards
+    scene.workspace.axis[cmdp::se2::kY].hi = height.lo + f * height.width();
     for (const std::string method : {"full", "composite"}) {
       RunArgs r = a.base;
       r.method = method;
@@ -378,7 +379,7 @@ json noise_free_reference(const cmdp::Scene& scene, const CorridorArgs& a, const
   def.analytic_free_space = !r.engine_only;
   const auto engine = cmdp::make_box2d_engine(only, def);
   cmdp::SimPool sims(*engine, threads);
-  const auto actions = cmdp::make_action_set(r.plan.action_resolution);
+  const auto actions = only.space->actions(r.plan.action_resolution);
   cmdp::BeamSearchOptions bo;
   bo.beam = a.beam;
   std::vector<int> steps(static_cast<std::size_t>(a.reference_starts));
@@ -407,7 +408,7 @@ int cmd_corridor(CorridorArgs a) {
   std::vector<double> sigmas = {a.sigma >= 0 ? a.sigma : scene.noise.sigma[0], 0.0};
   for (double sigma : sigmas) {
     cmdp::Scene s = scene;
-    s.noise.sigma.fill(sigma);
+    s.noise.sigma.assign(s.noise.sigma.size(), sigma);
     json runs = json::object();
     auto report = [&](const std::string& label, const cmdp::Scene& variant) {
       std::fprintf(stderr, "corridor: sigma %g, %s ...\n", sigma, label.c_str());
@@ -470,7 +471,7 @@ int cmd_tune_waypoint(const TuneArgs& a) {
                                         {0.03, 0.05, 0.1, 0.2}, {0, 2, 3, 6});
   std::printf("%-8s %-10s %-7s %-6s %9s %10s\n", "margin", "waypoint_y", "arrive", "retry", "success%", "mean_steps");
   for (const auto& c : grid)
-    std::printf("%-8.2f %-10.2f %-7.2f %-6d %9.1f %10.2f\n", c.margin, c.plan.waypoint.y, c.plan.arrive,
+    std::printf("%-8.2f %-10.2f %-7.2f %-6d %9.1f %10.2f\n", c.margin, c.plan.waypoint[cmdp::se2::kY], c.plan.arrive,
                 c.plan.retry_after, 100 * c.evaluation.success_rate, c.evaluation.mean_steps);
   return 0;
 }

@@ -75,8 +75,26 @@ cmdp::PlanArtifact read_complete(const std::string& path) {
   return a;
 }
 
-// "x0,x1,y0,y1,t0,t1" -> a region, or false if `text` is not six numbers.
-bool parse_region(const std::string& text, cmdp::Region& out) {
+// {"name": ..., axis: [lo, hi], ...} over the space's axes.
+json region_json(const cmdp::StateSpace& space, const cmdp::Region& r) {
+  json out = {{"name", r.name}};
+  for (int i = 0; i < space.dim(); ++i) out[space.axis_name(i)] = {r.axis[i].lo, r.axis[i].hi};
+  return out;
+}
+
+// "x [lo, hi], y [lo, hi], ..."
+std::string region_text(const cmdp::StateSpace& space, const cmdp::Region& r) {
+  std::string out;
+  char buf[96];
+  for (int i = 0; i < space.dim(); ++i) {
+    std::snprintf(buf, sizeof buf, "%s%s [%g, %g]", i ? ", " : "", space.axis_name(i), r.axis[i].lo, r.axis[i].hi);
+    out += buf;
+  }
+  return out;
+}
+
+// "x0,x1,y0,y1,t0,t1" (lo, hi per axis of the space) -> a region, or false if `text` is not that.
+bool parse_region(const cmdp::StateSpace& space, const std::string& text, cmdp::Region& out) {
   std::vector<double> v;
   std::stringstream ss(text);
   std::string item;
@@ -89,8 +107,9 @@ bool parse_region(const std::string& text, cmdp::Region& out) {
     }
     if (used != item.size() || !std::isfinite(v.back())) return false;
   }
-  if (v.size() != 6) return false;
-  out = cmdp::Region{"custom", {v[0], v[1]}, {v[2], v[3]}, {v[4], v[5]}};
+  if (v.size() != 2 * static_cast<std::size_t>(space.dim())) return false;
+  out = space.region("custom");
+  for (int i = 0; i < space.dim(); ++i) out.axis[i] = {v[2 * i], v[2 * i + 1]};
   return true;
 }
 
@@ -183,10 +202,7 @@ int cmd_info(const InfoArgs& a) {
   out["scene_source"] = art.scene.source;
   json goals = json::array();
   for (const auto& g : art.scene.goals)
-    goals.push_back({{"name", g.name},
-                     {"x", {g.x.lo, g.x.hi}},
-                     {"y", {g.y.lo, g.y.hi}},
-                     {"theta", {g.theta.lo, g.theta.hi}}});
+    goals.push_back(region_json(*art.scene.space, g));
   out["goals"] = goals;
   out["num_states"] = m.num_states();
   out["num_goal_states"] = m.num_goal_states();
@@ -252,8 +268,7 @@ int cmd_info(const InfoArgs& a) {
   }
   std::printf("engine %s\n", engine_text.c_str());
   for (const auto& g : art.scene.goals)
-    std::printf("goal %s: x [%g, %g], y [%g, %g], theta [%g, %g]\n", g.name.c_str(), g.x.lo, g.x.hi, g.y.lo, g.y.hi,
-                g.theta.lo, g.theta.hi);
+    std::printf("goal %s: %s\n", g.name.c_str(), region_text(*art.scene.space, g).c_str());
   std::printf("%zu states (%zu in the goal), %zu primitive actions, %d outcomes per action\n", m.num_states(),
               m.num_goal_states(), m.actions.size(), o.samples_per_action);
   if (!art.complete) {
@@ -281,7 +296,7 @@ int cmd_resolve(const ResolveArgs& a) {
   cmdp::Mdp& m = plan.mdp;
   // The goal: a region of the scene file by name, or six numbers.
   cmdp::Region goal;
-  if (!parse_region(a.goal, goal)) {
+  if (!parse_region(*art.scene.space, a.goal, goal)) {
     const cmdp::Scene original = cmdp::parse_scene(art.scene.text, art.scene.source);
     std::string names;
     bool found = false;
@@ -296,8 +311,9 @@ int cmd_resolve(const ResolveArgs& a) {
       throw cmdp::InputError("cmdp", 0, "--goal '" + a.goal + "' is neither a goal region of scene " + original.name +
                                             " (" + names + ") nor six numbers x0,x1,y0,y1,theta0,theta1");
   }
-  if (goal.x.lo > goal.x.hi || goal.y.lo > goal.y.hi || goal.theta.lo > goal.theta.hi)
-    throw cmdp::InputError("cmdp", 0, "--goal: each lower bound must not exceed its upper bound");
+  for (int i = 0; i < goal.dim; ++i)
+    if (goal.axis[i].lo > goal.axis[i].hi)
+      throw cmdp::InputError("cmdp", 0, "--goal: each lower bound must not exceed its upper bound");
   std::size_t inside = 0, dead = 0;
   std::vector<std::int32_t> flags(m.num_states(), -1);
   for (std::size_t s = 0; s < m.num_states(); ++s) {
@@ -334,10 +350,7 @@ int cmd_resolve(const ResolveArgs& a) {
   cmdp::write_plan_file(a.output, art.scene, art.engine, art.options, plan, prov);
   json out = {{"file", a.output},
               {"from", a.file},
-              {"goal", {{"name", goal.name},
-                        {"x", {goal.x.lo, goal.x.hi}},
-                        {"y", {goal.y.lo, goal.y.hi}},
-                        {"theta", {goal.theta.lo, goal.theta.hi}}}},
+              {"goal", region_json(*art.scene.space, goal)},
               {"goal_states", inside},
               {"dead_end_states", dead},
               {"solve", {{"status", cmdp::to_string(plan.solution.status)}, {"iterations", plan.solution.iterations}}},

@@ -29,10 +29,10 @@ struct Cloud {
     co.samples = 5000;
     co.base.threads = 2;
     states = sample_contact_likely(scene, co, sims, nullptr).sampled.states;
-    tree = std::make_unique<KdTree>(states, scene.angular_weight);
+    tree = std::make_unique<KdTree>(states, scene.space);
     Mdp mdp;
     mdp.states = states;
-    mdp.actions = make_action_set(1);
+    mdp.actions = scene.space->actions(1);
     const auto noise = make_noise_model(scene);
     TransitionOptions to;
     to.samples_per_action = 8;

@@ -2,11 +2,13 @@
 
 #include <openssl/evp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <sstream>
+#include <stdexcept>
 #include <type_traits>
 
 #include "cmdp/policy/composite_executor.hpp"
@@ -96,44 +98,58 @@ PlanOptions read_parameters(const h5::File& f) {
   return o;
 }
 
-std::vector<double> flatten(const std::vector<Pose>& poses) {
+// The first `dim` coordinates of each value, one row each (the layout of /states, /actions and
+// the digests).
+template <class Value>
+std::vector<double> flatten(const std::vector<Value>& values, int dim) {
+  if (dim < 1 && !values.empty()) throw std::logic_error("flatten: the dimension of the values is not set");
   std::vector<double> out;
-  out.reserve(poses.size() * 3);
-  for (const Pose& p : poses) out.insert(out.end(), {p.x, p.y, p.theta});
-  return out;
-}
-std::vector<double> flatten(const std::vector<Twist>& twists) {
-  std::vector<double> out;
-  out.reserve(twists.size() * 3);
-  for (const Twist& t : twists) out.insert(out.end(), {t.vx, t.vy, t.omega});
+  out.reserve(values.size() * static_cast<std::size_t>(std::max(dim, 0)));
+  for (const Value& v : values)
+    for (int i = 0; i < dim; ++i) out.push_back(v[i]);
   return out;
 }
 
+template <class Value>
+std::vector<Value> unflatten(const std::vector<double>& flat, std::size_t n, int dim) {
+  std::vector<Value> out(n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (int i = 0; i < dim; ++i) out[k][i] = flat[k * static_cast<std::size_t>(dim) + static_cast<std::size_t>(i)];
+  return out;
+}
+
+// Per goal region its bounds, lo and hi of each coordinate in turn.
 void write_goals(h5::File& f, const Scene& scene) {
+  const int dim = scene.space->dim();
   std::vector<double> bounds;
   std::string names;
   for (const Region& g : scene.goals) {
-    bounds.insert(bounds.end(), {g.x.lo, g.x.hi, g.y.lo, g.y.hi, g.theta.lo, g.theta.hi});
+    for (int i = 0; i < dim; ++i) bounds.insert(bounds.end(), {g.axis[i].lo, g.axis[i].hi});
     names += (names.empty() ? "" : "\n") + g.name;
   }
-  f.write("/goals/bounds", bounds, 6);
+  f.write("/goals/bounds", bounds, 2 * static_cast<std::size_t>(dim));
   f.write_text("/goals/names", names);
 }
 
-std::vector<Region> read_goals(const h5::File& f) {
+std::vector<Region> read_goals(const h5::File& f, const StateSpace& space) {
+  const int dim = space.dim();
+  const std::size_t width = 2 * static_cast<std::size_t>(dim);
   std::vector<double> bounds;
-  const std::size_t G = f.read("/goals/bounds", bounds, 6);
+  const std::size_t G = f.read("/goals/bounds", bounds, width);
   std::vector<std::string> names;
   std::stringstream ss(f.read_text("/goals/names"));
   for (std::string line; std::getline(ss, line);) names.push_back(line);
   if (names.size() != G || G == 0) f.fail("/goals: " + std::to_string(G) + " regions but " + std::to_string(names.size()) + " names");
   std::vector<Region> goals(G);
   for (std::size_t g = 0; g < G; ++g) {
-    const double* b = &bounds[6 * g];
-    for (int k = 0; k < 6; ++k)
-      if (!std::isfinite(b[k])) f.fail("/goals/bounds holds a number that is not finite");
-    if (b[0] > b[1] || b[2] > b[3] || b[4] > b[5]) f.fail("goal region '" + names[g] + "' has a lower bound above its upper bound");
-    goals[g] = Region{names[g], {b[0], b[1]}, {b[2], b[3]}, {b[4], b[5]}};
+    const double* b = &bounds[width * g];
+    goals[g] = space.region(names[g]);
+    for (int i = 0; i < dim; ++i) {
+      const double lo = b[2 * i], hi = b[2 * i + 1];
+      if (!std::isfinite(lo) || !std::isfinite(hi)) f.fail("/goals/bounds holds a number that is not finite");
+      if (lo > hi) f.fail("goal region '" + names[g] + "' has a lower bound above its upper bound");
+      goals[g].axis[i] = {lo, hi};
+    }
   }
   return goals;
 }
@@ -165,9 +181,9 @@ void write_common(h5::File& f, const Scene& scene, const EngineInfo& engine, con
   write_parameters(f, options);
   write_engine(f, engine);
   write_goals(f, scene);
-  f.write("/states", flatten(plan.mdp.states), 3);
+  f.write("/states", flatten(plan.mdp.states, plan.mdp.state_dim), static_cast<std::size_t>(plan.mdp.state_dim));
   f.write("/goal", plan.mdp.goal);
-  f.write("/actions", flatten(plan.mdp.actions), 3);
+  f.write("/actions", flatten(plan.mdp.actions, plan.mdp.action_dim), static_cast<std::size_t>(plan.mdp.action_dim));
   f.ensure_group("/provenance");
   f.set_double("/provenance", "sampling_s", plan.timing.sampling_s);
   f.set_uint("/provenance", "sampling_sim_calls", plan.sampling_stats.calls);
@@ -240,8 +256,8 @@ void check_solution(const h5::File& f, const Mdp& mdp, const Solution& sol) {
 
 std::string transitions_digest(const Mdp& mdp) {
   Sha256 h;
-  h.add(flatten(mdp.states));
-  h.add(flatten(mdp.actions));
+  h.add(flatten(mdp.states, mdp.state_dim));
+  h.add(flatten(mdp.actions, mdp.action_dim));
   visit_transition_arrays(mdp, [&](const char*, const auto& array) { h.add(array); });
   return h.hex();
 }
@@ -301,7 +317,7 @@ PlanArtifact read_plan_file(const std::string& path) {
   } catch (const InputError& e) {
     f.fail(std::string("the stored scene does not parse: ") + e.what());
   }
-  a.scene.goals = read_goals(f);
+  a.scene.goals = read_goals(f, *a.scene.space);
   a.options = read_parameters(f);
   a.engine = read_engine(f);
 
@@ -310,17 +326,18 @@ PlanArtifact read_plan_file(const std::string& path) {
   p.method = method;
   Mdp& m = p.mdp;
   std::vector<double> flat;
-  const std::size_t S = f.read("/states", flat, 3);
-  m.states.resize(S);
-  for (std::size_t s = 0; s < S; ++s) m.states[s] = {flat[3 * s], flat[3 * s + 1], flat[3 * s + 2]};
+  m.state_dim = a.scene.space->dim();
+  m.action_dim = a.scene.space->twist_dim();
+  const std::size_t S = f.read("/states", flat, static_cast<std::size_t>(m.state_dim));
+  m.states = unflatten<Pose>(flat, S, m.state_dim);
   for (double v : flat)
     if (!std::isfinite(v)) f.fail("/states holds a number that is not finite");
   if (f.read("/goal", m.goal) != S) f.fail("/goal must have one entry per state (" + std::to_string(S) + ")");
   for (std::int32_t g : m.goal)
     if (g < -1 || g >= static_cast<std::int32_t>(a.scene.goals.size())) f.fail("/goal names a goal region that does not exist");
-  const std::size_t A = f.read("/actions", flat, 3);
+  const std::size_t A = f.read("/actions", flat, static_cast<std::size_t>(m.action_dim));
   if (A == 0) f.fail("/actions is empty");
-  for (std::size_t k = 0; k < A; ++k) m.actions.push_back({flat[3 * k], flat[3 * k + 1], flat[3 * k + 2]});
+  m.actions = unflatten<Twist>(flat, A, m.action_dim);
 
   p.timing.sampling_s = f.get_double("/provenance", "sampling_s");
   p.sampling_stats = {f.get_uint("/provenance", "sampling_sim_calls"), f.get_uint("/provenance", "sampling_engine_calls")};
@@ -364,16 +381,16 @@ PlanArtifact read_plan_file(const std::string& path) {
   a.digest = transitions_digest(m);
   if (f.get_string("/provenance", "transitions_digest") != a.digest)
     f.fail("the stored transitions_digest does not match the stored arrays (the file was altered)");
-  p.tree = std::make_unique<KdTree>(m.states, a.scene.angular_weight);
+  p.tree = std::make_unique<KdTree>(m.states, a.scene.space);
   set_executor_options(a.scene, a.options, p);
   return a;
 }
 
 std::string build_tag(const Plan& plan, const EngineInfo& engine, const PlanOptions& options) {
   Sha256 h;
-  h.add(flatten(plan.mdp.states));
+  h.add(flatten(plan.mdp.states, plan.mdp.state_dim));
   h.add(plan.mdp.goal);
-  h.add(flatten(plan.mdp.actions));
+  h.add(flatten(plan.mdp.actions, plan.mdp.action_dim));
   h.add(plan.method);
   PlanOptions o = options;
   std::ostringstream params;

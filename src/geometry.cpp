@@ -5,7 +5,13 @@
 #include <limits>
 #include <sstream>
 
+#include "cmdp/space/se2.hpp"
+
 namespace cmdp {
+
+using se2::kTheta;  // SE2 coordinates of poses and twists (x, y, theta), (vx, vy, omega)
+using se2::kX;
+using se2::kY;
 namespace {
 
 double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
@@ -112,11 +118,11 @@ Polygon counter_clockwise(Polygon p) {
 }
 
 void place_into(const Polygon& local, const Pose& pose, Polygon& out) {
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double c = std::cos(pose[kTheta]), s = std::sin(pose[kTheta]);
   out.resize(local.size());
   for (size_t i = 0; i < local.size(); ++i) {
     const Vec2& v = local[i];
-    out[i] = {pose.x + c * v.x - s * v.y, pose.y + s * v.x + c * v.y};
+    out[i] = {pose[kX] + c * v.x - s * v.y, pose[kY] + s * v.x + c * v.y};
   }
 }
 

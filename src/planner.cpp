@@ -39,6 +39,13 @@ TransitionOptions transition_options(const PlanOptions& opt) {
   return to;
 }
 
+// The space's primitive actions, and the dimensions of states and actions.
+void set_actions(const Scene& scene, const PlanOptions& opt, Mdp& mdp) {
+  mdp.actions = scene.space->actions(opt.action_resolution);
+  mdp.state_dim = scene.space->dim();
+  mdp.action_dim = scene.space->twist_dim();
+}
+
 // The full MDP's (and SARSA's) states: uniform with coercion, plus goal states; and the actions.
 void sample_uniform_states(const Scene& scene, const PlanOptions& opt, int threads, SimPool& sims, Plan& plan) {
   Progress bar("sampling", opt.samples, opt.progress);
@@ -47,7 +54,7 @@ void sample_uniform_states(const Scene& scene, const PlanOptions& opt, int threa
   plan.mdp.states = std::move(sampled.states);
   plan.mdp.goal = std::move(sampled.goal);
   plan.candidates = sampled.candidates;
-  plan.mdp.actions = make_action_set(opt.action_resolution);
+  set_actions(scene, opt, plan.mdp);
 }
 
 }  // namespace
@@ -105,7 +112,7 @@ std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, cons
     plan->accepted_coerced = cs.accepted_coerced;
     plan->accepted_probe = cs.accepted_probe;
     plan->decimated = cs.decimated;
-    plan->mdp.actions = make_action_set(opt.action_resolution);
+    set_actions(scene, opt, plan->mdp);
   }
   plan->timing.sampling_s = seconds_since(t0);
   plan->sampling_stats = sims.total();
@@ -154,7 +161,7 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     plan.tree.reset();
     plan.mdp.states.insert(plan.mdp.states.end(), added.begin(), added.end());
     plan.mdp.goal.resize(plan.mdp.num_states(), -1);
-    plan.tree = std::make_unique<KdTree>(plan.mdp.states, scene.angular_weight);
+    plan.tree = std::make_unique<KdTree>(plan.mdp.states, scene.space);
     build.first_state = old_states;
     build.stage = static_cast<std::size_t>(round);
     Progress bar("refinement " + std::to_string(round), added.size(), opt.progress);
@@ -179,7 +186,7 @@ void finish_plan(const Scene& scene, const Engine& engine, const PlanOptions& op
   SimPool sims(engine, threads);
   const auto noise = make_noise_model(scene);
   const auto t0 = std::chrono::steady_clock::now();
-  if (!plan.tree) plan.tree = std::make_unique<KdTree>(plan.mdp.states, scene.angular_weight);
+  if (!plan.tree) plan.tree = std::make_unique<KdTree>(plan.mdp.states, scene.space);
   Progress bar("transitions", plan.mdp.num_states(), opt.progress);
   plan.timing.refine_s = 0.0;
   RowBuildOptions build;
@@ -243,7 +250,7 @@ std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const Engine& engine, const
   plan->timing.sampling_s = seconds_since(start);
 
   const auto t0 = std::chrono::steady_clock::now();
-  plan->tree = std::make_unique<KdTree>(plan->mdp.states, scene.angular_weight);
+  plan->tree = std::make_unique<KdTree>(plan->mdp.states, scene.space);
   SarsaOptions so;
   so.alpha = opt.sarsa.alpha;
   so.epsilon = opt.sarsa.epsilon;

@@ -106,14 +106,15 @@ class Reader {
     return out;
   }
 
-  Region region(const YAML::Node& n, const std::string& path, bool named) const {
-    std::vector<std::string> keys = {"x", "y", "theta"};
+  // A box over the space's coordinates, each read by its axis name.
+  Region region(const StateSpace& space, const YAML::Node& n, const std::string& path, bool named) const {
+    std::vector<std::string> keys;
+    for (int a = 0; a < space.dim(); ++a) keys.push_back(space.axis_name(a));
     if (named) keys.push_back("name");
     check_keys(n, path, keys);
-    Region r;
-    r.x = interval(require(n, "x", path), path + ".x");
-    r.y = interval(require(n, "y", path), path + ".y");
-    r.theta = interval(require(n, "theta", path), path + ".theta");
+    Region r = space.region("");
+    for (int a = 0; a < space.dim(); ++a)
+      r.axis[a] = interval(require(n, space.axis_name(a), path), path + "." + space.axis_name(a));
     if (named && n["name"]) r.name = text(n["name"], path + ".name");
     return r;
   }
@@ -127,25 +128,24 @@ bool inside(const Interval& inner, const Interval& outer) { return outer.lo <= i
 // A region whose every pose on a grid collides holds no valid pose worth planning for.
 bool region_has_valid_pose(const Scene& scene, const Region& r) {
   constexpr int kGrid = 15;
+  const Interval &x = r.axis[se2::kX], &y = r.axis[se2::kY], &t = r.axis[se2::kTheta];
   for (int i = 0; i < kGrid; ++i)
     for (int j = 0; j < kGrid; ++j)
       for (int k = 0; k < kGrid; ++k) {
-        const Pose p{r.x.lo + r.x.width() * i / (kGrid - 1), r.y.lo + r.y.width() * j / (kGrid - 1),
-                     r.theta.lo + r.theta.width() * k / (kGrid - 1)};
+        const Pose p{x.lo + x.width() * i / (kGrid - 1), y.lo + y.width() * j / (kGrid - 1),
+                     t.lo + t.width() * k / (kGrid - 1)};
         if (!collides(scene, p)) return true;
       }
   return false;
 }
 
 void check_region(const Reader& rd, const Scene& s, const YAML::Node& node, const Region& r, const std::string& what) {
-  const char* axes[] = {"x", "y", "theta"};
-  const Interval* in[] = {&r.x, &r.y, &r.theta};
-  const Interval* ws[] = {&s.workspace.x, &s.workspace.y, &s.workspace.theta};
-  for (int a = 0; a < 3; ++a) {
-    if (!inside(*in[a], *ws[a])) {
+  for (int a = 0; a < r.dim; ++a) {
+    const Interval &in = r.axis[a], &ws = s.workspace.axis[a];
+    if (!inside(in, ws)) {
       std::ostringstream os;
-      os << what << " is outside the workspace: " << axes[a] << " [" << in[a]->lo << ", " << in[a]->hi
-         << "] is not within [" << ws[a]->lo << ", " << ws[a]->hi << "]";
+      os << what << " is outside the workspace: " << s.space->axis_name(a) << " [" << in.lo << ", " << in.hi
+         << "] is not within [" << ws.lo << ", " << ws.hi << "]";
       rd.fail(node, os.str());
     }
   }
@@ -199,13 +199,17 @@ Scene parse_scene(const std::string& text, const std::string& source) {
 
   const YAML::Node ws = rd.require(root, "workspace", "scene");
   rd.check_keys(ws, "workspace", {"x", "y", "theta", "angular_weight"});
-  s.workspace.name = "workspace";
-  s.workspace.x = rd.interval(rd.require(ws, "x", "workspace"), "workspace.x");
-  s.workspace.y = rd.interval(rd.require(ws, "y", "workspace"), "workspace.y");
-  s.workspace.theta = rd.interval(rd.require(ws, "theta", "workspace"), "workspace.theta");
+  double angular_weight = 0.5;
   if (ws["angular_weight"]) {
-    s.angular_weight = rd.number(ws["angular_weight"], "workspace.angular_weight");
-    if (s.angular_weight <= 0) rd.fail(ws["angular_weight"], "'workspace.angular_weight' must be positive");
+    angular_weight = rd.number(ws["angular_weight"], "workspace.angular_weight");
+    if (!(angular_weight > 0) || !std::isfinite(angular_weight))
+      rd.fail(ws["angular_weight"], "'workspace.angular_weight' must be positive");
+  }
+  s.space = std::make_shared<Se2Space>(angular_weight);
+  s.workspace = s.space->region("workspace");
+  for (int a = 0; a < s.space->dim(); ++a) {
+    const std::string axis = s.space->axis_name(a);
+    s.workspace.axis[a] = rd.interval(rd.require(ws, axis, "workspace"), "workspace." + axis);
   }
 
   const YAML::Node phys = rd.require(root, "physics", "scene");
@@ -230,7 +234,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
         if (sig.size() != 3) rd.fail(sig, "'noise.sigma' must be one number or three [vx, vy, omega]");
         for (int a = 0; a < 3; ++a) s.noise.sigma[a] = rd.number(sig[a], "noise.sigma[" + std::to_string(a) + "]");
       } else {
-        s.noise.sigma.fill(rd.number(sig, "noise.sigma"));
+        s.noise.sigma.assign(3, rd.number(sig, "noise.sigma"));
       }
       for (double v : s.noise.sigma)
         if (v < 0) rd.fail(sig, "'noise.sigma' must not be negative");
@@ -257,14 +261,14 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     const std::string name = it->first.Scalar();
     for (const auto& g : s.goals)
       if (g.name == name) rd.fail(it->first, "duplicate goal region '" + name + "'");
-    Region g = rd.region(it->second, "goals." + name, false);
+    Region g = rd.region(*s.space, it->second, "goals." + name, false);
     g.name = name;
     check_region(rd, s, it->second, g, "goal region '" + name + "'");
     s.goals.push_back(g);
   }
 
   const YAML::Node start = rd.require(root, "start", "scene");
-  s.start = rd.region(start, "start", true);
+  s.start = rd.region(*s.space, start, "start", true);
   if (s.start.name.empty()) s.start.name = "start";
   check_region(rd, s, start, s.start, "start region '" + s.start.name + "'");
   return s;

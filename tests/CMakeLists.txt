@@ -9,7 +9,7 @@ add_executable(cmdp_tests
   test_box2d_simulator.cpp
   test_cli.cpp
   test_kdtree.cpp
-  test_actions.cpp
+  test_space.cpp
   test_value_iteration.cpp
   test_full_mdp.cpp
   test_composite.cpp

@@ -22,6 +22,8 @@
 
 namespace fs = std::filesystem;
 
+using namespace cmdp::se2;  // kX, kY, kTheta
+
 namespace {
 
 // The engine information every plan of these tests records: Box2D with its defaults.
@@ -153,8 +155,8 @@ TEST(Artifact, RoundTripKeepsEveryArray) {
   EXPECT_EQ(a.options.samples_per_action, 4);
   ASSERT_EQ(m.num_states(), o.num_states());
   for (std::size_t s = 0; s < m.num_states(); ++s) {
-    EXPECT_EQ(m.states[s].x, o.states[s].x);
-    EXPECT_EQ(m.states[s].theta, o.states[s].theta);
+    EXPECT_EQ(m.states[s][kX], o.states[s][kX]);
+    EXPECT_EQ(m.states[s][kTheta], o.states[s][kTheta]);
   }
   EXPECT_EQ(m.goal, o.goal);
   EXPECT_EQ(m.option_target, o.option_target);

@@ -17,6 +17,7 @@
 #include "cmdp/scene.hpp"
 
 using namespace cmdp;
+using namespace cmdp::se2;  // kX, kY, kTheta: these tests are about SE2 scenes
 
 namespace {
 
@@ -74,14 +75,14 @@ double brute_distance(const Polygon& a, const Polygon& b) {
 }
 
 Pose random_pose(const Scene& s, CounterRng& rng) {
-  return {rng.uniform(s.workspace.x.lo, s.workspace.x.hi), rng.uniform(s.workspace.y.lo, s.workspace.y.hi),
-          rng.uniform(s.workspace.theta.lo, s.workspace.theta.hi)};
+  return {rng.uniform(s.workspace.axis[kX].lo, s.workspace.axis[kX].hi), rng.uniform(s.workspace.axis[kY].lo, s.workspace.axis[kY].hi),
+          rng.uniform(s.workspace.axis[kTheta].lo, s.workspace.axis[kTheta].hi)};
 }
 
 Twist random_unit_command(CounterRng& rng) {
   Twist u{rng.normal(), rng.normal(), rng.normal()};
   const double n = u.norm();
-  return {u.vx / n, u.vy / n, u.omega / n};
+  return {u[kX] / n, u[kY] / n, u[kTheta] / n};
 }
 
 bool same_bits(const Pose& a, const Pose& b) { return std::memcmp(&a, &b, sizeof(Pose)) == 0; }
@@ -106,9 +107,9 @@ TEST(Box2DSimulator, FrictionConeSticksInsideAndSlidesOutside) {
     const double phi = deg * M_PI / 180.0;
     // Into the wall (-x) at angle phi from its normal, tangential part downwards (-y).
     const Pose end = sim.propagate(start, Twist{-std::cos(phi), -std::sin(phi), 0.0}, Twist{}, dt);
-    const double speed = (start.y - end.y) / dt;
-    EXPECT_NEAR(end.x, start.x, 2e-3) << "the wall stops the normal motion";
-    EXPECT_NEAR(end.theta, 0.0, 5e-3);
+    const double speed = (start[kY] - end[kY]) / dt;
+    EXPECT_NEAR(end[kX], start[kX], 2e-3) << "the wall stops the normal motion";
+    EXPECT_NEAR(end[kTheta], 0.0, 5e-3);
     if (std::tan(phi) < mu) {
       EXPECT_LT(std::abs(speed), 0.01) << "inside the friction cone the peg sticks";
       ++sticks;
@@ -163,8 +164,8 @@ TEST(Box2DSimulator, CoercesPenetratingPosesOut) {
     EXPECT_TRUE(sim.is_valid(r.pose));
     EXPECT_GE(r.iterations, 1);
     EXPECT_TRUE(sim.in_contact(r.pose, 0.01)) << "pushed out onto the surface, not thrown away";
-    EXPECT_LT(std::hypot(r.pose.x - p.x, r.pose.y - p.y), 0.3);
-    EXPECT_LT(std::abs(r.pose.theta - p.theta), 0.5);
+    EXPECT_LT(std::hypot(r.pose[kX] - p[kX], r.pose[kY] - p[kY]), 0.3);
+    EXPECT_LT(std::abs(r.pose[kTheta] - p[kTheta]), 0.5);
   }
   EXPECT_GE(coerced, 290) << "shallow penetrations are resolved";
   const Pose free_pose{0.0, 2.0, 0.0};
@@ -190,9 +191,9 @@ TEST(Box2DSimulator, AnalyticFreeSpaceStepMatchesTheEngine) {
     if (fast.clearance(p) < fast.sweep(u + w, scene.physics.dt) + 0.01) continue;
     const Pose a = fast.propagate(p, u, w, scene.physics.dt);
     const Pose e = slow.propagate(p, u, w, scene.physics.dt);
-    EXPECT_NEAR(a.x, e.x, 2e-5);
-    EXPECT_NEAR(a.y, e.y, 2e-5);
-    EXPECT_NEAR(a.theta, e.theta, 2e-5);
+    EXPECT_NEAR(a[kX], e[kX], 2e-5);
+    EXPECT_NEAR(a[kY], e[kY], 2e-5);
+    EXPECT_NEAR(a[kTheta], e[kTheta], 2e-5);
     ++compared;
   }
   EXPECT_EQ(fast.stats().engine_calls, 0u);
@@ -226,9 +227,9 @@ TEST(Box2DSimulator, SeparatingContactStepMatchesTheEngine) {
         ++engine_in_contact;
         continue;
       }
-      EXPECT_NEAR(a.x, e.x, 2e-5) << name;
-      EXPECT_NEAR(a.y, e.y, 2e-5) << name;
-      EXPECT_NEAR(a.theta, e.theta, 2e-5) << name;
+      EXPECT_NEAR(a[kX], e[kX], 2e-5) << name;
+      EXPECT_NEAR(a[kY], e[kY], 2e-5) << name;
+      EXPECT_NEAR(a[kTheta], e[kTheta], 2e-5) << name;
       ++free_in_contact;
     }
     EXPECT_EQ(free_in_contact, 300) << name;
@@ -248,7 +249,7 @@ TEST(Box2DSimulator, ClearanceAndContactMatchTheGeometry) {
   for (int k = 0; k < 5; ++k) p = sim.propagate(p, Twist{0, -1, 0}, Twist{}, scene.physics.dt);
   EXPECT_TRUE(sim.is_valid(p));
   EXPECT_TRUE(sim.in_contact(p));
-  EXPECT_NEAR(p.y, 1.0 + 2 * box2d_polygon_skin(), 0.01);
+  EXPECT_NEAR(p[kY], 1.0 + 2 * box2d_polygon_skin(), 0.01);
   // Signed distance agrees with a brute-force distance for separated poses.
   CounterRng rng(14, Stream::Validation);
   for (int i = 0; i < 300; ++i) {

@@ -18,9 +18,11 @@
 using namespace cmdp;
 
 namespace {
+const Se2Space kUnweighted(1.0);
+
 std::vector<std::pair<std::uint32_t, double>> sorted_candidates(const std::vector<Pose>& states, const Pose& s0) {
   std::vector<std::pair<std::uint32_t, double>> c;
-  for (std::uint32_t i = 0; i < states.size(); ++i) c.emplace_back(i, distance(s0, states[i], 1.0));
+  for (std::uint32_t i = 0; i < states.size(); ++i) c.emplace_back(i, kUnweighted.distance(s0, states[i]));
   std::sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
   return c;
 }
@@ -40,20 +42,20 @@ TEST(Reachable, OccludedPointsAreExcluded) {
   };
   ReachableOptions opt;
   opt.occlusion_radius = 0.2;
-  auto got = reachable_from(states, 1.0, Pose{}, sorted_candidates(states, Pose{}), opt);
+  auto got = reachable_from(kUnweighted, states, Pose{}, sorted_candidates(states, Pose{}), opt);
   std::sort(got.begin(), got.end());
   EXPECT_EQ(got, (std::vector<std::uint32_t>{0, 3, 4, 5, 6}));
 
   // A nearer point on the same bearing hides the diagonal one.
   std::vector<Pose> more = states;
   more.push_back({0.5, 0.5, 0.0});  // 7: in front of 6
-  got = reachable_from(more, 1.0, Pose{}, sorted_candidates(more, Pose{}), opt);
+  got = reachable_from(kUnweighted, more, Pose{}, sorted_candidates(more, Pose{}), opt);
   std::sort(got.begin(), got.end());
   EXPECT_EQ(got, (std::vector<std::uint32_t>{0, 3, 4, 5, 7}));
 
   // min_distance: close points occlude but are not targets.
   opt.min_distance = 0.8;
-  got = reachable_from(more, 1.0, Pose{}, sorted_candidates(more, Pose{}), opt);
+  got = reachable_from(kUnweighted, more, Pose{}, sorted_candidates(more, Pose{}), opt);
   std::sort(got.begin(), got.end());
   EXPECT_EQ(got, (std::vector<std::uint32_t>{0, 3, 4, 5}));
 }
@@ -62,15 +64,16 @@ TEST(Reachable, TreeVersionMatchesTheSortedList) {
   CounterRng rng(21, Stream::Validation);
   std::vector<Pose> states(800);
   for (auto& p : states) p = {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
-  const KdTree tree(states, 0.7);
+  const auto space = std::make_shared<Se2Space>(0.7);
+  const KdTree tree(states, space);
   ReachableOptions opt;
   opt.occlusion_radius = 0.1;
   opt.max_distance = 0.8;
   const Pose s0{0.1, -0.2, 0.3};
   std::vector<std::pair<std::uint32_t, double>> c;
-  for (std::uint32_t i = 0; i < states.size(); ++i) c.emplace_back(i, distance(s0, states[i], 0.7));
+  for (std::uint32_t i = 0; i < states.size(); ++i) c.emplace_back(i, space->distance(s0, states[i]));
   std::sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-  const auto a = reachable_from(states, 0.7, s0, c, opt);
+  const auto a = reachable_from(*space, states, s0, c, opt);
   const auto b = reachable_states(states, tree, s0, opt);
   EXPECT_EQ(a, b);
   EXPECT_GT(a.size(), 10u);
@@ -79,7 +82,7 @@ TEST(Reachable, TreeVersionMatchesTheSortedList) {
 
 TEST(OutcomeAssignment, NearestStatesWithInverseDistanceMasses) {
   const std::vector<Pose> states = {{0, 0, 0}, {0.1, 0, 0}, {0.3, 0, 0}, {0, 0.5, 0}};
-  const KdTree tree(states, 1.0);
+  const KdTree tree(states, std::make_shared<Se2Space>(1.0));
   std::vector<std::uint32_t> to;
   std::vector<float> mass;
   assign_outcome(tree, Pose{0.06, 0, 0}, 1, to, mass);  // k = 1: the paper's nearest state
@@ -121,7 +124,7 @@ TEST(ContactSampler, StatesAreNearContactAndDecimated) {
   EXPECT_GT(cs.accepted_probe, 0u);
   EXPECT_GT(cs.decimated, 0u);
   // No state has more than k earlier kept states within r.
-  const KdTree tree(cs.sampled.states, scene.angular_weight);
+  const KdTree tree(cs.sampled.states, scene.space);
   for (std::uint32_t i = 0; i < 1500; ++i) {
     int earlier = 0;
     for (const auto& [j, d] : tree.within(cs.sampled.states[i], opt.decimate_radius)) earlier += j < i ? 1 : 0;
@@ -140,7 +143,7 @@ TEST(FeedbackOption, ReachesItsTargetRegionInMostNoisyRuns) {
   Simulator& sim = *simulator;
   const auto noise = make_noise_model(scene);
   std::vector<Pose> states = {{-1.2, 1.02, 0.0}, {-0.2, 1.6, 0.0}, {0.6, 1.02, 0.0}};
-  const KdTree tree(states, scene.angular_weight);
+  const KdTree tree(states, scene.space);
   FlightRule rule;
   rule.close_radius = 0.1;
   rule.contact_depth = 0.0;  // only states end flights here
@@ -227,7 +230,7 @@ TEST(CompositeMdp, NarrowCorridorPrefersTheAngledSide) {
 // assign_k = 1, before k-nearest assignment became the default).
 TEST(CompositeMdp, NoiseFreeCorridorBluntFirstDoesNotJam) {
   Scene scene = load_scene("narrow_corridor");
-  scene.noise.sigma.fill(0.0);
+  scene.noise.sigma.assign(3, 0.0);
   scene.goals = {scene.goals[1]};
   ASSERT_EQ(scene.goals[0].name, "blunt_first");
   const auto plan = plan_composite(scene, *cmdp::make_box2d_engine(scene), cmdp_test::plan_options(5000, 0));

@@ -13,6 +13,7 @@
 #include "test_support.hpp"
 
 using namespace cmdp;
+using namespace cmdp::se2;  // kX, kY, kTheta: these tests are about SE2 scenes
 
 namespace {
 
@@ -66,16 +67,16 @@ TEST(FullMdp, RowsAreDistributionsAndFreeSpaceMovesLikeTheCommand) {
   // the spacing of the states, since outcomes snap to their nearest state).
   std::size_t high = 0;
   for (std::size_t s = 0; s < m.num_states(); ++s)
-    if (m.states[s].y > 2.0 && std::abs(m.states[s].x) < 1.0 && std::abs(m.states[s].theta) < 0.3) high = s;
+    if (m.states[s][kY] > 2.0 && std::abs(m.states[s][kX]) < 1.0 && std::abs(m.states[s][kTheta]) < 0.3) high = s;
   for (std::uint64_t r = m.state_rows[high]; r < m.state_rows[high + 1]; ++r) {
     Pose mean{};
     for (std::uint64_t k = m.row_outcomes[r]; k < m.row_outcomes[r + 1]; ++k) {
-      mean.x += m.prob[k] * m.states[m.next[k]].x;
-      mean.y += m.prob[k] * m.states[m.next[k]].y;
+      mean[kX] += m.prob[k] * m.states[m.next[k]][kX];
+      mean[kY] += m.prob[k] * m.states[m.next[k]][kY];
     }
     const Twist& u = m.actions[m.row_action[r]];
-    EXPECT_NEAR(mean.x, m.states[high].x + u.vx * scene.physics.dt, 0.2);
-    EXPECT_NEAR(mean.y, m.states[high].y + u.vy * scene.physics.dt, 0.2);
+    EXPECT_NEAR(mean[kX], m.states[high][kX] + u[kX] * scene.physics.dt, 0.2);
+    EXPECT_NEAR(mean[kY], m.states[high][kY] + u[kY] * scene.physics.dt, 0.2);
   }
   EXPECT_EQ(plan->solution.status, SolveStatus::Converged);
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "cmdp/rng.hpp"
+#include "cmdp/space/se2.hpp"
 
 using namespace cmdp;
 
@@ -22,17 +23,18 @@ std::vector<Pose> random_states(std::size_t n, std::uint64_t seed) {
 TEST(KdTree, NearestMatchesBruteForceInTheWeightedMetric) {
   for (double w : {0.25, 1.0, 3.0}) {
     const auto states = random_states(3000, 1);
-    const KdTree tree(states, w);
+    const auto space = std::make_shared<Se2Space>(w);
+    const KdTree tree(states, space);
     CounterRng rng(2, Stream::Validation);
     for (int q = 0; q < 500; ++q) {
       const Pose p{rng.uniform(-2.5, 2.5), rng.uniform(-0.5, 3.5), rng.uniform(-1.2, 1.2)};
       std::size_t best = 0;
       for (std::size_t i = 1; i < states.size(); ++i)
-        if (distance(p, states[i], w) < distance(p, states[best], w)) best = i;
+        if (space->distance(p, states[i]) < space->distance(p, states[best])) best = i;
       double d = -1;
       const std::uint32_t got = tree.nearest(p, &d);
-      EXPECT_NEAR(distance(p, states[got], w), distance(p, states[best], w), 1e-12) << w;
-      EXPECT_NEAR(d, distance(p, states[best], w), 1e-9);
+      EXPECT_NEAR(space->distance(p, states[got]), space->distance(p, states[best]), 1e-12) << w;
+      EXPECT_NEAR(d, space->distance(p, states[best]), 1e-9);
     }
   }
 }
@@ -40,12 +42,13 @@ TEST(KdTree, NearestMatchesBruteForceInTheWeightedMetric) {
 TEST(KdTree, KnnAndRadiusMatchBruteForce) {
   const auto states = random_states(2000, 3);
   const double w = 0.5;
-  const KdTree tree(states, w);
+  const auto space = std::make_shared<Se2Space>(w);
+  const KdTree tree(states, space);
   CounterRng rng(4, Stream::Validation);
   for (int q = 0; q < 100; ++q) {
     const Pose p{rng.uniform(-2, 2), rng.uniform(0, 3), rng.uniform(-1, 1)};
     std::vector<double> all;
-    for (const auto& s : states) all.push_back(distance(p, s, w));
+    for (const auto& s : states) all.push_back(space->distance(p, s));
     std::vector<double> sorted = all;
     std::sort(sorted.begin(), sorted.end());
 

@@ -15,6 +15,7 @@
 #include "test_support.hpp"
 
 using namespace cmdp;
+using namespace cmdp::se2;  // kX, kY, kTheta: these tests are about SE2 scenes
 
 namespace {
 // The fewest primitive actions into a goal, trying every sequence up to `depth` (no merging).
@@ -39,10 +40,14 @@ int exhaustive_shortest(const Scene& scene, Simulator& sim, const Pose& start, c
 
 TEST(NoiseFreeSearch, StraightTranslationInFreeSpace) {
   Scene scene = load_scene("peg_in_hole");
-  scene.goals = {Region{"there", {0.95, 1.05}, {2.2, 2.3}, {-0.3, 0.3}}};
+  Region there = scene.space->region("there");
+  there.axis[kX] = {0.95, 1.05};
+  there.axis[kY] = {2.2, 2.3};
+  there.axis[kTheta] = {-0.3, 0.3};
+  scene.goals = {there};
   const auto simulator = make_box2d_engine(scene)->make_simulator();
   Simulator& sim = *simulator;
-  const auto r = noise_free_shortest_path(scene, sim, Pose{0.0, 2.25, 0.0}, make_action_set(1));
+  const auto r = noise_free_shortest_path(scene, sim, Pose{0.0, 2.25, 0.0}, scene.space->actions(1));
   EXPECT_EQ(r.steps, 10);  // 0.95 away at 0.1 per step
   ASSERT_EQ(r.path.size(), 11u);
   EXPECT_EQ(r.goal, 0);
@@ -57,7 +62,7 @@ TEST(NoiseFreeSearch, MatchesExhaustiveSearchIntoTheHole) {
   const Scene scene = load_scene("peg_in_hole");
   const auto simulator = make_box2d_engine(scene)->make_simulator();
   Simulator& sim = *simulator;
-  const auto actions = make_action_set(1);
+  const auto actions = scene.space->actions(1);
   const Pose start{0.09, 1.04, 0.06};
   ASSERT_GT(sim.clearance(start), 0.0);
   const int exact = exhaustive_shortest(scene, sim, start, actions, 4);
@@ -67,14 +72,14 @@ TEST(NoiseFreeSearch, MatchesExhaustiveSearchIntoTheHole) {
   const auto r = noise_free_shortest_path(scene, sim, start, actions, bo);
   EXPECT_EQ(r.steps, exact);
   ASSERT_EQ(r.path.size(), static_cast<std::size_t>(r.steps) + 1);
-  EXPECT_EQ(r.path.front().x, start.x);
+  EXPECT_EQ(r.path.front()[kX], start[kX]);
   EXPECT_TRUE(scene.goals[0].contains(r.path.back()));
   // Each step of the path is one action from the pose before it (the parent links are right).
   for (std::size_t d = 0; d + 1 < r.path.size(); ++d) {
     bool replayed = false;
     for (const Twist& u : actions) {
       const Pose q = sim.propagate(r.path[d], u, Twist{}, scene.physics.dt);
-      replayed = replayed || (q.x == r.path[d + 1].x && q.y == r.path[d + 1].y && q.theta == r.path[d + 1].theta);
+      replayed = replayed || (q[kX] == r.path[d + 1][kX] && q[kY] == r.path[d + 1][kY] && q[kTheta] == r.path[d + 1][kTheta]);
     }
     EXPECT_TRUE(replayed) << "step " << d;
   }
@@ -86,7 +91,7 @@ TEST(NoiseFreeSearch, MatchesExhaustiveSearchIntoTheHole) {
 // policy already fails trial 0 here, and took 30.0 / 33.5 steps (angled / blunt, 100 trials).
 TEST(NoiseFreeSearch, CorridorPolicyIsNearTheBestNoiseFreePaths) {
   Scene scene = load_scene("narrow_corridor");
-  scene.noise.sigma.fill(0.0);
+  scene.noise.sigma.assign(3, 0.0);
   const std::size_t starts = 6;
   for (const Region& goal : scene.goals) {
     Scene only = scene;

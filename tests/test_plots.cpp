@@ -17,6 +17,7 @@
 #include "cmdp/planner.hpp"
 
 using namespace cmdp;
+using namespace cmdp::se2;  // kX, kY, kTheta: these tests are about SE2 scenes
 
 namespace {
 
@@ -147,7 +148,7 @@ TEST_P(EveryScene, ObstaclesAreDrawnWhereTheSceneHasThem) {
     regions.push_back(scene.start);
     for (const Region& r : regions) {
       const double px = f.px(x), py = f.py(y);
-      const double l = f.px(r.x.lo), rr = f.px(r.x.hi), t = f.py(r.y.hi), b = f.py(r.y.lo);
+      const double l = f.px(r.axis[kX].lo), rr = f.px(r.axis[kX].hi), t = f.py(r.axis[kY].hi), b = f.py(r.axis[kY].lo);
       const bool in_x = px > l - 4 && px < rr + 4, in_y = py > t - 4 && py < b + 4;
       if ((in_y && (std::abs(px - l) < 4 || std::abs(px - rr) < 4)) || (in_x && (std::abs(py - t) < 4 || std::abs(py - b) < 4)))
         return true;

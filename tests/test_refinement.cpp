@@ -8,6 +8,7 @@
 #include "test_support.hpp"
 
 using namespace cmdp;
+using namespace cmdp::se2;  // kX, kY, kTheta: these tests are about SE2 scenes
 
 namespace {
 PlanOptions options(std::size_t samples, std::uint64_t seed, int rounds) {
@@ -32,8 +33,8 @@ TEST(Refinement, AddsUncoveredContactPosesAfterTheSampledStates) {
   const GeometryChecker& sim = *checker;
   const double radius = PlanOptions{}.composite.refine_radius;
   for (std::size_t s = 0; s < S0; ++s) {  // the sampled cloud is kept as it was
-    ASSERT_EQ(plan->mdp.states[s].x, base->mdp.states[s].x);
-    ASSERT_EQ(plan->mdp.states[s].theta, base->mdp.states[s].theta);
+    ASSERT_EQ(plan->mdp.states[s][kX], base->mdp.states[s][kX]);
+    ASSERT_EQ(plan->mdp.states[s][kTheta], base->mdp.states[s][kTheta]);
   }
   for (std::size_t s = S0; s < plan->mdp.num_states(); ++s) {
     const Pose& p = plan->mdp.states[s];
@@ -42,7 +43,7 @@ TEST(Refinement, AddsUncoveredContactPosesAfterTheSampledStates) {
     EXPECT_LE(sim.clearance(p), plan->executor.flight.contact_depth);
     EXPECT_TRUE(sim.is_valid(p) || sim.clearance(p) > -0.02) << "deep in an obstacle";
     for (std::size_t t = 0; t < s; ++t)
-      ASSERT_GT(distance(p, plan->mdp.states[t], scene.angular_weight), radius) << s << " is covered by " << t;
+      ASSERT_GT(scene.space->distance(p, plan->mdp.states[t]), radius) << s << " is covered by " << t;
   }
   // Every added state has rows of its own (primitive actions, and options where it is a surface point).
   for (std::size_t s = S0; s < plan->mdp.num_states(); ++s)

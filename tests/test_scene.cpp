@@ -13,6 +13,7 @@
 #include "cmdp/engines/box2d.hpp"
 
 using namespace cmdp;
+using namespace cmdp::se2;  // kX, kY, kTheta: these tests are about SE2 scenes
 namespace fs = std::filesystem;
 
 namespace {
@@ -67,8 +68,8 @@ TEST(Scene, BuiltinScenesLoadWithValidStartRegions) {
     CounterRng rng(5, Stream::Validation);
     int valid = 0;
     for (int i = 0; i < 400; ++i) {
-      const Pose p{rng.uniform(s.start.x.lo, s.start.x.hi), rng.uniform(s.start.y.lo, s.start.y.hi),
-                   rng.uniform(s.start.theta.lo, s.start.theta.hi)};
+      const Pose p{rng.uniform(s.start.axis[kX].lo, s.start.axis[kX].hi), rng.uniform(s.start.axis[kY].lo, s.start.axis[kY].hi),
+                   rng.uniform(s.start.axis[kTheta].lo, s.start.axis[kTheta].hi)};
       valid += sim.is_valid(p) ? 1 : 0;
       EXPECT_LT(s.goal_index(p), 0) << "start poses must not already be in a goal";
     }

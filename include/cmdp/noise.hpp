@@ -1,7 +1,7 @@
 #pragma once
 // Action noise: the executed twist is command + noise. Models may depend on the state and command.
-#include <array>
 #include <memory>
+#include <vector>
 
 #include "cmdp/pose.hpp"
 #include "cmdp/rng.hpp"
@@ -19,15 +19,16 @@ class NoiseModel {
   virtual double scale() const = 0;
 };
 
-// Independent zero-mean Gaussian per axis, the paper's model (sigma = 0.167 of the unit command).
+// Independent zero-mean Gaussian per twist component (sigma[i] for component i, drawn in order),
+// the paper's model (sigma = 0.167 of the unit command).
 class GaussianNoise final : public NoiseModel {
  public:
-  explicit GaussianNoise(const std::array<double, 3>& sigma) : sigma_(sigma) {}
+  explicit GaussianNoise(std::vector<double> sigma) : sigma_(std::move(sigma)) {}
   Twist sample(const Pose& state, const Twist& command, CounterRng& rng) const override;
   double scale() const override;
 
  private:
-  std::array<double, 3> sigma_;
+  std::vector<double> sigma_;
 };
 
 // The model a scene names.

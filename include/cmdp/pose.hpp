@@ -1,29 +1,36 @@
 #pragma once
-// SE2 poses of the body frame (origin = grasp pivot) and commanded twists of that pivot.
+// A pose is a point of the planning state space in that space's coordinates, and a twist a commanded
+// velocity in its tangent coordinates (for SE2: (x, y, theta) and (vx, vy, omega) of the grasp
+// pivot). Both are fixed-capacity values -- no allocation, trivially copyable -- whose meaning only
+// the StateSpace knows (cmdp/space/state_space.hpp); coordinates past the space's dimension are 0.
 #include <cmath>
 
 namespace cmdp {
 
+inline constexpr int kMaxCoords = 7;  // SE3 as position + unit quaternion
+
 struct Pose {
-  double x = 0.0;
-  double y = 0.0;
-  double theta = 0.0;  // radians; the state space is a box in R^3, angles are not wrapped
+  double q[kMaxCoords] = {};
+  double& operator[](int i) { return q[i]; }
+  double operator[](int i) const { return q[i]; }
 };
 
-// Velocity of the pivot in the world frame and angular velocity, per unit time.
 struct Twist {
-  double vx = 0.0;
-  double vy = 0.0;
-  double omega = 0.0;
-  double norm() const { return std::sqrt(vx * vx + vy * vy + omega * omega); }
+  double v[kMaxCoords] = {};
+  double& operator[](int i) { return v[i]; }
+  double operator[](int i) const { return v[i]; }
+  // Euclidean norm of the components, the size of a command.
+  double norm() const {
+    double s = 0.0;
+    for (double c : v) s += c * c;
+    return std::sqrt(s);
+  }
 };
 
-inline Twist operator+(const Twist& a, const Twist& b) { return {a.vx + b.vx, a.vy + b.vy, a.omega + b.omega}; }
-
-// The planning metric: Euclidean on (x, y, w * theta).
-inline double distance(const Pose& a, const Pose& b, double angular_weight) {
-  const double dx = a.x - b.x, dy = a.y - b.y, dt = angular_weight * (a.theta - b.theta);
-  return std::sqrt(dx * dx + dy * dy + dt * dt);
+inline Twist operator+(const Twist& a, const Twist& b) {
+  Twist t;
+  for (int i = 0; i < kMaxCoords; ++i) t.v[i] = a.v[i] + b.v[i];
+  return t;
 }
 
 }  // namespace cmdp

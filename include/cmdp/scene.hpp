@@ -1,30 +1,16 @@
 #pragma once
 // A scene: the body, the obstacles, the workspace, goal and start regions, physics, noise and task.
 // Loaded from YAML (docs/scene-format.md), validated once, immutable afterwards.
-#include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "cmdp/geometry.hpp"
 #include "cmdp/pose.hpp"
+#include "cmdp/space/region.hpp"
+#include "cmdp/space/se2.hpp"
 
 namespace cmdp {
-
-struct Interval {
-  double lo = 0.0;
-  double hi = 0.0;
-  bool contains(double v) const { return lo <= v && v <= hi; }
-  double width() const { return hi - lo; }
-  double mid() const { return 0.5 * (lo + hi); }
-};
-
-// An axis-aligned box in (x, y, theta).
-struct Region {
-  std::string name;
-  Interval x, y, theta;
-  bool contains(const Pose& p) const { return x.contains(p.x) && y.contains(p.y) && theta.contains(p.theta); }
-  Pose center() const { return {x.mid(), y.mid(), theta.mid()}; }
-};
 
 struct PhysicsSpec {
   double friction = 0.5;  // Coulomb coefficient between body and obstacles
@@ -34,7 +20,7 @@ struct PhysicsSpec {
 
 struct NoiseSpec {
   std::string model = "gaussian";
-  std::array<double, 3> sigma = {0.167, 0.167, 0.167};  // per axis of the unit command (vx, vy, omega)
+  std::vector<double> sigma = {0.167, 0.167, 0.167};  // per component of the unit command (vx, vy, omega)
 };
 
 struct Scene {
@@ -44,8 +30,8 @@ struct Scene {
   std::string text;    // the YAML text as given, kept for provenance
   std::vector<Polygon> body;       // body frame, origin = grasp pivot, counter-clockwise
   std::vector<Polygon> obstacles;  // world frame, counter-clockwise
+  SpacePtr space = std::make_shared<Se2Space>(0.5);  // SE2 with the metric weight w of (x, y, w * theta)
   Region workspace;                // sampling bounds of the state space
-  double angular_weight = 0.5;     // metric weight w in (x, y, w * theta)
   std::vector<Region> goals;
   Region start;
   PhysicsSpec physics;

@@ -79,8 +79,7 @@ std::uint32_t SceneEnvironment::reset(std::uint64_t episode) {
   // the starts or the noise it is evaluated on.
   CounterRng rng(seed_, Stream::Learning, episode, 1);
   for (;;) {
-    const Pose p{rng.uniform(scene_.start.x.lo, scene_.start.x.hi), rng.uniform(scene_.start.y.lo, scene_.start.y.hi),
-                 rng.uniform(scene_.start.theta.lo, scene_.start.theta.hi)};
+    const Pose p = scene_.space->sample(scene_.start, rng);
     if (sim_->is_valid(p)) {
       pose_ = p;
       break;

@@ -10,7 +10,7 @@ WaypointPlan make_waypoint_plan(const Scene& scene, const GeometryChecker& sim, 
   if (goal_index < 0) {
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t g = 0; g < scene.goals.size(); ++g) {
-      const double d = distance(scene.goals[g].center(), scene.start.center(), scene.angular_weight);
+      const double d = scene.space->distance(scene.goals[g].center(), scene.start.center());
       if (d < best) {
         best = d;
         goal_index = static_cast<int>(g);
@@ -22,7 +22,11 @@ WaypointPlan make_waypoint_plan(const Scene& scene, const GeometryChecker& sim, 
   WaypointPlan plan;
   plan.goal = scene.goals[goal_index].center();
   plan.waypoint = plan.goal;
-  while (sim.clearance(plan.waypoint) < margin && plan.waypoint.y < scene.workspace.y.hi) plan.waypoint.y += 0.01;
+  plan.space = scene.space;
+  // "Up" is SE2's +y here (the paper's tasks); the approach direction is the scene's to give.
+  const int up = se2::kY;
+  while (sim.clearance(plan.waypoint) < margin && plan.waypoint[up] < scene.workspace.axis[up].hi)
+    plan.waypoint[up] += 0.01;
   return plan;
 }
 
@@ -33,8 +37,9 @@ void WaypointController::reset() {
 }
 
 Twist WaypointController::act(const Pose& pose) {
-  const double to_goal = distance(pose, plan_.goal, 1.0);
-  if (!descending_ && distance(pose, plan_.waypoint, 1.0) <= plan_.arrive) {
+  const StateSpace& space = *plan_.space;
+  const double to_goal = space.command_distance(pose, plan_.goal);
+  if (!descending_ && space.command_distance(pose, plan_.waypoint) <= plan_.arrive) {
     descending_ = true;
     since_progress_ = 0;
     best_ = to_goal;
@@ -47,7 +52,7 @@ Twist WaypointController::act(const Pose& pose) {
       descending_ = false;  // jammed: back to the waypoint and try again
     }
   }
-  return feedback_command(pose, descending_ ? plan_.goal : plan_.waypoint);
+  return space.feedback(pose, descending_ ? plan_.goal : plan_.waypoint);
 }
 
 }  // namespace cmdp

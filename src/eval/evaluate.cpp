@@ -33,10 +33,7 @@ Pose start_pose(const Scene& scene, const GeometryChecker& sim, std::uint64_t se
   const Region& r = scene.start;
   for (std::uint64_t attempt = 0; attempt < 100000; ++attempt) {
     CounterRng rng(seed, stream, trial, kStartDraws, attempt);
-    const double x = rng.uniform(r.x.lo, r.x.hi);
-    const double y = rng.uniform(r.y.lo, r.y.hi);
-    const double t = rng.uniform(r.theta.lo, r.theta.hi);
-    const Pose p{x, y, t};
+    const Pose p = scene.space->sample(r, rng);
     if (sim.is_valid(p)) return p;
   }
   throw std::runtime_error("no collision-free start pose found in the start region");

@@ -8,12 +8,12 @@
 namespace cmdp {
 
 namespace {
-double gap(const Interval& i, double v) { return v < i.lo ? i.lo - v : v > i.hi ? v - i.hi : 0.0; }
-
-using Cell = std::array<std::int64_t, 3>;
+using Cell = std::array<std::int64_t, kMaxCoords>;  // a pose's coordinates rounded to the cell size
 struct CellHash {
   std::size_t operator()(const Cell& c) const {
-    return static_cast<std::size_t>(c[0] * 73856093 ^ c[1] * 19349663 ^ c[2] * 83492791);
+    std::size_t h = 0;
+    for (std::int64_t v : c) h = h * 1000003u ^ static_cast<std::size_t>(v);
+    return h;
   }
 };
 
@@ -27,17 +27,19 @@ struct Node {
 
 BeamSearchResult noise_free_shortest_path(const Scene& scene, Simulator& sim, const Pose& start,
                                           const std::vector<Twist>& actions, const BeamSearchOptions& opt) {
-  double max_step = 0.0;  // the farthest one step can move, in the unweighted (x, y, theta) norm
-  for (const Twist& u : actions) max_step = std::max(max_step, std::sqrt(u.vx * u.vx + u.vy * u.vy + u.omega * u.omega));
+  const StateSpace& space = *scene.space;
+  double max_step = 0.0;  // the farthest one step can move, in command distance
+  for (const Twist& u : actions) max_step = std::max(max_step, u.norm());
   max_step *= scene.physics.dt;
   const auto lower_bound = [&](const Pose& p) {
     double best = INFINITY;
-    for (const Region& g : scene.goals)
-      best = std::min(best, std::hypot(gap(g.x, p.x), gap(g.y, p.y), gap(g.theta, p.theta)) / max_step);
+    for (const Region& g : scene.goals) best = std::min(best, space.command_distance(g, p) / max_step);
     return best;
   };
   const auto cell_of = [&](const Pose& p) {
-    return Cell{std::llround(p.x / opt.cell), std::llround(p.y / opt.cell), std::llround(p.theta / opt.cell)};
+    Cell c{};
+    for (int i = 0; i < space.dim(); ++i) c[i] = std::llround(p[i] / opt.cell);
+    return c;
   };
 
   BeamSearchResult result;

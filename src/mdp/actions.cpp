@@ -1,23 +1,33 @@
 #include "cmdp/mdp/actions.hpp"
 
-#include <cstdlib>
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace cmdp {
 
-std::vector<Twist> make_action_set(int k) {
+std::vector<Twist> lattice_directions(int dim, int k) {
   if (k < 1 || k > 8) throw std::invalid_argument("action resolution must be between 1 and 8");
+  if (dim < 1 || dim > kMaxCoords) throw std::invalid_argument("lattice dimension out of range");
   std::vector<Twist> out;
-  for (int i = -k; i <= k; ++i)
-    for (int j = -k; j <= k; ++j)
-      for (int l = -k; l <= k; ++l) {
-        // Each ray from the origin meets the cube's surface once: no direction repeats.
-        if (std::max({std::abs(i), std::abs(j), std::abs(l)}) != k) continue;
-        const Twist t{double(i), double(j), double(l)};
-        const double n = t.norm();
-        out.push_back({t.vx / n, t.vy / n, t.omega / n});
-      }
+  int c[kMaxCoords];
+  std::fill(c, c + dim, -k);
+  for (;;) {
+    // Each ray from the origin meets the cube's surface once: no direction repeats.
+    int reach = 0;
+    for (int i = 0; i < dim; ++i) reach = std::max(reach, std::abs(c[i]));
+    if (reach == k) {
+      Twist t;
+      for (int i = 0; i < dim; ++i) t[i] = double(c[i]);
+      const double n = t.norm();
+      for (int i = 0; i < dim; ++i) t[i] = t[i] / n;
+      out.push_back(t);
+    }
+    int i = dim - 1;  // odometer, last component fastest
+    while (i >= 0 && c[i] == k) c[i--] = -k;
+    if (i < 0) break;
+    ++c[i];
+  }
   return out;
 }
 

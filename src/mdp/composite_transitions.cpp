@@ -16,16 +16,16 @@ TauMode parse_tau_mode(const std::string& name) {
 const char* to_string(TauMode mode) { return mode == TauMode::Distance ? "distance" : "measured"; }
 
 namespace {
-void keep_raw(StateRows& rows, const Pose& p, double steps) {
-  rows.raw.insert(rows.raw.end(), {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.theta),
-                                   static_cast<float>(steps)});
+void keep_raw(StateRows& rows, int dim, const Pose& p, double steps) {
+  for (int i = 0; i < dim; ++i) rows.raw.push_back(static_cast<float>(p[i]));
+  rows.raw.push_back(static_cast<float>(steps));
 }
 
 // An option's duration: the paper's DIST(s, s') / dt to the state it ended at, or the steps flown.
-float option_tau(const CompositeTransitionOptions& opt, double dt, const Pose& origin, const Pose& end, double steps) {
+float option_tau(const StateSpace& space, const CompositeTransitionOptions& opt, double dt, const Pose& origin,
+                 const Pose& end, double steps) {
   if (opt.tau == TauMode::Measured) return static_cast<float>(steps);
-  const double d = std::sqrt((end.x - origin.x) * (end.x - origin.x) + (end.y - origin.y) * (end.y - origin.y) +
-                             (end.theta - origin.theta) * (end.theta - origin.theta));
+  const double d = space.command_distance(end, origin);
   return static_cast<float>(std::max(1.0, d / dt));
 }
 }  // namespace
@@ -33,6 +33,8 @@ float option_tau(const CompositeTransitionOptions& opt, double dt, const Pose& o
 RowBuildResult build_composite_rows(const Scene& scene, const NoiseModel& noise, const Mdp& mdp, const KdTree& tree,
                                     const CompositeTransitionOptions& opt, SimPool& sims, const RowBuildOptions& build) {
   const double dt = scene.physics.dt;
+  const StateSpace& space = *scene.space;
+  const int dim = space.dim();
   const auto fill = [&](std::size_t s, int worker, StateRows& rows) {
     if (mdp.is_goal(s) && !opt.primitive.goal_rows) return;
     Simulator& sim = sims[worker];
@@ -47,7 +49,7 @@ RowBuildResult build_composite_rows(const Scene& scene, const NoiseModel& noise,
       for (const Pose& p : poses) too_far += assign_outcome(tree, p, opt.assign_k, outcomes, masses) > opt.far_radius;
       if (static_cast<double>(too_far) < opt.too_far_share * static_cast<double>(poses.size())) {
         add_assigned_row(rows, static_cast<std::int32_t>(a), opt.assign_k, outcomes, masses);
-        for (const Pose& p : poses) keep_raw(rows, p, 1.0);
+        for (const Pose& p : poses) keep_raw(rows, dim, p, 1.0);
       } else {
         ++rows.dropped;  // this state is a surface point
       }
@@ -61,8 +63,8 @@ RowBuildResult build_composite_rows(const Scene& scene, const NoiseModel& noise,
         CounterRng rng(opt.primitive.seed, Stream::Options, s, t, static_cast<std::uint64_t>(m));
         const Flight f = fly_feedback(scene, noise, sim, tree, mdp.states, origin, mdp.states[t], opt.flight, rng);
         outcomes.push_back(f.state);
-        taus.push_back(option_tau(opt, dt, origin, mdp.states[f.state], f.steps));
-        keep_raw(rows, f.pose, f.steps);
+        taus.push_back(option_tau(space, opt, dt, origin, mdp.states[f.state], f.steps));
+        keep_raw(rows, dim, f.pose, f.steps);
       }
       rows.option_targets.push_back(t);
       rows.add_row(-static_cast<std::int32_t>(rows.option_targets.size()), outcomes, &taus);
@@ -78,15 +80,19 @@ void reassign_outcomes(const Mdp& mdp, const KdTree& tree, const CompositeTransi
   fresh.option_targets = rows.option_targets;
   fresh.raw = std::move(rows.raw);
   const Pose& origin = mdp.states[s];
+  const StateSpace& space = *tree.space();
+  const std::size_t stride = static_cast<std::size_t>(space.dim()) + 1;  // coordinates, then steps
   std::vector<std::uint32_t> outcomes;
   std::vector<float> taus, masses;
   std::size_t k = 0;  // next raw outcome
   for (std::int32_t a : rows.action) {
     const std::size_t n = static_cast<std::size_t>(a >= 0 ? opt.primitive.samples_per_action : opt.option_samples);
-    if ((k + n) * 4 > fresh.raw.size()) throw std::logic_error("reassign_outcomes: fewer stored outcomes than rows");
+    if ((k + n) * stride > fresh.raw.size()) throw std::logic_error("reassign_outcomes: fewer stored outcomes than rows");
     const auto raw_pose = [&](std::size_t j) {  // stored outcome j of this state
-      const float* r = &fresh.raw[4 * j];
-      return Pose{r[0], r[1], r[2]};
+      const float* r = &fresh.raw[stride * j];
+      Pose p;
+      for (int i = 0; i < space.dim(); ++i) p[i] = r[i];
+      return p;
     };
     outcomes.clear();
     masses.clear();
@@ -99,7 +105,7 @@ void reassign_outcomes(const Mdp& mdp, const KdTree& tree, const CompositeTransi
     for (std::size_t m = 0; m < n; ++m, ++k) {  // an option ends at its nearest state (its duration depends on it)
       const std::uint32_t e = tree.nearest(raw_pose(k));
       outcomes.push_back(e);
-      taus.push_back(option_tau(opt, dt, origin, mdp.states[e], fresh.raw[4 * k + 3]));
+      taus.push_back(option_tau(space, opt, dt, origin, mdp.states[e], fresh.raw[stride * k + stride - 1]));
     }
     fresh.add_row(a, outcomes, &taus);
   }

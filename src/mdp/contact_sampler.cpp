@@ -1,7 +1,8 @@
 #include "cmdp/mdp/contact_sampler.hpp"
 
-#include <mutex>
+#include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 
 #include "cmdp/noise.hpp"
@@ -21,29 +22,46 @@ ContactTest parse_contact_test(const std::string& name) {
 
 const char* to_string(ContactTest t) { return t == ContactTest::Probe ? "probe" : "clearance"; }
 
-std::int64_t DecimationGrid::key(std::int64_t i, std::int64_t j, std::int64_t k) const {
-  return (i & 0x1FFFFF) | ((j & 0x1FFFFF) << 21) | ((k & 0x1FFFFF) << 42);
+DecimationGrid::DecimationGrid(double radius, const StateSpace& space)
+    : r_(radius), space_(&space), n_(space.embedding_dim()), bits_(63 / std::max(3, n_)) {}
+
+std::int64_t DecimationGrid::key(const std::int64_t* cell) const {
+  const std::int64_t mask = (std::int64_t{1} << bits_) - 1;
+  std::int64_t k = 0;
+  for (int i = 0; i < n_; ++i) k |= (cell[i] & mask) << (bits_ * i);
+  return k;
+}
+
+void DecimationGrid::cell_of(const Pose& p, std::int64_t* cell) const {
+  double e[kMaxCoords];
+  space_->embed(p, e);
+  for (int i = 0; i < n_; ++i) cell[i] = static_cast<std::int64_t>(std::floor(e[i] / r_));
 }
 
 int DecimationGrid::count_within(const Pose& p) const {
-  const auto ci = static_cast<std::int64_t>(std::floor(p.x / r_));
-  const auto cj = static_cast<std::int64_t>(std::floor(p.y / r_));
-  const auto ck = static_cast<std::int64_t>(std::floor(w_ * p.theta / r_));
+  std::int64_t centre[kMaxCoords], cell[kMaxCoords];
+  cell_of(p, centre);
+  for (int i = 0; i < n_; ++i) cell[i] = centre[i] - 1;
   int n = 0;
-  for (std::int64_t i = ci - 1; i <= ci + 1; ++i)
-    for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
-      for (std::int64_t k = ck - 1; k <= ck + 1; ++k) {
-        const auto it = cells_.find(key(i, j, k));
-        if (it == cells_.end()) continue;
-        for (const Pose& q : it->second) n += distance(p, q, w_) <= r_ ? 1 : 0;
-      }
+  for (;;) {  // the 3^n cells around the centre, odometer order
+    const auto it = cells_.find(key(cell));
+    if (it != cells_.end())
+      for (const Pose& q : it->second) n += space_->distance(p, q) <= r_ ? 1 : 0;
+    int i = n_ - 1;
+    while (i >= 0 && cell[i] == centre[i] + 1) {
+      cell[i] = centre[i] - 1;
+      --i;
+    }
+    if (i < 0) break;
+    ++cell[i];
+  }
   return n;
 }
 
 void DecimationGrid::insert(const Pose& p) {
-  cells_[key(static_cast<std::int64_t>(std::floor(p.x / r_)), static_cast<std::int64_t>(std::floor(p.y / r_)),
-             static_cast<std::int64_t>(std::floor(w_ * p.theta / r_)))]
-      .push_back(p);
+  std::int64_t cell[kMaxCoords];
+  cell_of(p, cell);
+  cells_[key(cell)].push_back(p);
 }
 
 ContactSamples sample_contact_likely(const Scene& scene, const ContactSamplerOptions& opt, SimPool& sims,
@@ -55,7 +73,7 @@ ContactSamples sample_contact_likely(const Scene& scene, const ContactSamplerOpt
   std::vector<std::pair<std::uint64_t, char>> kinds;
   std::mutex kinds_mutex;
   const Acceptor accept = [&](std::uint64_t c, int worker) -> std::optional<Pose> {
-    const Pose p = random_pose(scene.workspace, opt.base.seed, kWorkspaceStream, c);
+    const Pose p = random_pose(*scene.space, scene.workspace, opt.base.seed, kWorkspaceStream, c);
     Simulator& sim = sims[worker];
     auto tag = [&](char kind) {
       std::lock_guard<std::mutex> lock(kinds_mutex);
@@ -74,9 +92,7 @@ ContactSamples sample_contact_likely(const Scene& scene, const ContactSamplerOpt
     }
     CounterRng rng(opt.base.seed, Stream::Sampling, kProbeStream, c);
     for (int j = 0; j < opt.probe_actions; ++j) {
-      Twist a{rng.normal(), rng.normal(), rng.normal()};
-      const double n = a.norm();
-      a = {scale * a.vx / n, scale * a.vy / n, scale * a.omega / n};
+      const Twist a = random_direction(*scene.space, rng, scale);
       Pose q = p;
       for (int k = 0; k < opt.probe_steps; ++k) {
         q = sim.propagate(q, a, Twist{}, dt);
@@ -91,7 +107,7 @@ ContactSamples sample_contact_likely(const Scene& scene, const ContactSamplerOpt
 
   ContactSamples out;
   const bool decimating = opt.decimate_neighbours > 0 && opt.decimate_radius > 0;
-  DecimationGrid grid(decimating ? opt.decimate_radius : 1.0, scene.angular_weight);
+  DecimationGrid grid(decimating ? opt.decimate_radius : 1.0, *scene.space);
   const Keeper keep = [&](const Pose& p) {
     if (!decimating) return true;
     if (grid.count_within(p) > opt.decimate_neighbours) {

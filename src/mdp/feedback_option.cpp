@@ -1,14 +1,13 @@
 #include "cmdp/mdp/feedback_option.hpp"
 
-#include "cmdp/policy/controller.hpp"
 
 namespace cmdp {
 
 bool flight_over(const Pose& pose, const Pose& origin, const Pose& target, const Pose& nearest, double nearest_distance,
-                 double clearance, const FlightRule& rule, double w) {
-  if (distance(pose, target, w) <= rule.close_radius) return true;
-  if (distance(pose, origin, w) <= rule.close_radius) return false;  // still taking off
-  return (nearest_distance <= rule.close_radius && distance(nearest, origin, w) > rule.close_radius) ||
+                 double clearance, const FlightRule& rule, const StateSpace& space) {
+  if (space.distance(pose, target) <= rule.close_radius) return true;
+  if (space.distance(pose, origin) <= rule.close_radius) return false;  // still taking off
+  return (nearest_distance <= rule.close_radius && space.distance(nearest, origin) > rule.close_radius) ||
          clearance <= rule.contact_depth;
 }
 
@@ -19,13 +18,13 @@ Flight fly_feedback(const Scene& scene, const NoiseModel& noise, Simulator& sim,
   Flight f;
   if (path) path->assign(1, start);
   for (f.steps = 1; f.steps <= rule.max_steps; ++f.steps) {
-    const Twist u = feedback_command(pose, target);
+    const Twist u = scene.space->feedback(pose, target);
     pose = sim.propagate(pose, u, noise.sample(pose, u, rng), scene.physics.dt);
     if (path) path->push_back(pose);
     double d = 0.0;
     f.state = tree.nearest(pose, &d);
     if (scene.goal_index(pose) >= 0 ||
-        flight_over(pose, start, target, states[f.state], d, sim.clearance(pose), rule, scene.angular_weight)) {
+        flight_over(pose, start, target, states[f.state], d, sim.clearance(pose), rule, *scene.space)) {
       f.pose = pose;
       return f;
     }

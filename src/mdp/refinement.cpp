@@ -31,7 +31,7 @@ std::vector<Pose> refinement_poses(const Scene& scene, const NoiseModel& noise, 
     for (const Pose& p : poses) {
       bool covered = false;
       for (const Pose& q : added)
-        if (distance(p, q, scene.angular_weight) <= opt.radius) {
+        if (scene.space->distance(p, q) <= opt.radius) {
           covered = true;
           break;
         }

@@ -14,12 +14,10 @@ constexpr std::uint64_t kWorkspaceStream = 0;
 constexpr std::uint64_t kGoalStreamBase = 1000;  // + goal region index
 }  // namespace
 
-Pose random_pose(const Region& r, std::uint64_t seed, std::uint64_t stream_id, std::uint64_t c) {
+Pose random_pose(const StateSpace& space, const Region& r, std::uint64_t seed, std::uint64_t stream_id,
+                 std::uint64_t c) {
   CounterRng rng(seed, Stream::Sampling, stream_id, c);
-  const double x = rng.uniform(r.x.lo, r.x.hi);
-  const double y = rng.uniform(r.y.lo, r.y.hi);
-  const double t = rng.uniform(r.theta.lo, r.theta.hi);
-  return {x, y, t};
+  return space.sample(r, rng);
 }
 
 std::vector<Pose> collect_samples(std::size_t count, std::uint64_t max_candidates, int threads, const Acceptor& accept,
@@ -55,7 +53,7 @@ void add_goal_states(const Scene& scene, const SamplerOptions& opt, SimPool& sim
   for (std::size_t g = 0; g < scene.goals.size(); ++g) {
     const Region& region = scene.goals[g];
     const Acceptor accept = [&](std::uint64_t c, int worker) -> std::optional<Pose> {
-      const Pose p = random_pose(region, opt.seed, kGoalStreamBase + g, c);
+      const Pose p = random_pose(*scene.space, region, opt.seed, kGoalStreamBase + g, c);
       const CoerceResult r = sims[worker].coerce(p, opt.coerce_iterations);
       if (r.ok && region.contains(r.pose)) return r.pose;
       return std::nullopt;
@@ -72,7 +70,7 @@ void add_goal_states(const Scene& scene, const SamplerOptions& opt, SimPool& sim
 SampledStates sample_uniform(const Scene& scene, const SamplerOptions& opt, SimPool& sims, Progress* progress) {
   SampledStates out;
   const Acceptor accept = [&](std::uint64_t c, int worker) -> std::optional<Pose> {
-    const Pose p = random_pose(scene.workspace, opt.seed, kWorkspaceStream, c);
+    const Pose p = random_pose(*scene.space, scene.workspace, opt.seed, kWorkspaceStream, c);
     Simulator& sim = sims[worker];
     if (sim.is_valid(p)) return p;
     const CoerceResult r = sim.coerce(p, opt.coerce_iterations);

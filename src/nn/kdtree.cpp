@@ -60,10 +60,11 @@ struct KdTree::Impl {
 };
 
 namespace {
-std::vector<double> embed_all(const std::vector<Pose>& states, double w) {
-  std::vector<double> out;
-  out.reserve(states.size() * 3);
-  for (const Pose& p : states) out.insert(out.end(), {p.x, p.y, w * p.theta});
+std::vector<double> embed_all(const std::vector<Pose>& states, const StateSpace& space) {
+  const int n = space.embedding_dim();
+  if (n < 1 || n > kMaxCoords) throw std::invalid_argument("KdTree: embedding dimension out of range");
+  std::vector<double> out(states.size() * static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < states.size(); ++i) space.embed(states[i], &out[i * static_cast<std::size_t>(n)]);
   return out;
 }
 }  // namespace
@@ -74,9 +75,9 @@ KdTree::KdTree(std::vector<double> points, int dim) : dim_(dim) {
   impl_ = std::make_unique<Impl>(std::move(points), dim);
 }
 
-KdTree::KdTree(const std::vector<Pose>& states, double angular_weight) : KdTree(embed_all(states, angular_weight), 3) {
-  angular_weight_ = angular_weight;
-  poses_ = true;
+KdTree::KdTree(const std::vector<Pose>& states, SpacePtr space)
+    : KdTree(embed_all(states, *space), space->embedding_dim()) {
+  space_ = std::move(space);
 }
 
 KdTree::~KdTree() = default;
@@ -109,13 +110,13 @@ void KdTree::within(const double* q, double radius, std::vector<Neighbour>& out)
 }
 
 std::uint32_t KdTree::nearest(const Pose& q, double* distance) const {
-  double pt[3];
+  double pt[kMaxCoords];
   embed(q, pt);
   return nearest(pt, distance);
 }
 
 std::vector<Neighbour> KdTree::knn(const Pose& q, std::size_t k) const {
-  double pt[3];
+  double pt[kMaxCoords];
   embed(q, pt);
   std::vector<std::uint32_t> idx(k);
   std::vector<double> d(k);
@@ -126,7 +127,7 @@ std::vector<Neighbour> KdTree::knn(const Pose& q, std::size_t k) const {
 }
 
 std::vector<Neighbour> KdTree::within(const Pose& q, double radius) const {
-  double pt[3];
+  double pt[kMaxCoords];
   embed(q, pt);
   std::vector<Neighbour> found;
   within(pt, radius, found);

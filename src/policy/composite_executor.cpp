@@ -14,14 +14,15 @@ void CompositeExecutor::reset() {
 }
 
 bool CompositeExecutor::flight_is_free(const Pose& from, const Pose& to) const {
-  // The noise-free feedback law flies the straight line in (x, y, theta). Conservative advancement
+  // The noise-free feedback law flies the space's straight path (interpolate). Conservative advancement
   // along it: no body point moves farther than L over the whole line, so from a point of
   // clearance c the next c / L of the line is free.
-  const double L = std::hypot(to.x - from.x, to.y - from.y) + body_radius_ * std::abs(to.theta - from.theta);
+  const StateSpace& space = *scene_.space;
+  const double L = space.sweep_bound(from, to, body_radius_);
   if (L <= 0.0) return true;
   for (double t = 0.0; t < 1.0;) {
-    const Pose p{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y), from.theta + t * (to.theta - from.theta)};
-    if (distance(p, to, scene_.angular_weight) <= options_.flight.close_radius) return true;
+    const Pose p = space.interpolate(from, to, t);
+    if (space.distance(p, to) <= options_.flight.close_radius) return true;
     const double c = geometry_->clearance(p);
     if (c < 1e-3) return false;  // contact before the target's neighbourhood
     t += c / L;
@@ -35,8 +36,7 @@ std::uint32_t CompositeExecutor::search(const Pose& pose) const {
   ranked.reserve(candidates.size());
   for (std::uint32_t t : candidates) {
     const Pose& s = mdp_.states[t];
-    const double d = std::sqrt((s.x - pose.x) * (s.x - pose.x) + (s.y - pose.y) * (s.y - pose.y) +
-                               (s.theta - pose.theta) * (s.theta - pose.theta));
+    const double d = scene_.space->command_distance(s, pose);
     ranked.push_back({std::pow(scene_.gamma, d / scene_.physics.dt) * (mdp_.is_goal(t) ? 1.0 : solution_.value[t]), t});
   }
   if (ranked.empty()) return tree_.nearest(pose);
@@ -83,13 +83,13 @@ std::int64_t CompositeExecutor::best_primitive_row(std::uint32_t s, std::int64_t
 std::int64_t CompositeExecutor::looping_row(const Pose& pose, std::uint32_t s, std::int64_t row) const {
   const std::size_t n = history_.size();
   if (n == 0) return -1;
-  const double w = scene_.angular_weight;
+  const StateSpace& space = *scene_.space;
   const Decision& last = history_.back();
-  if (last.row >= 0 && (distance(pose, last.pose, w) < kStuck || jammed(pose, s, row))) return last.row;
+  if (last.row >= 0 && (space.distance(pose, last.pose) < kStuck || jammed(pose, s, row))) return last.row;
   for (std::size_t back = 2; back <= n; ++back) {
     const Decision& h = history_[n - back];
     if (h.row < 0) continue;
-    if (back == 2 && distance(pose, h.pose, w) < kStuck) return h.row;
+    if (back == 2 && space.distance(pose, h.pose) < kStuck) return h.row;
     if (h.state == s && h.row == row && last.state != s) return h.row;
   }
   return -1;
@@ -101,7 +101,7 @@ bool CompositeExecutor::jammed(const Pose& pose, std::uint32_t s, std::int64_t r
   Pose after = pose;
   for (std::size_t j = 1; j < kJam; ++j) {
     const Decision& d = history_[history_.size() - j];
-    if (d.state != s || d.row != row || distance(after, d.pose, scene_.angular_weight) >= 0.25 * step) return false;
+    if (d.state != s || d.row != row || scene_.space->distance(after, d.pose) >= 0.25 * step) return false;
     after = d.pose;
   }
   return true;
@@ -115,15 +115,15 @@ Twist CompositeExecutor::act(const Pose& pose) {
   if (flying_) {
     // A flight pressed against an obstacle inside the friction cone does not move: it is over too
     // (otherwise it would wait for max_steps), and the state's best primitive action takes over.
-    stuck = flight_steps_ > 0 && distance(pose, last_pose_, scene_.angular_weight) < kStuck;
+    stuck = flight_steps_ > 0 && scene_.space->distance(pose, last_pose_) < kStuck;
     const bool over = stuck ||
                       flight_over(pose, origin_, mdp_.states[target_], mdp_.states[s], d, clearance, options_.flight,
-                                  scene_.angular_weight) ||
+                                  *scene_.space) ||
                       flight_steps_ >= options_.flight.max_steps;
     if (!over) {
       ++flight_steps_;
       last_pose_ = pose;
-      return feedback_command(pose, mdp_.states[target_]);
+      return scene_.space->feedback(pose, mdp_.states[target_]);
     }
     flying_ = false;
   }
@@ -143,15 +143,15 @@ Twist CompositeExecutor::act(const Pose& pose) {
     ++searches_;
     fly(search(pose), pose);
     ++flight_steps_;
-    return feedback_command(pose, mdp_.states[target_]);
+    return scene_.space->feedback(pose, mdp_.states[target_]);
   }
-  if (row < 0) return feedback_command(pose, mdp_.states[s]);  // near a goal state: fly into it
+  if (row < 0) return scene_.space->feedback(pose, mdp_.states[s]);  // near a goal state: fly into it
   const std::int32_t a = mdp_.row_action[row];
   if (a >= 0) return mdp_.actions[a];
   fly(mdp_.option_target[-a - 1], mdp_.states[s]);
   last_pose_ = pose;
   ++flight_steps_;
-  return feedback_command(pose, mdp_.states[target_]);
+  return scene_.space->feedback(pose, mdp_.states[target_]);
 }
 
 }  // namespace cmdp

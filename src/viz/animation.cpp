@@ -78,7 +78,7 @@ void animate_rollout(const std::string& file, const Scene& scene, const std::vec
   check(EGifPutExtensionTrailer(gif));
 
   const Region ext = viz::scene_extent(scene);
-  const viz::Axes a = viz::equal_aspect(70, 45, opt.width - 20.0, opt.height - 55.0, ext.x, ext.y);
+  const viz::Axes a = viz::equal_aspect(70, 45, opt.width - 20.0, opt.height - 55.0, ext.axis[se2::kX], ext.axis[se2::kY]);
   std::vector<GifByteType> row(static_cast<std::size_t>(opt.width));
   for (std::size_t k = 0; k < path.size(); ++k) {
     viz::Canvas c(opt.width, opt.height);

@@ -76,7 +76,7 @@ Axes equal_aspect(double left, double top, double right, double bottom, const In
 
 Region scene_extent(const Scene& scene) {
   Region r = scene.workspace;
-  r.y.lo -= scene.body_radius();
+  r.axis[se2::kY].lo -= scene.body_radius();
   return r;
 }
 
@@ -163,7 +163,8 @@ void draw_obstacles(cairo_t* cr, const Axes& a, const Scene& scene) {
 
 void draw_regions(cairo_t* cr, const Axes& a, const Scene& scene) {
   const auto rect = [&](const Region& r) {
-    cairo_rectangle(cr, a.px(r.x.lo), a.py(r.y.hi), a.px(r.x.hi) - a.px(r.x.lo), a.py(r.y.lo) - a.py(r.y.hi));
+    const Interval &x = r.axis[se2::kX], &y = r.axis[se2::kY];
+    cairo_rectangle(cr, a.px(x.lo), a.py(y.hi), a.px(x.hi) - a.px(x.lo), a.py(y.lo) - a.py(y.hi));
   };
   cairo_set_line_width(cr, 2.0);
   cairo_set_source_rgb(cr, 0.85, 0.1, 0.1);
@@ -189,8 +190,8 @@ void draw_body(cairo_t* cr, const Axes& a, const Scene& scene, const Pose& pose,
 
 void draw_trace(cairo_t* cr, const Axes& a, const std::vector<Pose>& path) {
   if (path.empty()) return;
-  cairo_move_to(cr, a.px(path[0].x), a.py(path[0].y));
-  for (const Pose& p : path) cairo_line_to(cr, a.px(p.x), a.py(p.y));
+  cairo_move_to(cr, a.px(path[0][se2::kX]), a.py(path[0][se2::kY]));
+  for (const Pose& p : path) cairo_line_to(cr, a.px(p[se2::kX]), a.py(p[se2::kY]));
   cairo_stroke(cr);
 }
 

@@ -10,14 +10,14 @@ PlotFrame plot_options(const std::string& file, const Scene& scene, const Mdp& m
   viz::Canvas c(file, opt.width, opt.height);
   cairo_t* cr = c.cr();
   const Region ext = viz::scene_extent(scene);
-  const viz::Axes a = viz::equal_aspect(80, 50, opt.width - 170.0, opt.height - 60.0, ext.x, ext.y);
+  const viz::Axes a = viz::equal_aspect(80, 50, opt.width - 170.0, opt.height - 60.0, ext.axis[se2::kX], ext.axis[se2::kY]);
   cairo_save(cr);
   viz::clip_to(cr, a);
   viz::draw_obstacles(cr, a, scene);
   // The cloud, faint, for reference.
   cairo_set_source_rgba(cr, 0.3, 0.3, 0.3, 0.35);
   for (const Pose& s : mdp.states) {
-    cairo_arc(cr, a.px(s.x), a.py(s.y), 1.2, 0, 2 * M_PI);
+    cairo_arc(cr, a.px(s[se2::kX]), a.py(s[se2::kY]), 1.2, 0, 2 * M_PI);
     cairo_fill(cr);
   }
   // Options: surface point -> target, one thin segment each; at most ~2000 drawn (every k-th)
@@ -31,8 +31,8 @@ PlotFrame plot_options(const std::string& file, const Scene& scene, const Mdp& m
       if (mdp.row_action[r] >= 0 || k++ % every != 0) continue;
       const Pose& from = mdp.states[s];
       const Pose& to = mdp.states[mdp.option_target[static_cast<std::size_t>(-mdp.row_action[r] - 1)]];
-      cairo_move_to(cr, a.px(from.x), a.py(from.y));
-      cairo_line_to(cr, a.px(to.x), a.py(to.y));
+      cairo_move_to(cr, a.px(from[se2::kX]), a.py(from[se2::kY]));
+      cairo_line_to(cr, a.px(to[se2::kX]), a.py(to[se2::kY]));
       cairo_stroke(cr);
     }
   viz::draw_regions(cr, a, scene);
@@ -47,10 +47,10 @@ PlotFrame plot_options(const std::string& file, const Scene& scene, const Mdp& m
     viz::draw_body(cr, a, scene, cone->origin, false);
     viz::draw_body(cr, a, scene, cone->target, false);
     cairo_set_dash(cr, nullptr, 0, 0);
-    cairo_arc(cr, a.px(cone->origin.x), a.py(cone->origin.y), 4, 0, 2 * M_PI);
+    cairo_arc(cr, a.px(cone->origin[se2::kX]), a.py(cone->origin[se2::kY]), 4, 0, 2 * M_PI);
     cairo_fill(cr);
     cairo_set_source_rgb(cr, 0.85, 0.1, 0.1);
-    cairo_arc(cr, a.px(cone->target.x), a.py(cone->target.y), 4, 0, 2 * M_PI);
+    cairo_arc(cr, a.px(cone->target[se2::kX]), a.py(cone->target[se2::kY]), 4, 0, 2 * M_PI);
     cairo_fill(cr);
   }
   cairo_restore(cr);

@@ -9,7 +9,7 @@ PlotFrame plot_rollout(const std::string& file, const Scene& scene, const std::v
   viz::Canvas c(file, opt.width, opt.height);
   cairo_t* cr = c.cr();
   const Region ext = viz::scene_extent(scene);
-  const viz::Axes a = viz::equal_aspect(80, 50, opt.width - 150.0, opt.height - 60.0, ext.x, ext.y);
+  const viz::Axes a = viz::equal_aspect(80, 50, opt.width - 150.0, opt.height - 60.0, ext.axis[se2::kX], ext.axis[se2::kY]);
   cairo_save(cr);
   viz::clip_to(cr, a);
   viz::draw_obstacles(cr, a, scene);
@@ -30,7 +30,7 @@ PlotFrame plot_rollout(const std::string& file, const Scene& scene, const std::v
     cairo_set_source_rgb(cr, 0.9, 0.2, 0.6);
     cairo_set_line_width(cr, 2.0);
     viz::draw_trace(cr, a, path);
-    cairo_arc(cr, a.px(path.front().x), a.py(path.front().y), 4, 0, 2 * M_PI);
+    cairo_arc(cr, a.px(path.front()[se2::kX]), a.py(path.front()[se2::kY]), 4, 0, 2 * M_PI);
     cairo_fill(cr);
   }
   cairo_restore(cr);

@@ -36,12 +36,13 @@ PlotFrame plot_value(const std::string& file, const Scene& scene, const Mdp& mdp
   const double left = 80, right = opt.width - 120.0, top = 50, bottom = opt.height - 60.0;
   viz::Axes a;
   if (xy) {
-    a = viz::equal_aspect(left, top, right, bottom, ext.x, ext.y);
+    a = viz::equal_aspect(left, top, right, bottom, ext.axis[se2::kX], ext.axis[se2::kY]);
   } else {
-    a = {left, top, right, bottom, ext.x.lo, ext.x.hi, scene.workspace.theta.lo, scene.workspace.theta.hi};
+    a = {left, top, right, bottom, ext.axis[se2::kX].lo, ext.axis[se2::kX].hi, scene.workspace.axis[se2::kTheta].lo,
+         scene.workspace.axis[se2::kTheta].hi};
   }
   // The second coordinate of a pose in this projection.
-  const auto second = [&](const Pose& p) { return xy ? p.y : p.theta; };
+  const auto second = [&](const Pose& p) { return xy ? p[se2::kY] : p[se2::kTheta]; };
 
   cairo_save(cr);
   viz::clip_to(cr, a);
@@ -58,14 +59,14 @@ PlotFrame plot_value(const std::string& file, const Scene& scene, const Mdp& mdp
     double r, g, b;
     viridis(value_of(s) / vmax, r, g, b);
     cairo_set_source_rgb(cr, r, g, b);
-    cairo_arc(cr, a.px(mdp.states[s].x), a.py(second(mdp.states[s])), radius, 0, 2 * M_PI);
+    cairo_arc(cr, a.px(mdp.states[s][se2::kX]), a.py(second(mdp.states[s])), radius, 0, 2 * M_PI);
     cairo_fill(cr);
   }
   // Goal and start regions, as boxes in this projection.
   Scene projected = scene;
   if (!xy) {
-    for (auto& g : projected.goals) g.y = g.theta;
-    projected.start.y = projected.start.theta;
+    for (auto& g : projected.goals) g.axis[se2::kY] = g.axis[se2::kTheta];
+    projected.start.axis[se2::kY] = projected.start.axis[se2::kTheta];
   }
   viz::draw_regions(cr, a, projected);
   if (!path.empty()) {
@@ -80,7 +81,7 @@ PlotFrame plot_value(const std::string& file, const Scene& scene, const Mdp& mdp
     cairo_set_line_width(cr, 2.5);
     std::vector<Pose> trace = path;
     if (!xy)
-      for (auto& p : trace) p.y = p.theta;
+      for (auto& p : trace) p[se2::kY] = p[se2::kTheta];
     viz::draw_trace(cr, a, trace);
   }
   cairo_restore(cr);

@@ -11,9 +11,10 @@ namespace cmdp {
 struct WaypointPlan {
   Pose waypoint;             // the goal pose raised along +y until the body is clear of obstacles
   Pose goal;                 // centre of the target goal region
-  double arrive = 0.03;      // distance (x, y, theta) at which the waypoint counts as reached
+  double arrive = 0.03;      // command distance at which the waypoint counts as reached
   int retry_after = 0;       // descent steps without progress before a retry; 0: never retry
   double progress = 0.02;    // distance to the goal the descent must gain within retry_after steps
+  SpacePtr space;            // the scene's state space (its feedback law and command distance)
 };
 
 // Goal region `goal_index` (or, when -1, the one whose centre is nearest the start region's

@@ -40,17 +40,22 @@ struct ContactSamples {
 ContactSamples sample_contact_likely(const Scene& scene, const ContactSamplerOptions& opt, SimPool& sims,
                                      Progress* progress);
 
-// Spatial decimation: counts already-kept states within a fixed radius (metric distance) with a
-// uniform grid of cells of that size; insert() keeps a state.
+// Spatial decimation: counts already-kept states within a fixed radius (the space's planning
+// metric) with a uniform grid of cells of that size over the space's embedding; insert() keeps a state.
 class DecimationGrid {
  public:
-  DecimationGrid(double radius, double angular_weight) : r_(radius), w_(angular_weight) {}
+  DecimationGrid(double radius, const StateSpace& space);
   int count_within(const Pose& p) const;
   void insert(const Pose& p);
 
  private:
-  std::int64_t key(std::int64_t i, std::int64_t j, std::int64_t k) const;
-  double r_, w_;
+  // Cell coordinates packed into one key, bits_ per axis (wrapping far apart, never between
+  // neighbours: each neighbourhood's keys are distinct, so nothing is counted twice).
+  std::int64_t key(const std::int64_t* cell) const;
+  void cell_of(const Pose& p, std::int64_t* cell) const;
+  double r_;
+  const StateSpace* space_;
+  int n_, bits_;
   std::unordered_map<std::int64_t, std::vector<Pose>> cells_;
 };
 

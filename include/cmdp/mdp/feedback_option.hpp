@@ -25,7 +25,7 @@ struct FlightRule {
 // paper's criterion, eq. 5, for which the distance to the nearest state is its proxy).
 // `nearest`/`nearest_distance` describe the state closest to pose, `clearance` is pose's.
 bool flight_over(const Pose& pose, const Pose& origin, const Pose& target, const Pose& nearest, double nearest_distance,
-                 double clearance, const FlightRule& rule, double angular_weight);
+                 double clearance, const FlightRule& rule, const StateSpace& space);
 
 struct Flight {
   std::uint32_t state = 0;  // nearest state where the flight ended

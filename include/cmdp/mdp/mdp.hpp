@@ -14,6 +14,8 @@ namespace cmdp {
 
 struct Mdp {
   std::vector<Pose> states;
+  int state_dim = 0;               // coordinates of a state (its space's dimension)
+  int action_dim = 0;              // components of an action
   std::vector<std::int32_t> goal;  // goal region index per state, -1 for none
   std::vector<Twist> actions;      // primitive commands
   std::vector<std::uint32_t> option_target;  // feedback option k flies towards state option_target[k]
@@ -46,8 +48,9 @@ struct StateRows {
   std::vector<float> tau;
   std::vector<std::uint32_t> option_targets;  // rows with action -(k + 1) use local option k
   std::uint32_t dropped = 0;                  // composite: primitive rows left out (too far from the cloud)
-  // Composite only: every row's unassigned outcomes in row order, 4 floats each (x, y, theta,
-  // steps), so that a refined cloud can assign them again (see mdp/refinement.hpp).
+  // Composite only: every row's unassigned outcomes in row order, dim + 1 floats each (the pose's
+  // coordinates, then the steps taken), so that a refined cloud can assign them again (see
+  // mdp/refinement.hpp).
   std::vector<float> raw;
 
   // Histogram of outcome states (any order, repeats allowed) -> one row, sorted by next state.

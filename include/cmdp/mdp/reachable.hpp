@@ -22,11 +22,12 @@ struct ReachableOptions {
 
 // Unoccluded states among `candidates` (index, distance to s0; any order), visited by distance
 // (equal distances: lower index first). s0 itself and states at distance 0 are skipped.
-std::vector<std::uint32_t> reachable_from(const std::vector<Pose>& states, double angular_weight, const Pose& s0,
+std::vector<std::uint32_t> reachable_from(const StateSpace& space, const std::vector<Pose>& states, const Pose& s0,
                                           std::vector<std::pair<std::uint32_t, double>> candidates,
                                           const ReachableOptions& opt);
 
-// The same over every state (within opt.max_distance), using the tree for the candidates.
+// The same over every state (within opt.max_distance), using the tree (made from `states`, with its
+// space) for the candidates.
 std::vector<std::uint32_t> reachable_states(const std::vector<Pose>& states, const KdTree& tree, const Pose& s0,
                                             const ReachableOptions& opt);
 

@@ -40,7 +40,8 @@ std::vector<Pose> collect_samples(std::size_t count, std::uint64_t max_candidate
                                   Progress* progress, std::uint64_t* candidates_used, const Keeper& keep = nullptr);
 
 // A uniform pose in a region, from candidate c of `stream_id` (independent per id).
-Pose random_pose(const Region& r, std::uint64_t seed, std::uint64_t stream_id, std::uint64_t c);
+Pose random_pose(const StateSpace& space, const Region& r, std::uint64_t seed, std::uint64_t stream_id,
+                 std::uint64_t c);
 
 // Adds `goal_samples` valid states inside every goal region, tagged with the region.
 void add_goal_states(const Scene& scene, const SamplerOptions& opt, SimPool& sims, SampledStates& out);

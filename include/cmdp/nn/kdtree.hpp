@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cmdp/pose.hpp"
+#include "cmdp/space/state_space.hpp"
 
 namespace cmdp {
 
@@ -18,7 +19,8 @@ class KdTree {
  public:
   KdTree(std::vector<double> points, int dim);
   // SE2 states embedded as (x, y, w * theta).
-  KdTree(const std::vector<Pose>& states, double angular_weight);
+  // States of a space, embedded by it (StateSpace::embed; for SE2 (x, y, w * theta)).
+  KdTree(const std::vector<Pose>& states, SpacePtr space);
   ~KdTree();
   KdTree(const KdTree&) = delete;
   KdTree& operator=(const KdTree&) = delete;
@@ -34,17 +36,15 @@ class KdTree {
   // Every point within `radius` into `out` (replaced), in no particular order.
   void within(const double* query, double radius, std::vector<Neighbour>& out) const;
 
-  // The same for SE2 poses (embedded with the tree's angular weight; only for a tree made from
-  // poses, else std::logic_error); knn and within sort nearest first.
+  // The same for poses (embedded by the tree's space; only for a tree made from poses, else
+  // std::logic_error); knn and within sort nearest first (ties to the lower index).
   std::uint32_t nearest(const Pose& query, double* distance = nullptr) const;
   std::vector<Neighbour> knn(const Pose& query, std::size_t k) const;
   std::vector<Neighbour> within(const Pose& query, double radius) const;
-  double angular_weight() const { return angular_weight_; }
+  const StateSpace* space() const { return space_.get(); }
   void embed(const Pose& p, double* out) const {
-    if (!poses_) not_made_from_poses();
-    out[0] = p.x;
-    out[1] = p.y;
-    out[2] = angular_weight_ * p.theta;
+    if (!space_) not_made_from_poses();
+    space_->embed(p, out);
   }
 
  private:
@@ -52,8 +52,7 @@ class KdTree {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int dim_;
-  bool poses_ = false;  // made from SE2 poses: the Pose overloads apply
-  double angular_weight_ = 1.0;
+  SpacePtr space_;  // set when made from poses: the Pose overloads apply
 };
 
 }  // namespace cmdp

@@ -20,12 +20,4 @@ class Controller {
 
 using ControllerFactory = std::function<std::unique_ptr<Controller>()>;
 
-// The paper's feedback law (eq. 7): u = (x_g - x) / |x_g - x| over (x, y, theta); zero at the target.
-inline Twist feedback_command(const Pose& from, const Pose& to) {
-  const Twist d{to.x - from.x, to.y - from.y, to.theta - from.theta};
-  const double n = d.norm();
-  if (n < 1e-12) return {};
-  return {d.vx / n, d.vy / n, d.omega / n};
-}
-
 }  // namespace cmdp

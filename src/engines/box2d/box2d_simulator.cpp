@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "cmdp/error.hpp"
+#include "cmdp/space/se2.hpp"
 
 // Box2D's step profiling, switched off. b2World::Step times its phases into b2Profile with
 // b2Timer, which on Linux calls gettimeofday: ten or more calls per Box2D step, about a fifth of a
@@ -28,6 +29,10 @@ void b2Timer::Reset() {}
 float b2Timer::GetMilliseconds() const { return 0.0f; }
 
 namespace cmdp {
+
+using se2::kTheta;  // SE2 coordinates of poses and twists (x, y, theta), (vx, vy, omega)
+using se2::kX;
+using se2::kY;
 namespace {
 
 // No body point moves farther than this in one Box2D step, so a fresh contact is always caught
@@ -117,7 +122,7 @@ Box2DSimulator::Box2DSimulator(const Box2DEngine& engine) : engine_(engine), sce
 }
 
 double Box2DSimulator::sweep(const Twist& v, double dt) const {
-  return (std::hypot(v.vx, v.vy) + engine_.body_radius() * std::abs(v.omega)) * dt;
+  return (std::hypot(v[kX], v[kY]) + engine_.body_radius() * std::abs(v[kTheta])) * dt;
 }
 
 double Box2DSimulator::signed_distance(const Pose& pose) const { return signed_distance(pose, nullptr); }
@@ -126,8 +131,8 @@ double Box2DSimulator::signed_distance(const Pose& pose, std::vector<double>* pa
   for (size_t i = 0; i < placed_.size(); ++i) place_into(scene_.body[i], pose, placed_[i]);
   if (pair_separation) pair_separation->resize(placed_.size() * scene_.obstacles.size());
   double best = std::numeric_limits<double>::infinity();
-  const b2Transform xf_body(b2Vec2(static_cast<float>(pose.x), static_cast<float>(pose.y)),
-                            b2Rot(static_cast<float>(pose.theta)));
+  const b2Transform xf_body(b2Vec2(static_cast<float>(pose[kX]), static_cast<float>(pose[kY])),
+                            b2Rot(static_cast<float>(pose[kTheta])));
   b2Transform xf_world;
   xf_world.SetIdentity();
   for (size_t i = 0; i < placed_.size(); ++i) {
@@ -170,7 +175,7 @@ double Box2DSimulator::clearance(const Pose& pose) const { return signed_distanc
 Pose Box2DSimulator::propagate(const Pose& pose, const Twist& command, const Twist& noise, double dt) {
   ++stats_.calls;
   const Twist v = command + noise;
-  const Pose free{pose.x + v.vx * dt, pose.y + v.vy * dt, pose.theta + v.omega * dt};  // s' = s + (u + w) dt
+  const Pose free{pose[kX] + v[kX] * dt, pose[kY] + v[kY] * dt, pose[kTheta] + v[kTheta] * dt};  // s' = s + (u + w) dt
   if (engine_.def().analytic_free_space && (free_motion_is_clear(pose, v, dt) || contact_motion_is_free(pose, v, dt)))
     return free;
   ++stats_.engine_calls;
@@ -223,16 +228,16 @@ bool Box2DSimulator::contact_motion_is_free(const Pose& pose, const Twist& v, do
   world.SetIdentity();
   const float radius = b2_polygonRadius;
   const auto transform = [&](double t) {
-    return b2Transform(b2Vec2(static_cast<float>(pose.x + v.vx * t), static_cast<float>(pose.y + v.vy * t)),
-                       b2Rot(static_cast<float>(pose.theta + v.omega * t)));
+    return b2Transform(b2Vec2(static_cast<float>(pose[kX] + v[kX] * t), static_cast<float>(pose[kY] + v[kY] * t)),
+                       b2Rot(static_cast<float>(pose[kTheta] + v[kTheta] * t)));
   };
   for (int k = 0; k < n; ++k) {
-    const double t = k * h, a = pose.theta + v.omega * t;
-    const double px = pose.x + v.vx * t, py = pose.y + v.vy * t;
+    const double t = k * h, a = pose[kTheta] + v[kTheta] * t;
+    const double px = pose[kX] + v[kX] * t, py = pose[kY] + v[kY] * t;
     const b2Transform xf = transform(t), xf_end = transform(t + h);
     // The centre of mass and its velocity over this substep, as engine_step sets them.
     const auto [cx, cy] = centre_of_mass(px, py, a);
-    const auto [ex, ey] = centre_of_mass(px + v.vx * h, py + v.vy * h, a + v.omega * h);
+    const auto [ex, ey] = centre_of_mass(px + v[kX] * h, py + v[kY] * h, a + v[kTheta] * h);
     const double vx = (ex - cx) / h, vy = (ey - cy) / h;
     for (const auto& [i, j] : near_) {
       for (int order = 0; order < 2; ++order) {
@@ -246,7 +251,7 @@ bool Box2DSimulator::contact_motion_is_free(const Pose& pose, const Twist& v, do
         else wm.Initialize(&m, world, radius, xf, radius);
         for (int q = 0; q < m.pointCount; ++q) {
           const double rx = wm.points[q].x - cx, ry = wm.points[q].y - cy;
-          const double bx = vx - v.omega * ry, by = vy + v.omega * rx;  // body velocity at the point
+          const double bx = vx - v[kTheta] * ry, by = vy + v[kTheta] * rx;  // body velocity at the point
           // Normal from A to B; B's velocity relative to A along it must not be negative.
           const double vn = (body_first ? -1.0 : 1.0) * (bx * wm.normal.x + by * wm.normal.y);
           if (vn < 0.0) return false;
@@ -275,7 +280,7 @@ bool Box2DSimulator::free_motion_is_clear(const Pose& pose, const Twist& v, doub
   double previous = memo_clearance_;
   for (int k = 1; k <= kIntervals; ++k) {
     const double t = dt * k / kIntervals;
-    const double c = clearance({pose.x + v.vx * t, pose.y + v.vy * t, pose.theta + v.omega * t});
+    const double c = clearance({pose[kX] + v[kX] * t, pose[kY] + v[kY] * t, pose[kTheta] + v[kTheta] * t});
     if (previous + c <= L / kIntervals + kAnalyticMargin) return false;
     previous = c;
   }
@@ -312,8 +317,8 @@ Pose Box2DSimulator::engine_step(const Pose& pose, const Twist& v, double dt) {
   }
   b2BodyDef body_def;
   body_def.type = b2_dynamicBody;
-  body_def.position.Set(static_cast<float>(pose.x), static_cast<float>(pose.y));
-  body_def.angle = static_cast<float>(pose.theta);
+  body_def.position.Set(static_cast<float>(pose[kX]), static_cast<float>(pose[kY]));
+  body_def.angle = static_cast<float>(pose[kTheta]);
   b2Body* body = world.CreateBody(&body_def);
   for (const auto& shape : engine_.body_shapes()) {
     b2FixtureDef fd;
@@ -329,11 +334,11 @@ Pose Box2DSimulator::engine_step(const Pose& pose, const Twist& v, double dt) {
     // Velocity of the centre of mass that carries the pivot exactly along the commanded twist over
     // this substep (the chord, not the tangent, so free motion matches s + v dt).
     const b2Vec2 p = body->GetPosition();
-    const double a = body->GetAngle() + v.omega * h;
-    const auto [tx, ty] = centre_of_mass(p.x + v.vx * h, p.y + v.vy * h, a);
+    const double a = body->GetAngle() + v[kTheta] * h;
+    const auto [tx, ty] = centre_of_mass(p.x + v[kX] * h, p.y + v[kY] * h, a);
     const b2Vec2 c = body->GetWorldCenter();
     body->SetLinearVelocity(b2Vec2(static_cast<float>((tx - c.x) / h), static_cast<float>((ty - c.y) / h)));
-    body->SetAngularVelocity(static_cast<float>(v.omega));
+    body->SetAngularVelocity(static_cast<float>(v[kTheta]));
     world.Step(static_cast<float>(h), engine_.def().velocity_iterations, engine_.def().position_iterations);
   }
   const b2Vec2 p = body->GetPosition();

@@ -1,0 +1,70 @@
+#pragma once
+// The planning state space (OMPL's StateSpace idea): everything the pipeline needs to know about
+// what a pose and a twist mean. Sampling, transitions, assignment, the feedback options, the
+// executors and evaluation are written against this interface only; SE2 (space/se2.hpp) is the
+// first implementation. Spaces are immutable and shared (std::shared_ptr<const StateSpace>).
+//
+// Two metrics are involved, as in the paper:
+// - distance(): the planning metric, used for nearest states, reachability and every radius. It is
+//   the Euclidean distance between embed() points, so a KD-tree over embed() answers it.
+// - command_distance(): how far the feedback law has to fly from a to b in units of unit commands
+//   (eq. 7 normalises the plain coordinate difference), so command_distance / dt is a flight's
+//   length in steps.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cmdp/pose.hpp"
+#include "cmdp/rng.hpp"
+#include "cmdp/space/region.hpp"
+
+namespace cmdp {
+
+class StateSpace {
+ public:
+  virtual ~StateSpace() = default;
+  virtual std::string name() const = 0;  // "se2", ...
+  virtual int dim() const = 0;           // coordinates of a Pose
+  virtual int twist_dim() const = 0;     // components of a Twist
+  virtual const char* axis_name(int i) const = 0;   // coordinate i, as in scene files ("theta")
+  virtual const char* twist_name(int i) const = 0;  // component i ("omega")
+
+  // Planning metric and its KD-tree embedding: distance(a, b) = |embed(a) - embed(b)|.
+  virtual double distance(const Pose& a, const Pose& b) const = 0;
+  virtual int embedding_dim() const = 0;
+  virtual void embed(const Pose& p, double* out) const = 0;
+  // embed(to) - embed(from) as the space computes it (a direction of length distance(from, to)).
+  virtual void displacement(const Pose& from, const Pose& to, double* out) const = 0;
+
+  // The feedback law (eq. 7): the unit command from `from` straight towards `to`; zero at `to`.
+  virtual Twist feedback(const Pose& from, const Pose& to) const = 0;
+  virtual double command_distance(const Pose& a, const Pose& b) const = 0;
+  // A lower bound on command_distance from p to any pose of the region.
+  virtual double command_distance(const Region& region, const Pose& p) const = 0;
+  // The pose a fraction t of the way along the feedback law's noise-free path from `from` to `to`.
+  virtual Pose interpolate(const Pose& from, const Pose& to, double t) const = 0;
+  // Farthest any point within `radius` of the pivot moves along that path from `from` to `to`.
+  virtual double sweep_bound(const Pose& from, const Pose& to, double radius) const = 0;
+  // Free motion: the pose after following twist v for time dt.
+  virtual Pose integrate(const Pose& p, const Twist& v, double dt) const = 0;
+
+  // A uniform pose in the region, drawing from rng (the draws' order is part of the digests).
+  virtual Pose sample(const Region& region, CounterRng& rng) const = 0;
+  // The primitive actions: unit twists spread over the directions, `resolution` >= 1 refining.
+  virtual std::vector<Twist> actions(int resolution) const = 0;
+
+  // An empty region of this space's dimension (bounds to be filled).
+  Region region(std::string name) const {
+    Region r;
+    r.name = std::move(name);
+    r.dim = dim();
+    return r;
+  }
+};
+
+using SpacePtr = std::shared_ptr<const StateSpace>;
+
+// A random direction (normals per component, normalised) of length `length`; for probing.
+Twist random_direction(const StateSpace& space, CounterRng& rng, double length);
+
+}  // namespace cmdp

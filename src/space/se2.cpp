@@ -1,0 +1,87 @@
+#include "cmdp/space/se2.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "cmdp/mdp/actions.hpp"
+
+namespace cmdp {
+namespace {
+double gap(const Interval& i, double v) { return v < i.lo ? i.lo - v : v > i.hi ? v - i.hi : 0.0; }
+}  // namespace
+
+using se2::kTheta;
+using se2::kX;
+using se2::kY;
+
+Se2Space::Se2Space(double angular_weight) : w_(angular_weight) {
+  if (!(angular_weight > 0.0) || !std::isfinite(angular_weight))
+    throw std::invalid_argument("the angular weight must be positive and finite");
+}
+
+const char* Se2Space::axis_name(int i) const {
+  static const char* const names[] = {"x", "y", "theta"};
+  return names[i];
+}
+
+const char* Se2Space::twist_name(int i) const {
+  static const char* const names[] = {"vx", "vy", "omega"};
+  return names[i];
+}
+
+double Se2Space::distance(const Pose& a, const Pose& b) const {
+  const double dx = a[kX] - b[kX], dy = a[kY] - b[kY], dt = w_ * (a[kTheta] - b[kTheta]);
+  return std::sqrt(dx * dx + dy * dy + dt * dt);
+}
+
+void Se2Space::embed(const Pose& p, double* out) const {
+  out[0] = p[kX];
+  out[1] = p[kY];
+  out[2] = w_ * p[kTheta];
+}
+
+void Se2Space::displacement(const Pose& from, const Pose& to, double* out) const {
+  out[0] = to[kX] - from[kX];
+  out[1] = to[kY] - from[kY];
+  out[2] = w_ * (to[kTheta] - from[kTheta]);
+}
+
+Twist Se2Space::feedback(const Pose& from, const Pose& to) const {
+  const Twist d{to[kX] - from[kX], to[kY] - from[kY], to[kTheta] - from[kTheta]};
+  const double n = d.norm();
+  if (n < 1e-12) return {};
+  return {d[0] / n, d[1] / n, d[2] / n};
+}
+
+double Se2Space::command_distance(const Pose& a, const Pose& b) const {
+  const double dx = a[kX] - b[kX], dy = a[kY] - b[kY], dt = a[kTheta] - b[kTheta];
+  return std::sqrt(dx * dx + dy * dy + dt * dt);
+}
+
+double Se2Space::command_distance(const Region& g, const Pose& p) const {
+  return std::hypot(gap(g.axis[kX], p[kX]), gap(g.axis[kY], p[kY]), gap(g.axis[kTheta], p[kTheta]));
+}
+
+Pose Se2Space::interpolate(const Pose& from, const Pose& to, double t) const {
+  return {from[kX] + t * (to[kX] - from[kX]), from[kY] + t * (to[kY] - from[kY]),
+          from[kTheta] + t * (to[kTheta] - from[kTheta])};
+}
+
+double Se2Space::sweep_bound(const Pose& from, const Pose& to, double radius) const {
+  return std::hypot(to[kX] - from[kX], to[kY] - from[kY]) + radius * std::abs(to[kTheta] - from[kTheta]);
+}
+
+Pose Se2Space::integrate(const Pose& p, const Twist& v, double dt) const {
+  return {p[kX] + v[0] * dt, p[kY] + v[1] * dt, p[kTheta] + v[2] * dt};
+}
+
+Pose Se2Space::sample(const Region& r, CounterRng& rng) const {
+  const double x = rng.uniform(r.axis[kX].lo, r.axis[kX].hi);
+  const double y = rng.uniform(r.axis[kY].lo, r.axis[kY].hi);
+  const double t = rng.uniform(r.axis[kTheta].lo, r.axis[kTheta].hi);
+  return {x, y, t};
+}
+
+std::vector<Twist> Se2Space::actions(int resolution) const { return lattice_directions(3, resolution); }
+
+}  // namespace cmdp
