@@ -10,6 +10,7 @@ add_executable(cmdp_tests
   test_cli.cpp
   test_kdtree.cpp
   test_space.cpp
+  test_point_robot.cpp
   test_value_iteration.cpp
   test_full_mdp.cpp
   test_composite.cpp
