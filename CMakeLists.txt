@@ -47,6 +47,8 @@ configure_file(cmake/builtin_scenes.cpp.in ${PROJECT_BINARY_DIR}/generated/built
 add_library(cmdp_core STATIC
   src/error.cpp
   src/geometry.cpp
+  src/method.cpp
+  src/parameters.cpp
   src/scene.cpp
   src/space/state_space.cpp
   src/space/se2.cpp
@@ -113,7 +115,20 @@ if(NOT git_result EQUAL 0 OR CMDP_GIT_REVISION STREQUAL "")
   set(CMDP_GIT_REVISION unknown)
 endif()
 
-add_executable(cmdp_cli apps/cmdp.cpp apps/run_method.cpp apps/plan_commands.cpp apps/plot_commands.cpp)
+add_executable(cmdp_cli
+  apps/cmdp.cpp
+  apps/parameter_flags.cpp
+  apps/report.cpp
+  apps/run_method.cpp
+  apps/plan_commands.cpp
+  apps/plot_commands.cpp
+  apps/scene_commands.cpp
+  apps/experiments/output.cpp
+  apps/experiments/table.cpp
+  apps/experiments/sweep.cpp
+  apps/experiments/scaling.cpp
+  apps/experiments/corridor.cpp
+  apps/experiments/tune_waypoint.cpp)
 set_target_properties(cmdp_cli PROPERTIES OUTPUT_NAME cmdp)
 target_link_libraries(cmdp_cli PRIVATE cmdp::cmdp CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(cmdp_cli PRIVATE -Wall -Wextra -Wpedantic)

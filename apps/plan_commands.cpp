@@ -13,6 +13,7 @@
 #include "cmdp/interrupt.hpp"
 #include "cmdp/parallel.hpp"
 #include "cmdp/progress.hpp"
+#include "parameter_flags.hpp"
 
 namespace cmdp_app {
 namespace {
@@ -51,19 +52,6 @@ int build_and_write(const std::string& path, const cmdp::Scene& scene, const cmd
   journal.remove_all();
   if (!quiet && loaded) std::printf("resumed: %zu chunks came from the interrupted build\n", loaded);
   return 0;
-}
-
-void print_plan(const json& r, const std::string& path) {
-  const auto& t = r["timing"];
-  std::printf("%s, %s: %zu states (%zu in the goal), %zu actions, %zu options, %zu transitions, %.2fM simulator calls\n",
-              r["scene"].get<std::string>().c_str(), r["method"].get<std::string>().c_str(),
-              r["num_states"].get<std::size_t>(), r["num_goal_states"].get<std::size_t>(),
-              r["num_primitive_actions"].get<std::size_t>(), r["num_options"].get<std::size_t>(),
-              r["num_transitions"].get<std::size_t>(), r["sim_calls"].get<double>() / 1e6);
-  std::printf("plan %.1f s (sampling %.1f, transitions %.1f, solve %.2f); value iteration %s\n", t["plan_s"].get<double>(),
-              t["sampling_s"].get<double>(), t["transitions_s"].get<double>(), t["solve_s"].get<double>(),
-              r["solve"]["status"].get<std::string>().c_str());
-  std::printf("plan file: %s\n", path.c_str());
 }
 
 cmdp::PlanArtifact read_complete(const std::string& path) {
@@ -137,8 +125,9 @@ int cmd_plan(PlanArgs a) {
   }
   RunArgs& r = a.run;
   if (r.output.empty()) throw cmdp::InputError("cmdp", 0, "cmdp plan needs -o PLAN.h5 (or --resume PLAN.h5)");
-  if (r.method != "full" && r.method != "composite")
-    throw cmdp::InputError("cmdp", 0, "cmdp plan makes full or composite plans, got --method '" + r.method + "'");
+  if (!cmdp::builds_transitions(r.method))
+    throw cmdp::InputError("cmdp", 0, std::string("cmdp plan makes full or composite plans, got --method ") +
+                                          cmdp::to_string(r.method));
   prepare(r);
   check_output_directory(r.output);
   if (std::filesystem::exists(r.output)) {
@@ -161,8 +150,8 @@ int cmd_plan(PlanArgs a) {
   cmdp::write_partial_plan_file(r.output, scene, engine->info(), r.plan, *plan);
   const int rc = build_and_write(r.output, scene, *engine, r.plan, *plan, r.quiet);
   if (rc != 0) return rc;
-  const json report = plan_report(scene, *engine, r.method, r.plan, plan.get());
-  if (r.json) std::cout << report.dump(2) << "\n";
+  const RunReport report = plan_report(scene, *engine, r.method, r.plan, plan.get());
+  if (r.json) std::cout << to_json(report).dump(2) << "\n";
   else if (!r.quiet) print_plan(report, r.output);
   return 0;
 }
@@ -174,8 +163,8 @@ int cmd_evaluate(const EvaluateArgs& a) {
   const cmdp::Scene& scene = art.scene;
   art.options.threads = art.provenance.threads;
   const auto engine = cmdp::make_box2d_engine(scene, art.engine, a.file);
-  json out = plan_report(scene, *engine, plan.method, art.options, &plan);
-  out["plan_file"] = a.file;
+  RunReport out = plan_report(scene, *engine, plan.method, art.options, &plan);
+  out.plan_file = a.file;
   EvalArgs e;
   e.trials = a.trials;
   e.seed = a.has_seed ? a.seed : art.options.seed;
@@ -183,7 +172,7 @@ int cmd_evaluate(const EvaluateArgs& a) {
   e.progress = cmdp::Progress::wanted(a.quiet);
   e.plot = a.plot;
   add_evaluation(out, scene, *engine, [&] { return cmdp::make_executor(scene, *engine, plan); }, &plan, e);
-  if (a.json) std::cout << out.dump(2) << "\n";
+  if (a.json) std::cout << to_json(out).dump(2) << "\n";
   else print_summary(out);
   return 0;
 }
@@ -197,7 +186,7 @@ int cmd_info(const InfoArgs& a) {
   out["file_bytes"] = std::filesystem::file_size(a.file);
   out["format_version"] = cmdp::kArtifactFormatVersion;
   out["complete"] = art.complete;
-  out["method"] = p.method;
+  out["method"] = cmdp::to_string(p.method);
   out["scene"] = art.scene.name;
   out["scene_source"] = art.scene.source;
   json goals = json::array();
@@ -208,25 +197,10 @@ int cmd_info(const InfoArgs& a) {
   out["num_goal_states"] = m.num_goal_states();
   out["num_primitive_actions"] = m.actions.size();
   const cmdp::PlanOptions& o = art.options;
-  out["parameters"] = {{"samples", o.samples},
-                       {"goal_samples", o.goal_samples},
-                       {"samples_per_action", o.samples_per_action},
-                       {"action_resolution", o.action_resolution},
-                       {"seed", o.seed},
-                       {"goal_rows", o.goal_rows},
-                       {"chunk_states", o.chunk_states}};
+  out["parameters"] = parameters_json(o, p.method);
   json engine = {{"name", art.engine.name}};
   for (const auto& [name, value] : art.engine.parameters) engine[name] = value;
   out["engine"] = engine;
-  if (p.method == "composite")
-    out["parameters"]["composite"] = {{"depth", o.composite.depth},
-                                      {"contact_test", cmdp::to_string(o.composite.test)},
-                                      {"decimate_radius", o.composite.decimate_radius},
-                                      {"decimate_k", o.composite.decimate_neighbours},
-                                      {"far_radius", o.composite.far_radius},
-                                      {"max_targets", o.composite.max_targets},
-                                      {"option_samples", o.composite.option_samples},
-                                      {"tau", cmdp::to_string(o.composite.tau)}};
   if (!art.complete) {
     out["chunks_saved"] = saved_chunks(a.file);
     out["chunks_total"] = chunk_count(art.plan->mdp.num_states(), art.options.chunk_states);
@@ -258,8 +232,12 @@ int cmd_info(const InfoArgs& a) {
   }
   std::printf("%s: cmdp plan, format %d, %s\n", a.file.c_str(), cmdp::kArtifactFormatVersion,
               art.complete ? "complete" : "UNFINISHED");
-  std::printf("scene %s (%s), method %s, seed %llu\n", art.scene.name.c_str(), art.scene.source.c_str(), p.method.c_str(),
-              static_cast<unsigned long long>(o.seed));
+  std::printf("scene %s (%s), method %s\n", art.scene.name.c_str(), art.scene.source.c_str(),
+              cmdp::to_string(p.method));
+  std::string params;
+  for (const auto& [name, value] : out["parameters"].items())
+    params += (params.empty() ? "" : " ") + name + "=" + (value.is_string() ? value.get<std::string>() : value.dump());
+  std::printf("parameters %s\n", params.c_str());
   std::string engine_text = art.engine.name;
   for (const auto& [name, value] : art.engine.parameters) {
     char v[32];

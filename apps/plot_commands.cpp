@@ -39,7 +39,7 @@ int cmd_plot(const PlotArgs& a) {
   cmdp::PlotOptions po;
   po.width = a.width;
   po.height = a.height;
-  const std::string name = scene.name + ", " + plan.method + " (" + std::to_string(plan.mdp.num_states()) + " states)";
+  const std::string name = scene.name + ", " + cmdp::to_string(plan.method) + " (" + std::to_string(plan.mdp.num_states()) + " states)";
 
   const auto engine = cmdp::make_box2d_engine(scene, art.engine, a.file);
   const auto simulator = engine->make_simulator();
@@ -55,7 +55,7 @@ int cmd_plot(const PlotArgs& a) {
                                             : "did not reach the goal";
   if (a.kind == "value") {
     po.title = name + ": value" + (projection == cmdp::Projection::XTheta ? " (x-theta)" : "") + ", one path";
-    cmdp::plot_value(a.output, scene, plan.mdp, plan.solution, path, po, projection);
+    cmdp::plot_value(a.output, scene, plan.mdp, cmdp::state_values(plan), path, po, projection);
   } else if (a.kind == "rollout") {
     po.title = name + ": trial " + std::to_string(a.trial) + " (seed " + std::to_string(seed) + "), " + outcome;
     cmdp::plot_rollout(a.output, scene, path, po);
@@ -83,7 +83,7 @@ int cmd_plot(const PlotArgs& a) {
       }
     } else {
       std::fprintf(stderr, "note: %s has no feedback options (a %s plan); the picture says so\n", a.file.c_str(),
-                   plan.method.c_str());
+                   cmdp::to_string(plan.method));
     }
     po.title = name + ": feedback options" + (has_options ? ", and " + std::to_string(a.flights) + " flights from a start" : "");
     cmdp::plot_options(a.output, scene, plan.mdp, has_options ? &cone : nullptr, po);
@@ -108,8 +108,8 @@ std::vector<cmdp::SweepPoint> read_sweep_csv(const std::string& path) {
     for (std::string item; std::getline(ss, item, ',');) f.push_back(item);
     if (f.size() < 5) throw cmdp::InputError(path, number, "expected at least 5 comma-separated fields");
     cmdp::SweepPoint p;
-    p.method = f[0];
-    if (p.method != "full" && p.method != "composite")
+    const std::optional<cmdp::Method> method = cmdp::parse_method(f[0]);
+    if (!method || !cmdp::builds_transitions(*method))
       throw cmdp::InputError(path, number, "method must be full or composite, got '" + f[0] + "'");
     const auto num = [&](const std::string& s, const char* what, bool allow_empty) {
       if (s.empty() && allow_empty) return std::nan("");
@@ -124,7 +124,8 @@ std::vector<cmdp::SweepPoint> read_sweep_csv(const std::string& path) {
       return v;
     };
     p.samples = num(f[1], "samples", false);
-    p.depth = p.method == "composite" ? num(f[2], "depth", false) : 0.0;
+    p.method = *method;
+    p.depth = p.method == cmdp::Method::Composite ? num(f[2], "depth", false) : 0.0;
     p.success_rate = num(f[3], "success_rate", false);
     p.mean_steps = num(f[4], "mean_steps", true);
     if (!(p.samples >= 1) || !(p.success_rate >= 0 && p.success_rate <= 1))
@@ -143,6 +144,35 @@ int cmd_plot_sweep(const PlotSweepArgs& a) {
   cmdp::plot_sweep(a.output, read_sweep_csv(a.file), po);
   std::printf("wrote %s\n", a.output.c_str());
   return 0;
+}
+
+CLI::Option* add_plot_options(CLI::App* cmd, PlotArgs& a) {
+  cmd->add_option("plan", a.file, "plan file")->required();
+  cmd->add_option("-o,--output", a.output, "picture (.png or .svg; .gif for --kind animation)")->required();
+  cmd->add_option("--kind", a.kind, "value | rollout | options | animation")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"value", "rollout", "options", "animation"}));
+  cmd->add_option("--projection", a.projection, "value: xy | xtheta")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"xy", "xtheta"}));
+  auto* seed = cmd->add_option("--seed", a.seed, "seed of the executed path (default: the plan's)")
+                   ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--trial", a.trial, "which evaluation trial to draw (value, rollout, animation)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
+  cmd->add_option("--width", a.width, "pixels")->capture_default_str()->check(CLI::Range(100, 10000));
+  cmd->add_option("--height", a.height, "pixels")->capture_default_str()->check(CLI::Range(100, 10000));
+  cmd->add_option("--flights", a.flights, "options: noisy flights drawn for one option")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  return seed;
+}
+
+void add_plot_sweep_options(CLI::App* cmd, PlotSweepArgs& a) {
+  cmd->add_option("csv", a.file, "CSV written by cmdp sweep")->required();
+  cmd->add_option("-o,--output", a.output, "picture (.png or .svg)")->required();
+  cmd->add_option("--width", a.width, "pixels")->capture_default_str()->check(CLI::Range(100, 10000));
+  cmd->add_option("--height", a.height, "pixels")->capture_default_str()->check(CLI::Range(100, 10000));
 }
 
 }  // namespace cmdp_app

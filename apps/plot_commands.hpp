@@ -1,5 +1,7 @@
 #pragma once
 // Pictures from files: `cmdp plot PLAN.h5` and `cmdp plot-sweep SWEEP.csv`.
+#include <CLI/CLI.hpp>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -19,6 +21,8 @@ struct PlotArgs {
   int flights = 40;                  // options: noisy flights in the cone
 };
 int cmd_plot(const PlotArgs& args);
+// cmdp plot's flags; returns the --seed option (to tell whether it was given).
+CLI::Option* add_plot_options(CLI::App* cmd, PlotArgs& args);
 
 struct PlotSweepArgs {
   std::string file, output;
@@ -27,5 +31,6 @@ struct PlotSweepArgs {
 // Reads the CSV `cmdp sweep` writes; InputError with the line on anything else.
 std::vector<cmdp::SweepPoint> read_sweep_csv(const std::string& path);
 int cmd_plot_sweep(const PlotSweepArgs& args);
+void add_plot_sweep_options(CLI::App* cmd, PlotSweepArgs& args);
 
 }  // namespace cmdp_app

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "cmdp/parameters.hpp"
 #include "cmdp/policy/composite_executor.hpp"
 #include "io/hdf5_file.hpp"
 
@@ -19,35 +20,6 @@ namespace {
 
 constexpr const char* kFormat = "cmdp-plan";
 constexpr const char* kChunkFormat = "cmdp-plan-chunk";
-
-// Every PlanOptions field that shapes a plan, by name, once: writing and reading both walk it.
-template <class Visitor>
-void visit_parameters(PlanOptions& o, Visitor&& v) {
-  v("samples", o.samples);
-  v("goal_samples", o.goal_samples);
-  v("action_resolution", o.action_resolution);
-  v("samples_per_action", o.samples_per_action);
-  v("seed", o.seed);
-  v("goal_rows", o.goal_rows);
-  v("chunk_states", o.chunk_states);
-  v("tolerance", o.tolerance);
-  v("max_iterations", o.max_iterations);
-  v("depth", o.composite.depth);
-  v("contact_test", o.composite.test);
-  v("decimate_radius", o.composite.decimate_radius);
-  v("decimate_neighbours", o.composite.decimate_neighbours);
-  v("far_radius", o.composite.far_radius);
-  v("too_far_share", o.composite.too_far_share);
-  v("occlusion_radius", o.composite.occlusion_radius);
-  v("max_targets", o.composite.max_targets);
-  v("max_option_distance", o.composite.max_option_distance);
-  v("option_samples", o.composite.option_samples);
-  v("tau", o.composite.tau);
-  v("assign_k", o.composite.assign_k);
-  v("refine_rounds", o.composite.refine_rounds);
-  v("refine_trials", o.composite.refine_trials);
-  v("refine_radius", o.composite.refine_radius);
-}
 
 // The option targets and the CSR arrays, with their dataset paths, once: written, read and digested
 // in this order (Mdp or const Mdp).
@@ -62,39 +34,46 @@ void visit_transition_arrays(M& m, Visitor&& v) {
   v("/transitions/tau", m.tau);
 }
 
-void write_parameters(h5::File& f, PlanOptions o) {
+// Every parameter of the full and composite MDPs (the registry, cmdp/parameters.hpp), by name.
+void write_parameters(h5::File& f, const PlanOptions& o) {
   f.ensure_group("/parameters");
-  visit_parameters(o, [&](const char* name, auto& value) {
-    using T = std::decay_t<decltype(value)>;
-    if constexpr (std::is_same_v<T, bool>) f.set_int("/parameters", name, value ? 1 : 0);
-    else if constexpr (std::is_same_v<T, ContactTest> || std::is_same_v<T, TauMode>) f.set_string("/parameters", name, to_string(value));
-    else if constexpr (std::is_floating_point_v<T>) f.set_double("/parameters", name, value);
-    else if constexpr (std::is_unsigned_v<T>) f.set_uint("/parameters", name, value);
-    else f.set_int("/parameters", name, value);
-  });
+  for (const Parameter& p : parameters()) {
+    if (!p.in_plan_file()) continue;
+    const ParamValue v = p.get(o);
+    const char* name = p.name.c_str();
+    switch (p.type) {
+      case ParamType::Flag: f.set_int("/parameters", name, std::get<bool>(v) ? 1 : 0); break;
+      case ParamType::Integer: f.set_int("/parameters", name, std::get<std::int64_t>(v)); break;
+      case ParamType::Count: f.set_uint("/parameters", name, std::get<std::uint64_t>(v)); break;
+      case ParamType::Real: f.set_double("/parameters", name, std::get<double>(v)); break;
+      case ParamType::Choice: f.set_string("/parameters", name, std::get<std::string>(v)); break;
+    }
+  }
 }
 
+// Each value checked against the registry as it is read: a damaged file fails naming the parameter.
 PlanOptions read_parameters(const h5::File& f) {
   PlanOptions o;
-  visit_parameters(o, [&](const char* name, auto& value) {
-    using T = std::decay_t<decltype(value)>;
+  for (const Parameter& p : parameters()) {
+    if (!p.in_plan_file()) continue;
+    const char* name = p.name.c_str();
     try {
-      if constexpr (std::is_same_v<T, bool>) value = f.get_int("/parameters", name) != 0;
-      else if constexpr (std::is_same_v<T, ContactTest>) value = parse_contact_test(f.get_string("/parameters", name));
-      else if constexpr (std::is_same_v<T, TauMode>) value = parse_tau_mode(f.get_string("/parameters", name));
-      else if constexpr (std::is_floating_point_v<T>) value = f.get_double("/parameters", name);
-      else if constexpr (std::is_unsigned_v<T>) value = static_cast<T>(f.get_uint("/parameters", name));
-      else value = static_cast<T>(f.get_int("/parameters", name));
+      switch (p.type) {
+        case ParamType::Flag: {
+          const std::int64_t b = f.get_int("/parameters", name);
+          if (b != 0 && b != 1) throw std::invalid_argument("must be 0 or 1, got " + std::to_string(b));
+          set_parameter(o, p, b == 1);
+          break;
+        }
+        case ParamType::Integer: set_parameter(o, p, f.get_int("/parameters", name)); break;
+        case ParamType::Count: set_parameter(o, p, f.get_uint("/parameters", name)); break;
+        case ParamType::Real: set_parameter(o, p, f.get_double("/parameters", name)); break;
+        case ParamType::Choice: set_parameter(o, p, f.get_string("/parameters", name)); break;
+      }
     } catch (const std::invalid_argument& e) {
-      f.fail(std::string("parameter ") + name + ": " + e.what());
+      f.fail(std::string("parameter ") + name + " out of range: it " + e.what());
     }
-  });
-  if (o.samples_per_action < 1 || o.chunk_states < 1 || o.action_resolution < 1)
-    f.fail("parameters out of range (samples_per_action, chunk_states, action_resolution must be >= 1)");
-  if (o.composite.refine_rounds < 0 || o.composite.refine_trials < 1 || !(o.composite.refine_radius > 0.0))
-    f.fail("parameters out of range (refine_rounds must be >= 0, refine_trials >= 1, refine_radius > 0)");
-  if (o.composite.assign_k < 1 || o.composite.assign_k > kMaxAssignK)
-    f.fail("parameter assign_k out of range (1 to " + std::to_string(kMaxAssignK) + ")");
+  }
   return o;
 }
 
@@ -174,7 +153,7 @@ void write_common(h5::File& f, const Scene& scene, const EngineInfo& engine, con
   f.set_string("/", "format", kFormat);
   f.set_int("/", "format_version", kArtifactFormatVersion);
   f.set_int("/", "complete", complete ? 1 : 0);
-  f.set_string("/", "method", plan.method);
+  f.set_string("/", "method", to_string(plan.method));
   f.write_text("/scene/text", scene.text);
   f.set_string("/scene", "source", scene.source);
   f.set_string("/scene", "name", scene.name);
@@ -309,8 +288,10 @@ PlanArtifact read_plan_file(const std::string& path) {
 
   PlanArtifact a;
   a.complete = f.get_int("/", "complete") != 0;
-  const std::string method = f.get_string("/", "method");
-  if (method != "full" && method != "composite") f.fail("unknown method '" + method + "'");
+  const std::string method_name = f.get_string("/", "method");
+  const std::optional<Method> method = parse_method(method_name);
+  if (!method || !builds_transitions(*method))
+    f.fail("method '" + method_name + "' is not one that writes plan files (full, composite)");
   const std::string scene_source = f.get_string("/scene", "source");
   try {
     a.scene = parse_scene(f.read_text("/scene/text"), scene_source);
@@ -323,7 +304,7 @@ PlanArtifact read_plan_file(const std::string& path) {
 
   a.plan = std::make_unique<Plan>();
   Plan& p = *a.plan;
-  p.method = method;
+  p.method = *method;
   Mdp& m = p.mdp;
   std::vector<double> flat;
   m.state_dim = a.scene.space->dim();
@@ -358,7 +339,9 @@ PlanArtifact read_plan_file(const std::string& path) {
   f.read("/solution/policy", p.solution.policy);
   check_solution(f, m, p.solution);
   const std::string status = f.get_string("/solution", "status");
-  p.solution.status = status == "converged" ? SolveStatus::Converged : SolveStatus::IterationLimit;
+  const std::optional<SolveStatus> solved = parse_solve_status(status);
+  if (!solved) f.fail("/solution status '" + status + "' is neither converged nor iteration_limit");
+  p.solution.status = *solved;
   p.solution.iterations = static_cast<int>(f.get_int("/solution", "iterations"));
   p.solution.residual = f.get_double("/solution", "residual");
 
@@ -391,15 +374,14 @@ std::string build_tag(const Plan& plan, const EngineInfo& engine, const PlanOpti
   h.add(flatten(plan.mdp.states, plan.mdp.state_dim));
   h.add(plan.mdp.goal);
   h.add(flatten(plan.mdp.actions, plan.mdp.action_dim));
-  h.add(plan.method);
-  PlanOptions o = options;
+  h.add(std::string(to_string(plan.method)));
   std::ostringstream params;
   params.precision(17);
-  visit_parameters(o, [&](const char* name, auto& value) {
-    using T = std::decay_t<decltype(value)>;
-    if constexpr (std::is_same_v<T, ContactTest> || std::is_same_v<T, TauMode>) params << name << '=' << to_string(value) << ';';
-    else params << name << '=' << value << ';';
-  });
+  for (const Parameter& p : parameters()) {
+    if (!p.in_plan_file()) continue;
+    const ParamValue v = p.get(options);
+    params << p.name << '=' << (p.type == ParamType::Flag ? (std::get<bool>(v) ? "1" : "0") : to_text(v)) << ';';
+  }
   params << "engine=" << engine.name << ';';
   for (const auto& [name, value] : engine.parameters) params << name << '=' << value << ';';
   h.add(params.str());

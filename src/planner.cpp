@@ -83,16 +83,24 @@ static CompositeTransitionOptions composite_transition_options(const Scene& scen
   return to;
 }
 
-std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt,
-                                  const std::string& method) {
-  if (method != "full" && method != "composite")
-    throw std::invalid_argument("sample_plan: method must be full or composite, got '" + method + "'");
+PlanOptions default_options(Method method) {
+  PlanOptions o;
+  if (method == Method::Composite) {
+    o.samples = 5000;
+    o.samples_per_action = 8;
+  }
+  return o;
+}
+
+std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Method method) {
+  if (!builds_transitions(method))
+    throw std::invalid_argument(std::string("sample_plan: method must be full or composite, got ") + to_string(method));
   auto plan = std::make_unique<Plan>();
   plan->method = method;
   const int threads = resolve_threads(opt.threads);
   SimPool sims(engine, threads);
   const auto t0 = std::chrono::steady_clock::now();
-  if (method == "full") {
+  if (method == Method::Full) {
     sample_uniform_states(scene, opt, threads, sims, *plan);
   } else {
     const CompositeParams& cp = opt.composite;
@@ -197,7 +205,7 @@ void finish_plan(const Scene& scene, const Engine& engine, const PlanOptions& op
   build.progress = &bar;
   plan.stats = plan.sampling_stats;
   plan.timing.transitions_compute_s = 0.0;
-  if (plan.method == "full") {
+  if (plan.method == Method::Full) {
     sum_cost(plan, build_full_transitions(scene, *noise, plan.mdp, *plan.tree, transition_options(opt), sims, build));
   } else {
     build_composite(scene, engine, opt, plan, build, sims, *noise);
@@ -221,26 +229,26 @@ void solve_plan(const Scene& scene, const PlanOptions& opt, Plan& plan) {
 }
 
 void set_executor_options(const Scene& scene, const PlanOptions& opt, Plan& plan) {
-  if (plan.method != "composite") return;
+  if (plan.method != Method::Composite) return;
   plan.executor.flight = composite_transition_options(scene, opt).flight;
   plan.executor.search.occlusion_radius = opt.composite.occlusion_radius;
 }
 
 std::unique_ptr<Plan> plan_full(const Scene& scene, const Engine& engine, const PlanOptions& opt) {
-  auto plan = sample_plan(scene, engine, opt, "full");
+  auto plan = sample_plan(scene, engine, opt, Method::Full);
   finish_plan(scene, engine, opt, *plan, nullptr, nullptr);
   return plan;
 }
 
 std::unique_ptr<Plan> plan_composite(const Scene& scene, const Engine& engine, const PlanOptions& opt) {
-  auto plan = sample_plan(scene, engine, opt, "composite");
+  auto plan = sample_plan(scene, engine, opt, Method::Composite);
   finish_plan(scene, engine, opt, *plan, nullptr, nullptr);
   return plan;
 }
 
 std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const Engine& engine, const PlanOptions& opt) {
   auto plan = std::make_unique<Plan>();
-  plan->method = "sarsa";
+  plan->method = Method::Sarsa;
   const int threads = resolve_threads(opt.threads);
   SimPool sims(engine, threads);
   const auto start = std::chrono::steady_clock::now();
@@ -260,29 +268,37 @@ std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const Engine& engine, const
   so.seed = opt.seed;
   so.budget = opt.sarsa.budget ? opt.sarsa.budget : opt.samples * plan->mdp.actions.size() * 24;
   SceneEnvironment env(scene, engine, plan->mdp.states, *plan->tree, plan->mdp.actions, opt.seed);
-  const SarsaResult r = learn_sarsa(env, so);
-  plan->q = r.q;
-  plan->episodes = r.episodes;
-  plan->learning_successes = r.successes;
-  plan->learning_curve = r.curve;
+  plan->sarsa = learn_sarsa(env, so);
   plan->timing.transitions_s = seconds_since(t0);  // the learning phase
   plan->timing.plan_s = seconds_since(start);
   plan->stats = sims.total();
   plan->stats.calls += env.stats().calls;
   plan->stats.engine_calls += env.stats().engine_calls;
-  // For reports and plots: the greedy value max_a Q(s, a) per state (SARSA has no policy rows).
-  const std::size_t A = plan->mdp.actions.size();
-  plan->solution.value.assign(plan->mdp.num_states(), 0.0);
-  plan->solution.policy.assign(plan->mdp.num_states(), -1);
-  for (std::size_t st = 0; st < plan->mdp.num_states(); ++st)
-    plan->solution.value[st] = *std::max_element(plan->q.begin() + st * A, plan->q.begin() + (st + 1) * A);
-  plan->solution.status = SolveStatus::Converged;
   return plan;
 }
 
+std::unique_ptr<Plan> make_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Method method) {
+  switch (method) {
+    case Method::Full: return plan_full(scene, engine, opt);
+    case Method::Composite: return plan_composite(scene, engine, opt);
+    case Method::Sarsa: return plan_sarsa(scene, engine, opt);
+    case Method::Waypoint: break;
+  }
+  throw std::invalid_argument(std::string("make_plan: ") + to_string(method) + " does not plan");
+}
+
+std::vector<double> state_values(const Plan& plan) {
+  if (plan.method != Method::Sarsa) return plan.solution.value;
+  const std::size_t A = plan.mdp.actions.size(), S = plan.mdp.num_states();
+  std::vector<double> v(S, 0.0);
+  if (A == 0 || plan.sarsa.q.size() != S * A) return v;
+  for (std::size_t s = 0; s < S; ++s) v[s] = *std::max_element(plan.sarsa.q.begin() + s * A, plan.sarsa.q.begin() + (s + 1) * A);
+  return v;
+}
+
 std::unique_ptr<Controller> make_executor(const Scene& scene, const Engine& engine, const Plan& plan) {
-  if (plan.method == "sarsa") return std::make_unique<SarsaPolicy>(plan.q, *plan.tree, plan.mdp.actions);
-  if (plan.method == "composite")
+  if (plan.method == Method::Sarsa) return std::make_unique<SarsaPolicy>(plan.sarsa.q, *plan.tree, plan.mdp.actions);
+  if (plan.method == Method::Composite)
     return std::make_unique<CompositeExecutor>(scene, engine.make_checker(), plan.mdp, plan.solution, *plan.tree,
                                                plan.executor);
   return std::make_unique<MdpPolicy>(plan.mdp, plan.solution, *plan.tree);

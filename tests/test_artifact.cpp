@@ -148,7 +148,7 @@ TEST(Artifact, RoundTripKeepsEveryArray) {
   ASSERT_TRUE(a.complete);
   const cmdp::Mdp& m = a.plan->mdp;
   const cmdp::Mdp& o = b.plan->mdp;
-  EXPECT_EQ(a.plan->method, "composite");
+  EXPECT_EQ(a.plan->method, cmdp::Method::Composite);
   EXPECT_EQ(a.scene.text, b.scene.text);
   EXPECT_EQ(a.options.samples, 600u);
   EXPECT_EQ(a.options.seed, 5u);
@@ -177,15 +177,15 @@ TEST(Artifact, RoundTripKeepsEveryArray) {
 TEST(Artifact, DigestIsTheSameForOneAndTwoThreads) {
   const cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
   const auto engine = cmdp::make_box2d_engine(scene);
-  for (const char* method : {"full", "composite"}) {
+  for (cmdp::Method method : {cmdp::Method::Full, cmdp::Method::Composite}) {
     cmdp::PlanOptions one = small_options(1), two = small_options(2);
     two.chunk_states = 17;  // chunking must not matter either
     const auto plan = [&](const cmdp::PlanOptions& po) {
-      return std::string(method) == "full" ? cmdp::plan_full(scene, *engine, po) : cmdp::plan_composite(scene, *engine, po);
+      return method == cmdp::Method::Full ? cmdp::plan_full(scene, *engine, po) : cmdp::plan_composite(scene, *engine, po);
     };
     const auto p1 = plan(one), p2 = plan(two);
-    EXPECT_EQ(cmdp::transitions_digest(p1->mdp), cmdp::transitions_digest(p2->mdp)) << method;
-    EXPECT_EQ(p1->stats.calls, p2->stats.calls) << method;
+    EXPECT_EQ(cmdp::transitions_digest(p1->mdp), cmdp::transitions_digest(p2->mdp)) << cmdp::to_string(method);
+    EXPECT_EQ(p1->stats.calls, p2->stats.calls) << cmdp::to_string(method);
   }
 }
 
@@ -227,7 +227,7 @@ TEST(Artifact, InterruptedAndResumedBuildHasTheSameDigest) {
   const std::string path = scratch("resumed.h5").string();
   fs::remove_all(path + ".parts");
   const cmdp::PlanOptions opt = small_options(2);
-  auto plan = cmdp::sample_plan(scene, *cmdp::make_box2d_engine(scene), opt, "composite");
+  auto plan = cmdp::sample_plan(scene, *cmdp::make_box2d_engine(scene), opt, cmdp::Method::Composite);
   cmdp::write_partial_plan_file(path, scene, kBox2D, opt, *plan);
   const cmdp::BuildInterrupted stopped = build_until_stopped(scene, opt, *plan, path, 3, 0);
   EXPECT_EQ(stopped.stage, 0u);
@@ -256,7 +256,7 @@ TEST(Artifact, BuildInterruptedDuringRefinementResumes) {
   fs::remove_all(path + ".parts");
   cmdp::PlanOptions opt = small_options(2);
   opt.chunk_states = 16;
-  auto plan = cmdp::sample_plan(scene, *cmdp::make_box2d_engine(scene), opt, "composite");
+  auto plan = cmdp::sample_plan(scene, *cmdp::make_box2d_engine(scene), opt, cmdp::Method::Composite);
   const std::size_t sampled = plan->mdp.num_states();
   cmdp::write_partial_plan_file(path, scene, kBox2D, opt, *plan);
   const cmdp::BuildInterrupted stopped = build_until_stopped(scene, opt, *plan, path, 1, /*stage=*/1);
@@ -286,7 +286,7 @@ TEST(Artifact, ChunksOfAnotherBuildAreRefused) {
   const std::string path = scratch("foreign.h5").string();
   fs::remove_all(path + ".parts");
   cmdp::PlanOptions opt = small_options(2);
-  auto plan = cmdp::sample_plan(scene, *cmdp::make_box2d_engine(scene), opt, "full");
+  auto plan = cmdp::sample_plan(scene, *cmdp::make_box2d_engine(scene), opt, cmdp::Method::Full);
   {
     cmdp::ChunkDirectory dir(path, cmdp::build_tag(*plan, kBox2D, opt));
     std::atomic<bool> stop{false};

@@ -27,15 +27,17 @@ constexpr int kTrials = 60;
 
 // The methods' library defaults at small sizes: full 1500 states with M = 8, composite 600 states
 // with M = 8 (refinement and k-nearest assignment as by default).
+bool is_full(const std::string& method) { return cmdp::parse_method(method) == cmdp::Method::Full; }
+
 cmdp::PlanOptions golden_options(const std::string& method) {
-  return cmdp_test::plan_options(method == "full" ? 1500 : 600, 0);  // M = 8, 2 threads
+  return cmdp_test::plan_options(is_full(method) ? 1500 : 600, 0);  // M = 8, 2 threads
 }
 
 std::unique_ptr<cmdp::Plan> golden_plan(const cmdp::Scene& scene, const std::string& method, int threads) {
   cmdp::PlanOptions po = golden_options(method);
   po.threads = threads;
   const auto engine = cmdp::make_box2d_engine(scene);
-  return method == "full" ? cmdp::plan_full(scene, *engine, po) : cmdp::plan_composite(scene, *engine, po);
+  return is_full(method) ? cmdp::plan_full(scene, *engine, po) : cmdp::plan_composite(scene, *engine, po);
 }
 
 // Pinned at 7af06c4 (the last commit before the architecture work of issue 13).
@@ -104,14 +106,14 @@ TEST(GoldenDigest, BaselinesAreUnchanged) {
     const cmdp::Scene scene = cmdp::load_scene(g.scene);
     cmdp::Evaluation ev;
     unsigned long long episodes = 0, q_hash = 0;
-    if (std::string(g.method) == "waypoint") {
+    if (cmdp::parse_method(g.method) == cmdp::Method::Waypoint) {
       ev = cmdp_test::waypoint_baseline(scene, cmdp_test::trials(kTrials, 0));
     } else {
       cmdp::PlanOptions po = cmdp_test::plan_options(1500, 0);
       po.sarsa.budget = 100000;
       const auto plan = cmdp::plan_sarsa(scene, *cmdp::make_box2d_engine(scene), po);
-      episodes = plan->episodes;
-      q_hash = fnv1a(plan->q);
+      episodes = plan->sarsa.episodes;
+      q_hash = fnv1a(plan->sarsa.q);
       ev = cmdp_test::evaluate_plan(scene, *plan, cmdp_test::trials(kTrials, 0));
     }
     long steps = 0;

@@ -94,11 +94,11 @@ TEST_P(EveryScene, EveryKindRendersAtTheRequestedSize) {
   OptionCone cone{sp.path.front(), m.states[0], {sp.path}};
   for (const char* ext : {".png", ".svg"}) {
     const std::string stem = temp(std::string(GetParam()) + "_");
-    plot_value(stem + "value" + ext, sp.scene, m, sp.plan->solution, sp.path, opt);
-    plot_value(stem + "xtheta" + ext, sp.scene, m, sp.plan->solution, sp.path, opt, Projection::XTheta);
+    plot_value(stem + "value" + ext, sp.scene, m, sp.plan->solution.value, sp.path, opt);
+    plot_value(stem + "xtheta" + ext, sp.scene, m, sp.plan->solution.value, sp.path, opt, Projection::XTheta);
     plot_rollout(stem + "rollout" + ext, sp.scene, sp.path, opt);
     plot_options(stem + "options" + ext, sp.scene, m, &cone, opt);
-    plot_sweep(stem + "sweep" + ext, {{"composite", 2, 1000, 0.9, 30}, {"composite", 2, 5000, 1.0, 25}, {"full", 0, 5000, 0.7, 28}},
+    plot_sweep(stem + "sweep" + ext, {{Method::Composite, 2, 1000, 0.9, 30}, {Method::Composite, 2, 5000, 1.0, 25}, {Method::Full, 0, 5000, 0.7, 28}},
                opt);
     for (const char* kind : {"value", "xtheta", "rollout", "options", "sweep"}) {
       const std::string file = stem + kind + ext;

@@ -72,8 +72,8 @@ TEST(Sarsa, ScenePlanIsDeterministicAndSpendsItsBudget) {
   po.sarsa.budget = 20000;
   const auto engine = cmdp::make_box2d_engine(scene);
   const auto a = plan_sarsa(scene, *engine, po), b = plan_sarsa(scene, *engine, po);
-  EXPECT_EQ(a->q, b->q);
-  EXPECT_EQ(a->episodes, b->episodes);
+  EXPECT_EQ(a->sarsa.q, b->sarsa.q);
+  EXPECT_EQ(a->sarsa.episodes, b->sarsa.episodes);
   EXPECT_GE(a->stats.calls, 20000u);
-  EXPECT_GT(a->episodes, 20000u / static_cast<unsigned>(scene.step_budget) - 1);
+  EXPECT_GT(a->sarsa.episodes, 20000u / static_cast<unsigned>(scene.step_budget) - 1);
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cmdp/baselines/sarsa.hpp"
 #include "cmdp/mdp/composite_transitions.hpp"
 #include "cmdp/mdp/contact_sampler.hpp"
 #include "cmdp/mdp/mdp.hpp"
@@ -16,6 +17,7 @@
 #include "cmdp/policy/controller.hpp"
 #include "cmdp/scene.hpp"
 #include "cmdp/engine/simulator.hpp"
+#include "cmdp/method.hpp"
 
 namespace cmdp {
 
@@ -47,21 +49,30 @@ struct SarsaParams {
   double initial_q = 0.0;
 };
 
+// What shapes a plan (every field is in the parameter registry, cmdp/parameters.hpp, which writes
+// them to plan files and reports and makes them command-line flags), plus the run-time settings
+// that do not (threads, progress). The struct's defaults are the full MDP's; default_options()
+// gives each method its own.
 struct PlanOptions {
   std::size_t samples = 25000;       // sampled states (goal states come on top)
   std::size_t goal_samples = 50;     // explicit states per goal region
-  int action_resolution = 1;         // 26 primitive actions
-  int samples_per_action = 24;       // M, Monte Carlo outcomes per (state, action); the CLI uses 8 for composite
+  int action_resolution = 1;         // the space's coarsest action set (26 for SE2)
+  int samples_per_action = 24;       // M, Monte Carlo outcomes per (state, action)
   std::uint64_t seed = 0;
-  int threads = 1;
-  bool progress = false;             // progress bars on stderr
   bool goal_rows = false;            // also simulate goal states (see TransitionOptions::goal_rows)
   std::size_t chunk_states = 256;    // transition build unit: what is saved and resumed (see row_builder.hpp)
   double tolerance = 1e-7;           // value iteration stopping threshold
   int max_iterations = 20000;
   CompositeParams composite;
   SarsaParams sarsa;
+  // Run-time settings: how the work is done, not what it computes.
+  int threads = 1;
+  bool progress = false;             // progress bars on stderr
 };
+
+// Each method's defaults: the paper's Table I sizes (full and SARSA 25000 states, composite 5000)
+// and Monte Carlo outcomes (full M = 24; composite M = 8, its states being denser where it matters).
+PlanOptions default_options(Method method);
 
 struct PlanTiming {
   double sampling_s = 0.0;
@@ -81,30 +92,27 @@ struct Plan {
   SimStats stats;                   // simulator calls made while planning
   SimStats sampling_stats;          // of those, the calls made while sampling
   std::uint64_t candidates = 0;     // random poses drawn while sampling
-  std::string method;               // "full" or "composite"
+  Method method = Method::Full;
   // Composite only:
   CompositeStats composite;
   std::uint64_t accepted_coerced = 0, accepted_probe = 0, decimated = 0;
   std::vector<std::uint64_t> refined;  // states added by each refinement round (they follow the sampled ones)
   ExecutorOptions executor;
-  // SARSA only:
-  std::vector<double> q;             // learnt action values, states x actions
-  std::uint64_t episodes = 0, learning_successes = 0;
-  std::vector<double> learning_curve;
+  // SARSA only (its states and actions are in mdp, without transitions; solution stays empty):
+  SarsaResult sarsa;
   Plan() = default;
   Plan(const Plan&) = delete;
   Plan& operator=(const Plan&) = delete;
 };
 
 // A plan in phases, so that the transition build can be saved and resumed (cmdp plan --resume):
-// sample_plan draws the states ("full": uniform, "composite": contact-likely) and sets the actions;
+// sample_plan draws the states (full: uniform, composite: contact-likely) and sets the actions;
 // finish_plan builds the transitions (completed chunks to `journal`, loaded from it where saved;
 // throws BuildInterrupted when *stop turns true) and solves, and for the composite MDP refines the
 // cloud (CompositeParams::refine_rounds; each round's new states are journalled as a stage of their
 // own); solve_plan runs value iteration only.
 // Every simulation runs in simulators made from `engine` (one per worker thread).
-std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt,
-                                  const std::string& method);
+std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Method method);
 void finish_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Plan& plan, RowJournal* journal,
                  const std::atomic<bool>* stop);
 void solve_plan(const Scene& scene, const PlanOptions& opt, Plan& plan);
@@ -121,6 +129,12 @@ std::unique_ptr<Plan> plan_composite(const Scene& scene, const Engine& engine, c
 
 // SARSA (the paper's baseline [9]) over uniformly sampled states.
 std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const Engine& engine, const PlanOptions& opt);
+
+// Any planning method (full, composite, SARSA); std::invalid_argument for the waypoint controller.
+std::unique_ptr<Plan> make_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Method method);
+
+// Per state, the value a picture shows: V from value iteration, or SARSA's greedy max_a Q(s, a).
+std::vector<double> state_values(const Plan& plan);
 
 // The controller that executes a plan: the nearest-state policy (full), the composite executor,
 // or SARSA's greedy policy.

@@ -11,6 +11,12 @@ const char* to_string(SolveStatus status) {
   return status == SolveStatus::Converged ? "converged" : "iteration_limit";
 }
 
+std::optional<SolveStatus> parse_solve_status(const std::string& name) {
+  for (SolveStatus s : {SolveStatus::Converged, SolveStatus::IterationLimit})
+    if (name == to_string(s)) return s;
+  return std::nullopt;
+}
+
 double row_value(const Mdp& mdp, std::uint64_t r, const std::vector<double>& v, double gamma) {
   double q = 0.0;
   for (std::uint64_t k = mdp.row_outcomes[r]; k < mdp.row_outcomes[r + 1]; ++k) {

@@ -16,7 +16,7 @@ void plot_sweep(const std::string& file, const std::vector<SweepPoint>& points, 
   std::map<std::pair<int, double>, std::vector<SweepPoint>> lines;  // (0 composite / 1 full, depth)
   double smin = 1e300, smax = 0, ymax = 0;
   for (const auto& p : points) {
-    const bool full = p.method == "full";
+    const bool full = p.method == Method::Full;
     lines[{full ? 1 : 0, full ? 0.0 : p.depth}].push_back(p);
     smin = std::min(smin, p.samples);
     smax = std::max(smax, p.samples);

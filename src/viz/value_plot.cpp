@@ -27,7 +27,7 @@ Projection parse_projection(const std::string& name) {
   throw std::invalid_argument("projection must be xy or xtheta, got '" + name + "'");
 }
 
-PlotFrame plot_value(const std::string& file, const Scene& scene, const Mdp& mdp, const Solution& solution,
+PlotFrame plot_value(const std::string& file, const Scene& scene, const Mdp& mdp, const std::vector<double>& value,
                 const std::vector<Pose>& path, const PlotOptions& opt, Projection projection) {
   viz::Canvas c(file, opt.width, opt.height);
   cairo_t* cr = c.cr();
@@ -47,7 +47,7 @@ PlotFrame plot_value(const std::string& file, const Scene& scene, const Mdp& mdp
   cairo_save(cr);
   viz::clip_to(cr, a);
   if (xy) viz::draw_obstacles(cr, a, scene);
-  const auto value_of = [&](std::size_t s) { return mdp.is_goal(s) ? 1.0 : solution.value[s]; };
+  const auto value_of = [&](std::size_t s) { return mdp.is_goal(s) ? 1.0 : value[s]; };
   double vmax = 0.0;
   for (std::size_t s = 0; s < mdp.num_states(); ++s) vmax = std::max(vmax, value_of(s));
   if (vmax <= 0) vmax = 1.0;

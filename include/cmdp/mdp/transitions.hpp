@@ -15,7 +15,7 @@
 namespace cmdp {
 
 struct TransitionOptions {
-  int samples_per_action = 16;  // M
+  int samples_per_action = 24;  // M (the planner passes PlanOptions::samples_per_action)
   std::uint64_t seed = 0;
   // Simulate goal states too. They are absorbing for the goal solved for, so this costs calls
   // (12% of the full MDP's states on peg_in_hole are goal states) but lets the stored transitions

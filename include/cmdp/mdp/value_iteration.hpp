@@ -3,6 +3,8 @@
 //   Q(s, a) = sum_s' T(s, a, s') gamma^tau(s, a, s') (R(s') + V(s')),  V(s) = max_a Q(s, a),
 // R(s') = 1 when s' is a goal state; goal states are absorbing with V = 0.
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "cmdp/mdp/mdp.hpp"
@@ -11,6 +13,7 @@ namespace cmdp {
 
 enum class SolveStatus { Converged, IterationLimit };
 const char* to_string(SolveStatus status);
+std::optional<SolveStatus> parse_solve_status(const std::string& name);  // as to_string writes it
 
 struct SolveOptions {
   double gamma = 0.98;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cmdp/mdp/mdp.hpp"
+#include "cmdp/method.hpp"
 #include "cmdp/mdp/value_iteration.hpp"
 #include "cmdp/scene.hpp"
 
@@ -31,8 +32,9 @@ enum class Projection { XY, XTheta };
 Projection parse_projection(const std::string& name);  // "xy" | "xtheta"
 
 // The paper's Fig. 6/7: sampled states coloured by value over the obstacles (x-y) or in x-theta,
-// goal and start regions, and one executed path with the body drawn along it.
-PlotFrame plot_value(const std::string& file, const Scene& scene, const Mdp& mdp, const Solution& solution,
+// goal and start regions, and one executed path with the body drawn along it. `value`: per state
+// (cmdp::state_values).
+PlotFrame plot_value(const std::string& file, const Scene& scene, const Mdp& mdp, const std::vector<double>& value,
                 const std::vector<Pose>& path, const PlotOptions& options, Projection projection = Projection::XY);
 
 // The paper's Fig. 1 and Fig. 6 (right): the scene to scale, the body at intervals along one
@@ -59,7 +61,7 @@ void animate_rollout(const std::string& file, const Scene& scene, const std::vec
 // The paper's Fig. 5: mean steps against samples, one line per composite depth and one for the full
 // MDP; each point labelled with its success rate.
 struct SweepPoint {
-  std::string method;  // "composite" or "full"
+  Method method = Method::Composite;  // composite or full
   double depth = 0.0;
   double samples = 0.0;
   double success_rate = 0.0;

@@ -1,0 +1,84 @@
+// The paper's Table I: waypoint, full MDP (25000), composite MDP (5000, 2 sigma) as the paper ran it
+// and as cmdp runs it, the full MDP with every step in the engine (as the paper ran it), and SARSA at
+// the full MDP's simulator budget, all on the same trials.
+#include <cstdio>
+
+#include "cmdp/scene.hpp"
+#include "experiments.hpp"
+#include "output.hpp"
+
+namespace cmdp_app {
+
+RunArgs ExperimentArgs::for_method(cmdp::Method method) const {
+  RunArgs r = run;
+  r.method = method;
+  r.plan = flags.resolve(method, false);
+  r.plan.threads = run.plan.threads;
+  return r;
+}
+
+int run_table(const TableArgs& a) {
+  using cmdp::Method;
+  const cmdp::Scene scene = cmdp::load_scene(a.base.run.scene);
+  if (!a.plots.empty()) make_plot_dir(a.plots);
+  struct Row {
+    std::string label;
+    Method method;
+    std::size_t samples;
+    bool engine_only;
+    bool as_paper = false;  // composite: no refinement, nearest-state outcomes
+  };
+  std::vector<Row> rows = {
+      {"Waypoint controller", Method::Waypoint, 0, false},
+      {"Full MDP", Method::Full, 25000, false},
+      {"Full MDP, engine only", Method::Full, 25000, true},
+      {"Composite MDP (2-sigma), as the paper (nearest state, no refinement)", Method::Composite, 5000, false, true},
+      {"Composite MDP (2-sigma), cmdp (k-nearest outcomes, refined)", Method::Composite, 5000, false},
+      {"SARSA (equal simulator budget)", Method::Sarsa, 25000, false}};
+  if (a.skip_sarsa) rows.pop_back();
+  if (a.skip_engine_only) rows.erase(rows.begin() + 2);
+  std::vector<RunReport> reports;
+  std::string md = "| Method | # Samples | Computation time (s) | % Success (95% CI) | Mean solution length (steps) |\n"
+                   "|---|---|---|---|---|\n";
+  std::string csv = "method,samples,plan_s,success_rate,ci_lo,ci_hi,mean_steps,num_states,sim_calls,engine_calls\n";
+  for (const Row& row : rows) {
+    RunArgs r = a.base.for_method(row.method);
+    r.engine_only = row.engine_only;
+    if (row.samples) r.plan.samples = row.samples;
+    if (row.as_paper) {
+      r.plan.composite.refine_rounds = 0;
+      r.plan.composite.assign_k = 1;
+    }
+    r.plan.composite.depth = 2.0;
+    if (!a.plots.empty()) {
+      const std::string stem = a.plots + "/" + scene.name + "_" + cmdp::to_string(row.method) +
+                               (row.engine_only ? "_engine_only" : "") + (row.as_paper ? "_as_paper" : "");
+      if (cmdp::plans(row.method)) r.plot = stem + "_value.png";
+      r.rollout_plot = stem + "_rollout.png";
+    }
+    std::fprintf(stderr, "table: %s ...\n", row.label.c_str());
+    RunReport rep = run_method(scene, r);
+    rep.label = row.label;
+    const cmdp::Evaluation& e = rep.evaluation->result;
+    char line[512];
+    std::snprintf(line, sizeof line, "| %s | %s | %.1f | %.1f (%.1f-%.1f) | %s |\n", row.label.c_str(),
+                  row.samples ? std::to_string(row.samples).c_str() : "-", rep.plan_s(), 100 * e.success_rate,
+                  100 * e.ci_lo, 100 * e.ci_hi, e.successes ? csv_number(e.mean_steps).c_str() : "-");
+    md += line;
+    const cmdp::SimStats stats = rep.plan ? rep.plan->stats : cmdp::SimStats{};
+    csv += "\"" + row.label + "\"," + std::to_string(row.samples) + "," + csv_number(rep.plan_s()) + "," +
+           csv_number(e.success_rate) + "," + csv_number(e.ci_lo) + "," + csv_number(e.ci_hi) + "," +
+           csv_number(e.mean_steps) + "," + std::to_string(rep.states()) + "," + std::to_string(stats.calls) + "," +
+           std::to_string(stats.engine_calls) + "\n";
+    reports.push_back(std::move(rep));
+  }
+  std::printf("%s", md.c_str());
+  const std::string prefix = a.out.empty() ? "table_" + scene.name : a.out;
+  write_reports(prefix + ".json", reports);
+  write_text(prefix + ".csv", csv);
+  write_text(prefix + ".md", md);
+  std::fprintf(stderr, "wrote %s.md, %s.json and %s.csv\n", prefix.c_str(), prefix.c_str(), prefix.c_str());
+  return 0;
+}
+
+}  // namespace cmdp_app

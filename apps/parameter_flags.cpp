@@ -1,0 +1,70 @@
+#include "parameter_flags.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "cmdp/error.hpp"
+#include "cmdp/parameters.hpp"
+
+namespace cmdp_app {
+
+void ParameterFlags::add(CLI::App* cmd, const std::vector<cmdp::Method>& methods, const std::vector<std::string>& only) {
+  for (const cmdp::Parameter& p : cmdp::parameters()) {
+    bool wanted = false;
+    for (cmdp::Method m : methods) wanted = wanted || p.applies_to(m);
+    if (!only.empty()) wanted = wanted && std::find(only.begin(), only.end(), p.name) != only.end();
+    if (!wanted) continue;
+    std::string scope;
+    for (cmdp::Method m : p.methods)
+      if (std::find(methods.begin(), methods.end(), m) != methods.end())
+        scope += (scope.empty() ? "" : ", ") + std::string(cmdp::to_string(m));
+    const std::string help = (methods.size() > 1 && p.methods.size() < methods.size() ? scope + ": " : "") + p.help +
+                             (p.type == cmdp::ParamType::Flag ? "" : " [default: " + cmdp::default_text(p, methods) + "]");
+    if (p.type == cmdp::ParamType::Flag) options_[p.name] = cmd->add_flag(p.flag, switch_[p.name], help);
+    else
+      options_[p.name] = cmd->add_option(p.flag, text_[p.name], help)
+                             ->type_name(p.type == cmdp::ParamType::Real     ? "FLOAT"
+                                         : p.type == cmdp::ParamType::Choice ? "NAME"
+                                                                             : "INT");
+  }
+}
+
+void ParameterFlags::collect() {
+  for (const auto& [name, option] : options_) {
+    if (option->count() == 0 || given_.count(name)) continue;
+    const auto sw = switch_.find(name);
+    given_[name] = sw != switch_.end() ? (sw->second ? "true" : "false") : text_.at(name);
+  }
+}
+
+cmdp::PlanOptions ParameterFlags::resolve(cmdp::Method method, bool strict) const {
+  cmdp::PlanOptions o = cmdp::default_options(method);
+  for (const auto& [name, text] : given_) {
+    const cmdp::Parameter* p = cmdp::find_parameter(name);
+    if (!p) throw std::logic_error("no parameter " + name);
+    if (!p->applies_to(method)) {
+      if (!strict) continue;
+      std::string scope;
+      for (cmdp::Method m : p->methods) scope += (scope.empty() ? "" : ", ") + std::string(cmdp::to_string(m));
+      throw cmdp::InputError("cmdp", 0, p->flag + " shapes " + scope + " plans only, not --method " +
+                                            cmdp::to_string(method) + "'s");
+    }
+    try {
+      cmdp::set_parameter(o, *p, cmdp::parse_parameter(*p, text));
+    } catch (const std::invalid_argument& e) {
+      throw cmdp::InputError("cmdp", 0, p->flag + " " + e.what());
+    }
+  }
+  return o;
+}
+
+json parameters_json(const cmdp::PlanOptions& o, cmdp::Method method) {
+  json out = json::object();
+  for (const cmdp::Parameter& p : cmdp::parameters()) {
+    if (!p.applies_to(method)) continue;
+    std::visit([&](const auto& v) { out[p.name] = v; }, p.get(o));
+  }
+  return out;
+}
+
+}  // namespace cmdp_app

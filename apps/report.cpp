@@ -1,0 +1,161 @@
+#include "report.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "parameter_flags.hpp"
+
+namespace cmdp_app {
+namespace {
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+}  // namespace
+
+PlanSummary summarize(const cmdp::Plan& p) {
+  PlanSummary s;
+  s.states = p.mdp.num_states();
+  s.goal_states = p.mdp.num_goal_states();
+  s.primitive_actions = p.mdp.actions.size();
+  s.options = p.mdp.option_target.size();
+  s.transitions = p.mdp.num_outcomes();
+  s.mdp_bytes = p.mdp.bytes();
+  s.stats = p.stats;
+  s.timing = p.timing;
+  s.status = p.solution.status;
+  s.iterations = p.solution.iterations;
+  s.residual = p.solution.residual;
+  s.surface_points = p.composite.surface_points;
+  s.dropped_rows = p.composite.dropped_rows;
+  s.accepted_coerced = p.accepted_coerced;
+  s.accepted_probe = p.accepted_probe;
+  s.decimated = p.decimated;
+  s.refined = p.refined;
+  s.episodes = p.sarsa.episodes;
+  s.learning_successes = p.sarsa.successes;
+  s.learning_curve = p.sarsa.curve;
+  return s;
+}
+
+RunReport plan_report(const cmdp::Scene& scene, const cmdp::Engine& engine, cmdp::Method method,
+                      const cmdp::PlanOptions& options, const cmdp::Plan* plan) {
+  RunReport r;
+  r.scene = scene.name;
+  r.method = method;
+  r.options = options;
+  r.engine_only = !engine.analytic_free_space();
+  for (const auto& g : scene.goals) r.goal_names.push_back(g.name);
+  if (plan) r.plan = summarize(*plan);
+  return r;
+}
+
+json to_json(const RunReport& r) {
+  const PlanSummary empty;
+  const PlanSummary& p = r.plan ? *r.plan : empty;
+  json out;
+  if (!r.label.empty()) out["label"] = r.label;
+  out["scene"] = r.scene;
+  out["method"] = cmdp::to_string(r.method);
+  out["seed"] = r.options.seed;
+  out["threads"] = r.options.threads;
+  out["num_states"] = p.states;
+  out["num_goal_states"] = p.goal_states;
+  out["num_primitive_actions"] = p.primitive_actions;
+  out["num_options"] = p.options;
+  out["sim_calls"] = p.stats.calls;
+  out["engine_calls"] = p.stats.engine_calls;
+  out["engine_only"] = r.engine_only;
+  out["samples"] = r.plan ? r.options.samples : 0;
+  out["samples_per_action"] = r.plan ? r.options.samples_per_action : 0;
+  out["num_transitions"] = p.transitions;
+  out["mdp_bytes"] = p.mdp_bytes;
+  if (r.plan) out["parameters"] = parameters_json(r.options, r.method);
+  if (r.plan && r.method == cmdp::Method::Sarsa)
+    out["sarsa"] = {{"budget_sim_calls", p.stats.calls},
+                    {"episodes", p.episodes},
+                    {"learning_successes", p.learning_successes},
+                    {"learning_curve", p.learning_curve}};
+  if (r.plan && r.method == cmdp::Method::Composite) {
+    out["num_surface_points"] = p.surface_points;
+    out["composite"] = {{"accepted_coerced", p.accepted_coerced},
+                        {"accepted_probe", p.accepted_probe},
+                        {"decimated", p.decimated},
+                        {"dropped_rows", p.dropped_rows},
+                        {"refined_states", p.refined},
+                        {"refine_s", p.timing.refine_s}};
+  }
+  out["timing"] = {{"sampling_s", p.timing.sampling_s},
+                   {"transitions_s", p.timing.transitions_s},
+                   {"solve_s", p.timing.solve_s},
+                   {"plan_s", p.timing.plan_s}};
+  if (r.plan && cmdp::builds_transitions(r.method))
+    out["solve"] = {{"status", cmdp::to_string(p.status)}, {"iterations", p.iterations}, {"residual", p.residual}};
+  if (r.evaluation) {
+    const cmdp::Evaluation& ev = r.evaluation->result;
+    out["timing"]["evaluate_s"] = r.evaluation->seconds;
+    json goals = json::object();
+    for (std::size_t g = 0; g < r.goal_names.size() && g < ev.goal_counts.size(); ++g)
+      goals[r.goal_names[g]] = ev.goal_counts[g];
+    out["evaluation"] = {{"trials", ev.trials},
+                         {"seed", r.evaluation->seed},
+                         {"successes", ev.successes},
+                         {"success_rate", ev.success_rate},
+                         {"success_ci95", {ev.ci_lo, ev.ci_hi}},
+                         {"mean_steps", number_or_null(ev.mean_steps)},
+                         {"median_steps", number_or_null(ev.median_steps)},
+                         {"goal_counts", goals},
+                         {"feedback_searches", ev.searches}};
+  }
+  if (!r.plot.empty()) out["plot"] = r.plot;
+  if (!r.rollout_plot.empty()) out["rollout_plot"] = r.rollout_plot;
+  if (!r.plan_file.empty()) out["plan_file"] = r.plan_file;
+  return out;
+}
+
+void print_summary(const RunReport& r) {
+  std::printf("%s, %s", r.scene.c_str(), cmdp::to_string(r.method));
+  if (r.plan) {
+    const PlanSummary& p = *r.plan;
+    const cmdp::PlanTiming& t = p.timing;
+    std::printf(": %zu states, %zu actions, %.2fM simulator calls (%.2fM in the engine)\n", p.states,
+                p.primitive_actions, p.stats.calls / 1e6, p.stats.engine_calls / 1e6);
+    if (r.method == cmdp::Method::Composite) {
+      std::printf("%zu surface points, %zu feedback options\n", p.surface_points, p.options);
+      if (!p.refined.empty()) {
+        std::string added;
+        for (std::uint64_t n : p.refined) added += (added.empty() ? "" : ", ") + std::to_string(n);
+        std::printf("refinement: states added per round %s (%.1f s of the transitions)\n", added.c_str(), t.refine_s);
+      }
+    }
+    if (r.method == cmdp::Method::Sarsa)
+      std::printf("plan %.1f s (sampling %.1f, learning %.1f); %llu episodes, %llu reached the goal while learning\n",
+                  t.plan_s, t.sampling_s, t.transitions_s, static_cast<unsigned long long>(p.episodes),
+                  static_cast<unsigned long long>(p.learning_successes));
+    else
+      std::printf("plan %.1f s (sampling %.1f, transitions %.1f, solve %.1f); value iteration %s after %d iterations\n",
+                  t.plan_s, t.sampling_s, t.transitions_s, t.solve_s, cmdp::to_string(p.status), p.iterations);
+  } else {
+    std::printf(" (no planning)\n");
+  }
+  if (r.evaluation) {
+    const cmdp::Evaluation& e = r.evaluation->result;
+    std::printf("evaluation: %d/%d succeeded (%.1f%%, 95%% CI %.1f-%.1f%%), mean %.2f steps, median %.1f, %.1f s\n",
+                e.successes, e.trials, 100 * e.success_rate, 100 * e.ci_lo, 100 * e.ci_hi, e.mean_steps,
+                e.median_steps, r.evaluation->seconds);
+    if (e.searches) std::printf("feedback-target searches: %llu\n", static_cast<unsigned long long>(e.searches));
+  }
+  if (!r.plot.empty()) std::printf("plot: %s\n", r.plot.c_str());
+  if (!r.rollout_plot.empty()) std::printf("rollout plot: %s\n", r.rollout_plot.c_str());
+  if (!r.plan_file.empty()) std::printf("plan file: %s\n", r.plan_file.c_str());
+}
+
+void print_plan(const RunReport& r, const std::string& path) {
+  const PlanSummary& p = *r.plan;
+  const cmdp::PlanTiming& t = p.timing;
+  std::printf("%s, %s: %zu states (%zu in the goal), %zu actions, %zu options, %zu transitions, %.2fM simulator calls\n",
+              r.scene.c_str(), cmdp::to_string(r.method), p.states, p.goal_states, p.primitive_actions, p.options,
+              p.transitions, p.stats.calls / 1e6);
+  std::printf("plan %.1f s (sampling %.1f, transitions %.1f, solve %.2f); value iteration %s\n", t.plan_s,
+              t.sampling_s, t.transitions_s, t.solve_s, cmdp::to_string(p.status));
+  std::printf("plan file: %s\n", path.c_str());
+}
+
+}  // namespace cmdp_app

@@ -1,0 +1,66 @@
+#pragma once
+// What a run reports (plan, evaluate, run and every experiment), as a typed value; to_json() is
+// the one place it becomes the JSON that --json prints and the experiments' .json files hold.
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cmdp/eval/evaluate.hpp"
+#include "cmdp/method.hpp"
+#include "cmdp/planner.hpp"
+
+namespace cmdp_app {
+
+using json = nlohmann::ordered_json;
+
+// A plan's figures, kept after the plan itself is gone.
+struct PlanSummary {
+  std::size_t states = 0, goal_states = 0, primitive_actions = 0, options = 0, transitions = 0, mdp_bytes = 0;
+  cmdp::SimStats stats;
+  cmdp::PlanTiming timing;
+  cmdp::SolveStatus status = cmdp::SolveStatus::IterationLimit;  // value iteration's (not SARSA's)
+  int iterations = 0;
+  double residual = 0.0;
+  // Composite:
+  std::size_t surface_points = 0, dropped_rows = 0;
+  std::uint64_t accepted_coerced = 0, accepted_probe = 0, decimated = 0;
+  std::vector<std::uint64_t> refined;
+  // SARSA:
+  std::uint64_t episodes = 0, learning_successes = 0;
+  std::vector<double> learning_curve;
+};
+PlanSummary summarize(const cmdp::Plan& plan);
+
+struct EvaluationReport {
+  cmdp::Evaluation result;
+  std::uint64_t seed = 0;
+  double seconds = 0.0;
+};
+
+struct RunReport {
+  std::string label;   // an experiment's name for the run ("" for plain runs)
+  std::string scene;
+  cmdp::Method method = cmdp::Method::Full;
+  cmdp::PlanOptions options;
+  bool engine_only = false;
+  std::vector<std::string> goal_names;      // the scene's, for the evaluation's goal counts
+  std::optional<PlanSummary> plan;          // none for the waypoint controller
+  std::optional<EvaluationReport> evaluation;
+  std::string plot, rollout_plot, plan_file;
+
+  double plan_s() const { return plan ? plan->timing.plan_s : 0.0; }
+  std::size_t states() const { return plan ? plan->states : 0; }
+};
+
+// Everything but the evaluation and the files, from the scene and the plan (null: no planning).
+RunReport plan_report(const cmdp::Scene& scene, const cmdp::Engine& engine, cmdp::Method method,
+                      const cmdp::PlanOptions& options, const cmdp::Plan* plan);
+
+json to_json(const RunReport& report);
+// The human-readable summaries: of a run (plan and evaluation), of a plan file just written.
+void print_summary(const RunReport& report);
+void print_plan(const RunReport& report, const std::string& path);
+
+}  // namespace cmdp_app

@@ -1,0 +1,119 @@
+#include "scene_commands.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <vector>
+
+#include "cmdp/engines/box2d.hpp"
+#include "cmdp/error.hpp"
+#include "cmdp/noise.hpp"
+#include "cmdp/rng.hpp"
+#include "cmdp/scene.hpp"
+
+namespace cmdp_app {
+
+using json = nlohmann::ordered_json;
+
+namespace {
+// "A,B,C" -> three finite numbers, or an InputError naming the option.
+std::vector<double> parse_triple(const std::string& text, const std::string& option, const std::string& form) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(v))
+      throw cmdp::InputError("cmdp", 0, option + " expects " + form + ", got '" + text + "' ('" + item + "' is not a finite number)");
+    out.push_back(v);
+  }
+  if (out.size() != 3 || (!text.empty() && text.back() == ','))
+    throw cmdp::InputError("cmdp", 0, option + " expects " + form + " (three numbers), got '" + text + "'");
+  return out;
+}
+
+}  // namespace
+
+int cmd_scenes() {
+  for (const auto& b : cmdp::builtin_scenes()) {
+    const cmdp::Scene s = cmdp::parse_scene(b.text, b.file);
+    std::printf("%-16s %s (%zu goal region%s; %s)\n", b.name, s.description.c_str(), s.goals.size(),
+                s.goals.size() == 1 ? "" : "s", b.file);
+  }
+  return 0;
+}
+
+
+int cmd_simulate(const SimulateArgs& a) {
+  cmdp::Scene scene = cmdp::load_scene(a.scene);
+  const auto p = parse_triple(a.pose, "--pose", "X,Y,THETA");
+  const auto c = parse_triple(a.command, "--command", "VX,VY,OMEGA");
+  if (a.steps < 0) throw cmdp::InputError("cmdp", 0, "--steps must not be negative");
+  if (a.has_sigma) {
+    if (!(a.sigma >= 0) || !std::isfinite(a.sigma)) throw cmdp::InputError("cmdp", 0, "--sigma must be a finite number >= 0");
+    scene.noise.sigma.assign(scene.noise.sigma.size(), a.sigma);
+  }
+  const auto noise = cmdp::make_noise_model(scene);
+  cmdp::Box2DDef def;
+  def.analytic_free_space = !a.engine_only;
+  const auto engine = cmdp::make_box2d_engine(scene, def);
+  const auto simulator = engine->make_simulator();
+  cmdp::Simulator& sim = *simulator;
+  cmdp::Pose pose{p[0], p[1], p[2]};
+  const cmdp::Twist command{c[0], c[1], c[2]};
+
+  json steps = json::array();
+  auto record = [&](int k, bool engine) {
+    json row;
+    row["step"] = k;
+    for (int i = 0; i < scene.space->dim(); ++i) row[scene.space->axis_name(i)] = pose[i];
+    row["valid"] = sim.is_valid(pose);
+    row["in_contact"] = sim.in_contact(pose);
+    row["clearance"] = sim.clearance(pose);
+    row["engine"] = engine;
+    row["goal"] = scene.goal_index(pose) >= 0 ? json(scene.goals[scene.goal_index(pose)].name) : json(nullptr);
+    steps.push_back(row);
+  };
+  record(0, false);
+  for (int k = 1; k <= a.steps; ++k) {
+    cmdp::CounterRng rng(a.seed, cmdp::Stream::Simulate, static_cast<std::uint64_t>(k));
+    const cmdp::Twist w = noise->sample(pose, command, rng);
+    const auto before = sim.stats().engine_calls;
+    pose = sim.propagate(pose, command, w, scene.physics.dt);
+    record(k, sim.stats().engine_calls > before);
+  }
+
+  if (a.json) {
+    json out;
+    out["scene"] = scene.name;
+    out["seed"] = a.seed;
+    out["dt"] = scene.physics.dt;
+    out["sigma"] = scene.noise.sigma;
+    json cmd = json::array();
+    for (int i = 0; i < scene.space->twist_dim(); ++i) cmd.push_back(command[i]);
+    out["command"] = cmd;
+    out["steps"] = steps;
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::printf("%4s %10s %10s %10s %6s %8s %10s %6s\n", "step", "x", "y", "theta", "valid", "contact", "clearance",
+                "engine");
+    for (const auto& r : steps)
+      std::printf("%4d %10.5f %10.5f %10.5f %6s %8s %10.5f %6s\n", r["step"].get<int>(), r["x"].get<double>(),
+                  r["y"].get<double>(), r["theta"].get<double>(), r["valid"].get<bool>() ? "yes" : "no",
+                  r["in_contact"].get<bool>() ? "yes" : "no", r["clearance"].get<double>(),
+                  r["engine"].get<bool>() ? "yes" : "no");
+  }
+  return 0;
+}
+
+
+}  // namespace cmdp_app

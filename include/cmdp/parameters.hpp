@@ -1,0 +1,51 @@
+#pragma once
+// The parameter registry: every PlanOptions field that shapes a plan, listed once with its name
+// (plan-file attribute, JSON key, `cmdp info` line), its command-line flag, what it means, the
+// methods it shapes, its type and valid range. Plan files, the command line, `cmdp info` and the
+// JSON reports all walk this list, so they cannot disagree; a value is checked against it wherever
+// it enters (a flag, a plan file).
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "cmdp/method.hpp"
+#include "cmdp/planner.hpp"
+
+namespace cmdp {
+
+enum class ParamType { Flag, Integer, Count, Real, Choice };  // Count: unsigned
+using ParamValue = std::variant<bool, std::int64_t, std::uint64_t, double, std::string>;
+
+struct Parameter {
+  std::string name;              // "samples_per_action"
+  std::string flag;              // "--sims"
+  std::string help;
+  std::vector<Method> methods;   // the methods whose plans it shapes
+  ParamType type = ParamType::Real;
+  double lo = 0.0, hi = 0.0;     // inclusive bounds (numbers)
+  std::vector<std::string> choices;  // ParamType::Choice
+  // Raw access to the field (set_parameter checks first).
+  ParamValue (*get)(const PlanOptions&) = nullptr;
+  void (*put)(PlanOptions&, const ParamValue&) = nullptr;
+
+  bool applies_to(Method m) const;
+  // Recorded in plan files: it shapes the full or the composite MDP.
+  bool in_plan_file() const { return applies_to(Method::Full) || applies_to(Method::Composite); }
+};
+
+const std::vector<Parameter>& parameters();
+const Parameter* find_parameter(const std::string& name);
+
+// The value, checked: of the parameter's type, within its range or among its choices. Else
+// std::invalid_argument saying what is allowed ("must be ..., got ..."; the caller names the parameter).
+void set_parameter(PlanOptions& options, const Parameter& p, const ParamValue& value);
+// Text (a flag's argument) as a value of p's type; std::invalid_argument saying what was expected
+// ("expects ..., got '...'").
+ParamValue parse_parameter(const Parameter& p, const std::string& text);
+// Canonical text: integers as such, reals with 17 significant digits, flags true/false.
+std::string to_text(const ParamValue& value);
+// "25000 (full, sarsa), 5000 (composite)" or "0.5": the defaults of default_options() among `methods`.
+std::string default_text(const Parameter& p, const std::vector<Method>& methods);
+
+}  // namespace cmdp
