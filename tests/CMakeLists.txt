@@ -11,6 +11,7 @@ add_executable(cmdp_tests
   test_kdtree.cpp
   test_space.cpp
   test_point_robot.cpp
+  test_parameters.cpp
   test_value_iteration.cpp
   test_full_mdp.cpp
   test_composite.cpp

@@ -123,6 +123,18 @@ void set_int_attribute(hid_t f, const char* object, const char* name, long long 
   H5Sclose(s);
 }
 
+void set_string_attribute(hid_t f, const char* object, const char* name, const std::string& value) {
+  H5Adelete_by_name(f, object, name, H5P_DEFAULT);
+  const hid_t t = H5Tcopy(H5T_C_S1);
+  H5Tset_size(t, value.size());
+  const hid_t s = H5Screate(H5S_SCALAR);
+  const hid_t a = H5Acreate_by_name(f, object, name, t, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, t, value.c_str());
+  H5Aclose(a);
+  H5Sclose(s);
+  H5Tclose(t);
+}
+
 // The error cmdp gives for `path`, or "" if it reads the file.
 std::string read_error(const std::string& path) {
   try {
@@ -352,6 +364,18 @@ TEST(Artifact, DamagedFilesGetClearErrors) {
       {"missing attribute",
        [] { return damaged_copy("noattr.h5", [](hid_t f) { H5Adelete_by_name(f, "/parameters", "seed", H5P_DEFAULT); }); },
        "missing attribute 'seed' of /parameters"},
+      {"parameter out of range",
+       [] { return damaged_copy("assignk.h5", [](hid_t f) { set_int_attribute(f, "/parameters", "assign_k", 99); }); },
+       "parameter assign_k out of range: it must be a whole number from 1 to 32, got 99"},
+      {"unknown choice",
+       [] { return damaged_copy("tau.h5", [](hid_t f) { set_string_attribute(f, "/parameters", "tau", "quick"); }); },
+       "parameter tau out of range: it must be one of distance, measured, got quick"},
+      {"method without plan files",
+       [] { return damaged_copy("sarsa.h5", [](hid_t f) { set_string_attribute(f, "/", "method", "sarsa"); }); },
+       "method 'sarsa' is not one that writes plan files"},
+      {"solve status",
+       [] { return damaged_copy("status.h5", [](hid_t f) { set_string_attribute(f, "/solution", "status", "done"); }); },
+       "/solution status 'done' is neither converged nor iteration_limit"},
       {"offsets out of range",
        [] {
          return damaged_copy("offsets.h5", [](hid_t f) {

@@ -13,8 +13,9 @@ struct CliResult {
   std::string out;
 };
 
-CliResult run(const std::string& args) {
-  const std::string cmd = std::string(CMDP_EXE) + " " + args + " 2>/dev/null";
+// stderr: where it goes ("2>/dev/null", or "2>&1" to read it with stdout).
+CliResult run(const std::string& args, const char* stderr_to = "2>/dev/null") {
+  const std::string cmd = std::string(CMDP_EXE) + " " + args + " " + stderr_to;
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];
@@ -23,6 +24,9 @@ CliResult run(const std::string& args) {
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
+
+// The same, with stderr in `out` (for the messages of refused arguments).
+CliResult run_with_errors(const std::string& args) { return run(args, "2>&1"); }
 
 }  // namespace
 
@@ -81,6 +85,33 @@ TEST(Cli, EvaluateGivesTheSameReportAsRun) {
   EXPECT_EQ(ja["evaluation"]["mean_steps"], jb["evaluation"]["mean_steps"]);
   for (const char* key : {"num_states", "num_options", "num_transitions", "sim_calls", "engine_calls"})
     EXPECT_EQ(ja[key], jb[key]) << key;
+  // Every planning parameter of the composite MDP, from the one registry, alike in run, evaluate
+  // and info (cmdp/parameters.hpp).
+  const auto info = nlohmann::json::parse(run("info --json " + plan).out);
+  EXPECT_EQ(ja["parameters"], jb["parameters"]);
+  EXPECT_EQ(info["parameters"], jb["parameters"]);
+  for (const char* key : {"samples", "samples_per_action", "depth", "assign_k", "refine_rounds", "refine_radius", "tau"})
+    EXPECT_TRUE(info["parameters"].contains(key)) << key;
+  EXPECT_EQ(info["parameters"]["samples"], 800);
+  EXPECT_EQ(info["parameters"]["samples_per_action"], 4);
+  EXPECT_FALSE(info["parameters"].contains("epsilon")) << "SARSA's parameters are not the composite MDP's";
+}
+
+TEST(Cli, PlanningFlagsAreCheckedAgainstTheRegistry) {
+  const auto refused = [](const std::string& args, const std::string& message) {
+    const CliResult r = run_with_errors(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << ": got '" << r.out << "'";
+  };
+  refused("run --method full --depth 3 --trials 1", "--depth shapes composite plans only, not --method full's");
+  refused("run --samples 0 --trials 1", "--samples must be a whole number from 1 to 100000000, got 0");
+  refused("run --method composite --assign-k 99 --trials 1", "--assign-k must be a whole number from 1 to 32, got 99");
+  refused("run --method composite --depth lots --trials 1", "--depth expects a number from 0 to 20, got 'lots'");
+  refused("run --method composite --tau quick --trials 1", "--tau must be one of distance, measured, got quick");
+  refused("run --method teleport --trials 1", "--method must be one of full, composite, sarsa, waypoint, got 'teleport'");
+  refused("plan --method sarsa -o x.h5", "--method must be one of full, composite, got 'sarsa'");
+  const CliResult help = run("run --help");
+  EXPECT_NE(help.out.find("[default: 25000 (full, sarsa), 5000 (composite)]"), std::string::npos) << help.out;
 }
 
 TEST(Cli, ResolveSolvesForAnotherGoalWithoutSimulating) {

@@ -1,0 +1,122 @@
+// The parameter registry: one list drives plan files, flags, cmdp info and the reports.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include <filesystem>
+
+#include "cmdp/artifact.hpp"
+#include "cmdp/engines/box2d.hpp"
+#include "cmdp/parameters.hpp"
+
+using namespace cmdp;
+
+TEST(Method, NamesRoundTrip) {
+  for (Method m : {Method::Full, Method::Composite, Method::Sarsa, Method::Waypoint})
+    EXPECT_EQ(parse_method(to_string(m)), m);
+  EXPECT_FALSE(parse_method("Full").has_value());
+  EXPECT_FALSE(parse_method("").has_value());
+  EXPECT_EQ(method_names(), "full | composite | sarsa | waypoint");
+}
+
+TEST(Parameters, NamesAndFlagsAreUniqueAndEveryDefaultIsValid) {
+  std::set<std::string> names, flags;
+  for (const Parameter& p : parameters()) {
+    EXPECT_TRUE(names.insert(p.name).second) << p.name;
+    EXPECT_TRUE(flags.insert(p.flag).second) << p.flag;
+    EXPECT_EQ(p.flag.rfind("--", 0), 0u) << p.flag;
+    EXPECT_FALSE(p.methods.empty()) << p.name;
+    EXPECT_EQ(find_parameter(p.name), &p);
+    for (Method m : p.methods) {
+      PlanOptions o = default_options(m);
+      EXPECT_NO_THROW(set_parameter(o, p, p.get(default_options(m)))) << p.name << " default of " << to_string(m);
+    }
+  }
+  EXPECT_EQ(find_parameter("no_such"), nullptr);
+}
+
+TEST(Parameters, MethodDefaultsLiveInTheLibrary) {
+  EXPECT_EQ(default_options(Method::Full).samples, 25000u);
+  EXPECT_EQ(default_options(Method::Full).samples_per_action, 24);
+  EXPECT_EQ(default_options(Method::Composite).samples, 5000u);
+  EXPECT_EQ(default_options(Method::Composite).samples_per_action, 8);
+  const Parameter& samples = *find_parameter("samples");
+  EXPECT_EQ(default_text(samples, {Method::Full, Method::Composite, Method::Sarsa}), "25000 (full, sarsa), 5000 (composite)");
+  EXPECT_EQ(default_text(*find_parameter("depth"), {Method::Composite}), "2");
+}
+
+TEST(Parameters, ValuesAreCheckedWhereTheyEnter) {
+  PlanOptions o;
+  const Parameter& k = *find_parameter("assign_k");
+  EXPECT_THROW(set_parameter(o, k, std::int64_t{0}), std::invalid_argument);
+  EXPECT_THROW(set_parameter(o, k, std::int64_t{kMaxAssignK + 1}), std::invalid_argument);
+  EXPECT_THROW(set_parameter(o, k, 3.0), std::invalid_argument) << "a real where a whole number belongs";
+  set_parameter(o, k, parse_parameter(k, "5"));
+  EXPECT_EQ(o.composite.assign_k, 5);
+  EXPECT_THROW(parse_parameter(k, "5x"), std::invalid_argument);
+  EXPECT_THROW(parse_parameter(k, ""), std::invalid_argument);
+  const Parameter& depth = *find_parameter("depth");
+  EXPECT_THROW(parse_parameter(depth, "nan"), std::invalid_argument);
+  EXPECT_THROW(parse_parameter(depth, "1e999"), std::invalid_argument);
+  EXPECT_THROW(set_parameter(o, depth, 25.0), std::invalid_argument);
+  const Parameter& samples = *find_parameter("samples");
+  EXPECT_THROW(parse_parameter(samples, "-3"), std::invalid_argument);
+  EXPECT_THROW(parse_parameter(samples, "99999999999999999999999"), std::invalid_argument);
+  const Parameter& tau = *find_parameter("tau");
+  EXPECT_THROW(set_parameter(o, tau, std::string("quick")), std::invalid_argument);
+  set_parameter(o, tau, parse_parameter(tau, "measured"));
+  EXPECT_EQ(o.composite.tau, TauMode::Measured);
+  try {
+    set_parameter(o, k, std::int64_t{99});
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "must be a whole number from 1 to 32, got 99");
+  }
+}
+
+// Every plan-file parameter, set away from its default, comes back from the file: the registry is
+// what the file holds, nothing kept beside it.
+TEST(Parameters, EveryPlanFileParameterRoundTripsThroughThePlanFile) {
+  PlanOptions o = default_options(Method::Full);
+  o.samples = 40;
+  o.goal_samples = 3;
+  o.samples_per_action = 2;
+  o.action_resolution = 2;
+  o.seed = 12345678901234ull;
+  o.goal_rows = true;
+  o.chunk_states = 17;
+  o.tolerance = 3e-6;
+  o.max_iterations = 777;
+  o.composite.depth = 1.25;
+  o.composite.test = ContactTest::Clearance;
+  o.composite.decimate_radius = 0.031;
+  o.composite.decimate_neighbours = 6;
+  o.composite.far_radius = 0.07;
+  o.composite.too_far_share = 0.4;
+  o.composite.occlusion_radius = 0.06;
+  o.composite.max_targets = 9;
+  o.composite.max_option_distance = 1.1;
+  o.composite.option_samples = 5;
+  o.composite.tau = TauMode::Measured;
+  o.composite.assign_k = 2;
+  o.composite.refine_rounds = 1;
+  o.composite.refine_trials = 33;
+  o.composite.refine_radius = 0.03;
+  const PlanOptions defaults;
+  std::size_t changed = 0;
+  for (const Parameter& p : parameters())
+    if (p.in_plan_file()) changed += p.get(o) != p.get(defaults);
+  std::size_t in_file = 0;
+  for (const Parameter& p : parameters()) in_file += p.in_plan_file();
+  ASSERT_EQ(changed, in_file) << "a registry parameter this test does not set away from its default";
+
+  const Scene scene = load_scene("peg_in_hole");
+  const auto engine = make_box2d_engine(scene);
+  o.threads = 2;
+  const auto plan = plan_full(scene, *engine, o);
+  const std::string path = (std::filesystem::temp_directory_path() / "cmdp_registry_roundtrip.h5").string();
+  write_plan_file(path, scene, engine->info(), o, *plan, Provenance{});
+  const PlanArtifact back = read_plan_file(path);
+  for (const Parameter& p : parameters())
+    if (p.in_plan_file()) EXPECT_EQ(p.get(back.options), p.get(o)) << p.name;
+  std::filesystem::remove(path);
+}
