@@ -21,6 +21,7 @@ add_executable(cmdp_tests
   test_refinement.cpp
   test_noise_free_search.cpp
   test_golden.cpp
+  test_shared_plans.cpp
 )
 target_link_libraries(cmdp_tests PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   box2d::box2d Eigen3::Eigen PkgConfig::CAIRO PkgConfig::HDF5 GIF::GIF)
@@ -30,18 +31,39 @@ target_include_directories(cmdp_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(cmdp_tests PRIVATE
   CMDP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CMDP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  CMDP_EXE="$<TARGET_FILE:cmdp_cli>")
+  CMDP_EXE="$<TARGET_FILE:cmdp_cli>"
+  CMDP_SHARED_PLAN_DIR="${CMAKE_CURRENT_BINARY_DIR}/shared_plans")
 add_dependencies(cmdp_tests cmdp_cli)
-gtest_discover_tests(cmdp_tests DISCOVERY_TIMEOUT 60)
+
+# Labels: `ctest -L unit` runs in seconds (no end-to-end planning), `-L e2e` plans small problems
+# end to end, `-L slow` holds the full-size studies. The slow tests that evaluate the same plans
+# share them (tests/shared_plans.hpp): the fixture SharedPlans.* builds them first.
+set(CMDP_SLOW_TESTS "Refinement.*:CompositeMdp.NarrowCorridorPrefersTheAngledSide:\
+CompositeMdp.EndToEndBeatsTheWaypointControllerOnTheSameTrials:CompositeMdp.BlockIntoOpeningBeatsTheWaypointController")
+set(CMDP_SHARED_PLAN_TESTS "NoiseFreeSearch.CorridorPolicyIsNearTheBestNoiseFreePaths:\
+CompositeMdp.NoiseFreeCorridorBluntFirstDoesNotJam")
+set(CMDP_E2E_TESTS "Artifact.*:Cli.*:*GoldenDigest*:FullMdp.*:CompositeMdp.*:NoiseFreeSearch.*:*Plots*:*EveryScene*:\
+Scene.CliExitsWithCode2OnEveryBadScene")
+gtest_discover_tests(cmdp_tests DISCOVERY_TIMEOUT 60
+  TEST_FILTER "*-${CMDP_E2E_TESTS}:${CMDP_SLOW_TESTS}:${CMDP_SHARED_PLAN_TESTS}:SharedPlans.*"
+  PROPERTIES LABELS unit)
+gtest_discover_tests(cmdp_tests DISCOVERY_TIMEOUT 60
+  TEST_FILTER "${CMDP_E2E_TESTS}-${CMDP_SLOW_TESTS}:${CMDP_SHARED_PLAN_TESTS}"
+  PROPERTIES LABELS e2e)
+gtest_discover_tests(cmdp_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${CMDP_SLOW_TESTS}" PROPERTIES LABELS slow)
+gtest_discover_tests(cmdp_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${CMDP_SHARED_PLAN_TESTS}"
+  PROPERTIES LABELS slow FIXTURES_REQUIRED shared_plans)
+add_test(NAME SharedPlans.NoiseFreeCorridor COMMAND cmdp_tests --gtest_filter=SharedPlans.NoiseFreeCorridor)
+set_tests_properties(SharedPlans.NoiseFreeCorridor PROPERTIES LABELS slow FIXTURES_SETUP shared_plans)
 
 # Plan files from the command line: a small plan (fixture), read by h5py, and interrupted builds.
 set(CMDP_SMALL_PLAN ${CMAKE_CURRENT_BINARY_DIR}/small_plan.h5)
 add_test(NAME PlanFile.WriteSmallPlan
   COMMAND cmdp_cli plan --scene peg_in_hole --method composite --samples 600 --sims 4 --quiet -o ${CMDP_SMALL_PLAN})
-set_tests_properties(PlanFile.WriteSmallPlan PROPERTIES FIXTURES_SETUP small_plan)
+set_tests_properties(PlanFile.WriteSmallPlan PROPERTIES FIXTURES_SETUP small_plan LABELS e2e)
 add_test(NAME PlanFile.ReadableWithH5py COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/read_with_h5py.py
   ${CMDP_SMALL_PLAN})
-set_tests_properties(PlanFile.ReadableWithH5py PROPERTIES FIXTURES_REQUIRED small_plan SKIP_RETURN_CODE 77)
+set_tests_properties(PlanFile.ReadableWithH5py PROPERTIES FIXTURES_REQUIRED small_plan SKIP_RETURN_CODE 77 LABELS e2e)
 add_test(NAME PlanFile.InterruptedBuildsResume
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/interrupt_resume.sh $<TARGET_FILE:cmdp_cli>)
-set_tests_properties(PlanFile.InterruptedBuildsResume PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(PlanFile.InterruptedBuildsResume PROPERTIES RUN_SERIAL TRUE LABELS slow)

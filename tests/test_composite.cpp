@@ -13,6 +13,7 @@
 #include "cmdp/mdp/feedback_option.hpp"
 #include "cmdp/mdp/reachable.hpp"
 #include "cmdp/planner.hpp"
+#include "shared_plans.hpp"
 #include "test_support.hpp"
 
 using namespace cmdp;
@@ -229,11 +230,9 @@ TEST(CompositeMdp, NarrowCorridorPrefersTheAngledSide) {
 // 100; with the cycle and jam breakers switched off, 80 of 100 (both with nearest-state outcomes,
 // assign_k = 1, before k-nearest assignment became the default).
 TEST(CompositeMdp, NoiseFreeCorridorBluntFirstDoesNotJam) {
-  Scene scene = load_scene("narrow_corridor");
-  scene.noise.sigma.assign(3, 0.0);
-  scene.goals = {scene.goals[1]};
+  const Scene scene = cmdp_test::noise_free_corridor(1);
   ASSERT_EQ(scene.goals[0].name, "blunt_first");
-  const auto plan = plan_composite(scene, *cmdp::make_box2d_engine(scene), cmdp_test::plan_options(5000, 0));
+  const auto plan = cmdp_test::noise_free_corridor_plan(1);
   const Evaluation ev = cmdp_test::evaluate_plan(scene, *plan, cmdp_test::trials(100, 0));
   EXPECT_GE(ev.success_rate, 0.95);
 }

@@ -12,6 +12,7 @@
 #include "cmdp/parallel.hpp"
 #include "cmdp/engine/sim_pool.hpp"
 #include "cmdp/planner.hpp"
+#include "shared_plans.hpp"
 #include "test_support.hpp"
 
 using namespace cmdp;
@@ -90,13 +91,11 @@ TEST(NoiseFreeSearch, MatchesExhaustiveSearchIntoTheHole) {
 // 26.8 against 26.7, blunt 28.8 against 28.0. With nearest-state outcomes (assign_k = 1) the angled
 // policy already fails trial 0 here, and took 30.0 / 33.5 steps (angled / blunt, 100 trials).
 TEST(NoiseFreeSearch, CorridorPolicyIsNearTheBestNoiseFreePaths) {
-  Scene scene = load_scene("narrow_corridor");
-  scene.noise.sigma.assign(3, 0.0);
   const std::size_t starts = 6;
-  for (const Region& goal : scene.goals) {
-    Scene only = scene;
-    only.goals = {goal};
-    const auto plan = plan_composite(only, *cmdp::make_box2d_engine(only), cmdp_test::plan_options(5000, 1));
+  for (std::size_t g : {0, 1}) {
+    const Scene only = cmdp_test::noise_free_corridor(g);
+    const Region& goal = only.goals[0];
+    const auto plan = cmdp_test::noise_free_corridor_plan(g);
     const Evaluation ev = cmdp_test::evaluate_plan(only, *plan, cmdp_test::trials(starts, 1));
     SimPool sims(*cmdp::make_box2d_engine(only), 2);
     std::vector<int> best(starts);
