@@ -37,7 +37,7 @@ void add_common(CLI::App* cmd, RunArgs& r, ParameterFlags& flags, const std::vec
   cmd->add_option("--scene", r.scene, "scene file or built-in name")->capture_default_str();
   cmd->add_option("--trials", r.trials, "evaluation trials")->capture_default_str();
   flags.add(cmd, methods, {"seed"});
-  cmd->add_option("--threads", r.plan.threads, "worker threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--threads", r.settings.threads, "worker threads (0: all cores)")->capture_default_str();
   cmd->add_flag("--quiet", r.quiet, "no progress bars");
 }
 
@@ -52,10 +52,8 @@ void add_planning(CLI::App* cmd, ParameterFlags& flags, const std::vector<Method
 // The run-time settings given with the flags, resolved for the method.
 void resolve(RunArgs& r, ParameterFlags& flags, const std::string& method, const std::vector<Method>& allowed) {
   flags.collect();
-  const int threads = r.plan.threads;
   r.method = method_from(method, allowed);
   r.plan = flags.resolve(r.method);
-  r.plan.threads = threads;
 }
 
 void collect(ExperimentArgs& e) { e.flags.collect(); }
@@ -109,7 +107,7 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--scene", plan_args.run.scene, "scene file or built-in name")->capture_default_str();
   plan_cmd->add_option("--method", plan_method_name, "full | composite")->capture_default_str();
   plan_flags.add(plan_cmd, mdps, {"seed"});
-  plan_cmd->add_option("--threads", plan_args.run.plan.threads, "worker threads (0: all cores)")->capture_default_str();
+  plan_cmd->add_option("--threads", plan_args.run.settings.threads, "worker threads (0: all cores)")->capture_default_str();
   plan_cmd->add_flag("--quiet", plan_args.run.quiet, "no progress bars or summary");
   plan_cmd->add_flag("--json", plan_args.run.json, "print the plan report as JSON");
   plan_cmd->add_flag("--engine-only", plan_args.run.engine_only, "every step through Box2D (no analytic free-space path)");

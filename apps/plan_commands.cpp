@@ -31,12 +31,14 @@ std::size_t saved_chunks(const std::string& plan_path) {
 
 // Builds the transitions of `plan` into `path` with a chunk journal, then writes the complete file.
 int build_and_write(const std::string& path, const cmdp::Scene& scene, const cmdp::Engine& engine,
-                    const cmdp::PlanOptions& opt, cmdp::Plan& plan, bool quiet) {
+                    const cmdp::PlanOptions& opt, cmdp::RunSettings run, cmdp::Plan& plan, bool quiet) {
   cmdp::ChunkDirectory journal(path, cmdp::build_tag(plan, engine.info(), opt));
   cmdp::install_stop_handlers();
   std::size_t loaded = 0;
   try {
-    cmdp::finish_plan(scene, engine, opt, plan, &journal, &cmdp::stop_requested());
+    run.journal = &journal;
+    run.stop = &cmdp::stop_requested();
+    cmdp::finish_plan(scene, engine, opt, plan, run);
     loaded = journal.loaded();
   } catch (const cmdp::BuildInterrupted& e) {
     const std::string stage = e.stage ? " (refinement round " + std::to_string(e.stage) + ")" : "";
@@ -46,7 +48,7 @@ int build_and_write(const std::string& path, const cmdp::Scene& scene, const cmd
                  e.saved_chunks, e.total_chunks, stage.c_str(), journal.directory().c_str(), path.c_str());
     return 130;
   }
-  cmdp::Provenance prov = provenance(opt.threads);
+  cmdp::Provenance prov = provenance(run.threads);
   prov.resumed_chunks = loaded;
   cmdp::write_plan_file(path, scene, engine.info(), opt, plan, prov);
   journal.remove_all();
@@ -112,12 +114,13 @@ int cmd_plan(PlanArgs a) {
       std::printf("%s is complete: nothing to resume\n", a.resume.c_str());
       return 0;
     }
-    art.options.threads = cmdp::resolve_threads(a.run.plan.threads);
-    art.options.progress = cmdp::Progress::wanted(a.run.quiet);
+    cmdp::RunSettings run;
+    run.threads = cmdp::resolve_threads(a.run.settings.threads);
+    run.progress = cmdp::Progress::wanted(a.run.quiet);
     if (!a.run.quiet)
       std::printf("resuming %s: %zu of %zu chunks saved\n", a.resume.c_str(), saved_chunks(a.resume), chunk_count(art.plan->mdp.num_states(), art.options.chunk_states));
     const auto engine = cmdp::make_box2d_engine(art.scene, art.engine, a.resume);
-    const int rc = build_and_write(a.resume, art.scene, *engine, art.options, *art.plan, a.run.quiet);
+    const int rc = build_and_write(a.resume, art.scene, *engine, art.options, run, *art.plan, a.run.quiet);
     if (rc != 0) return rc;
     if (!a.run.quiet)
       print_plan(plan_report(art.scene, *engine, art.plan->method, art.options, art.plan.get()), a.resume);
@@ -146,11 +149,12 @@ int cmd_plan(PlanArgs a) {
   std::filesystem::remove_all(r.output + ".parts", ec);  // chunks of an older, overwritten plan
   const cmdp::Scene scene = cmdp::load_scene(r.scene);
   const auto engine = cmdp::make_box2d_engine(scene, r.engine);
-  auto plan = cmdp::sample_plan(scene, *engine, r.plan, r.method);
+  auto plan = cmdp::sample_plan(scene, *engine, r.plan, r.method, r.settings);
   cmdp::write_partial_plan_file(r.output, scene, engine->info(), r.plan, *plan);
-  const int rc = build_and_write(r.output, scene, *engine, r.plan, *plan, r.quiet);
+  const int rc = build_and_write(r.output, scene, *engine, r.plan, r.settings, *plan, r.quiet);
   if (rc != 0) return rc;
-  const RunReport report = plan_report(scene, *engine, r.method, r.plan, plan.get());
+  RunReport report = plan_report(scene, *engine, r.method, r.plan, plan.get());
+  report.threads = r.settings.threads;
   if (r.json) std::cout << to_json(report).dump(2) << "\n";
   else if (!r.quiet) print_plan(report, r.output);
   return 0;
@@ -161,9 +165,9 @@ int cmd_evaluate(const EvaluateArgs& a) {
   cmdp::PlanArtifact art = read_complete(a.file);
   const cmdp::Plan& plan = *art.plan;
   const cmdp::Scene& scene = art.scene;
-  art.options.threads = art.provenance.threads;
   const auto engine = cmdp::make_box2d_engine(scene, art.engine, a.file);
   RunReport out = plan_report(scene, *engine, plan.method, art.options, &plan);
+  out.threads = art.provenance.threads;
   out.plan_file = a.file;
   EvalArgs e;
   e.trials = a.trials;
@@ -313,12 +317,13 @@ int cmd_resolve(const ResolveArgs& a) {
                  dead);
   m.goal = std::move(flags);
   art.scene.goals = {goal};
-  art.options.threads = cmdp::resolve_threads(a.threads);
+  cmdp::RunSettings run;
+  run.threads = cmdp::resolve_threads(a.threads);
   const double original_plan_s = plan.timing.plan_s;
   const double original_solve_s = plan.timing.solve_s;
   const auto t0 = std::chrono::steady_clock::now();
   const double sampling = plan.timing.sampling_s, transitions = plan.timing.transitions_s;
-  cmdp::solve_plan(art.scene, art.options, plan);
+  cmdp::solve_plan(art.scene, art.options, plan, run);
   const double resolve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // The plan's cost stays that of the original build; only the solve is new.
   plan.timing.sampling_s = sampling;

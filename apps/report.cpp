@@ -55,7 +55,7 @@ json to_json(const RunReport& r) {
   out["scene"] = r.scene;
   out["method"] = cmdp::to_string(r.method);
   out["seed"] = r.options.seed;
-  out["threads"] = r.options.threads;
+  out["threads"] = r.threads;
   out["num_states"] = p.states;
   out["num_goal_states"] = p.goal_states;
   out["num_primitive_actions"] = p.primitive_actions;

@@ -45,6 +45,7 @@ struct RunReport {
   cmdp::Method method = cmdp::Method::Full;
   cmdp::PlanOptions options;
   bool engine_only = false;
+  int threads = 0;                          // the planning threads
   std::vector<std::string> goal_names;      // the scene's, for the evaluation's goal counts
   std::optional<PlanSummary> plan;          // none for the waypoint controller
   std::optional<EvaluationReport> evaluation;

@@ -15,9 +15,9 @@
 namespace cmdp_app {
 
 void prepare(RunArgs& a) {
-  a.plan.threads = cmdp::resolve_threads(a.plan.threads);
+  a.settings.threads = cmdp::resolve_threads(a.settings.threads);
   a.engine.analytic_free_space = !a.engine_only;
-  a.plan.progress = cmdp::Progress::wanted(a.quiet);
+  a.settings.progress = cmdp::Progress::wanted(a.quiet);
   if (a.trials < 1) throw cmdp::InputError("cmdp", 0, "--trials must be at least 1");
 }
 
@@ -61,8 +61,8 @@ EvalArgs eval_args(const RunArgs& a) {
   EvalArgs e;
   e.trials = a.trials;
   e.seed = a.plan.seed;
-  e.threads = a.plan.threads;
-  e.progress = a.plan.progress;
+  e.threads = a.settings.threads;
+  e.progress = a.settings.progress;
   e.plot = a.plot;
   e.rollout_plot = a.rollout_plot;
   return e;
@@ -87,7 +87,7 @@ RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
   std::unique_ptr<cmdp::Plan> plan;
   cmdp::ControllerFactory factory;
   if (cmdp::plans(a.method)) {
-    plan = cmdp::make_plan(scene, *engine, a.plan, a.method);
+    plan = cmdp::make_plan(scene, *engine, a.plan, a.method, a.settings);
     factory = [&] { return cmdp::make_executor(scene, *engine, *plan); };
   } else {
     cmdp::WaypointPlan wp = cmdp::make_waypoint_plan(scene, *engine->make_checker(), -1, a.waypoint_margin);
@@ -95,8 +95,9 @@ RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
     wp.retry_after = a.waypoint_retry;
     factory = [wp] { return std::make_unique<cmdp::WaypointController>(wp); };
   }
-  if (!a.output.empty()) cmdp::write_plan_file(a.output, scene, engine->info(), a.plan, *plan, provenance(a.plan.threads));
+  if (!a.output.empty()) cmdp::write_plan_file(a.output, scene, engine->info(), a.plan, *plan, provenance(a.settings.threads));
   RunReport report = plan_report(scene, *engine, a.method, a.plan, plan.get());
+  report.threads = a.settings.threads;
   add_evaluation(report, scene, *engine, factory, plan.get(), eval_args(a));
   report.plan_file = a.output;
   return report;

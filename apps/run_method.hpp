@@ -16,6 +16,7 @@ struct RunArgs {
   std::string scene = "peg_in_hole";
   cmdp::Method method = cmdp::Method::Full;
   cmdp::PlanOptions plan = cmdp::default_options(cmdp::Method::Full);  // resolved for `method`
+  cmdp::RunSettings settings;  // threads (0: all cores), progress
   cmdp::Box2DDef engine;  // engine_only turns its analytic free-space steps off
   int trials = 500;
   bool json = false, engine_only = false, quiet = false;
@@ -24,7 +25,6 @@ struct RunArgs {
   std::string plot;          // PNG/SVG of the value function with one executed path (planning methods)
   std::string output;        // plan file (-o) for full and composite
   std::string rollout_plot;  // PNG/SVG of the scene with the body along one executed path
-  RunArgs() { plan.threads = 0; }
 };
 
 // Resolves the run-time settings of `args` (threads, progress, engine) and checks trials.

@@ -47,8 +47,9 @@ void set_actions(const Scene& scene, const PlanOptions& opt, Mdp& mdp) {
 }
 
 // The full MDP's (and SARSA's) states: uniform with coercion, plus goal states; and the actions.
-void sample_uniform_states(const Scene& scene, const PlanOptions& opt, int threads, SimPool& sims, Plan& plan) {
-  Progress bar("sampling", opt.samples, opt.progress);
+void sample_uniform_states(const Scene& scene, const PlanOptions& opt, const RunSettings& run, int threads, SimPool& sims,
+                           Plan& plan) {
+  Progress bar("sampling", opt.samples, run.progress);
   SampledStates sampled = sample_uniform(scene, sampler_options(opt, threads), sims, &bar);
   bar.finish();
   plan.mdp.states = std::move(sampled.states);
@@ -92,16 +93,17 @@ PlanOptions default_options(Method method) {
   return o;
 }
 
-std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Method method) {
+std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Method method,
+                                  const RunSettings& run) {
   if (!builds_transitions(method))
     throw std::invalid_argument(std::string("sample_plan: method must be full or composite, got ") + to_string(method));
   auto plan = std::make_unique<Plan>();
   plan->method = method;
-  const int threads = resolve_threads(opt.threads);
+  const int threads = resolve_threads(run.threads);
   SimPool sims(engine, threads);
   const auto t0 = std::chrono::steady_clock::now();
   if (method == Method::Full) {
-    sample_uniform_states(scene, opt, threads, sims, *plan);
+    sample_uniform_states(scene, opt, run, threads, sims, *plan);
   } else {
     const CompositeParams& cp = opt.composite;
     ContactSamplerOptions co;
@@ -111,7 +113,7 @@ std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, cons
     co.decimate_radius = cp.decimate_radius > 0 ? cp.decimate_radius : default_decimation_radius(opt.samples);
     co.decimate_neighbours = cp.decimate_neighbours;
     co.base = sampler_options(opt, threads);
-    Progress bar("sampling", opt.samples, opt.progress);
+    Progress bar("sampling", opt.samples, run.progress);
     ContactSamples cs = sample_contact_likely(scene, co, sims, &bar);
     bar.finish();
     plan->mdp.states = std::move(cs.sampled.states);
@@ -138,7 +140,7 @@ void sum_cost(Plan& plan, const Built& built) {
 
 // The composite MDP's rows, then refinement rounds: roll the solved policy out, add the visited
 // poses no state stands for, simulate their rows, assign every stored outcome again, solve again.
-void build_composite(const Scene& scene, const Engine& engine, const PlanOptions& opt, Plan& plan,
+void build_composite(const Scene& scene, const Engine& engine, const PlanOptions& opt, const RunSettings& run, Plan& plan,
                      RowBuildOptions& build, SimPool& sims, const NoiseModel& noise) {
   const CompositeTransitionOptions to = composite_transition_options(scene, opt);
   const CompositeParams& cp = opt.composite;
@@ -150,7 +152,7 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
   const auto t0 = std::chrono::steady_clock::now();
   for (int round = 1; round <= cp.refine_rounds; ++round) {
     assemble(plan.mdp, rows, /*keep=*/true);
-    solve_plan(scene, opt, plan);
+    solve_plan(scene, opt, plan, run);
     RefinementOptions ro;
     ro.trials = cp.refine_trials;
     ro.radius = cp.refine_radius;
@@ -172,7 +174,7 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     plan.tree = std::make_unique<KdTree>(plan.mdp.states, scene.space);
     build.first_state = old_states;
     build.stage = static_cast<std::size_t>(round);
-    Progress bar("refinement " + std::to_string(round), added.size(), opt.progress);
+    Progress bar("refinement " + std::to_string(round), added.size(), run.progress);
     build.progress = &bar;
     built = build_composite_rows(scene, noise, plan.mdp, *plan.tree, to, sims, build);
     bar.finish();
@@ -188,40 +190,39 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
 }
 }  // namespace
 
-void finish_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Plan& plan, RowJournal* journal,
-                 const std::atomic<bool>* stop) {
-  const int threads = resolve_threads(opt.threads);
+void finish_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Plan& plan, const RunSettings& run) {
+  const int threads = resolve_threads(run.threads);
   SimPool sims(engine, threads);
   const auto noise = make_noise_model(scene);
   const auto t0 = std::chrono::steady_clock::now();
   if (!plan.tree) plan.tree = std::make_unique<KdTree>(plan.mdp.states, scene.space);
-  Progress bar("transitions", plan.mdp.num_states(), opt.progress);
+  Progress bar("transitions", plan.mdp.num_states(), run.progress);
   plan.timing.refine_s = 0.0;
   RowBuildOptions build;
   build.chunk_states = opt.chunk_states;
   build.threads = threads;
-  build.journal = journal;
-  build.stop = stop;
+  build.journal = run.journal;
+  build.stop = run.stop;
   build.progress = &bar;
   plan.stats = plan.sampling_stats;
   plan.timing.transitions_compute_s = 0.0;
   if (plan.method == Method::Full) {
     sum_cost(plan, build_full_transitions(scene, *noise, plan.mdp, *plan.tree, transition_options(opt), sims, build));
   } else {
-    build_composite(scene, engine, opt, plan, build, sims, *noise);
+    build_composite(scene, engine, opt, run, plan, build, sims, *noise);
   }
   bar.finish();
   plan.timing.transitions_s = seconds_since(t0);
-  solve_plan(scene, opt, plan);
+  solve_plan(scene, opt, plan, run);
 }
 
-void solve_plan(const Scene& scene, const PlanOptions& opt, Plan& plan) {
+void solve_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, const RunSettings& run) {
   const auto t0 = std::chrono::steady_clock::now();
   SolveOptions so;
   so.gamma = scene.gamma;
   so.tolerance = opt.tolerance;
   so.max_iterations = opt.max_iterations;
-  so.threads = resolve_threads(opt.threads);
+  so.threads = resolve_threads(run.threads);
   plan.solution = value_iteration(plan.mdp, so);
   plan.timing.solve_s = seconds_since(t0);
   plan.timing.plan_s = plan.timing.sampling_s + plan.timing.transitions_s + plan.timing.solve_s;
@@ -234,25 +235,28 @@ void set_executor_options(const Scene& scene, const PlanOptions& opt, Plan& plan
   plan.executor.search.occlusion_radius = opt.composite.occlusion_radius;
 }
 
-std::unique_ptr<Plan> plan_full(const Scene& scene, const Engine& engine, const PlanOptions& opt) {
-  auto plan = sample_plan(scene, engine, opt, Method::Full);
-  finish_plan(scene, engine, opt, *plan, nullptr, nullptr);
+std::unique_ptr<Plan> plan_full(const Scene& scene, const Engine& engine, const PlanOptions& opt,
+                                const RunSettings& run) {
+  auto plan = sample_plan(scene, engine, opt, Method::Full, run);
+  finish_plan(scene, engine, opt, *plan, run);
   return plan;
 }
 
-std::unique_ptr<Plan> plan_composite(const Scene& scene, const Engine& engine, const PlanOptions& opt) {
-  auto plan = sample_plan(scene, engine, opt, Method::Composite);
-  finish_plan(scene, engine, opt, *plan, nullptr, nullptr);
+std::unique_ptr<Plan> plan_composite(const Scene& scene, const Engine& engine, const PlanOptions& opt,
+                                     const RunSettings& run) {
+  auto plan = sample_plan(scene, engine, opt, Method::Composite, run);
+  finish_plan(scene, engine, opt, *plan, run);
   return plan;
 }
 
-std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const Engine& engine, const PlanOptions& opt) {
+std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const Engine& engine, const PlanOptions& opt,
+                                 const RunSettings& run) {
   auto plan = std::make_unique<Plan>();
   plan->method = Method::Sarsa;
-  const int threads = resolve_threads(opt.threads);
+  const int threads = resolve_threads(run.threads);
   SimPool sims(engine, threads);
   const auto start = std::chrono::steady_clock::now();
-  sample_uniform_states(scene, opt, threads, sims, *plan);
+  sample_uniform_states(scene, opt, run, threads, sims, *plan);
   plan->mdp.state_rows.assign(plan->mdp.num_states() + 1, 0);
   plan->mdp.row_outcomes.assign(1, 0);
   plan->timing.sampling_s = seconds_since(start);
@@ -277,11 +281,12 @@ std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const Engine& engine, const
   return plan;
 }
 
-std::unique_ptr<Plan> make_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Method method) {
+std::unique_ptr<Plan> make_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Method method,
+                                const RunSettings& run) {
   switch (method) {
-    case Method::Full: return plan_full(scene, engine, opt);
-    case Method::Composite: return plan_composite(scene, engine, opt);
-    case Method::Sarsa: return plan_sarsa(scene, engine, opt);
+    case Method::Full: return plan_full(scene, engine, opt, run);
+    case Method::Composite: return plan_composite(scene, engine, opt, run);
+    case Method::Sarsa: return plan_sarsa(scene, engine, opt, run);
     case Method::Waypoint: break;
   }
   throw std::invalid_argument(std::string("make_plan: ") + to_string(method) + " does not plan");

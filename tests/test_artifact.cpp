@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "cmdp/engines/box2d.hpp"
+#include "test_support.hpp"
 #include <hdf5.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -29,12 +30,11 @@ namespace {
 // The engine information every plan of these tests records: Box2D with its defaults.
 const cmdp::EngineInfo kBox2D = cmdp::make_box2d_engine(cmdp::load_scene("peg_in_hole"))->info();
 
-cmdp::PlanOptions small_options(int threads) {
+cmdp::PlanOptions small_options() {
   cmdp::PlanOptions po;
   po.samples = 600;
   po.goal_samples = 20;
   po.samples_per_action = 4;
-  po.threads = threads;
   po.seed = 5;
   po.chunk_states = 64;
   return po;
@@ -72,9 +72,9 @@ struct Built {
 const Built& composite_plan() {
   static const Built b = [] {
     Built x;
-    x.plan = cmdp::plan_composite(x.scene, *cmdp::make_box2d_engine(x.scene), small_options(2));
+    x.plan = cmdp::plan_composite(x.scene, *cmdp::make_box2d_engine(x.scene), small_options());
     x.path = scratch("composite.h5").string();
-    cmdp::write_plan_file(x.path, x.scene, kBox2D, small_options(2), *x.plan, test_provenance());
+    cmdp::write_plan_file(x.path, x.scene, kBox2D, small_options(), *x.plan, test_provenance());
     return x;
   }();
   return b;
@@ -190,12 +190,12 @@ TEST(Artifact, DigestIsTheSameForOneAndTwoThreads) {
   const cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
   const auto engine = cmdp::make_box2d_engine(scene);
   for (cmdp::Method method : {cmdp::Method::Full, cmdp::Method::Composite}) {
-    cmdp::PlanOptions one = small_options(1), two = small_options(2);
+    cmdp::PlanOptions one = small_options(), two = small_options();
     two.chunk_states = 17;  // chunking must not matter either
-    const auto plan = [&](const cmdp::PlanOptions& po) {
-      return method == cmdp::Method::Full ? cmdp::plan_full(scene, *engine, po) : cmdp::plan_composite(scene, *engine, po);
+    const auto plan = [&](const cmdp::PlanOptions& po, int threads) {
+      return cmdp::make_plan(scene, *engine, po, method, cmdp_test::threads(threads));
     };
-    const auto p1 = plan(one), p2 = plan(two);
+    const auto p1 = plan(one, 1), p2 = plan(two, 2);
     EXPECT_EQ(cmdp::transitions_digest(p1->mdp), cmdp::transitions_digest(p2->mdp)) << cmdp::to_string(method);
     EXPECT_EQ(p1->stats.calls, p2->stats.calls) << cmdp::to_string(method);
   }
@@ -226,7 +226,7 @@ cmdp::BuildInterrupted build_until_stopped(const cmdp::Scene& scene, const cmdp:
   std::atomic<bool> stop{false};
   StoppingJournal journal(dir, stop, after, stage);
   try {
-    cmdp::finish_plan(scene, *cmdp::make_box2d_engine(scene), opt, plan, &journal, &stop);
+    cmdp::finish_plan(scene, *cmdp::make_box2d_engine(scene), opt, plan, cmdp_test::journalled(&journal, &stop));
   } catch (const cmdp::BuildInterrupted& e) {
     return e;
   }
@@ -238,7 +238,7 @@ TEST(Artifact, InterruptedAndResumedBuildHasTheSameDigest) {
   const cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
   const std::string path = scratch("resumed.h5").string();
   fs::remove_all(path + ".parts");
-  const cmdp::PlanOptions opt = small_options(2);
+  const cmdp::PlanOptions opt = small_options();
   auto plan = cmdp::sample_plan(scene, *cmdp::make_box2d_engine(scene), opt, cmdp::Method::Composite);
   cmdp::write_partial_plan_file(path, scene, kBox2D, opt, *plan);
   const cmdp::BuildInterrupted stopped = build_until_stopped(scene, opt, *plan, path, 3, 0);
@@ -247,10 +247,9 @@ TEST(Artifact, InterruptedAndResumedBuildHasTheSameDigest) {
   EXPECT_LT(stopped.saved_chunks, stopped.total_chunks);
   cmdp::PlanArtifact partial = cmdp::read_plan_file(path);
   ASSERT_FALSE(partial.complete);
-  partial.options.threads = 1;  // resumed with another thread count
   cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, kBox2D, partial.options));
   cmdp::finish_plan(partial.scene, *cmdp::make_box2d_engine(partial.scene, partial.engine, path), partial.options,
-                    *partial.plan, &dir, nullptr);
+                    *partial.plan, cmdp_test::journalled(&dir, nullptr, 1));  // resumed on another thread count
   EXPECT_EQ(dir.loaded(), stopped.saved_chunks);  // the saved chunks were loaded, not simulated again
 
   const auto whole = cmdp::plan_composite(scene, *cmdp::make_box2d_engine(scene), opt);
@@ -266,7 +265,7 @@ TEST(Artifact, BuildInterruptedDuringRefinementResumes) {
   const cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
   const std::string path = scratch("refining.h5").string();
   fs::remove_all(path + ".parts");
-  cmdp::PlanOptions opt = small_options(2);
+  cmdp::PlanOptions opt = small_options();
   opt.chunk_states = 16;
   auto plan = cmdp::sample_plan(scene, *cmdp::make_box2d_engine(scene), opt, cmdp::Method::Composite);
   const std::size_t sampled = plan->mdp.num_states();
@@ -278,10 +277,9 @@ TEST(Artifact, BuildInterruptedDuringRefinementResumes) {
   cmdp::PlanArtifact partial = cmdp::read_plan_file(path);
   ASSERT_FALSE(partial.complete);
   ASSERT_EQ(partial.plan->mdp.num_states(), sampled);  // the partial file holds the sampled states
-  partial.options.threads = 1;
   cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, kBox2D, partial.options));
   cmdp::finish_plan(partial.scene, *cmdp::make_box2d_engine(partial.scene, partial.engine, path), partial.options,
-                    *partial.plan, &dir, nullptr);
+                    *partial.plan, cmdp_test::journalled(&dir, nullptr, 1));  // resumed on another thread count
   EXPECT_EQ(dir.loaded(), (sampled + opt.chunk_states - 1) / opt.chunk_states + stopped.saved_chunks);
 
   const auto whole = cmdp::plan_composite(scene, *cmdp::make_box2d_engine(scene), opt);
@@ -297,19 +295,19 @@ TEST(Artifact, ChunksOfAnotherBuildAreRefused) {
   const cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
   const std::string path = scratch("foreign.h5").string();
   fs::remove_all(path + ".parts");
-  cmdp::PlanOptions opt = small_options(2);
+  cmdp::PlanOptions opt = small_options();
   auto plan = cmdp::sample_plan(scene, *cmdp::make_box2d_engine(scene), opt, cmdp::Method::Full);
   {
     cmdp::ChunkDirectory dir(path, cmdp::build_tag(*plan, kBox2D, opt));
     std::atomic<bool> stop{false};
     StoppingJournal journal(dir, stop, 1);
-    EXPECT_THROW(cmdp::finish_plan(scene, *cmdp::make_box2d_engine(scene), opt, *plan, &journal, &stop),
+    EXPECT_THROW(cmdp::finish_plan(scene, *cmdp::make_box2d_engine(scene), opt, *plan, cmdp_test::journalled(&journal, &stop)),
                  cmdp::BuildInterrupted);
   }
   opt.samples_per_action = 5;  // another build: its chunks must not be mixed in
   cmdp::ChunkDirectory other(path, cmdp::build_tag(*plan, kBox2D, opt));
   try {
-    cmdp::finish_plan(scene, *cmdp::make_box2d_engine(scene), opt, *plan, &other, nullptr);
+    cmdp::finish_plan(scene, *cmdp::make_box2d_engine(scene), opt, *plan, cmdp_test::journalled(&other, nullptr));
     FAIL() << "foreign chunk accepted";
   } catch (const cmdp::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("belongs to another build"), std::string::npos) << e.what();

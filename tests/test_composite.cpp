@@ -166,8 +166,7 @@ TEST(CompositeMdp, IdenticalForOneAndTwoThreads) {
   po.samples_per_action = 4;
   po.seed = 2;
   auto run = [&](int threads) {
-    po.threads = threads;
-    return plan_composite(scene, *cmdp::make_box2d_engine(scene), po);
+    return plan_composite(scene, *cmdp::make_box2d_engine(scene), po, cmdp_test::threads(threads));
   };
   const auto a = run(1), b = run(2);
   auto same = [](const auto& x, const auto& y) {

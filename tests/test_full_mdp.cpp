@@ -17,13 +17,12 @@ using namespace cmdp::se2;  // kX, kY, kTheta: these tests are about SE2 scenes
 
 namespace {
 
-PlanOptions small_plan(int threads) {
+PlanOptions small_plan() {
   PlanOptions o;
   o.samples = 1500;
   o.goal_samples = 20;
   o.samples_per_action = 6;
   o.seed = 3;
-  o.threads = threads;
   return o;
 }
 
@@ -55,7 +54,7 @@ TEST(Sampler, StatesAreValidInTheWorkspaceAndGoalStatesAreTagged) {
 
 TEST(FullMdp, RowsAreDistributionsAndFreeSpaceMovesLikeTheCommand) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto plan = plan_full(scene, *cmdp::make_box2d_engine(scene), small_plan(2));
+  const auto plan = plan_full(scene, *cmdp::make_box2d_engine(scene), small_plan(), cmdp_test::threads(2));
   const Mdp& m = plan->mdp;
   EXPECT_EQ(m.check(), "");
   EXPECT_EQ(m.actions.size(), 26u);
@@ -83,8 +82,8 @@ TEST(FullMdp, RowsAreDistributionsAndFreeSpaceMovesLikeTheCommand) {
 
 TEST(FullMdp, IdenticalForOneAndTwoThreads) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto a = plan_full(scene, *cmdp::make_box2d_engine(scene), small_plan(1));
-  const auto b = plan_full(scene, *cmdp::make_box2d_engine(scene), small_plan(2));
+  const auto a = plan_full(scene, *cmdp::make_box2d_engine(scene), small_plan(), cmdp_test::threads(1));
+  const auto b = plan_full(scene, *cmdp::make_box2d_engine(scene), small_plan(), cmdp_test::threads(2));
   auto same = [](const auto& x, const auto& y) {
     return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(x[0])) == 0;
   };

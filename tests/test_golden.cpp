@@ -30,14 +30,14 @@ constexpr int kTrials = 60;
 bool is_full(const std::string& method) { return cmdp::parse_method(method) == cmdp::Method::Full; }
 
 cmdp::PlanOptions golden_options(const std::string& method) {
-  return cmdp_test::plan_options(is_full(method) ? 1500 : 600, 0);  // M = 8, 2 threads
+  return cmdp_test::plan_options(is_full(method) ? 1500 : 600, 0);  // M = 8
 }
 
 std::unique_ptr<cmdp::Plan> golden_plan(const cmdp::Scene& scene, const std::string& method, int threads) {
-  cmdp::PlanOptions po = golden_options(method);
-  po.threads = threads;
+  const cmdp::PlanOptions po = golden_options(method);
   const auto engine = cmdp::make_box2d_engine(scene);
-  return is_full(method) ? cmdp::plan_full(scene, *engine, po) : cmdp::plan_composite(scene, *engine, po);
+  const cmdp::RunSettings run = cmdp_test::threads(threads);
+  return is_full(method) ? cmdp::plan_full(scene, *engine, po, run) : cmdp::plan_composite(scene, *engine, po, run);
 }
 
 // Pinned at 7af06c4 (the last commit before the architecture work of issue 13).

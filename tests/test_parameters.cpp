@@ -111,7 +111,6 @@ TEST(Parameters, EveryPlanFileParameterRoundTripsThroughThePlanFile) {
 
   const Scene scene = load_scene("peg_in_hole");
   const auto engine = make_box2d_engine(scene);
-  o.threads = 2;
   const auto plan = plan_full(scene, *engine, o);
   const std::string path = (std::filesystem::temp_directory_path() / "cmdp_registry_roundtrip.h5").string();
   write_plan_file(path, scene, engine->info(), o, *plan, Provenance{});

@@ -69,7 +69,6 @@ ScenePlan small_composite(const std::string& name) {
   po.samples = 300;
   po.goal_samples = 5;
   po.samples_per_action = 2;
-  po.threads = 2;
   po.composite.option_samples = 2;
   const auto engine = make_box2d_engine(sp.scene);
   sp.plan = plan_composite(sp.scene, *engine, po);
@@ -187,7 +186,6 @@ TEST(Plots, APlanWithoutOptionsSaysSo) {
   po.samples = 300;
   po.goal_samples = 5;
   po.samples_per_action = 2;
-  po.threads = 2;
   const auto plan = plan_full(scene, *cmdp::make_box2d_engine(scene), po);
   ASSERT_TRUE(plan->mdp.option_target.empty());
   PlotOptions opt;

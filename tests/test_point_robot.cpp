@@ -9,6 +9,7 @@
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/planner.hpp"
 #include "point_robot.hpp"
+#include "test_support.hpp"
 
 using namespace cmdp;
 using namespace cmdp_test;
@@ -17,13 +18,12 @@ namespace {
 // Steps the optimal policy needs from x: straight east at 0.1 per step until x >= 0.9.
 int optimal_steps(double x) { return std::max(0, static_cast<int>(std::ceil((0.9 - x) / 0.1 - 1e-9))); }
 
-PlanOptions options(std::size_t samples, int threads) {
+PlanOptions options(std::size_t samples) {
   PlanOptions po;
   po.samples = samples;
   po.goal_samples = 20;
   po.samples_per_action = 8;
   po.seed = 3;
-  po.threads = threads;
   return po;
 }
 }  // namespace
@@ -51,7 +51,7 @@ TEST(PointRobot, EngineSlidesAlongWallsAndNeverLeavesTheRoom) {
 TEST(PointRobot, FullMdpFindsTheKnownOptimalPolicy) {
   const Scene scene = strip_scene(0.1);
   const RoomEngine engine(unit_room());
-  const auto plan = plan_full(scene, engine, options(2000, 2));
+  const auto plan = plan_full(scene, engine, options(2000));
   const Mdp& m = plan->mdp;
   ASSERT_EQ(m.actions.size(), 8u);
   ASSERT_TRUE(m.check().empty()) << m.check();
@@ -104,7 +104,7 @@ TEST(PointRobot, FullMdpFindsTheKnownOptimalPolicy) {
 TEST(PointRobot, CompositeMdpRunsOnTheSameSeam) {
   const Scene scene = strip_scene(0.1);
   const RoomEngine engine(unit_room());
-  PlanOptions po = options(400, 2);
+  PlanOptions po = options(400);
   po.composite.decimate_radius = 0.03;  // the room's contact band is small: keep the cloud dense
   po.composite.refine_rounds = 1;
   po.composite.refine_trials = 50;
@@ -129,8 +129,8 @@ TEST(PointRobot, CompositeMdpRunsOnTheSameSeam) {
 TEST(PointRobot, BuildIsTheSameForAnyThreadCount) {
   const Scene scene = strip_scene(0.1);
   const RoomEngine engine(unit_room());
-  const auto one = plan_full(scene, engine, options(300, 1));
-  const auto two = plan_full(scene, engine, options(300, 2));
+  const auto one = plan_full(scene, engine, options(300), cmdp_test::threads(1));
+  const auto two = plan_full(scene, engine, options(300), cmdp_test::threads(2));
   EXPECT_EQ(transitions_digest(one->mdp), transitions_digest(two->mdp));
   EXPECT_EQ(one->solution.value, two->solution.value);
 }

@@ -1,5 +1,7 @@
 #pragma once
 // Helpers shared by the end-to-end tests.
+#include <atomic>
+
 #include "cmdp/baselines/waypoint.hpp"
 #include "cmdp/engines/box2d.hpp"
 #include "cmdp/eval/evaluate.hpp"
@@ -14,6 +16,20 @@ inline cmdp::Evaluation waypoint_baseline(const cmdp::Scene& scene, const cmdp::
   return cmdp::evaluate(scene, *engine, [&] { return std::make_unique<cmdp::WaypointController>(wp); }, opt, nullptr);
 }
 
+inline cmdp::RunSettings threads(int n) {
+  cmdp::RunSettings r;
+  r.threads = n;
+  return r;
+}
+
+// A build that saves to and loads from `journal`, stopped when *stop turns true.
+inline cmdp::RunSettings journalled(cmdp::RowJournal* journal, const std::atomic<bool>* stop, int n = 0) {
+  cmdp::RunSettings r = threads(n);
+  r.journal = journal;
+  r.stop = stop;
+  return r;
+}
+
 inline cmdp::EvalOptions trials(int n, std::uint64_t seed) {
   cmdp::EvalOptions eo;
   eo.trials = n;
@@ -22,13 +38,13 @@ inline cmdp::EvalOptions trials(int n, std::uint64_t seed) {
   return eo;
 }
 
-// The end-to-end tests' planning options: `samples` states, M = 8 outcomes per action, 2 threads.
+// The end-to-end tests' planning options: `samples` states, M = 8 outcomes per action (on all cores:
+// RunSettings' default).
 inline cmdp::PlanOptions plan_options(std::size_t samples, std::uint64_t seed) {
   cmdp::PlanOptions po;
   po.samples = samples;
   po.samples_per_action = 8;
   po.seed = seed;
-  po.threads = 2;
   return po;
 }
 

@@ -28,7 +28,7 @@ struct BestPaths {
 BestPaths noise_free_reference(const cmdp::Scene& scene, const CorridorArgs& a, const RunArgs& r, std::size_t g) {
   cmdp::Scene only = scene;
   only.goals = {scene.goals[g]};
-  const int threads = cmdp::resolve_threads(r.plan.threads);
+  const int threads = cmdp::resolve_threads(r.settings.threads);
   cmdp::Box2DDef def;
   def.analytic_free_space = !r.engine_only;
   const auto engine = cmdp::make_box2d_engine(only, def);

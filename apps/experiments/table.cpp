@@ -13,7 +13,6 @@ RunArgs ExperimentArgs::for_method(cmdp::Method method) const {
   RunArgs r = run;
   r.method = method;
   r.plan = flags.resolve(method, false);
-  r.plan.threads = run.plan.threads;
   return r;
 }
 

@@ -49,10 +49,9 @@ struct SarsaParams {
   double initial_q = 0.0;
 };
 
-// What shapes a plan (every field is in the parameter registry, cmdp/parameters.hpp, which writes
-// them to plan files and reports and makes them command-line flags), plus the run-time settings
-// that do not (threads, progress). The struct's defaults are the full MDP's; default_options()
-// gives each method its own.
+// What shapes a plan: every field is in the parameter registry (cmdp/parameters.hpp), which writes
+// them to plan files and reports and makes them command-line flags. The struct's defaults are the
+// full MDP's; default_options() gives each method its own. How the work is done is RunSettings'.
 struct PlanOptions {
   std::size_t samples = 25000;       // sampled states (goal states come on top)
   std::size_t goal_samples = 50;     // explicit states per goal region
@@ -65,9 +64,14 @@ struct PlanOptions {
   int max_iterations = 20000;
   CompositeParams composite;
   SarsaParams sarsa;
-  // Run-time settings: how the work is done, not what it computes.
-  int threads = 1;
-  bool progress = false;             // progress bars on stderr
+};
+
+// How the work is done, not what it computes: a plan is bit-identical for any of these.
+struct RunSettings {
+  int threads = 0;                          // worker threads; 0: all cores
+  bool progress = false;                    // progress bars on stderr
+  RowJournal* journal = nullptr;            // finish_plan: completed chunks are saved to and loaded from it
+  const std::atomic<bool>* stop = nullptr;  // finish_plan: throws BuildInterrupted once *stop turns true
 };
 
 // Each method's defaults: the paper's Table I sizes (full and SARSA 25000 states, composite 5000)
@@ -107,31 +111,36 @@ struct Plan {
 
 // A plan in phases, so that the transition build can be saved and resumed (cmdp plan --resume):
 // sample_plan draws the states (full: uniform, composite: contact-likely) and sets the actions;
-// finish_plan builds the transitions (completed chunks to `journal`, loaded from it where saved;
-// throws BuildInterrupted when *stop turns true) and solves, and for the composite MDP refines the
-// cloud (CompositeParams::refine_rounds; each round's new states are journalled as a stage of their
-// own); solve_plan runs value iteration only.
+// finish_plan builds the transitions (completed chunks to run.journal, loaded from it where saved;
+// throws BuildInterrupted when *run.stop turns true) and solves, and for the composite MDP refines
+// the cloud (CompositeParams::refine_rounds; each round's new states are journalled as a stage of
+// their own); solve_plan runs value iteration only.
 // Every simulation runs in simulators made from `engine` (one per worker thread).
-std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Method method);
-void finish_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Plan& plan, RowJournal* journal,
-                 const std::atomic<bool>* stop);
-void solve_plan(const Scene& scene, const PlanOptions& opt, Plan& plan);
+std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Method method,
+                                  const RunSettings& run = {});
+void finish_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Plan& plan,
+                 const RunSettings& run = {});
+void solve_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, const RunSettings& run = {});
 // The composite executor's settings follow from the scene and the options (done by solve_plan).
 void set_executor_options(const Scene& scene, const PlanOptions& opt, Plan& plan);
 
 // The full MDP (paper Section II).
-std::unique_ptr<Plan> plan_full(const Scene& scene, const Engine& engine, const PlanOptions& opt);
+std::unique_ptr<Plan> plan_full(const Scene& scene, const Engine& engine, const PlanOptions& opt,
+                                const RunSettings& run = {});
 // Decimation radius for a composite cloud of `samples` states when none is given: 0.04 at 5000,
 // shrinking as 1/sqrt(samples) because the cloud is mostly the (2-D) resting manifold.
 double default_decimation_radius(std::size_t samples);
 // The composite MDP (paper Section III).
-std::unique_ptr<Plan> plan_composite(const Scene& scene, const Engine& engine, const PlanOptions& opt);
+std::unique_ptr<Plan> plan_composite(const Scene& scene, const Engine& engine, const PlanOptions& opt,
+                                     const RunSettings& run = {});
 
 // SARSA (the paper's baseline [9]) over uniformly sampled states.
-std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const Engine& engine, const PlanOptions& opt);
+std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const Engine& engine, const PlanOptions& opt,
+                                 const RunSettings& run = {});
 
 // Any planning method (full, composite, SARSA); std::invalid_argument for the waypoint controller.
-std::unique_ptr<Plan> make_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Method method);
+std::unique_ptr<Plan> make_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Method method,
+                                const RunSettings& run = {});
 
 // Per state, the value a picture shows: V from value iteration, or SARSA's greedy max_a Q(s, a).
 std::vector<double> state_values(const Plan& plan);
