@@ -115,7 +115,8 @@ TEST(Parameters, EveryPlanFileParameterRoundTripsThroughThePlanFile) {
   const std::string path = (std::filesystem::temp_directory_path() / "cmdp_registry_roundtrip.h5").string();
   write_plan_file(path, scene, engine->info(), o, *plan, Provenance{});
   const PlanArtifact back = read_plan_file(path);
-  for (const Parameter& p : parameters())
+  for (const Parameter& p : parameters()) {
     if (p.in_plan_file()) EXPECT_EQ(p.get(back.options), p.get(o)) << p.name;
+  }
   std::filesystem::remove(path);
 }
