@@ -116,7 +116,8 @@ TEST(Parameters, EveryPlanFileParameterRoundTripsThroughThePlanFile) {
   write_plan_file(path, scene, engine->info(), o, *plan, Provenance{});
   const PlanArtifact back = read_plan_file(path);
   for (const Parameter& p : parameters()) {
-    if (p.in_plan_file()) EXPECT_EQ(p.get(back.options), p.get(o)) << p.name;
+    if (!p.in_plan_file()) continue;
+    EXPECT_EQ(p.get(back.options), p.get(o)) << p.name;
   }
   std::filesystem::remove(path);
 }

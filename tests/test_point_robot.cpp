@@ -113,9 +113,10 @@ TEST(PointRobot, CompositeMdpRunsOnTheSameSeam) {
   // Contact-likely states: near a wall (the cloud's depth), or explicit goal states.
   const auto checker = engine.make_checker();
   const double depth = po.composite.depth;
-  for (std::size_t s = 0; s < plan->mdp.num_states(); ++s)
-    if (!plan->mdp.is_goal(s) && s < po.samples)
-      EXPECT_LE(checker->clearance(plan->mdp.states[s]), (1 + depth * 0.1) * scene.physics.dt + 1e-9) << s;
+  for (std::size_t s = 0; s < plan->mdp.num_states(); ++s) {
+    if (plan->mdp.is_goal(s) || s >= po.samples) continue;
+    EXPECT_LE(checker->clearance(plan->mdp.states[s]), (1 + depth * 0.1) * scene.physics.dt + 1e-9) << s;
+  }
   EXPECT_GT(plan->mdp.option_target.size(), 0u) << "surface points fly through free space";
   EvalOptions eo;
   eo.trials = 200;
