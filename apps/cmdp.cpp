@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
   ParameterFlags run_flags;
   std::string run_method_name = "full";
   auto* run_cmd = app.add_subcommand("run", "plan (where the method plans) and evaluate in one process");
-  add_common(run_cmd, run, run_flags, planning);
+  add_common(run_cmd, run, run_flags, {Method::Full, Method::Composite, Method::Sarsa, Method::Waypoint});
   run_cmd->add_option("--method", run_method_name, cmdp::method_names())->capture_default_str();
   add_planning(run_cmd, run_flags, planning);
   run_cmd->add_option("-o,--output", run.output, "also write the plan file (full, composite)");

@@ -33,7 +33,7 @@ constexpr ParamType type_of() {
   else return ParamType::Choice;
 }
 
-constexpr Method F = Method::Full, C = Method::Composite, S = Method::Sarsa;
+constexpr Method F = Method::Full, C = Method::Composite, S = Method::Sarsa, W = Method::Waypoint;
 constexpr double kBig = 1e9;
 
 // One registry entry: FIELD(x) names PlanOptions::x and gives its type and accessors.
@@ -69,7 +69,7 @@ std::vector<Parameter> make_registry() {
             {F, C, S}, 1, 8, CMDP_FIELD(action_resolution)),
       entry("samples_per_action", "--sims", "Monte Carlo outcomes per state and action (M)", {F, C}, 1, 1e5,
             CMDP_FIELD(samples_per_action)),
-      entry("seed", "--seed", "seed of every random draw of the plan", {F, C, S}, 0,
+      entry("seed", "--seed", "seed of every random draw of the plan and of its evaluation", {F, C, S, W}, 0,
             static_cast<double>(std::numeric_limits<std::uint64_t>::max()), CMDP_FIELD(seed)),
       entry("goal_rows", "--goal-rows", "also simulate goal states, so that cmdp resolve can route through the old goal",
             {F, C}, 0, 1, CMDP_FIELD(goal_rows)),

@@ -110,6 +110,7 @@ TEST(Cli, PlanningFlagsAreCheckedAgainstTheRegistry) {
   refused("run --method composite --tau quick --trials 1", "--tau must be one of distance, measured, got quick");
   refused("run --method teleport --trials 1", "--method must be one of full, composite, sarsa, waypoint, got 'teleport'");
   refused("plan --method sarsa -o x.h5", "--method must be one of full, composite, got 'sarsa'");
+  EXPECT_EQ(run("run --method waypoint --seed 3 --trials 2 --quiet").code, 0) << "the seed also draws the evaluation";
   const CliResult help = run("run --help");
   EXPECT_NE(help.out.find("[default: 25000 (full, sarsa), 5000 (composite)]"), std::string::npos) << help.out;
 }
