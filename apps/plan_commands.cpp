@@ -133,6 +133,7 @@ int cmd_plan(PlanArgs a) {
                                           cmdp::to_string(r.method));
   prepare(r);
   check_output_directory(r.output);
+  cmdp::check_plan_output(r.output);
   if (std::filesystem::exists(r.output)) {
     bool partial = false;
     try {

@@ -82,6 +82,7 @@ RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
     throw cmdp::InputError("cmdp", 0, "--plot draws a plan's value function: use it with full, composite or sarsa");
   if (!a.output.empty() && !cmdp::builds_transitions(a.method))
     throw cmdp::InputError("cmdp", 0, "-o writes a plan file: use it with full or composite");
+  if (!a.output.empty()) cmdp::check_plan_output(a.output);
 
   const auto engine = cmdp::make_box2d_engine(scene, a.engine);
   std::unique_ptr<cmdp::Plan> plan;

@@ -173,7 +173,21 @@ void write_common(h5::File& f, const Scene& scene, const EngineInfo& engine, con
   f.set_uint("/provenance", "decimated", plan.decimated);
 }
 
+}  // namespace
+
+void check_plan_output(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw InputError(path, 0,
+                     "exists and is not a regular file (a device, directory or pipe): a plan file is written "
+                     "beside it and renamed over it, which would replace it");
+}
+
+namespace {
+
 void write_to_then_rename(const std::string& path, const std::function<void(h5::File&)>& body) {
+  check_plan_output(path);
   const std::string tmp = path + ".tmp";
   try {
     h5::File f = h5::File::create(tmp);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -11,6 +12,22 @@
 #include "cmdp/error.hpp"
 
 namespace cmdp {
+namespace {
+// What a scene may hold. Box2D computes in single precision: beyond these magnitudes its contact
+// tolerances (0.005) and skins (0.01) are lost to rounding, and a value that a float cannot hold
+// aborts inside the engine. A scene is refused at its line instead.
+constexpr double kMaxLength = 1000.0;      // |x|, |y| of every vertex and region bound; the angular weight
+constexpr double kMaxAngle = 100.0;        // |theta| (radians) of every region bound
+constexpr double kMaxFriction = 100.0;
+constexpr double kMaxDt = 10.0;
+constexpr double kMaxSigma = 100.0;        // noise per unit command
+constexpr int kMaxStepBudget = 1000000;
+constexpr std::size_t kMaxPolygons = 10000;
+constexpr std::size_t kMaxSceneBytes = 16u << 20;
+
+double axis_limit(int axis) { return axis == se2::kTheta ? kMaxAngle : kMaxLength; }
+}  // namespace
+
 namespace {
 
 // Reads YAML nodes into typed values; every failure names the file, the line and the key path.
@@ -49,7 +66,8 @@ class Reader {
     return n;
   }
 
-  double number(const YAML::Node& n, const std::string& path) const {
+  // A finite number within [lo, hi] (what the engines can compute with; see kMaxLength).
+  double number(const YAML::Node& n, const std::string& path, double lo = -kMaxLength, double hi = kMaxLength) const {
     if (!n.IsScalar()) fail(n, "'" + path + "' must be a number");
     double v = 0.0;
     try {
@@ -58,6 +76,11 @@ class Reader {
       fail(n, "'" + path + "' must be a number, got '" + n.Scalar() + "'");
     }
     if (!std::isfinite(v)) fail(n, "'" + path + "' must be a finite number, got '" + n.Scalar() + "'");
+    if (v < lo || v > hi) {
+      std::ostringstream os;
+      os << "'" << path << "' must lie within [" << lo << ", " << hi << "], got " << n.Scalar();
+      fail(n, os.str());
+    }
     return v;
   }
 
@@ -75,9 +98,9 @@ class Reader {
     return n.Scalar();
   }
 
-  Interval interval(const YAML::Node& n, const std::string& path) const {
+  Interval interval(const YAML::Node& n, const std::string& path, double limit) const {
     if (!n.IsSequence() || n.size() != 2) fail(n, "'" + path + "' must be a pair [lo, hi]");
-    Interval iv{number(n[0], path + "[0]"), number(n[1], path + "[1]")};
+    Interval iv{number(n[0], path + "[0]", -limit, limit), number(n[1], path + "[1]", -limit, limit)};
     if (!(iv.lo < iv.hi)) {
       std::ostringstream os;
       os << "'" << path << "' is empty: [" << iv.lo << ", " << iv.hi << "] needs lo < hi";
@@ -101,6 +124,9 @@ class Reader {
   std::vector<Polygon> polygons(const YAML::Node& n, const std::string& path, bool allow_empty) const {
     if (!n.IsSequence()) fail(n, "'" + path + "' must be a list of polygons");
     if (!allow_empty && n.size() == 0) fail(n, "'" + path + "' needs at least one polygon");
+    if (n.size() > kMaxPolygons)
+      fail(n, "'" + path + "' has " + std::to_string(n.size()) + " polygons; at most " + std::to_string(kMaxPolygons) +
+                  " are supported");
     std::vector<Polygon> out;
     for (size_t i = 0; i < n.size(); ++i) out.push_back(polygon(n[i], path + "[" + std::to_string(i) + "]"));
     return out;
@@ -114,7 +140,7 @@ class Reader {
     check_keys(n, path, keys);
     Region r = space.region("");
     for (int a = 0; a < space.dim(); ++a)
-      r.axis[a] = interval(require(n, space.axis_name(a), path), path + "." + space.axis_name(a));
+      r.axis[a] = interval(require(n, space.axis_name(a), path), path + "." + space.axis_name(a), axis_limit(a));
     if (named && n["name"]) r.name = text(n["name"], path + ".name");
     return r;
   }
@@ -177,6 +203,9 @@ bool collides(const Scene& scene, const Pose& pose) {
 }
 
 Scene parse_scene(const std::string& text, const std::string& source) {
+  if (text.size() > kMaxSceneBytes)
+    throw InputError(source, 0, "the scene file is " + std::to_string(text.size() >> 20) + " MB; at most " +
+                                    std::to_string(kMaxSceneBytes >> 20) + " MB are read");
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -201,7 +230,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   rd.check_keys(ws, "workspace", {"x", "y", "theta", "angular_weight"});
   double angular_weight = 0.5;
   if (ws["angular_weight"]) {
-    angular_weight = rd.number(ws["angular_weight"], "workspace.angular_weight");
+    angular_weight = rd.number(ws["angular_weight"], "workspace.angular_weight", -kMaxLength, kMaxLength);
     if (!(angular_weight > 0) || !std::isfinite(angular_weight))
       rd.fail(ws["angular_weight"], "'workspace.angular_weight' must be positive");
   }
@@ -209,14 +238,14 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   s.workspace = s.space->region("workspace");
   for (int a = 0; a < s.space->dim(); ++a) {
     const std::string axis = s.space->axis_name(a);
-    s.workspace.axis[a] = rd.interval(rd.require(ws, axis, "workspace"), "workspace." + axis);
+    s.workspace.axis[a] = rd.interval(rd.require(ws, axis, "workspace"), "workspace." + axis, axis_limit(a));
   }
 
   const YAML::Node phys = rd.require(root, "physics", "scene");
   rd.check_keys(phys, "physics", {"friction", "dt", "substeps"});
-  s.physics.friction = rd.number(rd.require(phys, "friction", "physics"), "physics.friction");
+  s.physics.friction = rd.number(rd.require(phys, "friction", "physics"), "physics.friction", -kMaxFriction, kMaxFriction);
   if (s.physics.friction < 0) rd.fail(phys["friction"], "'physics.friction' must not be negative");
-  s.physics.dt = rd.number(rd.require(phys, "dt", "physics"), "physics.dt");
+  s.physics.dt = rd.number(rd.require(phys, "dt", "physics"), "physics.dt", -kMaxDt, kMaxDt);
   if (s.physics.dt <= 0) rd.fail(phys["dt"], "'physics.dt' must be positive");
   if (phys["substeps"]) {
     s.physics.substeps = rd.integer(phys["substeps"], "physics.substeps");
@@ -232,9 +261,10 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     if (const YAML::Node sig = noise["sigma"]) {
       if (sig.IsSequence()) {
         if (sig.size() != 3) rd.fail(sig, "'noise.sigma' must be one number or three [vx, vy, omega]");
-        for (int a = 0; a < 3; ++a) s.noise.sigma[a] = rd.number(sig[a], "noise.sigma[" + std::to_string(a) + "]");
+        for (int a = 0; a < 3; ++a)
+          s.noise.sigma[a] = rd.number(sig[a], "noise.sigma[" + std::to_string(a) + "]", -kMaxSigma, kMaxSigma);
       } else {
-        s.noise.sigma.assign(3, rd.number(sig, "noise.sigma"));
+        s.noise.sigma.assign(3, rd.number(sig, "noise.sigma", -kMaxSigma, kMaxSigma));
       }
       for (double v : s.noise.sigma)
         if (v < 0) rd.fail(sig, "'noise.sigma' must not be negative");
@@ -249,7 +279,8 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     }
     if (task["step_budget"]) {
       s.step_budget = rd.integer(task["step_budget"], "task.step_budget");
-      if (s.step_budget < 1) rd.fail(task["step_budget"], "'task.step_budget' must be at least 1");
+      if (s.step_budget < 1 || s.step_budget > kMaxStepBudget)
+        rd.fail(task["step_budget"], "'task.step_budget' must be between 1 and " + std::to_string(kMaxStepBudget));
     }
   }
 
@@ -277,6 +308,12 @@ Scene parse_scene(const std::string& text, const std::string& source) {
 Scene load_scene(const std::string& name_or_path) {
   std::ifstream in(name_or_path);
   if (in) {
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(name_or_path, ec);
+    if (ec) throw InputError(name_or_path, 0, "not a readable scene file (" + ec.message() + ")");
+    if (bytes > kMaxSceneBytes)
+      throw InputError(name_or_path, 0, "the scene file is " + std::to_string(bytes >> 20) + " MB; at most " +
+                                            std::to_string(kMaxSceneBytes >> 20) + " MB are read");
     std::stringstream buf;
     buf << in.rdbuf();
     return parse_scene(buf.str(), name_or_path);

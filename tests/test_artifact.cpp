@@ -323,6 +323,21 @@ struct Damage {
 TEST(Artifact, DamagedFilesGetClearErrors) {
   const std::string good = composite_plan().path;
   const std::vector<Damage> corpus = {
+      {"inflated shape",
+       [&] {
+         // The shape field of /states (the state count as 8 little-endian bytes in the dataset's
+         // header) raised to 2^40: read naively, a request for 26 TB.
+         const std::string p = scratch("inflated.h5").string();
+         std::ifstream in(good, std::ios::binary);
+         std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+         const std::uint64_t states = composite_plan().plan->mdp.num_states(), huge = std::uint64_t{1} << 40;
+         const std::size_t at = bytes.find(std::string(reinterpret_cast<const char*>(&states), 8));
+         EXPECT_NE(at, std::string::npos);
+         bytes.replace(at, 8, std::string(reinterpret_cast<const char*>(&huge), 8));
+         std::ofstream(p, std::ios::binary) << bytes;
+         return p;
+       },
+       "claims 1099511627776 rows"},
       {"not HDF5",
        [] {
          const std::string p = scratch("text.h5").string();

@@ -349,3 +349,14 @@ TEST(Box2DEngine, RemadeFromWhatAPlanFileRecords) {
   bad.parameters.emplace_back("gravity", 1.0);
   refused(bad, "unknown");
 }
+
+// Box2D aborts on values a float cannot hold; the engine refuses them with an exception instead.
+TEST(Box2DSimulator, RefusesPosesThatAreNotFinite) {
+  const Scene scene = load_scene("peg_in_hole");
+  const auto sim = make_box2d_engine(scene)->make_simulator();
+  const double nan = std::nan(""), inf = INFINITY;
+  EXPECT_THROW(sim->propagate(Pose{0, 2, nan}, Twist{0, -1, 0}, Twist{}, 0.1), std::invalid_argument);
+  EXPECT_THROW(sim->propagate(Pose{0, 2, 0}, Twist{inf, 0, 0}, Twist{}, 0.1), std::invalid_argument);
+  EXPECT_THROW(sim->coerce(Pose{1e308 * 10, 0, 0}, 3), std::invalid_argument);
+  EXPECT_NO_THROW(sim->propagate(Pose{0, 2, 0}, Twist{0, -1, 0}, Twist{}, 0.1));
+}

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -162,6 +163,25 @@ TEST(Cli, PlanChecksItsArguments) {
   EXPECT_EQ(run("plan --scene peg_in_hole --method full").code, 2);  // no -o
   EXPECT_EQ(run("plan --scene peg_in_hole --method full -o /no/such/dir/p.h5").code, 2);  // before sampling
   EXPECT_EQ(run("run --method full --samples 200 --trials 1 --plot /no/such/dir/v.png").code, 2);
+}
+
+// A plan file is written beside its path and renamed over it: a device, pipe or directory there
+// would be replaced (as root, even /dev/full). Refused before any work; the node is left as it was.
+TEST(Cli, PlanOutputThatIsNotARegularFileIsRefused) {
+  const std::string fifo = ::testing::TempDir() + "/cmdp_cli_fifo";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& args : {"plan --samples 50 --sims 2 --quiet -o " + fifo,
+                                  "run --samples 50 --sims 2 --trials 1 --quiet -o " + fifo,
+                                  "plan --samples 50 --sims 2 --quiet -o " + ::testing::TempDir()}) {
+    const CliResult r = run_with_errors(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.out.find("exists and is not a regular file"), std::string::npos) << r.out;
+  }
+  struct stat st {};
+  ASSERT_EQ(stat(fifo.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode)) << "the pipe was replaced";
+  std::remove(fifo.c_str());
 }
 
 TEST(Cli, PlotDrawsEveryKindFromAPlanFile) {

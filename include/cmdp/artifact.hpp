@@ -44,6 +44,9 @@ struct PlanArtifact {
 std::string transitions_digest(const Mdp& mdp);
 
 // Writes a complete plan atomically (PATH.tmp, then rename). Throws InputError(path, ...).
+// An InputError if `path` exists and is not a regular file (plan files are renamed into place).
+void check_plan_output(const std::string& path);
+
 void write_plan_file(const std::string& path, const Scene& scene, const EngineInfo& engine, const PlanOptions& options,
                      const Plan& plan, const Provenance& provenance);
 // Writes a partial plan (sampled states, no transitions) to start a resumable build.

@@ -1,18 +1,38 @@
 #include "io/hdf5_file.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
 
 namespace cmdp::h5 {
 namespace {
 
-// HDF5 prints its error stack to stderr by default; cmdp reports errors itself.
+// HDF5 prints its error stack to stderr by default; cmdp reports errors itself. The setting is
+// per thread in a thread-safe HDF5 (chunks are written from worker threads), so every thread that
+// opens a file turns it off for itself.
 void silence_hdf5() {
-  static const bool done = [] {
+  // HDF5 1.10 closes every file still open when the process exits; a file whose close failed (a full
+  // disk) makes that crash. cmdp closes its files itself, so the exit handler is not installed (this
+  // must come before any other HDF5 call of the process).
+  static const bool no_atexit = [] {
+    H5dont_atexit();
+    return true;
+  }();
+  (void)no_atexit;
+  thread_local const bool done = [] {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     return true;
   }();
   (void)done;
+}
+
+// Physical memory of this machine, in bytes (0 if unknown).
+std::uint64_t physical_memory() {
+  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && size > 0 ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(size) : 0;
 }
 
 // The innermost (most specific) message on HDF5's error stack, e.g. "truncated file: eof = ...".
@@ -27,6 +47,16 @@ std::string hdf5_reason() {
       },
       &reason);
   H5Eclear2(H5E_DEFAULT);
+  // A failed write says "... errno = 28, error message = 'No space left on device', buf = ...":
+  // the system's message is the reason; other descriptions are kept on one line.
+  const std::string key = "error message = '";
+  const auto at = reason.find(key);
+  if (at != std::string::npos) {
+    const auto end = reason.find('\'', at + key.size());
+    if (end != std::string::npos) return reason.substr(at + key.size(), end - at - key.size());
+  }
+  for (char& c : reason)
+    if (c == '\n' || c == '\r') c = ' ';
   return reason;
 }
 
@@ -138,7 +168,33 @@ std::size_t File::shape(const std::string& path, std::size_t columns, H5T_class_
   if (static_cast<std::size_t>(rank) != expected_rank || (rank == 2 && dims[1] != columns))
     fail("dataset " + path + " has shape " + std::to_string(dims[0]) + (rank == 2 ? " x " + std::to_string(dims[1]) : "") +
          ", expected " + (columns == 1 ? "one dimension" : "N x " + std::to_string(columns)));
+  check_size(path, dset.get(), dims[0], columns, H5Tget_size(type.get()));
   return static_cast<std::size_t>(dims[0]);
+}
+
+// Before anything is allocated: the dataset's claimed size must be what the file holds (a damaged
+// shape field would otherwise ask for terabytes), and what this machine can hold.
+void File::check_size(const std::string& path, hid_t dset, hsize_t rows, std::size_t columns,
+                      std::size_t element_bytes) const {
+  const hsize_t max = std::numeric_limits<hsize_t>::max();
+  if (element_bytes == 0 || rows > max / columns / element_bytes)
+    fail("dataset " + path + " claims " + std::to_string(rows) + " rows, more than any file holds: the file is damaged");
+  const hsize_t bytes = rows * columns * element_bytes;
+  hsize_t file_bytes = 0;
+  H5Fget_filesize(id(), &file_bytes);
+  Handle plist(H5Dget_create_plist(dset));
+  const bool contiguous = plist.valid() && H5Pget_layout(plist.get()) == H5D_CONTIGUOUS;
+  // Contiguous (as cmdp writes): every byte is in the file. Chunked (say, recompressed by
+  // h5repack): allow generous compression.
+  const hsize_t holds = contiguous ? std::min<hsize_t>(H5Dget_storage_size(dset), file_bytes)
+                                   : (file_bytes > max / 1024 ? max : file_bytes * 1024);
+  if (bytes > holds)
+    fail("dataset " + path + " claims " + std::to_string(rows) + " rows (" + std::to_string(bytes) +
+         " bytes) but the file holds " + std::to_string(holds) + " bytes of it: the file is damaged or truncated");
+  const std::uint64_t memory = physical_memory();
+  if (memory && bytes > memory / 2)
+    fail("dataset " + path + " needs " + std::to_string(bytes >> 20) + " MB of memory, more than half of this machine's " +
+         std::to_string(memory >> 20) + " MB");
 }
 
 void File::read_raw(const std::string& path, hid_t type, void* data) const {
@@ -166,6 +222,7 @@ std::string File::read_text(const std::string& path) const {
   Handle type(H5Dget_type(dset.get()));
   if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0)
     fail("dataset " + path + " is not a fixed-length string");
+  check_size(path, dset.get(), 1, 1, H5Tget_size(type.get()));
   std::string text(H5Tget_size(type.get()), '\0');
   if (H5Dread(dset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()) < 0)
     fail("cannot read dataset " + path + ": the file is damaged or truncated");
@@ -237,6 +294,10 @@ std::string File::get_string(const std::string& object, const std::string& name)
   Handle attr = open_attribute(object, name, H5T_STRING);
   Handle type(H5Aget_type(attr.get()));
   if (H5Tis_variable_str(type.get()) > 0) fail("attribute '" + name + "' of " + object + " is not a fixed-length string");
+  hsize_t file_bytes = 0;
+  H5Fget_filesize(id(), &file_bytes);
+  if (H5Tget_size(type.get()) > file_bytes)
+    fail("attribute '" + name + "' of " + object + " claims more bytes than the file holds: the file is damaged");
   std::string value(H5Tget_size(type.get()), '\0');
   if (H5Aread(attr.get(), type.get(), value.data()) < 0) fail("cannot read attribute '" + name + "' of " + object);
   while (!value.empty() && value.back() == '\0') value.pop_back();

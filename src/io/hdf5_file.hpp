@@ -91,6 +91,7 @@ class File {
   File(std::string path, hid_t id) : path_(std::move(path)), file_(id) {}
   void write_raw(const std::string& path, hid_t type, const void* data, std::size_t rows, std::size_t columns);
   std::size_t shape(const std::string& path, std::size_t columns, H5T_class_t klass) const;
+  void check_size(const std::string& path, hid_t dset, hsize_t rows, std::size_t columns, std::size_t element_bytes) const;
   void read_raw(const std::string& path, hid_t type, void* data) const;
   void set_scalar(const std::string& object, const std::string& name, hid_t file_type, hid_t memory_type,
                   const void* value);

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 #include <type_traits>
 
 #include "cmdp/error.hpp"
@@ -172,9 +173,20 @@ bool Box2DSimulator::is_valid(const Pose& pose) const {
 double Box2DSimulator::clearance(const Pose& pose) const { return signed_distance(pose) - 2.0 * b2_polygonRadius; }
 
 
+namespace {
+// Box2D asserts (aborts) on values a float cannot hold: nothing of the kind may reach it. Scenes and
+// command-line poses are checked where they enter; this is the engine's own guard.
+void require_finite(const Pose& pose, const Twist& v, double dt) {
+  bool ok = std::isfinite(dt);
+  for (int i = 0; i < 3; ++i) ok = ok && std::isfinite(pose[i]) && std::isfinite(v[i]);
+  if (!ok) throw std::invalid_argument("box2d engine: a pose, twist or dt that is not finite");
+}
+}  // namespace
+
 Pose Box2DSimulator::propagate(const Pose& pose, const Twist& command, const Twist& noise, double dt) {
   ++stats_.calls;
   const Twist v = command + noise;
+  require_finite(pose, v, dt);
   const Pose free{pose[kX] + v[kX] * dt, pose[kY] + v[kY] * dt, pose[kTheta] + v[kTheta] * dt};  // s' = s + (u + w) dt
   if (engine_.def().analytic_free_space && (free_motion_is_clear(pose, v, dt) || contact_motion_is_free(pose, v, dt)))
     return free;
@@ -288,6 +300,7 @@ bool Box2DSimulator::free_motion_is_clear(const Pose& pose, const Twist& v, doub
 }
 
 CoerceResult Box2DSimulator::coerce(const Pose& pose, int max_iterations) {
+  require_finite(pose, Twist{}, scene_.physics.dt);
   CoerceResult r{pose, is_valid(pose), 0};
   while (!r.ok && r.iterations < max_iterations) {
     ++stats_.calls;

@@ -1,4 +1,4 @@
-# expect: 15 'task.step_budget' must be at least 1
+# expect: 15 'task.step_budget' must be between 1 and 1000000
 name: bad
 body:
   - [[-0.25, -1.0], [0.25, -1.0], [0.25, 0.0], [-0.25, 0.0]]
