@@ -15,6 +15,18 @@ else()
 endif()
 option(CMDP_BUILD_TESTS "Build the GoogleTest suite" ${CMDP_TOP_LEVEL})
 option(CMDP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${CMDP_TOP_LEVEL})
+# Sanitizer builds (scripts/sanitize.sh): "address,undefined" or "thread". Any report aborts the
+# program, so a test that triggers one fails.
+set(CMDP_SANITIZE "" CACHE STRING "Sanitizers to build with: address,undefined | thread | (empty)")
+# libFuzzer targets (scripts/fuzz.sh; needs clang): the library is instrumented for coverage too.
+option(CMDP_FUZZ "Build the libFuzzer targets in fuzz/ (configure with CXX=clang++-14)" OFF)
+if(CMDP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(CMDP_SANITIZE)
+  add_compile_options(-fsanitize=${CMDP_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${CMDP_SANITIZE})
+endif()
 
 include(GNUInstallDirs)
 find_package(box2d 2.4.1 REQUIRED)
@@ -115,8 +127,8 @@ if(NOT git_result EQUAL 0 OR CMDP_GIT_REVISION STREQUAL "")
   set(CMDP_GIT_REVISION unknown)
 endif()
 
-add_executable(cmdp_cli
-  apps/cmdp.cpp
+set(CMDP_CLI_SOURCES
+  apps/cli.cpp
   apps/parameter_flags.cpp
   apps/report.cpp
   apps/run_method.cpp
@@ -129,10 +141,23 @@ add_executable(cmdp_cli
   apps/experiments/scaling.cpp
   apps/experiments/corridor.cpp
   apps/experiments/tune_waypoint.cpp)
+add_executable(cmdp_cli apps/cmdp.cpp ${CMDP_CLI_SOURCES})
 set_target_properties(cmdp_cli PROPERTIES OUTPUT_NAME cmdp)
 target_link_libraries(cmdp_cli PRIVATE cmdp::cmdp CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(cmdp_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(cmdp_cli PRIVATE CMDP_VERSION="${PROJECT_VERSION}" CMDP_GIT_REVISION="${CMDP_GIT_REVISION}")
+
+if(CMDP_FUZZ)
+  foreach(target fuzz_scene fuzz_scene_plan fuzz_plan_file fuzz_cli)
+    add_executable(${target} fuzz/${target}.cpp)
+    target_link_libraries(${target} PRIVATE cmdp::cmdp)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+  target_sources(fuzz_cli PRIVATE ${CMDP_CLI_SOURCES})
+  target_include_directories(fuzz_cli PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+  target_link_libraries(fuzz_cli PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_compile_definitions(fuzz_cli PRIVATE CMDP_VERSION="${PROJECT_VERSION}" CMDP_GIT_REVISION="fuzz")
+endif()
 
 if(CMDP_BUILD_TESTS)
   enable_testing()

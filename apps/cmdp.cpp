@@ -1,250 +1,27 @@
-// cmdp: the command-line tool. Wiring only: each command's work is in plan_commands,
-// plot_commands, scene_commands, run_method and experiments/; the planning flags come from the
-// parameter registry (cmdp/parameters.hpp) through parameter_flags.
-#include <CLI/CLI.hpp>
-
+// cmdp: the command-line tool. Wiring only: the commands and their flags are in cli.cpp, each
+// command's work in plan_commands, plot_commands, scene_commands, run_method and experiments/.
 #include <iostream>
-#include <string>
 
+#include "cli.hpp"
 #include "cmdp/error.hpp"
-#include "cmdp/parameters.hpp"
-#include "cmdp/scene.hpp"
-#include "experiments/experiments.hpp"
-#include "parameter_flags.hpp"
-#include "plan_commands.hpp"
-#include "plot_commands.hpp"
-#include "run_method.hpp"
-#include "scene_commands.hpp"
-
-using namespace cmdp_app;
-using cmdp::Method;
-
-namespace {
-
-// --method's text, checked against `allowed`.
-Method method_from(const std::string& text, const std::vector<Method>& allowed) {
-  const std::optional<Method> m = cmdp::parse_method(text);
-  std::string names;
-  for (Method a : allowed) {
-    if (m && *m == a) return a;
-    names += (names.empty() ? "" : ", ") + std::string(cmdp::to_string(a));
-  }
-  throw cmdp::InputError("cmdp", 0, "--method must be one of " + names + ", got '" + text + "'");
-}
-
-// Scene, trials, seed, threads and quiet: what every run and experiment takes.
-void add_common(CLI::App* cmd, RunArgs& r, ParameterFlags& flags, const std::vector<Method>& methods) {
-  cmd->add_option("--scene", r.scene, "scene file or built-in name")->capture_default_str();
-  cmd->add_option("--trials", r.trials, "evaluation trials")->capture_default_str();
-  flags.add(cmd, methods, {"seed"});
-  cmd->add_option("--threads", r.settings.threads, "worker threads (0: all cores)")->capture_default_str();
-  cmd->add_flag("--quiet", r.quiet, "no progress bars");
-}
-
-// Every other planning flag of `methods`, from the registry.
-void add_planning(CLI::App* cmd, ParameterFlags& flags, const std::vector<Method>& methods) {
-  std::vector<std::string> names;
-  for (const cmdp::Parameter& p : cmdp::parameters())
-    if (p.name != "seed") names.push_back(p.name);
-  flags.add(cmd, methods, names);
-}
-
-// The run-time settings given with the flags, resolved for the method.
-void resolve(RunArgs& r, ParameterFlags& flags, const std::string& method, const std::vector<Method>& allowed) {
-  flags.collect();
-  r.method = method_from(method, allowed);
-  r.plan = flags.resolve(r.method);
-}
-
-void collect(ExperimentArgs& e) { e.flags.collect(); }
-
-}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"cmdp: near-optimal contact-leveraging manipulation policies under action uncertainty"};
-  app.set_version_flag("--version", std::string("cmdp ") + CMDP_VERSION);
-  app.require_subcommand(1);
-  const std::vector<Method> planning = {Method::Full, Method::Composite, Method::Sarsa};
-  const std::vector<Method> mdps = {Method::Full, Method::Composite};
-
-  app.add_subcommand("scenes", "list the built-in scenes");
-
-  SimulateArgs sim;
-  auto* simulate = app.add_subcommand("simulate", "propagate one pose under a constant noisy command");
-  simulate->add_option("--scene", sim.scene, "scene file or built-in name")->required();
-  simulate->add_option("--pose", sim.pose, "start pose X,Y,THETA")->required();
-  simulate->add_option("--command", sim.command, "commanded twist VX,VY,OMEGA (unit norm in the paper)")->required();
-  simulate->add_option("--steps", sim.steps, "number of steps of length dt")->capture_default_str();
-  simulate->add_option("--seed", sim.seed, "noise seed")->capture_default_str()->check(CLI::NonNegativeNumber);
-  auto* sigma_opt = simulate->add_option("--sigma", sim.sigma, "override the scene's noise sigma (all axes)");
-  simulate->add_flag("--json", sim.json, "print one JSON object");
-  simulate->add_flag("--engine-only", sim.engine_only, "run every step through Box2D (no analytic free-space path)");
-
-  RunArgs run;
-  ParameterFlags run_flags;
-  std::string run_method_name = "full";
-  auto* run_cmd = app.add_subcommand("run", "plan (where the method plans) and evaluate in one process");
-  add_common(run_cmd, run, run_flags, {Method::Full, Method::Composite, Method::Sarsa, Method::Waypoint});
-  run_cmd->add_option("--method", run_method_name, cmdp::method_names())->capture_default_str();
-  add_planning(run_cmd, run_flags, planning);
-  run_cmd->add_option("-o,--output", run.output, "also write the plan file (full, composite)");
-  run_cmd->add_flag("--json", run.json, "print one JSON object");
-  run_cmd->add_option("--plot", run.plot, "write the value function and one executed path (.png or .svg)");
-  run_cmd->add_option("--rollout-plot", run.rollout_plot, "write the scene with the body along one executed path");
-  run_cmd->add_flag("--engine-only", run.engine_only, "every step through Box2D (no analytic free-space path)");
-  run_cmd->add_option("--waypoint-margin", run.waypoint_margin, "waypoint: clearance of the pre-insertion waypoint")
-      ->capture_default_str();
-  run_cmd->add_option("--waypoint-arrive", run.waypoint_arrive, "waypoint: distance at which it is reached")
-      ->capture_default_str();
-  run_cmd->add_option("--waypoint-retry", run.waypoint_retry,
-                      "waypoint: back up and retry after this many steps without progress (0: never)")
-      ->capture_default_str();
-
-  PlanArgs plan_args;
-  ParameterFlags plan_flags;
-  std::string plan_method_name = "full";
-  auto* plan_cmd = app.add_subcommand("plan", "plan and write the plan file (resumable: Ctrl-C saves, --resume continues)");
-  plan_cmd->add_option("--scene", plan_args.run.scene, "scene file or built-in name")->capture_default_str();
-  plan_cmd->add_option("--method", plan_method_name, "full | composite")->capture_default_str();
-  plan_flags.add(plan_cmd, mdps, {"seed"});
-  plan_cmd->add_option("--threads", plan_args.run.settings.threads, "worker threads (0: all cores)")->capture_default_str();
-  plan_cmd->add_flag("--quiet", plan_args.run.quiet, "no progress bars or summary");
-  plan_cmd->add_flag("--json", plan_args.run.json, "print the plan report as JSON");
-  plan_cmd->add_flag("--engine-only", plan_args.run.engine_only, "every step through Box2D (no analytic free-space path)");
-  add_planning(plan_cmd, plan_flags, mdps);
-  plan_cmd->add_option("-o,--output", plan_args.run.output, "plan file to write (.h5)");
-  plan_cmd->add_option("--resume", plan_args.resume, "continue the interrupted build in this plan file");
-
-  EvaluateArgs evaluate_args;
-  auto* evaluate_cmd = app.add_subcommand("evaluate", "evaluate a plan file (the same JSON as cmdp run)");
-  evaluate_cmd->add_option("plan", evaluate_args.file, "plan file")->required();
-  evaluate_cmd->add_option("--trials", evaluate_args.trials, "evaluation trials")->capture_default_str();
-  auto* evaluate_seed = evaluate_cmd->add_option("--seed", evaluate_args.seed, "evaluation seed (default: the plan's)")
-                            ->check(CLI::NonNegativeNumber);
-  evaluate_cmd->add_option("--threads", evaluate_args.threads, "worker threads (0: all cores)")->capture_default_str();
-  evaluate_cmd->add_flag("--json", evaluate_args.json, "print one JSON object");
-  evaluate_cmd->add_flag("--quiet", evaluate_args.quiet, "no progress bars");
-  evaluate_cmd->add_option("--plot", evaluate_args.plot, "write the value function and one executed path (.png or .svg)");
-
-  InfoArgs info_args;
-  auto* info_cmd = app.add_subcommand("info", "what a plan file holds: counts, parameters, provenance, digest");
-  info_cmd->add_option("plan", info_args.file, "plan file")->required();
-  info_cmd->add_flag("--json", info_args.json, "print one JSON object");
-
-  ResolveArgs resolve_args;
-  auto* resolve_cmd = app.add_subcommand("resolve", "solve a plan file's transitions for another goal (no simulation)");
-  resolve_cmd->add_option("plan", resolve_args.file, "plan file")->required();
-  resolve_cmd->add_option("--goal", resolve_args.goal, "a goal region of the scene by name, or X0,X1,Y0,Y1,T0,T1")->required();
-  resolve_cmd->add_option("-o,--output", resolve_args.output, "plan file to write")->required();
-  resolve_cmd->add_option("--threads", resolve_args.threads, "worker threads (0: all cores)")->capture_default_str();
-  resolve_cmd->add_flag("--json", resolve_args.json, "print one JSON object");
-
-  PlotArgs plot_args;
-  auto* plot_cmd = app.add_subcommand("plot", "pictures of a plan file: value, rollout, options, animation");
-  auto* plot_seed = add_plot_options(plot_cmd, plot_args);
-  PlotSweepArgs plot_sweep_args;
-  auto* plot_sweep_cmd = app.add_subcommand("plot-sweep", "the paper's Fig. 5 from the CSV of cmdp sweep");
-  add_plot_sweep_options(plot_sweep_cmd, plot_sweep_args);
-
-  TableArgs table;
-  table.base.run.quiet = true;
-  auto* table_cmd = app.add_subcommand("table", "the paper's Table I: waypoint, full MDP and composite MDP");
-  add_common(table_cmd, table.base.run, table.base.flags, planning);
-  table_cmd->add_option("-o,--out", table.out, "prefix of the .md, .json and .csv files (default: table_SCENE)");
-  table_cmd->add_flag("--skip-engine-only", table.skip_engine_only, "leave out the full MDP run without the free-space path");
-  table_cmd->add_flag("--skip-sarsa", table.skip_sarsa, "leave out SARSA");
-  table_cmd->add_option("--plots", table.plots, "directory for each method's value and rollout pictures");
-
-  SweepArgs sweep;
-  sweep.base.run.quiet = true;
-  auto* sweep_cmd = app.add_subcommand("sweep", "the paper's Fig. 5 data: composite over samples x depth, and full");
-  add_common(sweep_cmd, sweep.base.run, sweep.base.flags, mdps);
-  sweep_cmd->add_option("--samples", sweep.samples, "sample counts")->capture_default_str();
-  sweep_cmd->add_option("--depths", sweep.depths, "composite depths n (sigmas)")->capture_default_str();
-  sweep_cmd->add_option("-o,--out", sweep.out, "CSV file (default: sweep_SCENE.csv)");
-  sweep_cmd->add_flag("--no-full", sweep.no_full, "composite runs only");
-  sweep_cmd->add_option("--plots", sweep.plots, "directory for the Fig. 5 picture (sweep_SCENE.png)");
-
-  ScalingArgs scaling;
-  scaling.base.run.quiet = true;
-  auto* scaling_cmd = app.add_subcommand("scaling", "plan cost against free-space volume, full vs composite");
-  add_common(scaling_cmd, scaling.base.run, scaling.base.flags, mdps);
-  scaling_cmd->add_option("--factors", scaling.factors, "free-space factors")->capture_default_str();
-  scaling_cmd->add_option("--full-samples", scaling.full_samples, "full MDP samples at factor 1")->capture_default_str();
-  scaling_cmd->add_option("--composite-samples", scaling.composite_samples, "composite samples")->capture_default_str();
-  scaling_cmd->add_option("-o,--out", scaling.out, "CSV file (default: scaling_SCENE.csv)");
-
-  CorridorArgs corridor;
-  corridor.base.run.scene = "narrow_corridor";
-  corridor.base.run.quiet = true;
-  auto* corridor_cmd = app.add_subcommand("corridor", "the narrow-corridor choice: which way the composite policy enters");
-  add_common(corridor_cmd, corridor.base.run, corridor.base.flags, {Method::Composite});
-  corridor.base.flags.add(corridor_cmd, {Method::Composite}, {"samples", "refine_rounds", "refine_trials", "refine_radius"});
-  corridor_cmd->add_option("--sigma", corridor.sigma, "noise for the noisy runs (default: the scene's)");
-  corridor_cmd->add_flag("--json", corridor.base.run.json, "also print the runs as JSON");
-  corridor_cmd->add_option("--reference-starts", corridor.reference_starts,
-                           "noise-free ground truth: beam-search shortest paths from this many starts per goal (0: none)")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 100000));
-  corridor_cmd->add_option("--beam", corridor.beam, "poses kept per depth by that beam search")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 10000000));
-
-  TuneArgs tune;
-  auto* tune_cmd = app.add_subcommand("tune-waypoint", "grid-search the waypoint controller's parameters");
-  tune_cmd->add_option("--scene", tune.scene, "scene file or built-in name")->capture_default_str();
-  tune_cmd->add_option("--trials", tune.trials, "trials per grid point")->capture_default_str();
-  tune_cmd->add_option("--seed", tune.seed, "evaluation seed (use another than the one you report)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  tune_cmd->add_option("--threads", tune.threads, "worker threads (0: all cores)")->capture_default_str();
-
+  cmdp_app::Cli cli;
   try {
-    app.parse(argc, argv);
+    cli.app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return cli.app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return cli.app.exit(e);
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return cli.app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "cmdp: error: " << e.what() << "\n(run 'cmdp --help' for usage)\n";
     return 2;
   }
-
   try {
-    if (app.got_subcommand("scenes")) return cmd_scenes();
-    if (app.got_subcommand("simulate")) {
-      sim.has_sigma = sigma_opt->count() > 0;
-      return cmd_simulate(sim);
-    }
-    if (app.got_subcommand("run")) {
-      resolve(run, run_flags, run_method_name, {Method::Full, Method::Composite, Method::Sarsa, Method::Waypoint});
-      const RunReport report = run_method(cmdp::load_scene(run.scene), run);
-      if (run.json) std::cout << to_json(report).dump(2) << "\n";
-      else print_summary(report);
-      return 0;
-    }
-    if (app.got_subcommand("plan")) {
-      resolve(plan_args.run, plan_flags, plan_method_name, mdps);
-      return cmd_plan(plan_args);
-    }
-    if (app.got_subcommand("evaluate")) {
-      evaluate_args.has_seed = evaluate_seed->count() > 0;
-      return cmd_evaluate(evaluate_args);
-    }
-    if (app.got_subcommand("info")) return cmd_info(info_args);
-    if (app.got_subcommand("resolve")) return cmd_resolve(resolve_args);
-    if (app.got_subcommand("plot")) {
-      plot_args.has_seed = plot_seed->count() > 0;
-      return cmd_plot(plot_args);
-    }
-    if (app.got_subcommand("plot-sweep")) return cmd_plot_sweep(plot_sweep_args);
-    if (app.got_subcommand("table")) return collect(table.base), run_table(table);
-    if (app.got_subcommand("sweep")) return collect(sweep.base), run_sweep(sweep);
-    if (app.got_subcommand("scaling")) return collect(scaling.base), run_scaling(scaling);
-    if (app.got_subcommand("corridor")) return collect(corridor.base), run_corridor(corridor);
-    if (app.got_subcommand("tune-waypoint")) return run_tune_waypoint(tune);
+    cli.resolve();
+    return cli.execute();
   } catch (const cmdp::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;
@@ -252,5 +29,4 @@ int main(int argc, char** argv) {
     std::cerr << "cmdp: internal error: " << e.what() << "\n";
     return 1;
   }
-  return 0;
 }

@@ -34,7 +34,6 @@ constexpr ParamType type_of() {
 }
 
 constexpr Method F = Method::Full, C = Method::Composite, S = Method::Sarsa, W = Method::Waypoint;
-constexpr double kBig = 1e9;
 
 // One registry entry: FIELD(x) names PlanOptions::x and gives its type and accessors.
 #define CMDP_FIELD(field)                                                               \

@@ -467,3 +467,18 @@ TEST(Artifact, DamagedFilesGetClearErrors) {
   }
   EXPECT_EQ(cli_exit_code("info " + scratch("does-not-exist.h5").string()), 2);
 }
+
+// Every plan-file input the fuzzer kept (fuzz/corpus/plan_file: seeds and regressions of fixed
+// crashes) reads to a plan or to an InputError naming the file.
+TEST(Artifact, FuzzCorpusReadsOrFailsCleanly) {
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(CMDP_SOURCE_DIR) / "fuzz/corpus/plan_file")) {
+    ++files;
+    try {
+      cmdp::read_plan_file(entry.path().string());
+    } catch (const cmdp::InputError& e) {
+      EXPECT_EQ(e.file(), entry.path().string());
+    }
+  }
+  EXPECT_GE(files, 3);
+}

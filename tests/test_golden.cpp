@@ -129,10 +129,14 @@ TEST(GoldenDigest, BaselinesAreUnchanged) {
 }
 
 // One thread gives the same bits as two (the full suite checks more counts elsewhere).
+// The golden plans are built on 2 threads; 1 and 7 (more threads than cores, uneven chunks) give the
+// same digest.
 TEST(GoldenDigest, OneThreadMatchesTheGoldenComposite) {
   const cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
-  const auto plan = golden_plan(scene, "composite", 1);
-  EXPECT_EQ(cmdp::transitions_digest(plan->mdp), kGolden[1].digest);
+  for (int threads : {1, 7}) {
+    const auto plan = golden_plan(scene, "composite", threads);
+    EXPECT_EQ(cmdp::transitions_digest(plan->mdp), kGolden[1].digest) << threads << " threads";
+  }
 }
 
 }  // namespace

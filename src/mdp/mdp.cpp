@@ -38,11 +38,13 @@ std::string Mdp::check() const {
       why << "state_rows decreases at state " << s;
       return why.str();
     }
-  for (std::size_t r = 0; r < row_action.size(); ++r) {
+  // Every offset first (a later one beyond the arrays must not be read through by an earlier row).
+  for (std::size_t r = 0; r < row_action.size(); ++r)
     if (row_outcomes[r] >= row_outcomes[r + 1]) {
       why << "row " << r << " has no outcomes";
       return why.str();
     }
+  for (std::size_t r = 0; r < row_action.size(); ++r) {
     const std::int32_t a = row_action[r];
     if ((a >= 0 && static_cast<std::size_t>(a) >= actions.size()) ||
         (a < 0 && static_cast<std::size_t>(-a - 1) >= option_target.size())) {

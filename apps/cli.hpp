@@ -1,0 +1,54 @@
+#pragma once
+// The command line: every command's flags (the planning ones from the parameter registry), parsed
+// into that command's arguments; resolve() turns them into what the command runs (an InputError
+// for a refused value), execute() runs it. main() and the CLI fuzz target share it.
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+#include "experiments/experiments.hpp"
+#include "parameter_flags.hpp"
+#include "plan_commands.hpp"
+#include "plot_commands.hpp"
+#include "run_method.hpp"
+#include "scene_commands.hpp"
+
+namespace cmdp_app {
+
+class Cli {
+ public:
+  Cli();
+  Cli(const Cli&) = delete;
+  Cli& operator=(const Cli&) = delete;
+
+  CLI::App app;
+  void resolve();
+  int execute();
+
+ private:
+  const std::vector<cmdp::Method> planning = {cmdp::Method::Full, cmdp::Method::Composite, cmdp::Method::Sarsa};
+  const std::vector<cmdp::Method> mdps = {cmdp::Method::Full, cmdp::Method::Composite};
+  SimulateArgs sim;
+  CLI::Option* sigma_opt = nullptr;
+  RunArgs run;
+  ParameterFlags run_flags;
+  std::string run_method_name = "full";
+  PlanArgs plan_args;
+  ParameterFlags plan_flags;
+  std::string plan_method_name = "full";
+  EvaluateArgs evaluate_args;
+  CLI::Option* evaluate_seed = nullptr;
+  InfoArgs info_args;
+  ResolveArgs resolve_args;
+  PlotArgs plot_args;
+  CLI::Option* plot_seed = nullptr;
+  PlotSweepArgs plot_sweep_args;
+  TableArgs table;
+  SweepArgs sweep;
+  ScalingArgs scaling;
+  CorridorArgs corridor;
+  TuneArgs tune;
+};
+
+}  // namespace cmdp_app

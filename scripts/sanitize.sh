@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Sanitizer builds (docs/architecture.md "Tests"), both with clang-14:
+# - build-asan/: AddressSanitizer + UndefinedBehaviorSanitizer (and libFuzzer's coverage, so that
+#   scripts/fuzz.sh fuzzes the same build): the unit tests, the golden digests, plan files and a
+#   small end-to-end plan and evaluation from the command line;
+# - build-tsan/: ThreadSanitizer: the threaded transition builds, sampling and evaluations.
+# Any report fails (the sanitizers stop at the first). Run after scripts/setup.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/packages.sh
+install_missing clang-14 libclang-rt-14-dev
+jobs=$(nproc)
+
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer (build-asan)"
+CXX=clang++-14 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
+  -DCMDP_FUZZ=ON -DCMDP_SANITIZE=address,undefined -DCMDP_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-asan -j"$jobs"
+export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan.supp:print_suppressions=0
+ctest --test-dir build-asan -L unit -j"$jobs" --output-on-failure
+ctest --test-dir build-asan -R 'GoldenDigest|Cli\.|Artifact\.(Damaged|RoundTrip)|PlanFile\.WriteSmallPlan' -j"$jobs" \
+  --output-on-failure
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+build-asan/cmdp plan --scene peg_in_hole --method composite --samples 300 --sims 2 --quiet -o "$work/p.h5"
+build-asan/cmdp evaluate "$work/p.h5" --trials 20 --quiet >/dev/null
+build-asan/cmdp run --scene narrow_corridor --method full --samples 300 --trials 10 --quiet >/dev/null
+
+echo "== ThreadSanitizer (build-tsan)"
+CXX=clang++-14 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
+  -DCMDP_SANITIZE=thread -DCMDP_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-tsan -j"$jobs" --target cmdp_tests
+export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+build-tsan/tests/cmdp_tests --gtest_brief=1 --gtest_filter='*IdenticalForOneAndTwoThreads*:*ForOneAndTwoThreads*:*AnyThreadCount*:GoldenDigest.OneThreadMatchesTheGoldenComposite:Sampler.*:ContactSampler.*:Artifact.InterruptedAndResumedBuildHasTheSameDigest'
+echo "sanitizers: no reports"
