@@ -1,11 +1,15 @@
 #include "cmdp/planner.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <iterator>
 
 #include "cmdp/baselines/sarsa.hpp"
+#include "cmdp/error.hpp"
 #include "cmdp/mdp/actions.hpp"
 #include "cmdp/mdp/refinement.hpp"
 #include "cmdp/mdp/sampler.hpp"
@@ -93,10 +97,33 @@ PlanOptions default_options(Method method) {
   return o;
 }
 
+void check_memory(const Scene& scene, const PlanOptions& opt, Method method) {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return;
+  const double memory = static_cast<double>(pages) * static_cast<double>(page);
+  const double states = static_cast<double>(opt.samples) + static_cast<double>(opt.goal_samples * scene.goals.size());
+  const double actions = static_cast<double>(scene.space->actions(opt.action_resolution).size());
+  // At most M distinct outcomes per row (next, prob, tau: 12 bytes) plus the row itself; SARSA
+  // keeps a Q value per state and action.
+  const double bytes = method == Method::Sarsa
+                           ? states * actions * 8.0
+                           : states * actions * (12.0 * opt.samples_per_action + 16.0) * (method == Method::Composite ? 2.0 : 1.0);
+  if (bytes > 0.8 * memory) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "%s plan of %.0f states needs up to %.1f GB for its %s, and this machine has %.1f GB: ask "
+                  "for fewer --samples or --sims",
+                  to_string(method), states, bytes / 1e9, method == Method::Sarsa ? "Q table" : "transitions",
+                  memory / 1e9);
+    throw InputError("cmdp", 0, text);
+  }
+}
+
 std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Method method,
                                   const RunSettings& run) {
   if (!builds_transitions(method))
     throw std::invalid_argument(std::string("sample_plan: method must be full or composite, got ") + to_string(method));
+  check_memory(scene, opt, method);
   auto plan = std::make_unique<Plan>();
   plan->method = method;
   const int threads = resolve_threads(run.threads);
@@ -251,6 +278,7 @@ std::unique_ptr<Plan> plan_composite(const Scene& scene, const Engine& engine, c
 
 std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const Engine& engine, const PlanOptions& opt,
                                  const RunSettings& run) {
+  check_memory(scene, opt, Method::Sarsa);
   auto plan = std::make_unique<Plan>();
   plan->method = Method::Sarsa;
   const int threads = resolve_threads(run.threads);

@@ -10,6 +10,7 @@
 #include "cmdp/mdp/sampler.hpp"
 #include "cmdp/planner.hpp"
 #include "cmdp/policy/mdp_policy.hpp"
+#include "cmdp/error.hpp"
 #include "test_support.hpp"
 
 using namespace cmdp;
@@ -135,4 +136,15 @@ TEST(FullMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
   const Evaluation base = cmdp_test::waypoint_baseline(scene, eo);
   EXPECT_GE(mdp.success_rate, 0.85);
   EXPECT_GT(mdp.ci_lo, base.ci_hi) << "the MDP policy " << mdp.success_rate << " vs waypoint " << base.success_rate;
+}
+
+// A request that could not fit this machine is refused before any work, not killed by the kernel.
+TEST(FullMdp, PlansTooLargeForMemoryAreRefusedUpFront) {
+  const Scene scene = load_scene("peg_in_hole");
+  PlanOptions po = default_options(Method::Full);
+  po.samples = 100000000;  // the registry's largest: about 800 GB of transitions
+  EXPECT_THROW(check_memory(scene, po, Method::Full), InputError);
+  EXPECT_THROW(plan_full(scene, *make_box2d_engine(scene), po), InputError);
+  EXPECT_NO_THROW(check_memory(scene, default_options(Method::Full), Method::Full));
+  EXPECT_NO_THROW(check_memory(scene, default_options(Method::Composite), Method::Composite));
 }

@@ -138,6 +138,9 @@ std::unique_ptr<Plan> plan_composite(const Scene& scene, const Engine& engine, c
 std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const Engine& engine, const PlanOptions& opt,
                                  const RunSettings& run = {});
 
+// An InputError when a plan of these options could not fit this machine's memory (before any work).
+void check_memory(const Scene& scene, const PlanOptions& opt, Method method);
+
 // Any planning method (full, composite, SARSA); std::invalid_argument for the waypoint controller.
 std::unique_ptr<Plan> make_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Method method,
                                 const RunSettings& run = {});
