@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # libFuzzer (clang-14): the scene loader, the scene loader followed by a tiny plan and evaluation,
 # the plan-file reader and the command-line parser, each for SECONDS (default 60) from the seed
-# corpora in fuzz/corpus/ (plus the built-in and the bad scenes). A crash, hang, leak or sanitizer
-# report fails; its input is left in build-asan/fuzz/crashes/ to be added to fuzz/corpus/ with the fix.
+# corpora in fuzz/corpus/ (plus the built-in and the bad scenes), with a fixed libFuzzer seed so that
+# a CI run is reproducible (explore further with more SECONDS, or another -seed by hand). A crash,
+# hang, leak or sanitizer report fails; its input is left in build-asan/fuzz/crashes/ to be added to
+# fuzz/corpus/ with the fix.
 # Uses the ASan + UBSan build of scripts/sanitize.sh (build-asan/), building it if needed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,7 +25,7 @@ run() {  # TARGET SEED_DIRS...
   local corpus=build-asan/fuzz/corpus/$target
   mkdir -p "$corpus"
   echo "== $target, $seconds s"
-  build-asan/"$target" "$corpus" "$@" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -max_len=65536 \
+  build-asan/"$target" "$corpus" "$@" -max_total_time="$seconds" -seed=1 -timeout=20 -rss_limit_mb=4096 -max_len=65536 \
     -artifact_prefix=build-asan/fuzz/crashes/"$target"- -print_final_stats=1 2>build-asan/"$target".log ||
     { tail -60 build-asan/"$target".log; exit 1; }
   grep -E "stat::number_of_executed_units|stat::average_exec_per_sec|cov:" build-asan/"$target".log | tail -3

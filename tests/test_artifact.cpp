@@ -326,7 +326,9 @@ TEST(Artifact, DamagedFilesGetClearErrors) {
       {"inflated shape",
        [&] {
          // The shape field of /states (the state count as 8 little-endian bytes in the dataset's
-         // header) raised to 2^40: read naively, a request for 26 TB.
+         // header) raised to 2^40: read naively, a request for 26 TB. cmdp writes the 1.10 format,
+         // whose header checksum catches it; in a 1.8-format file the size check against the
+         // stored bytes does ("claims ... rows", fuzz/corpus/plan_file/regression_*).
          const std::string p = scratch("inflated.h5").string();
          std::ifstream in(good, std::ios::binary);
          std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -337,7 +339,7 @@ TEST(Artifact, DamagedFilesGetClearErrors) {
          std::ofstream(p, std::ios::binary) << bytes;
          return p;
        },
-       "claims 1099511627776 rows"},
+       "incorrect metadata checksum"},
       {"not HDF5",
        [] {
          const std::string p = scratch("text.h5").string();
@@ -363,11 +365,22 @@ TEST(Artifact, DamagedFilesGetClearErrors) {
       {"HDF5 but not a plan",
        [] {
          const std::string p = scratch("other.h5").string();
-         const hid_t f = H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+         const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+         H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_V110);
+         const hid_t f = H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
          H5Fclose(f);
+         H5Pclose(fapl);
          return p;
        },
        "not a cmdp plan"},
+      {"1.8 file format",
+       [] {
+         const std::string p = scratch("old_format.h5").string();
+         const hid_t f = H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);  // no checksums
+         H5Fclose(f);
+         return p;
+       },
+       "written in the HDF5 1.8 file format (superblock version 0)"},
       {"format version",
        [] { return damaged_copy("version.h5", [](hid_t f) { set_int_attribute(f, "/", "format_version", 99); }); },
        "format version 99 is not supported"},

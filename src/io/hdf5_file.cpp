@@ -93,7 +93,12 @@ void Handle::reset() {
 
 File File::create(const std::string& path) {
   silence_hdf5();
-  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  // The 1.10 file format: its superblock and object headers carry checksums, so a damaged file is
+  // refused by HDF5's checksum before its headers are decoded (the 1.8 format's are not checked,
+  // and HDF5 1.10.8 can read out of bounds decoding a damaged one: found by fuzz_plan_file).
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_V110);
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
   if (id < 0) throw InputError(path, 0, "cannot create this file (" + hdf5_reason() + ")");
   return File(path, id);
 }
@@ -111,7 +116,18 @@ File File::open(const std::string& path) {
   const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (id < 0)
     throw InputError(path, 0, "damaged HDF5 file, perhaps truncated (" + hdf5_reason() + ")");
-  return File(path, id);
+  File f(path, id);
+  // Only files whose metadata carries checksums (superblock version 2 and later, the 1.10 format
+  // cmdp writes) are decoded: HDF5 1.10.8 reads out of bounds on some damaged 1.8-format headers
+  // (found by fuzz_plan_file), and without checksums it cannot tell that they are damaged.
+  H5F_info2_t info{};
+  if (H5Fget_info2(id, &info) < 0) f.fail("cannot read the superblock");
+  if (info.super.version < 2)
+    throw InputError(path, 0,
+                     "written in the HDF5 1.8 file format (superblock version " + std::to_string(info.super.version) +
+                         "), whose headers carry no checksums, so damage cannot be told apart: convert it with "
+                         "'h5repack -L " + path + " NEW.h5' (hdf5-tools) or plan again");
+  return f;
 }
 
 void File::close() {
