@@ -236,12 +236,12 @@ std::string default_text(const Parameter& p, const std::vector<Method>& methods)
   for (Method m : methods) {
     if (!p.applies_to(m)) continue;
     ParamValue v = p.get(default_options(m));
-    std::string text = v.index() == 3 ? [&] {
+    std::string text = to_text(v);
+    if (const double* d = std::get_if<double>(&v)) {  // help texts: short reals ("0.02", not 17 digits)
       char buf[40];
-      std::snprintf(buf, sizeof buf, "%g", std::get<double>(v));
-      return std::string(buf);
-    }()
-                                      : to_text(v);
+      std::snprintf(buf, sizeof buf, "%g", *d);
+      text = buf;
+    }
     bool found = false;
     for (auto& [value, names] : groups)
       if (value == text) {
