@@ -31,6 +31,8 @@ PlanSummary summarize(const cmdp::Plan& p) {
   s.refined = p.refined;
   s.episodes = p.sarsa.episodes;
   s.learning_successes = p.sarsa.successes;
+  s.start_episodes = p.sarsa.start_episodes;
+  s.start_successes = p.sarsa.start_successes;
   s.learning_curve = p.sarsa.curve;
   return s;
 }
@@ -68,11 +70,20 @@ json to_json(const RunReport& r) {
   out["num_transitions"] = p.transitions;
   out["mdp_bytes"] = p.mdp_bytes;
   if (r.plan) out["parameters"] = parameters_json(r.options, r.method);
-  if (r.plan && r.method == cmdp::Method::Sarsa)
+  if (r.plan && r.method == cmdp::Method::Sarsa) {
+    json curve = json::array();
+    for (const auto& b : p.learning_curve)
+      curve.push_back({{"episodes", b.episodes},
+                       {"successes", b.successes},
+                       {"start_episodes", b.start_episodes},
+                       {"start_successes", b.start_successes}});
     out["sarsa"] = {{"budget_sim_calls", p.stats.calls},
                     {"episodes", p.episodes},
                     {"learning_successes", p.learning_successes},
-                    {"learning_curve", p.learning_curve}};
+                    {"start_episodes", p.start_episodes},
+                    {"start_successes", p.start_successes},
+                    {"learning_curve", curve}};
+  }
   if (r.plan && r.method == cmdp::Method::Composite) {
     out["num_surface_points"] = p.surface_points;
     out["composite"] = {{"accepted_coerced", p.accepted_coerced},
@@ -104,6 +115,19 @@ json to_json(const RunReport& r) {
                          {"goal_counts", goals},
                          {"feedback_searches", ev.searches}};
   }
+  if (r.waypoint) {
+    const cmdp::WaypointPlan& w = *r.waypoint;
+    const cmdp::StateSpace& space = *w.space;
+    json pose, goal, approach = json::array();
+    for (int i = 0; i < space.dim(); ++i) {
+      pose[space.axis_name(i)] = w.waypoint[i];
+      goal[space.axis_name(i)] = w.goal[i];
+    }
+    for (int i = 0; i < space.twist_dim(); ++i) approach.push_back(w.approach[i]);
+    out["waypoint"] = {{"pose", pose},          {"goal", goal},
+                       {"approach", approach},  {"arrive", w.arrive},
+                       {"retry_after", w.retry_after}, {"progress", w.progress}};
+  }
   if (!r.plot.empty()) out["plot"] = r.plot;
   if (!r.rollout_plot.empty()) out["rollout_plot"] = r.rollout_plot;
   if (!r.plan_file.empty()) out["plan_file"] = r.plan_file;
@@ -126,14 +150,33 @@ void print_summary(const RunReport& r) {
       }
     }
     if (r.method == cmdp::Method::Sarsa)
-      std::printf("plan %.1f s (sampling %.1f, learning %.1f); %llu episodes, %llu reached the goal while learning\n",
+      std::printf("plan %.1f s (sampling %.1f, learning %.1f); %llu episodes, %llu reached the goal while learning "
+                  "(%llu of the %llu from the start region)\n",
                   t.plan_s, t.sampling_s, t.transitions_s, static_cast<unsigned long long>(p.episodes),
-                  static_cast<unsigned long long>(p.learning_successes));
+                  static_cast<unsigned long long>(p.learning_successes),
+                  static_cast<unsigned long long>(p.start_successes), static_cast<unsigned long long>(p.start_episodes));
     else
       std::printf("plan %.1f s (sampling %.1f, transitions %.1f, solve %.1f); value iteration %s after %d iterations\n",
                   t.plan_s, t.sampling_s, t.transitions_s, t.solve_s, cmdp::to_string(p.status), p.iterations);
   } else {
     std::printf(" (no planning)\n");
+  }
+  if (r.waypoint) {
+    const cmdp::WaypointPlan& w = *r.waypoint;
+    const cmdp::StateSpace& space = *w.space;
+    const auto num = [](double v) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.4g", v);
+      return std::string(b);
+    };
+    std::string pose, approach;
+    for (int i = 0; i < space.dim(); ++i)
+      pose += std::string(i ? ", " : "") + space.axis_name(i) + " " + num(w.waypoint[i]);
+    for (int i = 0; i < space.twist_dim(); ++i)
+      approach += std::string(i ? ", " : "") + num(w.approach[i]);
+    std::printf("waypoint at %s, out of the goal along (%s)%s\n", pose.c_str(), approach.c_str(),
+                w.retry_after > 0 ? (", retrying after " + std::to_string(w.retry_after) + " steps without progress").c_str()
+                                  : "");
   }
   if (r.evaluation) {
     const cmdp::Evaluation& e = r.evaluation->result;

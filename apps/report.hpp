@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cmdp/baselines/waypoint.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/method.hpp"
 #include "cmdp/planner.hpp"
@@ -28,8 +29,8 @@ struct PlanSummary {
   std::uint64_t accepted_coerced = 0, accepted_probe = 0, decimated = 0;
   std::vector<std::uint64_t> refined;
   // SARSA:
-  std::uint64_t episodes = 0, learning_successes = 0;
-  std::vector<double> learning_curve;
+  std::uint64_t episodes = 0, learning_successes = 0, start_episodes = 0, start_successes = 0;
+  std::vector<cmdp::LearningBlock> learning_curve;
 };
 PlanSummary summarize(const cmdp::Plan& plan);
 
@@ -48,6 +49,7 @@ struct RunReport {
   int threads = 0;                          // the planning threads
   std::vector<std::string> goal_names;      // the scene's, for the evaluation's goal counts
   std::optional<PlanSummary> plan;          // none for the waypoint controller
+  std::optional<cmdp::WaypointPlan> waypoint;  // the waypoint controller's
   std::optional<EvaluationReport> evaluation;
   std::string plot, rollout_plot, plan_file;
 

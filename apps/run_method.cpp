@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "cmdp/artifact.hpp"
 #include "cmdp/baselines/waypoint.hpp"
@@ -86,6 +87,7 @@ RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
 
   const auto engine = cmdp::make_box2d_engine(scene, a.engine);
   std::unique_ptr<cmdp::Plan> plan;
+  std::optional<cmdp::WaypointPlan> waypoint;
   cmdp::ControllerFactory factory;
   if (cmdp::plans(a.method)) {
     plan = cmdp::make_plan(scene, *engine, a.plan, a.method, a.settings);
@@ -94,11 +96,13 @@ RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
     cmdp::WaypointPlan wp = cmdp::make_waypoint_plan(scene, *engine->make_checker(), -1, a.waypoint_margin);
     wp.arrive = a.waypoint_arrive;
     wp.retry_after = a.waypoint_retry;
+    waypoint = wp;
     factory = [wp] { return std::make_unique<cmdp::WaypointController>(wp); };
   }
   if (!a.output.empty()) cmdp::write_plan_file(a.output, scene, engine->info(), a.plan, *plan, provenance(a.settings.threads));
   RunReport report = plan_report(scene, *engine, a.method, a.plan, plan.get());
   report.threads = a.settings.threads;
+  if (!plan) report.waypoint = waypoint;
   add_evaluation(report, scene, *engine, factory, plan.get(), eval_args(a));
   report.plan_file = a.output;
   return report;

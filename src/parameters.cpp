@@ -116,6 +116,14 @@ std::vector<Parameter> make_registry() {
       entry("alpha", "--alpha", "learning rate", {S}, 0, 1, CMDP_FIELD(sarsa.alpha)),
       entry("epsilon", "--epsilon", "exploration rate", {S}, 0, 1, CMDP_FIELD(sarsa.epsilon)),
       entry("initial_q", "--initial-q", "initial action values (1: optimistic)", {S}, 0, 1, CMDP_FIELD(sarsa.initial_q)),
+      entry("epsilon_end", "--epsilon-end", "exploration rate at the end of the budget (linear decay from --epsilon)",
+            {S}, 0, 1, CMDP_FIELD(sarsa.epsilon_end)),
+      entry("lambda", "--lambda", "eligibility trace decay: SARSA(lambda) (0: one-step SARSA)", {S}, 0, 1,
+            CMDP_FIELD(sarsa.lambda)),
+      entry("explore", "--explore", "share of learning episodes that start at a sampled state (exploring starts)",
+            {S}, 0, 1, CMDP_FIELD(sarsa.explore)),
+      entry("episode_steps", "--episode-steps", "learning episodes' length in steps (0: the task's step budget)", {S},
+            0, 1e6, CMDP_FIELD(sarsa.episode_steps)),
   };
 }
 #undef CMDP_FIELD

@@ -295,8 +295,11 @@ std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const Engine& engine, const
   so.alpha = opt.sarsa.alpha;
   so.epsilon = opt.sarsa.epsilon;
   so.initial_q = opt.sarsa.initial_q;
+  so.epsilon_end = opt.sarsa.epsilon_end;
+  so.lambda = opt.sarsa.lambda;
+  so.explore = opt.sarsa.explore;
   so.gamma = scene.gamma;
-  so.max_episode_steps = scene.step_budget;
+  so.max_episode_steps = opt.sarsa.episode_steps > 0 ? opt.sarsa.episode_steps : scene.step_budget;
   so.seed = opt.seed;
   so.budget = opt.sarsa.budget ? opt.sarsa.budget : opt.samples * plan->mdp.actions.size() * 24;
   SceneEnvironment env(scene, engine, plan->mdp.states, *plan->tree, plan->mdp.actions, opt.seed);

@@ -16,6 +16,7 @@ add_executable(cmdp_tests
   test_full_mdp.cpp
   test_composite.cpp
   test_sarsa.cpp
+  test_waypoint.cpp
   test_plots.cpp
   test_artifact.cpp
   test_refinement.cpp

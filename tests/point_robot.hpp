@@ -57,6 +57,7 @@ class PlaneSpace final : public cmdp::StateSpace {
     return {x, y};
   }
   std::vector<cmdp::Twist> actions(int resolution) const override { return cmdp::lattice_directions(2, resolution); }
+  std::vector<cmdp::Twist> translations() const override { return actions(1); }
 };
 
 struct HalfPlane {

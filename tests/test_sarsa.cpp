@@ -17,7 +17,7 @@ class Chain final : public Environment {
   Chain(std::uint32_t n, double slip) : n_(n), slip_(slip) {}
   std::uint32_t num_states() const override { return n_; }
   std::uint32_t num_actions() const override { return 2; }
-  std::uint32_t reset(std::uint64_t episode) override {
+  std::uint32_t reset(std::uint64_t episode, bool) override {
     episode_ = episode;
     t_ = 0;
     s_ = 0;
@@ -58,8 +58,9 @@ TEST(Sarsa, LearnsTheOptimalPolicyOfAChain) {
     for (std::uint32_t s = 0; s + 1 < 6; ++s) EXPECT_GT(r.q[2 * s + 1], r.q[2 * s]) << "state " << s << " slip " << slip;
     // Values grow towards the goal, as gamma^(distance) would.
     for (std::uint32_t s = 0; s + 2 < 6; ++s) EXPECT_LT(r.q[2 * s + 1], r.q[2 * (s + 1) + 1]);
-    ASSERT_EQ(r.curve.size(), 10u);
-    for (double c : r.curve) EXPECT_GT(c, 0.9) << "episodes reach the goal within 200 steps";
+    ASSERT_EQ(r.curve.size(), 20u);
+    for (const LearningBlock& b : r.curve)
+      EXPECT_GT(b.successes, 0.9 * b.episodes) << "episodes reach the goal within 200 steps";
   }
 }
 

@@ -41,12 +41,18 @@ struct CompositeParams {
   double refine_radius = 0.02;        // visited poses farther than this from every state are added
 };
 
-// SARSA's own parameters; states come from PlanOptions::samples (uniform, as the full MDP's).
+// SARSA's own parameters; states come from PlanOptions::samples (uniform, as the full MDP's). The
+// defaults give it a fair chance on a sparse reward (docs/reproducing-the-paper.md measures each);
+// the paper's plain SARSA is --explore 0 --lambda 0 --epsilon-end 0.1 --episode-steps 0.
 struct SarsaParams {
   std::uint64_t budget = 0;  // simulator calls; 0: what the full MDP's transitions use (samples x actions x 24)
   double alpha = 0.1;
   double epsilon = 0.1;
+  double epsilon_end = 0.1;
   double initial_q = 0.0;
+  double lambda = 0.0;
+  double explore = 0.0;
+  int episode_steps = 0;     // learning episodes' length; 0: the task's step budget
 };
 
 // What shapes a plan: every field is in the parameter registry (cmdp/parameters.hpp), which writes

@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "cmdp/error.hpp"
+
 namespace cmdp {
 
 WaypointPlan make_waypoint_plan(const Scene& scene, const GeometryChecker& sim, int goal_index, double margin) {
@@ -23,10 +25,42 @@ WaypointPlan make_waypoint_plan(const Scene& scene, const GeometryChecker& sim, 
   plan.goal = scene.goals[goal_index].center();
   plan.waypoint = plan.goal;
   plan.space = scene.space;
-  // "Up" is SE2's +y here (the paper's tasks); the approach direction is the scene's to give.
-  const int up = se2::kY;
-  while (sim.clearance(plan.waypoint) < margin && plan.waypoint[up] < scene.workspace.axis[up].hi)
-    plan.waypoint[up] += 0.01;
+  if (sim.clearance(plan.goal) >= margin) return plan;  // already clear: fly straight in
+  // The way out of the goal: march from its centre along each of the space's translations in
+  // steps of kStep until the body's clearance reaches the margin. A direction is blocked when it
+  // meets an obstacle (once the body has been valid: a goal centre inside an obstacle may leave
+  // it first) or leaves the workspace. The shortest way out wins; of equal ones, the one that
+  // ends nearest the start region's centre.
+  constexpr double kStep = 0.01;
+  const StateSpace& space = *scene.space;
+  const Pose start = scene.start.center();
+  const bool goal_valid = sim.is_valid(plan.goal);
+  int best_steps = -1;
+  double best_to_start = 0.0;
+  for (const Twist& d : space.translations()) {
+    Pose q = plan.goal;
+    bool seen_valid = goal_valid;
+    for (int k = 1; scene.workspace.contains(q); ++k) {
+      q = space.integrate(q, d, kStep);
+      if (best_steps >= 0 && k > best_steps) break;
+      const bool valid = sim.is_valid(q);
+      if (!valid && seen_valid) break;
+      seen_valid = seen_valid || valid;
+      if (!valid || sim.clearance(q) < margin) continue;
+      const double to_start = space.command_distance(q, start);
+      if (best_steps < 0 || k < best_steps || to_start < best_to_start) {
+        best_steps = k;
+        best_to_start = to_start;
+        plan.waypoint = q;
+        plan.approach = d;
+      }
+      break;
+    }
+  }
+  if (best_steps < 0)
+    throw InputError(scene.source, 0,
+                     "the waypoint controller finds no straight way out of goal region '" + scene.goals[goal_index].name +
+                         "' to a clearance of " + std::to_string(margin) + " inside the workspace");
   return plan;
 }
 

@@ -84,4 +84,19 @@ Pose Se2Space::sample(const Region& r, CounterRng& rng) const {
 
 std::vector<Twist> Se2Space::actions(int resolution) const { return lattice_directions(3, resolution); }
 
+std::vector<Twist> Se2Space::translations() const {
+  constexpr int kDirections = 72;
+  std::vector<Twist> out;
+  for (int k = 0; k < kDirections; ++k) {
+    double c = std::cos(2 * M_PI * k / kDirections), s = std::sin(2 * M_PI * k / kDirections);
+    if (k % (kDirections / 4) == 0) {  // the axes exactly (cos 90 degrees is 6e-17 in doubles)
+      const int q = k / (kDirections / 4);
+      c = q == 0 ? 1.0 : q == 2 ? -1.0 : 0.0;
+      s = q == 1 ? 1.0 : q == 3 ? -1.0 : 0.0;
+    }
+    out.push_back({c, s, 0.0});
+  }
+  return out;
+}
+
 }  // namespace cmdp

@@ -9,8 +9,9 @@
 namespace cmdp {
 
 struct WaypointPlan {
-  Pose waypoint;             // the goal pose raised along +y until the body is clear of obstacles
+  Pose waypoint;             // the goal pose moved out along `approach` until the body is clear
   Pose goal;                 // centre of the target goal region
+  Twist approach;            // unit translation from the goal to the waypoint (zero: goal already clear)
   double arrive = 0.03;      // command distance at which the waypoint counts as reached
   int retry_after = 0;       // descent steps without progress before a retry; 0: never retry
   double progress = 0.02;    // distance to the goal the descent must gain within retry_after steps
@@ -18,7 +19,9 @@ struct WaypointPlan {
 };
 
 // Goal region `goal_index` (or, when -1, the one whose centre is nearest the start region's
-// centre) and its waypoint: raised from the goal centre in steps of 0.01 until clearance >= margin.
+// centre) and its waypoint: the goal centre moved out of the goal along the shortest free straight
+// line (the space's translations, in steps of 0.01) until clearance >= margin; for the paper's
+// tasks that is straight up. Throws InputError when no straight line gets out.
 // The defaults are the best of the grid `cmdp tune-waypoint` searches on peg_in_hole.
 WaypointPlan make_waypoint_plan(const Scene& scene, const GeometryChecker& sim, int goal_index = -1,
                                 double margin = 0.03);

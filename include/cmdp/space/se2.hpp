@@ -35,6 +35,7 @@ class Se2Space final : public StateSpace {
   Pose integrate(const Pose& p, const Twist& v, double dt) const override;
   Pose sample(const Region& region, CounterRng& rng) const override;
   std::vector<Twist> actions(int resolution) const override;
+  std::vector<Twist> translations() const override;  // 72 directions, every 5 degrees from +x
 
  private:
   double w_;

@@ -52,6 +52,10 @@ class StateSpace {
   virtual Pose sample(const Region& region, CounterRng& rng) const = 0;
   // The primitive actions: unit twists spread over the directions, `resolution` >= 1 refining.
   virtual std::vector<Twist> actions(int resolution) const = 0;
+  // Unit twists that move the body without turning it, spread over every direction: where the
+  // waypoint controller looks for the way out of a goal (axis directions exact, so that marching
+  // along one changes that coordinate only).
+  virtual std::vector<Twist> translations() const = 0;
 
   // An empty region of this space's dimension (bounds to be filled).
   Region region(std::string name) const {
