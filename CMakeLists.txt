@@ -105,6 +105,7 @@ add_library(cmdp_viz STATIC
   src/viz/options_plot.cpp
   src/viz/animation.cpp
   src/viz/sweep_plot.cpp
+  src/viz/learning_plot.cpp
 )
 target_link_libraries(cmdp_viz PUBLIC cmdp_core PRIVATE PkgConfig::CAIRO GIF::GIF)
 

@@ -74,6 +74,7 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   run_cmd->add_flag("--json", run.json, "print one JSON object");
   run_cmd->add_option("--plot", run.plot, "write the value function and one executed path (.png or .svg)");
   run_cmd->add_option("--rollout-plot", run.rollout_plot, "write the scene with the body along one executed path");
+  run_cmd->add_option("--plot-learning", run.learning_plot, "sarsa: write the learning curve (.png or .svg)");
   run_cmd->add_flag("--engine-only", run.engine_only, "every step through Box2D (no analytic free-space path)");
   run_cmd->add_option("--waypoint-margin", run.waypoint_margin, "waypoint: clearance of the pre-insertion waypoint")
       ->capture_default_str();

@@ -130,6 +130,7 @@ json to_json(const RunReport& r) {
   }
   if (!r.plot.empty()) out["plot"] = r.plot;
   if (!r.rollout_plot.empty()) out["rollout_plot"] = r.rollout_plot;
+  if (!r.learning_plot.empty()) out["learning_plot"] = r.learning_plot;
   if (!r.plan_file.empty()) out["plan_file"] = r.plan_file;
   return out;
 }
@@ -187,6 +188,7 @@ void print_summary(const RunReport& r) {
   }
   if (!r.plot.empty()) std::printf("plot: %s\n", r.plot.c_str());
   if (!r.rollout_plot.empty()) std::printf("rollout plot: %s\n", r.rollout_plot.c_str());
+  if (!r.learning_plot.empty()) std::printf("learning curve: %s\n", r.learning_plot.c_str());
   if (!r.plan_file.empty()) std::printf("plan file: %s\n", r.plan_file.c_str());
 }
 

@@ -51,7 +51,7 @@ struct RunReport {
   std::optional<PlanSummary> plan;          // none for the waypoint controller
   std::optional<cmdp::WaypointPlan> waypoint;  // the waypoint controller's
   std::optional<EvaluationReport> evaluation;
-  std::string plot, rollout_plot, plan_file;
+  std::string plot, rollout_plot, learning_plot, plan_file;
 
   double plan_s() const { return plan ? plan->timing.plan_s : 0.0; }
   std::size_t states() const { return plan ? plan->states : 0; }

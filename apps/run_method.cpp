@@ -77,10 +77,12 @@ void check_output_directory(const std::string& path) {
 
 RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
   prepare(a);
-  for (const std::string* out : {&a.output, &a.plot, &a.rollout_plot})
+  for (const std::string* out : {&a.output, &a.plot, &a.rollout_plot, &a.learning_plot})
     if (!out->empty()) check_output_directory(*out);
   if (!a.plot.empty() && !cmdp::plans(a.method))
     throw cmdp::InputError("cmdp", 0, "--plot draws a plan's value function: use it with full, composite or sarsa");
+  if (!a.learning_plot.empty() && a.method != cmdp::Method::Sarsa)
+    throw cmdp::InputError("cmdp", 0, "--plot-learning draws SARSA's learning curve: use it with --method sarsa");
   if (!a.output.empty() && !cmdp::builds_transitions(a.method))
     throw cmdp::InputError("cmdp", 0, "-o writes a plan file: use it with full or composite");
   if (!a.output.empty()) cmdp::check_plan_output(a.output);
@@ -105,6 +107,13 @@ RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
   if (!plan) report.waypoint = waypoint;
   add_evaluation(report, scene, *engine, factory, plan.get(), eval_args(a));
   report.plan_file = a.output;
+  if (!a.learning_plot.empty()) {
+    cmdp::PlotOptions po;
+    po.title = scene.name + ", SARSA: learning curve (" + std::to_string(plan->sarsa.episodes) + " episodes, " +
+               std::to_string(plan->sarsa.steps) + " simulator steps)";
+    cmdp::plot_learning(a.learning_plot, plan->sarsa.curve, po);
+    report.learning_plot = a.learning_plot;
+  }
   return report;
 }
 

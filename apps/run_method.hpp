@@ -25,6 +25,7 @@ struct RunArgs {
   std::string plot;          // PNG/SVG of the value function with one executed path (planning methods)
   std::string output;        // plan file (-o) for full and composite
   std::string rollout_plot;  // PNG/SVG of the scene with the body along one executed path
+  std::string learning_plot;  // PNG/SVG of SARSA's learning curve
 };
 
 // Resolves the run-time settings of `args` (threads, progress, engine) and checks trials.

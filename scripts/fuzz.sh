@@ -11,6 +11,9 @@ cd "$(dirname "$0")/.."
 source scripts/packages.sh
 install_missing clang-14 libclang-rt-14-dev
 seconds=${1:-60}
+# The per-input time limit is wall-clock: on a machine busy with other work raise it (a real hang
+# still ends the run).
+timeout=${CMDP_FUZZ_TIMEOUT:-20}
 CXX=clang++-14 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
   -DCMDP_FUZZ=ON -DCMDP_SANITIZE=address,undefined -DCMDP_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)" --target fuzz_scene fuzz_scene_plan fuzz_plan_file fuzz_cli
@@ -25,7 +28,7 @@ run() {  # TARGET SEED_DIRS...
   local corpus=build-asan/fuzz/corpus/$target
   mkdir -p "$corpus"
   echo "== $target, $seconds s"
-  build-asan/"$target" "$corpus" "$@" -max_total_time="$seconds" -seed=1 -timeout=20 -rss_limit_mb=4096 -max_len=65536 \
+  build-asan/"$target" "$corpus" "$@" -max_total_time="$seconds" -seed=1 -timeout="$timeout" -rss_limit_mb=4096 -max_len=65536 \
     -artifact_prefix=build-asan/fuzz/crashes/"$target"- -print_final_stats=1 2>build-asan/"$target".log ||
     { tail -60 build-asan/"$target".log; exit 1; }
   grep -E "stat::number_of_executed_units|stat::average_exec_per_sec|cov:" build-asan/"$target".log | tail -3

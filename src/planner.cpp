@@ -97,6 +97,14 @@ PlanOptions default_options(Method method) {
   return o;
 }
 
+SarsaParams plain_sarsa(SarsaParams p) {
+  p.epsilon = p.epsilon_end = 0.1;
+  p.lambda = 0.0;
+  p.explore = 0.0;
+  p.episode_steps = 0;
+  return p;
+}
+
 void check_memory(const Scene& scene, const PlanOptions& opt, Method method) {
   const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
   if (pages <= 0 || page <= 0) return;

@@ -1,6 +1,7 @@
-// The paper's Table I: waypoint, full MDP (25000), composite MDP (5000, 2 sigma) as the paper ran it
-// and as cmdp runs it, the full MDP with every step in the engine (as the paper ran it), and SARSA at
-// the full MDP's simulator budget, all on the same trials.
+// The paper's Table I: the waypoint controller (the paper's, and with retries: the best simple
+// controller), full MDP (25000), composite MDP (5000, 2 sigma) as the paper ran it and as cmdp runs
+// it, the full MDP with every step in the engine (as the paper ran it), and SARSA at the full MDP's
+// simulator budget (plain, as the paper, and with cmdp's learning aids), all on the same trials.
 #include <cstdio>
 
 #include "cmdp/scene.hpp"
@@ -25,17 +26,20 @@ int run_table(const TableArgs& a) {
     Method method;
     std::size_t samples;
     bool engine_only;
-    bool as_paper = false;  // composite: no refinement, nearest-state outcomes
+    bool as_paper = false;  // composite: no refinement, nearest-state outcomes; SARSA: plain
+    int retry = 0;          // waypoint: back off after this many steps without progress
   };
   std::vector<Row> rows = {
       {"Waypoint controller", Method::Waypoint, 0, false},
+      {"Waypoint controller, retrying after a stall (not in the paper)", Method::Waypoint, 0, false, false, 2},
       {"Full MDP", Method::Full, 25000, false},
       {"Full MDP, engine only", Method::Full, 25000, true},
       {"Composite MDP (2-sigma), as the paper (nearest state, no refinement)", Method::Composite, 5000, false, true},
       {"Composite MDP (2-sigma), cmdp (k-nearest outcomes, refined)", Method::Composite, 5000, false},
-      {"SARSA (equal simulator budget)", Method::Sarsa, 25000, false}};
-  if (a.skip_sarsa) rows.pop_back();
-  if (a.skip_engine_only) rows.erase(rows.begin() + 2);
+      {"SARSA (equal simulator budget), plain as the paper", Method::Sarsa, 25000, false, true},
+      {"SARSA (equal simulator budget), exploring starts and decaying epsilon", Method::Sarsa, 25000, false}};
+  if (a.skip_sarsa) rows.resize(rows.size() - 2);
+  if (a.skip_engine_only) rows.erase(rows.begin() + 3);
   std::vector<RunReport> reports;
   std::string md = "| Method | # Samples | Computation time (s) | % Success (95% CI) | Mean solution length (steps) |\n"
                    "|---|---|---|---|---|\n";
@@ -44,16 +48,23 @@ int run_table(const TableArgs& a) {
     RunArgs r = a.base.for_method(row.method);
     r.engine_only = row.engine_only;
     if (row.samples) r.plan.samples = row.samples;
-    if (row.as_paper) {
+    if (row.as_paper && row.method == Method::Composite) {
       r.plan.composite.refine_rounds = 0;
       r.plan.composite.assign_k = 1;
+    }
+    if (row.as_paper && row.method == Method::Sarsa) r.plan.sarsa = cmdp::plain_sarsa(r.plan.sarsa);
+    if (row.retry) {
+      r.waypoint_retry = row.retry;  // the tuned retry setting (docs/reproducing-the-paper.md)
+      r.waypoint_arrive = 0.05;
     }
     r.plan.composite.depth = 2.0;
     if (!a.plots.empty()) {
       const std::string stem = a.plots + "/" + scene.name + "_" + cmdp::to_string(row.method) +
-                               (row.engine_only ? "_engine_only" : "") + (row.as_paper ? "_as_paper" : "");
+                               (row.engine_only ? "_engine_only" : "") + (row.as_paper ? "_as_paper" : "") +
+                               (row.retry ? "_retry" : "");
       if (cmdp::plans(row.method)) r.plot = stem + "_value.png";
       r.rollout_plot = stem + "_rollout.png";
+      if (row.method == Method::Sarsa) r.learning_plot = stem + "_learning.png";
     }
     std::fprintf(stderr, "table: %s ...\n", row.label.c_str());
     RunReport rep = run_method(scene, r);

@@ -55,6 +55,10 @@ struct SarsaParams {
   int episode_steps = 0;     // learning episodes' length; 0: the task's step budget
 };
 
+// The paper's plain SARSA from `p` (its budget, alpha and initial values kept): one-step, epsilon
+// 0.1 throughout, every episode from the start region and as long as the task's step budget.
+SarsaParams plain_sarsa(SarsaParams p);
+
 // What shapes a plan: every field is in the parameter registry (cmdp/parameters.hpp), which writes
 // them to plan files and reports and makes them command-line flags. The struct's defaults are the
 // full MDP's; default_options() gives each method its own. How the work is done is RunSettings'.

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cmdp/baselines/sarsa.hpp"
 #include "cmdp/mdp/mdp.hpp"
 #include "cmdp/method.hpp"
 #include "cmdp/mdp/value_iteration.hpp"
@@ -68,6 +69,10 @@ struct SweepPoint {
   double mean_steps = 0.0;  // NaN when no trial succeeded
 };
 void plot_sweep(const std::string& file, const std::vector<SweepPoint>& points, const PlotOptions& options);
+
+// SARSA's learning curve: the share of learning episodes that reached the goal per block of
+// episodes, of all of them and of those that began in the start region.
+void plot_learning(const std::string& file, const std::vector<LearningBlock>& curve, const PlotOptions& options);
 
 // Viridis colour map, t in [0, 1] -> r, g, b in [0, 1].
 void viridis(double t, double& r, double& g, double& b);
