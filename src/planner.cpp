@@ -94,6 +94,14 @@ PlanOptions default_options(Method method) {
     o.samples = 5000;
     o.samples_per_action = 8;
   }
+  if (method == Method::Sarsa) {
+    // The learning aids at the best of a grid on peg_in_hole, seed 1 (docs/reproducing-the-paper.md):
+    // half the episodes from exploring starts, epsilon 0.3 decaying to 0.01, SARSA(0.5).
+    o.sarsa.explore = 0.5;
+    o.sarsa.epsilon = 0.3;
+    o.sarsa.epsilon_end = 0.01;
+    o.sarsa.lambda = 0.5;
+  }
   return o;
 }
 

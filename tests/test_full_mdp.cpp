@@ -107,6 +107,12 @@ TEST(Evaluation, WilsonIntervalAndDeterministicTrials) {
   wilson95(0, 20, lo, hi);
   EXPECT_EQ(lo, 0.0);
   EXPECT_NEAR(hi, 0.1611, 1e-3);
+  for (int n : {300, 500, 1000}) {  // the bounds at 0 and n are exact, not a rounding residue
+    wilson95(0, n, lo, hi);
+    EXPECT_EQ(lo, 0.0) << n;
+    wilson95(n, n, lo, hi);
+    EXPECT_EQ(hi, 1.0) << n;
+  }
 
   const Scene scene = load_scene("peg_in_hole");
   const auto engine = make_box2d_engine(scene);

@@ -86,6 +86,7 @@ struct GoldenBaseline {
   long total_steps;
   unsigned long long learning_episodes;
   unsigned long long q_hash;  // FNV-1a of SARSA's Q table's bytes
+  bool aided = false;         // SARSA: with its default learning aids (else plain, the paper's)
 };
 
 unsigned long long fnv1a(const std::vector<double>& v) {
@@ -99,6 +100,7 @@ const GoldenBaseline kBaselines[] = {
     {"narrow_corridor", "waypoint", 53, 1683, 0, 0},
     {"block_opening", "waypoint", 36, 697, 0, 0},
     {"peg_in_hole", "sarsa", 0, 0, 2500, 9369815965175434243ull},
+    {"peg_in_hole", "sarsa", 4, 139, 2513, 2828864232186447680ull, true},
 };
 
 TEST(GoldenDigest, BaselinesAreUnchanged) {
@@ -110,6 +112,7 @@ TEST(GoldenDigest, BaselinesAreUnchanged) {
       ev = cmdp_test::waypoint_baseline(scene, cmdp_test::trials(kTrials, 0));
     } else {
       cmdp::PlanOptions po = cmdp_test::plan_options(1500, 0);
+      if (g.aided) po.sarsa = cmdp::default_options(cmdp::Method::Sarsa).sarsa;
       po.sarsa.budget = 100000;
       const auto plan = cmdp::plan_sarsa(scene, *cmdp::make_box2d_engine(scene), po);
       episodes = plan->sarsa.episodes;
@@ -119,8 +122,8 @@ TEST(GoldenDigest, BaselinesAreUnchanged) {
     long steps = 0;
     for (const auto& r : ev.results)
       if (r.success) steps += r.steps;
-    std::printf("    {\"%s\", \"%s\", %d, %ld, %llu, %lluull},\n", g.scene, g.method, ev.successes, steps, episodes,
-                q_hash);
+    std::printf("    {\"%s\", \"%s\", %d, %ld, %llu, %lluull%s},\n", g.scene, g.method, ev.successes, steps, episodes,
+                q_hash, g.aided ? ", true" : "");
     EXPECT_EQ(ev.successes, g.successes) << g.scene << " " << g.method;
     EXPECT_EQ(steps, g.total_steps) << g.scene << " " << g.method;
     EXPECT_EQ(episodes, g.learning_episodes) << g.scene << " " << g.method;

@@ -42,8 +42,9 @@ struct CompositeParams {
 };
 
 // SARSA's own parameters; states come from PlanOptions::samples (uniform, as the full MDP's). The
-// defaults give it a fair chance on a sparse reward (docs/reproducing-the-paper.md measures each);
-// the paper's plain SARSA is --explore 0 --lambda 0 --epsilon-end 0.1 --episode-steps 0.
+// struct's defaults are the paper's plain SARSA; default_options(Method::Sarsa) turns on the
+// learning aids that give it a fair chance on a sparse reward (docs/reproducing-the-paper.md
+// measures each).
 struct SarsaParams {
   std::uint64_t budget = 0;  // simulator calls; 0: what the full MDP's transitions use (samples x actions x 24)
   double alpha = 0.1;

@@ -24,8 +24,9 @@ void wilson95(int k, int n, double& lo, double& hi) {
   const double z = 1.959963984540054, p = double(k) / n, z2 = z * z;
   const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
   const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / (1 + z2 / n);
-  lo = std::max(0.0, centre - half);
-  hi = std::min(1.0, centre + half);
+  // At k = 0 (k = n) the bound is 0 (1) exactly; rounding would leave 4e-19 in the reports.
+  lo = k == 0 ? 0.0 : std::max(0.0, centre - half);
+  hi = k == n ? 1.0 : std::min(1.0, centre + half);
 }
 
 Pose start_pose(const Scene& scene, const GeometryChecker& sim, std::uint64_t seed, std::uint64_t trial,
