@@ -215,3 +215,38 @@ TEST(Cli, PlotSweepReadsTheSweepCsvAndReportsBadLines) {
   EXPECT_NE(out.find("bad_sweep.csv:3:"), std::string::npos) << out;
   EXPECT_NE(out.find("samples 'lots' is not a number"), std::string::npos) << out;
 }
+
+// SARSA's report: its learning aids among the parameters, the learning curve in blocks that add up
+// to the episodes, and its picture; the waypoint controller's report names its waypoint and the
+// direction out of the goal.
+TEST(Cli, BaselinesReportWhatTheyLearntAndWhereTheyApproachFrom) {
+  const std::string png = ::testing::TempDir() + "/cmdp_cli_learning.png";
+  std::remove(png.c_str());
+  const CliResult r =
+      run("run --method sarsa --samples 500 --budget 20000 --trials 5 --json --quiet --plot-learning " + png);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["parameters"]["explore"], 0.5);
+  EXPECT_EQ(j["parameters"]["lambda"], 0.5);
+  const auto& curve = j["sarsa"]["learning_curve"];
+  ASSERT_EQ(curve.size(), 20u);
+  std::uint64_t episodes = 0, start = 0;
+  for (const auto& b : curve) {
+    episodes += b["episodes"].get<std::uint64_t>();
+    start += b["start_episodes"].get<std::uint64_t>();
+  }
+  EXPECT_EQ(episodes, j["sarsa"]["episodes"].get<std::uint64_t>());
+  EXPECT_EQ(start, j["sarsa"]["start_episodes"].get<std::uint64_t>());
+  EXPECT_EQ(j["learning_plot"], png);
+  struct stat st {};
+  EXPECT_EQ(stat(png.c_str(), &st), 0);
+  EXPECT_GT(st.st_size, 1000);
+
+  const CliResult refused = run_with_errors("run --method waypoint --trials 1 --plot-learning " + png);
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.out.find("--plot-learning draws SARSA's learning curve"), std::string::npos) << refused.out;
+
+  const auto w = nlohmann::json::parse(run("run --method waypoint --trials 2 --json --quiet").out);
+  EXPECT_EQ(w["waypoint"]["approach"], nlohmann::json::array({0.0, 1.0, 0.0}));
+  EXPECT_NEAR(w["waypoint"]["pose"]["y"].get<double>(), 1.05, 1e-9);
+}
