@@ -37,7 +37,7 @@ int run_table(const TableArgs& a) {
       {"Composite MDP (2-sigma), as the paper (nearest state, no refinement)", Method::Composite, 5000, false, true},
       {"Composite MDP (2-sigma), cmdp (k-nearest outcomes, refined)", Method::Composite, 5000, false},
       {"SARSA (equal simulator budget), plain as the paper", Method::Sarsa, 25000, false, true},
-      {"SARSA (equal simulator budget), exploring starts and decaying epsilon", Method::Sarsa, 25000, false}};
+      {"SARSA (equal simulator budget), exploring starts, traces, decaying epsilon", Method::Sarsa, 25000, false}};
   if (a.skip_sarsa) rows.resize(rows.size() - 2);
   if (a.skip_engine_only) rows.erase(rows.begin() + 3);
   std::vector<RunReport> reports;

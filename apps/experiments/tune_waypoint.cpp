@@ -17,10 +17,12 @@ int run_tune_waypoint(const TuneArgs& a) {
   eo.threads = cmdp::resolve_threads(a.threads);
   const auto grid = cmdp::tune_waypoint(scene, *cmdp::make_box2d_engine(scene), eo, {0.0, 0.03, 0.06, 0.1, 0.2},
                                         {0.03, 0.05, 0.1, 0.2}, {0, 2, 3, 6});
-  std::printf("%-8s %-10s %-7s %-6s %9s %10s\n", "margin", "waypoint_y", "arrive", "retry", "success%", "mean_steps");
+  // "out": how far the waypoint lies from the goal centre along the approach direction.
+  std::printf("%-8s %-8s %-7s %-6s %9s %10s\n", "margin", "out", "arrive", "retry", "success%", "mean_steps");
   for (const auto& c : grid)
-    std::printf("%-8.2f %-10.2f %-7.2f %-6d %9.1f %10.2f\n", c.margin, c.plan.waypoint[cmdp::se2::kY], c.plan.arrive,
-                c.plan.retry_after, 100 * c.evaluation.success_rate, c.evaluation.mean_steps);
+    std::printf("%-8.2f %-8.2f %-7.2f %-6d %9.1f %10.2f\n", c.margin,
+                scene.space->command_distance(c.plan.goal, c.plan.waypoint), c.plan.arrive, c.plan.retry_after,
+                100 * c.evaluation.success_rate, c.evaluation.mean_steps);
   return 0;
 }
 
