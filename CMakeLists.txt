@@ -82,6 +82,7 @@ add_library(cmdp_core STATIC
   src/baselines/waypoint.cpp
   src/baselines/sarsa.cpp
   src/eval/evaluate.cpp
+  src/eval/perturbation.cpp
   src/eval/noise_free_search.cpp
   src/planner.cpp
   src/progress.cpp

@@ -8,6 +8,10 @@
 
 namespace cmdp_app {
 
+constexpr const char* kPerturbHelp =
+    "evaluate in a changed world, KEY=VALUE, repeatable: friction=F, shift=DX,DY (obstacles and goals), "
+    "rotate=RAD (about the first goal's centre), body_scale=K, sigma=S[,S,S], substeps=N";
+
 using cmdp::Method;
 
 namespace {
@@ -76,6 +80,9 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   run_cmd->add_option("--rollout-plot", run.rollout_plot, "write the scene with the body along one executed path");
   run_cmd->add_option("--plot-learning", run.learning_plot, "sarsa: write the learning curve (.png or .svg)");
   run_cmd->add_flag("--engine-only", run.engine_only, "every step through Box2D (no analytic free-space path)");
+  run_cmd->add_option("--perturb", run.perturb, kPerturbHelp)
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run_cmd->add_option("--waypoint-margin", run.waypoint_margin, "waypoint: clearance of the pre-insertion waypoint")
       ->capture_default_str();
   run_cmd->add_option("--waypoint-arrive", run.waypoint_arrive, "waypoint: distance at which it is reached")
@@ -105,6 +112,9 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   evaluate_cmd->add_flag("--json", evaluate_args.json, "print one JSON object");
   evaluate_cmd->add_flag("--quiet", evaluate_args.quiet, "no progress bars");
   evaluate_cmd->add_option("--plot", evaluate_args.plot, "write the value function and one executed path (.png or .svg)");
+  evaluate_cmd->add_option("--perturb", evaluate_args.perturb, kPerturbHelp)
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 
   auto* info_cmd = app.add_subcommand("info", "what a plan file holds: counts, parameters, provenance, digest");
   info_cmd->add_option("plan", info_args.file, "plan file")->required();

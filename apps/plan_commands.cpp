@@ -169,6 +169,9 @@ int cmd_evaluate(const EvaluateArgs& a) {
   const auto engine = cmdp::make_box2d_engine(scene, art.engine, a.file);
   RunReport out = plan_report(scene, *engine, plan.method, art.options, &plan);
   out.threads = art.provenance.threads;
+  // The executor believes the plan's scene; the trials run in `world` (the same unless perturbed).
+  const cmdp::Scene world = evaluation_world(scene, a.perturb, out);
+  const auto world_engine = a.perturb.empty() ? nullptr : cmdp::make_box2d_engine(world, art.engine, a.file);
   out.plan_file = a.file;
   EvalArgs e;
   e.trials = a.trials;
@@ -176,7 +179,8 @@ int cmd_evaluate(const EvaluateArgs& a) {
   e.threads = cmdp::resolve_threads(a.threads);
   e.progress = cmdp::Progress::wanted(a.quiet);
   e.plot = a.plot;
-  add_evaluation(out, scene, *engine, [&] { return cmdp::make_executor(scene, *engine, plan); }, &plan, e);
+  add_evaluation(out, world, world_engine ? *world_engine : *engine,
+                 [&] { return cmdp::make_executor(scene, *engine, plan); }, &plan, e);
   if (a.json) std::cout << to_json(out).dump(2) << "\n";
   else print_summary(out);
   return 0;

@@ -20,6 +20,7 @@ struct EvaluateArgs {
   int threads = 0;
   bool json = false, quiet = false;
   std::string plot;
+  std::vector<std::string> perturb;  // KEY=VALUE: evaluate in a changed world
 };
 int cmd_evaluate(const EvaluateArgs& args);
 

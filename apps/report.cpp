@@ -115,6 +115,21 @@ json to_json(const RunReport& r) {
                          {"goal_counts", goals},
                          {"feedback_searches", ev.searches}};
   }
+  if (!r.perturbation.empty()) {
+    // Numbers, or arrays of them (shift, sigma), from the items' text.
+    json p = json::object();
+    for (const auto& [key, value] : r.perturbation) {
+      json v = json::array();
+      for (std::size_t at = 0;;) {
+        const std::size_t comma = value.find(',', at);
+        v.push_back(std::stod(value.substr(at, comma - at)));
+        if (comma == std::string::npos) break;
+        at = comma + 1;
+      }
+      p[key] = v.size() == 1 && key != "shift" && key != "sigma" ? v[0] : v;
+    }
+    out["perturbation"] = p;
+  }
   if (r.waypoint) {
     const cmdp::WaypointPlan& w = *r.waypoint;
     const cmdp::StateSpace& space = *w.space;
@@ -178,6 +193,11 @@ void print_summary(const RunReport& r) {
     std::printf("waypoint at %s, out of the goal along (%s)%s\n", pose.c_str(), approach.c_str(),
                 w.retry_after > 0 ? (", retrying after " + std::to_string(w.retry_after) + " steps without progress").c_str()
                                   : "");
+  }
+  if (!r.perturbation.empty()) {
+    std::string what;
+    for (const auto& [key, value] : r.perturbation) what += (what.empty() ? "" : ", ") + key + " " + value;
+    std::printf("evaluated in a perturbed world: %s\n", what.c_str());
   }
   if (r.evaluation) {
     const cmdp::Evaluation& e = r.evaluation->result;

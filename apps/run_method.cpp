@@ -9,6 +9,7 @@
 #include "cmdp/baselines/waypoint.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/eval/evaluate.hpp"
+#include "cmdp/eval/perturbation.hpp"
 #include "cmdp/parallel.hpp"
 #include "cmdp/progress.hpp"
 #include "cmdp/viz/plots.hpp"
@@ -58,6 +59,13 @@ void add_evaluation(RunReport& report, const cmdp::Scene& scene, const cmdp::Eng
   }
 }
 
+cmdp::Scene evaluation_world(const cmdp::Scene& scene, const std::vector<std::string>& perturb, RunReport& report) {
+  if (perturb.empty()) return scene;
+  const cmdp::Perturbation p = cmdp::parse_perturbation(perturb);
+  report.perturbation = p.items();
+  return cmdp::perturbed(scene, p);
+}
+
 EvalArgs eval_args(const RunArgs& a) {
   EvalArgs e;
   e.trials = a.trials;
@@ -86,6 +94,8 @@ RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
   if (!a.output.empty() && !cmdp::builds_transitions(a.method))
     throw cmdp::InputError("cmdp", 0, "-o writes a plan file: use it with full or composite");
   if (!a.output.empty()) cmdp::check_plan_output(a.output);
+  RunReport perturbation;  // holds the perturbation until the report is made
+  const cmdp::Scene world = evaluation_world(scene, a.perturb, perturbation);
 
   const auto engine = cmdp::make_box2d_engine(scene, a.engine);
   std::unique_ptr<cmdp::Plan> plan;
@@ -105,7 +115,10 @@ RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
   RunReport report = plan_report(scene, *engine, a.method, a.plan, plan.get());
   report.threads = a.settings.threads;
   if (!plan) report.waypoint = waypoint;
-  add_evaluation(report, scene, *engine, factory, plan.get(), eval_args(a));
+  report.perturbation = perturbation.perturbation;
+  // The controller believes `scene`; the trials run in `world` (the same scene unless perturbed).
+  const auto world_engine = a.perturb.empty() ? nullptr : cmdp::make_box2d_engine(world, a.engine);
+  add_evaluation(report, world, world_engine ? *world_engine : *engine, factory, plan.get(), eval_args(a));
   report.plan_file = a.output;
   if (!a.learning_plot.empty()) {
     cmdp::PlotOptions po;

@@ -26,6 +26,7 @@ struct RunArgs {
   std::string output;        // plan file (-o) for full and composite
   std::string rollout_plot;  // PNG/SVG of the scene with the body along one executed path
   std::string learning_plot;  // PNG/SVG of SARSA's learning curve
+  std::vector<std::string> perturb;  // KEY=VALUE: evaluate in a changed world (cmdp/eval/perturbation.hpp)
 };
 
 // Resolves the run-time settings of `args` (threads, progress, engine) and checks trials.
@@ -40,6 +41,10 @@ struct EvalArgs {
   std::string rollout_plot;  // rollout picture
 };
 EvalArgs eval_args(const RunArgs& args);
+
+// The world the trials run in: `scene` changed by the --perturb items (recorded in `report`), or
+// `scene` itself when there are none.
+cmdp::Scene evaluation_world(const cmdp::Scene& scene, const std::vector<std::string>& perturb, RunReport& report);
 
 // Evaluates the controllers `factory` makes into report.evaluation, and draws the pictures asked for.
 void add_evaluation(RunReport& report, const cmdp::Scene& scene, const cmdp::Engine& engine,

@@ -17,6 +17,7 @@ add_executable(cmdp_tests
   test_composite.cpp
   test_sarsa.cpp
   test_waypoint.cpp
+  test_perturbation.cpp
   test_plots.cpp
   test_artifact.cpp
   test_refinement.cpp

@@ -250,3 +250,20 @@ TEST(Cli, BaselinesReportWhatTheyLearntAndWhereTheyApproachFrom) {
   EXPECT_EQ(w["waypoint"]["approach"], nlohmann::json::array({0.0, 1.0, 0.0}));
   EXPECT_NEAR(w["waypoint"]["pose"]["y"].get<double>(), 1.05, 1e-9);
 }
+
+// cmdp evaluate in a changed world: the perturbation recorded in the report, a bad item refused.
+TEST(Cli, EvaluateInAPerturbedWorld) {
+  const std::string plan = plan_file_for_cli_tests("perturb");
+  const CliResult r =
+      run("evaluate " + plan + " --trials 20 --json --quiet --perturb friction=2.5 --perturb shift=0.05,0");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["perturbation"]["friction"], 2.5);
+  EXPECT_EQ(j["perturbation"]["shift"], nlohmann::json::array({0.05, 0.0}));
+  EXPECT_EQ(j["evaluation"]["trials"], 20);
+  const auto nominal = nlohmann::json::parse(run("evaluate " + plan + " --trials 20 --json --quiet").out);
+  EXPECT_FALSE(nominal.contains("perturbation"));
+  const CliResult bad = run_with_errors("evaluate " + plan + " --trials 2 --perturb gravity=9.81");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("unknown key 'gravity'"), std::string::npos) << bad.out;
+}

@@ -1,0 +1,40 @@
+#pragma once
+// A changed world to evaluate a plan in (issue 19): the controller keeps believing the scene it was
+// planned in, the trials run in this one. The fixture (obstacles and goal regions together) shifted
+// or turned, as a camera that locates it might be off; the friction, the body's size, the noise or
+// the engine's substeps other than planned.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cmdp/geometry.hpp"
+#include "cmdp/scene.hpp"
+
+namespace cmdp {
+
+struct Perturbation {
+  std::optional<double> friction;             // Coulomb coefficient
+  Vec2 shift;                                 // fixture translation (x, y)
+  double rotate = 0.0;                        // fixture rotation (radians) about the first goal's centre
+  double body_scale = 1.0;                    // body-frame vertices times this (about the grasp pivot)
+  std::optional<std::vector<double>> sigma;   // noise per twist component
+  std::optional<int> substeps;                // engine substeps per step
+
+  bool empty() const;
+  // What is changed, as (key, value text) in the order above; the keys parse_perturbation reads.
+  std::vector<std::pair<std::string, std::string>> items() const;
+};
+
+// From KEY=VALUE items ("friction=2.5", "shift=0.05,0", "rotate=0.02", "body_scale=1.02",
+// "sigma=0.3" or "sigma=0.2,0.2,0.1", "substeps=10"); InputError naming `source` for an unknown key,
+// a value that is not a number or out of range, or a key given twice.
+Perturbation parse_perturbation(const std::vector<std::string>& items, const std::string& source = "--perturb");
+
+// `nominal` changed by `p`. The goal regions move with the fixture: under a rotation each box's
+// centre turns about the pivot and its theta range turns with it, its extents kept (exact for the
+// centre; for a box not symmetric under the turn, an approximation of the turned box).
+// InputError if a changed shape is no longer a polygon Box2D can use.
+Scene perturbed(const Scene& nominal, const Perturbation& p);
+
+}  // namespace cmdp

@@ -1,0 +1,145 @@
+#include "cmdp/eval/perturbation.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "cmdp/error.hpp"
+#include "cmdp/space/se2.hpp"
+
+namespace cmdp {
+namespace {
+
+std::string number_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+std::string list_text(const std::vector<double>& v) {
+  std::string out;
+  for (double x : v) out += (out.empty() ? "" : ",") + number_text(x);
+  return out;
+}
+
+// Comma-separated finite numbers in [lo, hi].
+std::vector<double> numbers(const std::string& source, const std::string& key, const std::string& text, double lo,
+                            double hi, const char* expects = "comma-separated numbers") {
+  std::vector<double> out;
+  std::size_t at = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', at);
+    const std::string item = text.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v))
+      throw InputError(source, 0, key + " expects " + expects + ", got '" + text + "'");
+    if (v < lo || v > hi)
+      throw InputError(source, 0, key + " must be from " + number_text(lo) + " to " + number_text(hi) + ", got " + item);
+    out.push_back(v);
+    if (comma == std::string::npos) return out;
+    at = comma + 1;
+  }
+}
+
+double one_number(const std::string& source, const std::string& key, const std::string& text, double lo, double hi) {
+  const std::vector<double> v = numbers(source, key, text, lo, hi, "a number");
+  if (v.size() != 1) throw InputError(source, 0, key + " expects one number, got '" + text + "'");
+  return v[0];
+}
+
+// p turned by (c, s) = (cos, sin) of an angle about `about`, then shifted; a shift alone is exact.
+Vec2 turn(const Vec2& p, const Vec2& about, double c, double s, const Vec2& shift) {
+  if (s == 0.0 && c == 1.0) return {p.x + shift.x, p.y + shift.y};
+  const double dx = p.x - about.x, dy = p.y - about.y;
+  return {about.x + c * dx - s * dy + shift.x, about.y + s * dx + c * dy + shift.y};
+}
+
+}  // namespace
+
+bool Perturbation::empty() const { return items().empty(); }
+
+std::vector<std::pair<std::string, std::string>> Perturbation::items() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  if (friction) out.emplace_back("friction", number_text(*friction));
+  if (shift.x != 0.0 || shift.y != 0.0) out.emplace_back("shift", list_text({shift.x, shift.y}));
+  if (rotate != 0.0) out.emplace_back("rotate", number_text(rotate));
+  if (body_scale != 1.0) out.emplace_back("body_scale", number_text(body_scale));
+  if (sigma) out.emplace_back("sigma", list_text(*sigma));
+  if (substeps) out.emplace_back("substeps", std::to_string(*substeps));
+  return out;
+}
+
+Perturbation parse_perturbation(const std::vector<std::string>& items, const std::string& source) {
+  Perturbation p;
+  std::vector<std::string> seen;
+  for (const std::string& item : items) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos)
+      throw InputError(source, 0, "expects KEY=VALUE (friction, shift, rotate, body_scale, sigma, substeps), got '" + item + "'");
+    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+    for (const std::string& k : seen)
+      if (k == key) throw InputError(source, 0, key + " is given twice");
+    seen.push_back(key);
+    if (key == "friction") {
+      p.friction = one_number(source, key, value, 0.0, 100.0);
+    } else if (key == "shift") {
+      const std::vector<double> v = numbers(source, key, value, -10.0, 10.0);
+      if (v.size() != 2) throw InputError(source, 0, "shift expects two numbers DX,DY, got '" + value + "'");
+      p.shift = {v[0], v[1]};
+    } else if (key == "rotate") {
+      p.rotate = one_number(source, key, value, -M_PI, M_PI);
+    } else if (key == "body_scale") {
+      p.body_scale = one_number(source, key, value, 0.5, 2.0);
+    } else if (key == "sigma") {
+      p.sigma = numbers(source, key, value, 0.0, 100.0);
+    } else if (key == "substeps") {
+      const double v = one_number(source, key, value, 1, 10000);
+      if (v != std::floor(v)) throw InputError(source, 0, "substeps expects a whole number, got '" + value + "'");
+      p.substeps = static_cast<int>(v);
+    } else {
+      throw InputError(source, 0,
+                       "unknown key '" + key + "' (known: friction, shift, rotate, body_scale, sigma, substeps)");
+    }
+  }
+  return p;
+}
+
+Scene perturbed(const Scene& nominal, const Perturbation& p) {
+  Scene s = nominal;
+  const std::string where = nominal.source + " (perturbed)";
+  if (p.friction) s.physics.friction = *p.friction;
+  if (p.substeps) s.physics.substeps = *p.substeps;
+  if (p.sigma) {
+    const auto n = static_cast<std::size_t>(s.space->twist_dim());
+    if (p.sigma->size() == 1) s.noise.sigma.assign(n, (*p.sigma)[0]);
+    else if (p.sigma->size() == n) s.noise.sigma = *p.sigma;
+    else throw InputError("--perturb", 0, "sigma expects one number or " + std::to_string(n) + " (one per twist component)");
+  }
+  if (p.rotate != 0.0 || p.shift.x != 0.0 || p.shift.y != 0.0) {
+    if (s.goals.empty()) throw InputError(where, 0, "the scene has no goal region to move with the fixture");
+    const Pose c0 = s.goals[0].center();
+    const Vec2 about{c0[se2::kX], c0[se2::kY]};
+    const double c = std::cos(p.rotate), sn = std::sin(p.rotate);
+    for (Polygon& poly : s.obstacles)
+      for (Vec2& v : poly) v = turn(v, about, c, sn, p.shift);
+    for (Region& g : s.goals) {
+      Interval& x = g.axis[se2::kX];
+      Interval& y = g.axis[se2::kY];
+      const Vec2 gc{x.mid(), y.mid()}, moved = turn(gc, about, c, sn, p.shift);
+      x = {x.lo + (moved.x - gc.x), x.hi + (moved.x - gc.x)};
+      y = {y.lo + (moved.y - gc.y), y.hi + (moved.y - gc.y)};
+      g.axis[se2::kTheta] = {g.axis[se2::kTheta].lo + p.rotate, g.axis[se2::kTheta].hi + p.rotate};
+    }
+  }
+  if (p.body_scale != 1.0) {
+    for (Polygon& poly : s.body) {
+      for (Vec2& v : poly) v = {v.x * p.body_scale, v.y * p.body_scale};
+      if (const auto problem = polygon_problem(poly))
+        throw InputError(where, 0, "body_scale " + number_text(p.body_scale) + " leaves a body polygon unusable: " + *problem);
+    }
+  }
+  return s;
+}
+
+}  // namespace cmdp

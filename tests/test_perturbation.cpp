@@ -1,0 +1,113 @@
+#include "cmdp/eval/perturbation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cmdp/engines/box2d.hpp"
+#include "cmdp/error.hpp"
+#include "test_support.hpp"
+
+using namespace cmdp;
+
+namespace {
+
+void expect_refused(const std::vector<std::string>& items, const std::string& message) {
+  try {
+    parse_perturbation(items);
+    ADD_FAILURE() << "accepted " << items[0];
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+
+TEST(Perturbation, ParsesEveryKeyAndRefusesWhatItCannotUse) {
+  const Perturbation p = parse_perturbation(
+      {"friction=2.5", "shift=0.05,-0.01", "rotate=0.02", "body_scale=1.03", "sigma=0.3", "substeps=10"});
+  EXPECT_EQ(*p.friction, 2.5);
+  EXPECT_EQ(p.shift.x, 0.05);
+  EXPECT_EQ(p.shift.y, -0.01);
+  EXPECT_EQ(p.rotate, 0.02);
+  EXPECT_EQ(p.body_scale, 1.03);
+  EXPECT_EQ(*p.sigma, std::vector<double>{0.3});
+  EXPECT_EQ(*p.substeps, 10);
+  EXPECT_EQ(p.items().size(), 6u);
+  EXPECT_TRUE(parse_perturbation({}).empty());
+  EXPECT_TRUE(parse_perturbation({"shift=0,0"}).empty()) << "no change is no perturbation";
+  expect_refused({"frction=2"}, "unknown key 'frction' (known: friction, shift, rotate, body_scale, sigma, substeps)");
+  expect_refused({"friction"}, "expects KEY=VALUE");
+  expect_refused({"friction=abc"}, "friction expects a number, got 'abc'");
+  expect_refused({"friction=nan"}, "friction expects a number");
+  expect_refused({"friction=-1"}, "friction must be from 0 to 100, got -1");
+  expect_refused({"shift=0.1"}, "shift expects two numbers DX,DY");
+  expect_refused({"shift=0.1,"}, "shift expects comma-separated numbers");
+  expect_refused({"substeps=2.5"}, "substeps expects a whole number");
+  expect_refused({"friction=1", "friction=2"}, "friction is given twice");
+  const Scene scene = load_scene("peg_in_hole");
+  EXPECT_THROW(perturbed(scene, parse_perturbation({"sigma=0.1,0.2"})), InputError) << "one sigma or one per component";
+}
+
+// Nothing given: the same world, the same trials.
+TEST(Perturbation, NoneLeavesTheWorldAsPlanned) {
+  const Scene scene = load_scene("peg_in_hole");
+  const Scene same = perturbed(scene, Perturbation{});
+  ASSERT_EQ(same.obstacles.size(), scene.obstacles.size());
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
+    for (std::size_t k = 0; k < scene.obstacles[i].size(); ++k) {
+      EXPECT_EQ(same.obstacles[i][k].x, scene.obstacles[i][k].x);
+      EXPECT_EQ(same.obstacles[i][k].y, scene.obstacles[i][k].y);
+    }
+  const Evaluation a = cmdp_test::waypoint_baseline(scene, cmdp_test::trials(60, 0));
+  const Evaluation b = cmdp_test::waypoint_baseline(same, cmdp_test::trials(60, 0));
+  EXPECT_EQ(a.successes, b.successes);
+  EXPECT_EQ(a.mean_steps, b.mean_steps);
+}
+
+// The fixture moves as one: obstacles and goals shifted (exactly) or turned about the first goal's
+// centre; a body pose moved with them has the same clearance; the start region and the body stay.
+TEST(Perturbation, FixtureShiftAndTurnMoveObstaclesAndGoalsTogether) {
+  const Scene scene = load_scene("peg_in_hole");
+  const auto nominal = make_box2d_engine(scene)->make_checker();
+  const Pose probe{0.005, 0.3, 0.01};  // in the hole, near its right wall
+  {
+    const Scene s = perturbed(scene, parse_perturbation({"shift=0.05,-0.02"}));
+    EXPECT_EQ(s.obstacles[0][1].x, scene.obstacles[0][1].x + 0.05);
+    EXPECT_EQ(s.obstacles[0][1].y, scene.obstacles[0][1].y - 0.02);
+    EXPECT_EQ(s.goals[0].axis[se2::kX].lo, scene.goals[0].axis[se2::kX].lo + 0.05);
+    EXPECT_EQ(s.start.axis[se2::kX].lo, scene.start.axis[se2::kX].lo);
+    const auto moved = make_box2d_engine(s)->make_checker();
+    EXPECT_NEAR(moved->clearance({probe[0] + 0.05, probe[1] - 0.02, probe[2]}), nominal->clearance(probe), 1e-5);
+    EXPECT_LT(moved->clearance(probe), nominal->clearance(probe)) << "the wall came closer";
+  }
+  {
+    const Perturbation quarter = parse_perturbation({"rotate=1.5707963267948966"});
+    const double turn = quarter.rotate;
+    const Scene s = perturbed(scene, quarter);
+    const Pose c = scene.goals[0].center();
+    const double dx = probe[0] - c[0], dy = probe[1] - c[1];
+    const Pose turned{c[0] - std::sin(turn) * dy + std::cos(turn) * dx, c[1] + std::sin(turn) * dx + std::cos(turn) * dy,
+                      probe[2] + turn};
+    EXPECT_NEAR(make_box2d_engine(s)->make_checker()->clearance(turned), nominal->clearance(probe), 1e-4);
+    EXPECT_NEAR(s.goals[0].axis[se2::kTheta].lo, scene.goals[0].axis[se2::kTheta].lo + turn, 1e-12);
+    EXPECT_NEAR(s.goals[0].center()[0], c[0], 1e-12) << "the pivot is the goal's centre";
+  }
+}
+
+// The controller keeps its belief, the world changes: a waypoint controller aimed at where the hole
+// was succeeds less often when it is 0.05 (twice the play) away, and the perturbed world's own
+// physics (friction, body size, noise) reach the trials.
+TEST(Perturbation, TheControllerKeepsItsBeliefInAChangedWorld) {
+  const Scene scene = load_scene("peg_in_hole");
+  const auto engine = make_box2d_engine(scene);
+  const WaypointPlan wp = make_waypoint_plan(scene, *engine->make_checker());
+  const auto factory = [&] { return std::make_unique<WaypointController>(wp); };
+  const EvalOptions opt = cmdp_test::trials(300, 0);
+  const Evaluation nominal = evaluate(scene, *engine, factory, opt, nullptr);
+  for (const char* item : {"shift=0.05,0", "body_scale=1.05", "sigma=0.8"}) {
+    const Scene world = perturbed(scene, parse_perturbation({item}));
+    const Evaluation e = evaluate(world, *make_box2d_engine(world), factory, opt, nullptr);
+    EXPECT_LT(e.success_rate, nominal.ci_lo) << item << ": " << e.successes << " vs " << nominal.successes;
+  }
+}
