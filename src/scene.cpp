@@ -254,20 +254,43 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   }
 
   if (const YAML::Node noise = root["noise"]) {
-    rd.check_keys(noise, "noise", {"model", "sigma"});
+    rd.check_keys(noise, "noise", {"model", "sigma", "nu", "contact_sigma", "contact_distance"});
     if (noise["model"]) s.noise.model = rd.text(noise["model"], "noise.model");
-    if (s.noise.model != "gaussian")
-      rd.fail(noise["model"], "unknown noise model '" + s.noise.model + "' (known: gaussian)");
-    if (const YAML::Node sig = noise["sigma"]) {
+    const std::string& model = s.noise.model;
+    if (model != "gaussian" && model != "uniform" && model != "student_t" && model != "contact_gaussian")
+      rd.fail(noise["model"],
+              "unknown noise model '" + model + "' (known: gaussian, uniform, student_t, contact_gaussian)");
+    // One number for every component, or one per component [vx, vy, omega]; standard deviations.
+    const auto read_sigma = [&](const YAML::Node& sig, const std::string& key) {
+      std::vector<double> out(3);
       if (sig.IsSequence()) {
-        if (sig.size() != 3) rd.fail(sig, "'noise.sigma' must be one number or three [vx, vy, omega]");
-        for (int a = 0; a < 3; ++a)
-          s.noise.sigma[a] = rd.number(sig[a], "noise.sigma[" + std::to_string(a) + "]", -kMaxSigma, kMaxSigma);
+        if (sig.size() != 3) rd.fail(sig, "'" + key + "' must be one number or three [vx, vy, omega]");
+        for (int a = 0; a < 3; ++a) out[a] = rd.number(sig[a], key + "[" + std::to_string(a) + "]", -kMaxSigma, kMaxSigma);
       } else {
-        s.noise.sigma.assign(3, rd.number(sig, "noise.sigma", -kMaxSigma, kMaxSigma));
+        out.assign(3, rd.number(sig, key, -kMaxSigma, kMaxSigma));
       }
-      for (double v : s.noise.sigma)
-        if (v < 0) rd.fail(sig, "'noise.sigma' must not be negative");
+      for (double v : out)
+        if (v < 0) rd.fail(sig, "'" + key + "' must not be negative");
+      return out;
+    };
+    if (const YAML::Node sig = noise["sigma"]) s.noise.sigma = read_sigma(sig, "noise.sigma");
+    const auto only_for = [&](const char* key, const char* for_model) {
+      if (noise[key] && model != for_model)
+        rd.fail(noise[key], std::string("'noise.") + key + "' belongs to the " + for_model + " model, not " + model);
+    };
+    only_for("nu", "student_t");
+    only_for("contact_sigma", "contact_gaussian");
+    only_for("contact_distance", "contact_gaussian");
+    if (noise["nu"]) {
+      s.noise.nu = rd.integer(noise["nu"], "noise.nu");
+      if (s.noise.nu < 3 || s.noise.nu > 100)
+        rd.fail(noise["nu"], "'noise.nu' must be from 3 to 100 (below 3 the variance is infinite)");
+    }
+    if (model == "contact_gaussian") {
+      s.noise.contact_sigma = read_sigma(rd.require(noise, "contact_sigma", "noise"), "noise.contact_sigma");
+      if (noise["contact_distance"]) {
+        s.noise.contact_distance = rd.number(noise["contact_distance"], "noise.contact_distance", 0, kMaxLength);
+      }
     }
   }
 

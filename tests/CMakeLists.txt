@@ -18,6 +18,7 @@ add_executable(cmdp_tests
   test_sarsa.cpp
   test_waypoint.cpp
   test_perturbation.cpp
+  test_noise.cpp
   test_plots.cpp
   test_artifact.cpp
   test_refinement.cpp

@@ -36,7 +36,10 @@ TEST(Perturbation, ParsesEveryKeyAndRefusesWhatItCannotUse) {
   EXPECT_EQ(p.items().size(), 6u);
   EXPECT_TRUE(parse_perturbation({}).empty());
   EXPECT_TRUE(parse_perturbation({"shift=0,0"}).empty()) << "no change is no perturbation";
-  expect_refused({"frction=2"}, "unknown key 'frction' (known: friction, shift, rotate, body_scale, sigma, substeps)");
+  expect_refused({"frction=2"}, "unknown key 'frction' (known: friction, shift, rotate, body_scale, sigma, noise, nu, "
+                                "contact_sigma, substeps)");
+  expect_refused({"noise=laplace"}, "noise must be one of gaussian, uniform, student_t, contact_gaussian");
+  expect_refused({"nu=2"}, "nu must be from 3 to 100");
   expect_refused({"friction"}, "expects KEY=VALUE");
   expect_refused({"friction=abc"}, "friction expects a number, got 'abc'");
   expect_refused({"friction=nan"}, "friction expects a number");
@@ -47,6 +50,12 @@ TEST(Perturbation, ParsesEveryKeyAndRefusesWhatItCannotUse) {
   expect_refused({"friction=1", "friction=2"}, "friction is given twice");
   const Scene scene = load_scene("peg_in_hole");
   EXPECT_THROW(perturbed(scene, parse_perturbation({"sigma=0.1,0.2"})), InputError) << "one sigma or one per component";
+  EXPECT_THROW(perturbed(scene, parse_perturbation({"nu=4"})), InputError) << "nu without student_t";
+  EXPECT_THROW(perturbed(scene, parse_perturbation({"noise=contact_gaussian"})), InputError) << "needs contact_sigma";
+  const Scene t = perturbed(scene, parse_perturbation({"noise=student_t", "nu=4", "sigma=0.3"}));
+  EXPECT_EQ(t.noise.model, "student_t");
+  EXPECT_EQ(t.noise.nu, 4);
+  EXPECT_EQ(t.noise.sigma, std::vector<double>(3, 0.3));
 }
 
 // Nothing given: the same world, the same trials.

@@ -3,6 +3,7 @@
 #include <memory>
 #include <vector>
 
+#include "cmdp/geometry.hpp"
 #include "cmdp/pose.hpp"
 #include "cmdp/rng.hpp"
 
@@ -29,6 +30,48 @@ class GaussianNoise final : public NoiseModel {
 
  private:
   std::vector<double> sigma_;
+};
+
+// Uniform in [-a, a] per component with a = sqrt(3) sigma (standard deviation sigma).
+class UniformNoise final : public NoiseModel {
+ public:
+  explicit UniformNoise(std::vector<double> sigma) : sigma_(std::move(sigma)) {}
+  Twist sample(const Pose& state, const Twist& command, CounterRng& rng) const override;
+  double scale() const override;
+
+ private:
+  std::vector<double> sigma_;
+};
+
+// Heavy-tailed: Student's t with nu degrees of freedom per component, scaled to standard deviation
+// sigma (nu >= 3). Drawn as Z / sqrt(V / nu), V the sum of nu squared normals; draws beyond 1000
+// sigma (probability below 1e-9 at nu = 3) are cut to it, which a float engine can still step.
+class StudentTNoise final : public NoiseModel {
+ public:
+  StudentTNoise(std::vector<double> sigma, int nu) : sigma_(std::move(sigma)), nu_(nu) {}
+  Twist sample(const Pose& state, const Twist& command, CounterRng& rng) const override;
+  double scale() const override;
+
+ private:
+  std::vector<double> sigma_;
+  int nu_;
+};
+
+// State-dependent: Gaussian with `contact_sigma` where the body is within `distance` of an obstacle
+// (the separating-axis gap of the true shapes, a lower bound of the distance) and `sigma` elsewhere,
+// as a gripper's compliance might make contact noisier than free flight.
+class ContactGaussianNoise final : public NoiseModel {
+ public:
+  ContactGaussianNoise(const Scene& scene, std::vector<double> sigma, std::vector<double> contact_sigma,
+                       double distance);
+  Twist sample(const Pose& state, const Twist& command, CounterRng& rng) const override;
+  double scale() const override;
+  bool near_contact(const Pose& state) const;
+
+ private:
+  std::vector<Polygon> body_, obstacles_;
+  std::vector<double> sigma_, contact_sigma_;
+  double distance_;
 };
 
 // The model a scene names.

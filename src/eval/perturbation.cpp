@@ -66,6 +66,9 @@ std::vector<std::pair<std::string, std::string>> Perturbation::items() const {
   if (rotate != 0.0) out.emplace_back("rotate", number_text(rotate));
   if (body_scale != 1.0) out.emplace_back("body_scale", number_text(body_scale));
   if (sigma) out.emplace_back("sigma", list_text(*sigma));
+  if (noise) out.emplace_back("noise", *noise);
+  if (nu) out.emplace_back("nu", std::to_string(*nu));
+  if (contact_sigma) out.emplace_back("contact_sigma", list_text(*contact_sigma));
   if (substeps) out.emplace_back("substeps", std::to_string(*substeps));
   return out;
 }
@@ -76,7 +79,7 @@ Perturbation parse_perturbation(const std::vector<std::string>& items, const std
   for (const std::string& item : items) {
     const std::size_t eq = item.find('=');
     if (eq == std::string::npos)
-      throw InputError(source, 0, "expects KEY=VALUE (friction, shift, rotate, body_scale, sigma, substeps), got '" + item + "'");
+      throw InputError(source, 0, "expects KEY=VALUE (friction, shift, rotate, body_scale, sigma, noise, nu, contact_sigma, substeps), got '" + item + "'");
     const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
     for (const std::string& k : seen)
       if (k == key) throw InputError(source, 0, key + " is given twice");
@@ -93,13 +96,24 @@ Perturbation parse_perturbation(const std::vector<std::string>& items, const std
       p.body_scale = one_number(source, key, value, 0.5, 2.0);
     } else if (key == "sigma") {
       p.sigma = numbers(source, key, value, 0.0, 100.0);
+    } else if (key == "noise") {
+      if (value != "gaussian" && value != "uniform" && value != "student_t" && value != "contact_gaussian")
+        throw InputError(source, 0, "noise must be one of gaussian, uniform, student_t, contact_gaussian, got '" + value + "'");
+      p.noise = value;
+    } else if (key == "nu") {
+      const double v = one_number(source, key, value, 3, 100);
+      if (v != std::floor(v)) throw InputError(source, 0, "nu expects a whole number, got '" + value + "'");
+      p.nu = static_cast<int>(v);
+    } else if (key == "contact_sigma") {
+      p.contact_sigma = numbers(source, key, value, 0.0, 100.0);
     } else if (key == "substeps") {
       const double v = one_number(source, key, value, 1, 10000);
       if (v != std::floor(v)) throw InputError(source, 0, "substeps expects a whole number, got '" + value + "'");
       p.substeps = static_cast<int>(v);
     } else {
       throw InputError(source, 0,
-                       "unknown key '" + key + "' (known: friction, shift, rotate, body_scale, sigma, substeps)");
+                       "unknown key '" + key +
+                           "' (known: friction, shift, rotate, body_scale, sigma, noise, nu, contact_sigma, substeps)");
     }
   }
   return p;
@@ -110,12 +124,23 @@ Scene perturbed(const Scene& nominal, const Perturbation& p) {
   const std::string where = nominal.source + " (perturbed)";
   if (p.friction) s.physics.friction = *p.friction;
   if (p.substeps) s.physics.substeps = *p.substeps;
-  if (p.sigma) {
-    const auto n = static_cast<std::size_t>(s.space->twist_dim());
-    if (p.sigma->size() == 1) s.noise.sigma.assign(n, (*p.sigma)[0]);
-    else if (p.sigma->size() == n) s.noise.sigma = *p.sigma;
-    else throw InputError("--perturb", 0, "sigma expects one number or " + std::to_string(n) + " (one per twist component)");
-  }
+  const auto n = static_cast<std::size_t>(s.space->twist_dim());
+  const auto per_component = [&](const std::vector<double>& v, const char* key) {
+    if (v.size() == 1) return std::vector<double>(n, v[0]);
+    if (v.size() == n) return v;
+    throw InputError("--perturb", 0,
+                     std::string(key) + " expects one number or " + std::to_string(n) + " (one per twist component)");
+  };
+  if (p.sigma) s.noise.sigma = per_component(*p.sigma, "sigma");
+  if (p.noise) s.noise.model = *p.noise;
+  if (p.nu) s.noise.nu = *p.nu;
+  if (p.contact_sigma) s.noise.contact_sigma = per_component(*p.contact_sigma, "contact_sigma");
+  if (p.nu && s.noise.model != "student_t")
+    throw InputError("--perturb", 0, "nu belongs to the student_t noise model, not " + s.noise.model);
+  if (p.contact_sigma && s.noise.model != "contact_gaussian")
+    throw InputError("--perturb", 0, "contact_sigma belongs to the contact_gaussian noise model, not " + s.noise.model);
+  if (s.noise.model == "contact_gaussian" && s.noise.contact_sigma.size() != n)
+    throw InputError("--perturb", 0, "noise=contact_gaussian needs contact_sigma=S");
   if (p.rotate != 0.0 || p.shift.x != 0.0 || p.shift.y != 0.0) {
     if (s.goals.empty()) throw InputError(where, 0, "the scene has no goal region to move with the fixture");
     const Pose c0 = s.goals[0].center();

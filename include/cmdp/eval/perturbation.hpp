@@ -19,6 +19,9 @@ struct Perturbation {
   double rotate = 0.0;                        // fixture rotation (radians) about the first goal's centre
   double body_scale = 1.0;                    // body-frame vertices times this (about the grasp pivot)
   std::optional<std::vector<double>> sigma;   // noise per twist component
+  std::optional<std::string> noise;           // noise model (NoiseSpec::model)
+  std::optional<int> nu;                      // student_t's degrees of freedom
+  std::optional<std::vector<double>> contact_sigma;  // contact_gaussian's sigma in contact
   std::optional<int> substeps;                // engine substeps per step
 
   bool empty() const;
@@ -27,8 +30,9 @@ struct Perturbation {
 };
 
 // From KEY=VALUE items ("friction=2.5", "shift=0.05,0", "rotate=0.02", "body_scale=1.02",
-// "sigma=0.3" or "sigma=0.2,0.2,0.1", "substeps=10"); InputError naming `source` for an unknown key,
-// a value that is not a number or out of range, or a key given twice.
+// "sigma=0.3" or "sigma=0.2,0.2,0.1", "noise=student_t", "nu=3", "contact_sigma=0.3",
+// "substeps=10"); InputError naming `source` for an unknown key, a value that is not a number or
+// out of range, or a key given twice.
 Perturbation parse_perturbation(const std::vector<std::string>& items, const std::string& source = "--perturb");
 
 // `nominal` changed by `p`. The goal regions move with the fixture: under a rotation each box's
