@@ -202,6 +202,13 @@ int cmd_info(const InfoArgs& a) {
   for (const auto& g : art.scene.goals)
     goals.push_back(region_json(*art.scene.space, g));
   out["goals"] = goals;
+  const cmdp::NoiseSpec& noise = art.scene.noise;
+  out["noise"] = {{"model", noise.model}, {"sigma", noise.sigma}};
+  if (noise.model == "student_t") out["noise"]["nu"] = noise.nu;
+  if (noise.model == "contact_gaussian") {
+    out["noise"]["contact_sigma"] = noise.contact_sigma;
+    out["noise"]["contact_distance"] = noise.contact_distance;
+  }
   out["num_states"] = m.num_states();
   out["num_goal_states"] = m.num_goal_states();
   out["num_primitive_actions"] = m.actions.size();
@@ -256,6 +263,7 @@ int cmd_info(const InfoArgs& a) {
   std::printf("engine %s\n", engine_text.c_str());
   for (const auto& g : art.scene.goals)
     std::printf("goal %s: %s\n", g.name.c_str(), region_text(*art.scene.space, g).c_str());
+  std::printf("noise %s\n", out["noise"].dump().c_str());
   std::printf("%zu states (%zu in the goal), %zu primitive actions, %d outcomes per action\n", m.num_states(),
               m.num_goal_states(), m.actions.size(), o.samples_per_action);
   if (!art.complete) {
