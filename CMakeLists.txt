@@ -107,6 +107,7 @@ add_library(cmdp_viz STATIC
   src/viz/animation.cpp
   src/viz/sweep_plot.cpp
   src/viz/learning_plot.cpp
+  src/viz/success_curves_plot.cpp
 )
 target_link_libraries(cmdp_viz PUBLIC cmdp_core PRIVATE PkgConfig::CAIRO GIF::GIF)
 
@@ -142,7 +143,8 @@ set(CMDP_CLI_SOURCES
   apps/experiments/sweep.cpp
   apps/experiments/scaling.cpp
   apps/experiments/corridor.cpp
-  apps/experiments/tune_waypoint.cpp)
+  apps/experiments/tune_waypoint.cpp
+  apps/experiments/robustness.cpp)
 add_executable(cmdp_cli apps/cmdp.cpp ${CMDP_CLI_SOURCES})
 set_target_properties(cmdp_cli PROPERTIES OUTPUT_NAME cmdp)
 target_link_libraries(cmdp_cli PRIVATE cmdp::cmdp CLI11::CLI11 nlohmann_json::nlohmann_json)

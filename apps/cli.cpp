@@ -180,6 +180,21 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
       ->check(CLI::NonNegativeNumber);
   tune_cmd->add_option("--threads", tune.threads, "worker threads (0: all cores)")->capture_default_str();
 
+  auto* robust_cmd =
+      app.add_subcommand("robustness", "plans and the waypoint controller along one or two perturbation axes (CSV, PNG)");
+  robust_cmd->add_option("plans", robustness.files, "plan files (each its own curve)")->required();
+  robust_cmd->add_option("--sweep", robustness.sweep,
+                         "AXIS=V1,V2,... (once or twice; AXIS: friction, shift_x, shift_y, rotate, body_scale, sigma, "
+                         "nu, contact_sigma, substeps)")
+      ->required()
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  robust_cmd->add_option("--trials", robustness.trials, "trials per point")->capture_default_str();
+  robust_cmd->add_option("--seed", robustness.seed, "evaluation seed")->capture_default_str()->check(CLI::NonNegativeNumber);
+  robust_cmd->add_option("--threads", robustness.threads, "worker threads (0: all cores)")->capture_default_str();
+  robust_cmd->add_flag("--no-waypoint", robustness.no_waypoint, "leave out the waypoint controller");
+  robust_cmd->add_option("-o,--output", robustness.out, "prefix of the .csv and .png (default robustness_SCENE_AXIS)");
+
 }
 
 void Cli::resolve() {
@@ -212,6 +227,7 @@ int Cli::execute() {
   if (app.got_subcommand("scaling")) return run_scaling(scaling);
   if (app.got_subcommand("corridor")) return run_corridor(corridor);
   if (app.got_subcommand("tune-waypoint")) return run_tune_waypoint(tune);
+  if (app.got_subcommand("robustness")) return run_robustness(robustness);
   return 0;
 }
 

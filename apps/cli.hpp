@@ -49,6 +49,7 @@ class Cli {
   ScalingArgs scaling;
   CorridorArgs corridor;
   TuneArgs tune;
+  RobustnessArgs robustness;
 };
 
 }  // namespace cmdp_app

@@ -56,15 +56,6 @@ int build_and_write(const std::string& path, const cmdp::Scene& scene, const cmd
   return 0;
 }
 
-cmdp::PlanArtifact read_complete(const std::string& path) {
-  cmdp::PlanArtifact a = cmdp::read_plan_file(path);
-  if (!a.complete)
-    throw cmdp::InputError(path, 0,
-                           "this plan is unfinished (its transition build was interrupted): run 'cmdp plan --resume " +
-                               path + "' first");
-  return a;
-}
-
 // {"name": ..., axis: [lo, hi], ...} over the space's axes.
 json region_json(const cmdp::StateSpace& space, const cmdp::Region& r) {
   json out = {{"name", r.name}};
@@ -104,6 +95,16 @@ bool parse_region(const cmdp::StateSpace& space, const std::string& text, cmdp::
 }
 
 }  // namespace
+
+cmdp::PlanArtifact read_complete(const std::string& path) {
+  cmdp::PlanArtifact a = cmdp::read_plan_file(path);
+  if (!a.complete)
+    throw cmdp::InputError(path, 0,
+                           "this plan is unfinished (its transition build was interrupted): run 'cmdp plan --resume " +
+                               path + "' first");
+  return a;
+}
+
 
 int cmd_plan(PlanArgs a) {
   if (!a.resume.empty()) {

@@ -2,6 +2,8 @@
 // The commands on plan files: plan (resumable), evaluate, info, resolve.
 #include <string>
 
+#include "cmdp/artifact.hpp"
+
 #include "run_method.hpp"
 
 namespace cmdp_app {
@@ -11,6 +13,9 @@ struct PlanArgs {
   std::string resume;   // a partial plan file to continue
 };
 int cmd_plan(PlanArgs args);
+
+// A plan file whose build is complete, or an InputError saying how to finish it.
+cmdp::PlanArtifact read_complete(const std::string& path);
 
 struct EvaluateArgs {
   std::string file;

@@ -267,3 +267,31 @@ TEST(Cli, EvaluateInAPerturbedWorld) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.out.find("unknown key 'gravity'"), std::string::npos) << bad.out;
 }
+
+// cmdp robustness: a row per controller and point in the CSV, the curves drawn; a bad axis refused.
+TEST(Cli, RobustnessSweepsAPerturbationAxis) {
+  const std::string plan = plan_file_for_cli_tests("robustness");
+  const std::string prefix = ::testing::TempDir() + "/cmdp_cli_robustness";
+  const CliResult r = run("robustness " + plan + " --sweep shift_x=0,0.05 --sweep friction=0.5,2 --trials 10 -o " + prefix);
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::FILE* f = std::fopen((prefix + ".csv").c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  char line[512];
+  int rows = 0;
+  std::string header;
+  while (std::fgets(line, sizeof line, f)) {
+    if (rows == 0) header = line;
+    ++rows;
+  }
+  std::fclose(f);
+  EXPECT_EQ(header, "controller,shift_x,friction,trials,successes,success_rate,ci_lo,ci_hi,mean_steps\n");
+  EXPECT_EQ(rows, 1 + 2 * 4) << "the plan and the waypoint controller at 2 x 2 points";
+  struct stat st {};
+  EXPECT_EQ(stat((prefix + ".png").c_str(), &st), 0);
+  const CliResult bad = run_with_errors("robustness " + plan + " --sweep gravity=1,2");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("--sweep expects AXIS=V1,V2,..."), std::string::npos) << bad.out;
+  const CliResult bad_value = run_with_errors("robustness " + plan + " --sweep friction=0.5,-1 --trials 2");
+  EXPECT_EQ(bad_value.code, 2);
+  EXPECT_NE(bad_value.out.find("friction must be from 0 to 100, got -1"), std::string::npos) << bad_value.out;
+}

@@ -1,8 +1,9 @@
 #pragma once
 // The paper's experiments, each a sequence of runs (run_method) on one scene whose reports it
 // tabulates: Table I, the Fig. 5 sweep, the free-space scaling, the narrow-corridor choice, and the
-// waypoint controller's tuning grid.
+// waypoint controller's tuning grid; and robustness against a changed world.
 #include <string>
+#include <vector>
 
 #include "../parameter_flags.hpp"
 #include "../run_method.hpp"
@@ -60,5 +61,17 @@ struct TuneArgs {
   int threads = 0;
 };
 int run_tune_waypoint(const TuneArgs& args);
+
+// Plans (and the waypoint controller) evaluated along one or two perturbation axes.
+struct RobustnessArgs {
+  std::vector<std::string> files;  // plan files, each a line per value of the second axis
+  std::vector<std::string> sweep;  // AXIS=V1,V2,...: one or two axes
+  int trials = 300;
+  unsigned long long seed = 0;
+  int threads = 0;
+  bool no_waypoint = false;
+  std::string out;  // prefix of the .csv and .png
+};
+int run_robustness(const RobustnessArgs& args);
 
 }  // namespace cmdp_app
