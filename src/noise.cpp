@@ -14,7 +14,7 @@ Twist GaussianNoise::sample(const Pose&, const Twist&, CounterRng& rng) const {
   return w;
 }
 
-double GaussianNoise::scale() const { return *std::max_element(sigma_.begin(), sigma_.end()); }
+double IndependentNoise::scale() const { return *std::max_element(sigma_.begin(), sigma_.end()); }
 
 Twist UniformNoise::sample(const Pose&, const Twist&, CounterRng& rng) const {
   Twist w;
@@ -24,8 +24,6 @@ Twist UniformNoise::sample(const Pose&, const Twist&, CounterRng& rng) const {
   }
   return w;
 }
-
-double UniformNoise::scale() const { return *std::max_element(sigma_.begin(), sigma_.end()); }
 
 Twist StudentTNoise::sample(const Pose&, const Twist&, CounterRng& rng) const {
   // t has variance nu / (nu - 2): scaled by sqrt((nu - 2) / nu) to unit variance, then by sigma.
@@ -43,8 +41,6 @@ Twist StudentTNoise::sample(const Pose&, const Twist&, CounterRng& rng) const {
   }
   return w;
 }
-
-double StudentTNoise::scale() const { return *std::max_element(sigma_.begin(), sigma_.end()); }
 
 ContactGaussianNoise::ContactGaussianNoise(const Scene& scene, std::vector<double> sigma,
                                            std::vector<double> contact_sigma, double distance)

@@ -73,6 +73,16 @@ int learnt_states(const SarsaResult& r, std::uint32_t n) {
   return k;
 }
 
+// A small plan on peg_in_hole: 1000 states, 20000 simulator calls.
+PlanOptions small_scene_options() {
+  PlanOptions po;
+  po.samples = 1000;
+  po.goal_samples = 10;
+  po.seed = 4;
+  po.sarsa.budget = 20000;
+  return po;
+}
+
 }  // namespace
 
 TEST(Sarsa, LearnsTheOptimalPolicyOfAChain) {
@@ -99,11 +109,7 @@ TEST(Sarsa, LearnsTheOptimalPolicyOfAChain) {
 
 TEST(Sarsa, ScenePlanIsDeterministicAndSpendsItsBudget) {
   const Scene scene = load_scene("peg_in_hole");
-  PlanOptions po;
-  po.samples = 1000;
-  po.goal_samples = 10;
-  po.seed = 4;
-  po.sarsa.budget = 20000;
+  const PlanOptions po = small_scene_options();
   const auto engine = cmdp::make_box2d_engine(scene);
   const auto a = plan_sarsa(scene, *engine, po), b = plan_sarsa(scene, *engine, po);
   EXPECT_EQ(a->sarsa.q, b->sarsa.q);
@@ -188,11 +194,7 @@ TEST(Sarsa, EpsilonDecaysOverTheBudget) {
 // (an episode would end before its first step), and the same for 1 and 2 sampling threads.
 TEST(Sarsa, SceneLearningAidsAreDeterministic) {
   const Scene scene = load_scene("peg_in_hole");
-  PlanOptions po;
-  po.samples = 1000;
-  po.goal_samples = 10;
-  po.seed = 4;
-  po.sarsa.budget = 20000;
+  PlanOptions po = small_scene_options();
   po.sarsa.explore = 0.5;
   po.sarsa.lambda = 0.8;
   po.sarsa.epsilon = 0.3;

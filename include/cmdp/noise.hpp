@@ -20,40 +20,40 @@ class NoiseModel {
   virtual double scale() const = 0;
 };
 
-// Independent zero-mean Gaussian per twist component (sigma[i] for component i, drawn in order),
-// the paper's model (sigma = 0.167 of the unit command).
-class GaussianNoise final : public NoiseModel {
+// Noise drawn independently per twist component, component i with standard deviation sigma[i].
+class IndependentNoise : public NoiseModel {
  public:
-  explicit GaussianNoise(std::vector<double> sigma) : sigma_(std::move(sigma)) {}
-  Twist sample(const Pose& state, const Twist& command, CounterRng& rng) const override;
+  explicit IndependentNoise(std::vector<double> sigma) : sigma_(std::move(sigma)) {}
   double scale() const override;
 
- private:
+ protected:
   std::vector<double> sigma_;
 };
 
-// Uniform in [-a, a] per component with a = sqrt(3) sigma (standard deviation sigma).
-class UniformNoise final : public NoiseModel {
+// Zero-mean Gaussian per component (drawn in order), the paper's model (sigma = 0.167 of the unit
+// command).
+class GaussianNoise final : public IndependentNoise {
  public:
-  explicit UniformNoise(std::vector<double> sigma) : sigma_(std::move(sigma)) {}
+  using IndependentNoise::IndependentNoise;
   Twist sample(const Pose& state, const Twist& command, CounterRng& rng) const override;
-  double scale() const override;
+};
 
- private:
-  std::vector<double> sigma_;
+// Uniform in [-a, a] per component with a = sqrt(3) sigma (standard deviation sigma).
+class UniformNoise final : public IndependentNoise {
+ public:
+  using IndependentNoise::IndependentNoise;
+  Twist sample(const Pose& state, const Twist& command, CounterRng& rng) const override;
 };
 
 // Heavy-tailed: Student's t with nu degrees of freedom per component, scaled to standard deviation
 // sigma (nu >= 3). Drawn as Z / sqrt(V / nu), V the sum of nu squared normals; draws beyond 1000
 // sigma (probability below 1e-9 at nu = 3) are cut to it, which a float engine can still step.
-class StudentTNoise final : public NoiseModel {
+class StudentTNoise final : public IndependentNoise {
  public:
-  StudentTNoise(std::vector<double> sigma, int nu) : sigma_(std::move(sigma)), nu_(nu) {}
+  StudentTNoise(std::vector<double> sigma, int nu) : IndependentNoise(std::move(sigma)), nu_(nu) {}
   Twist sample(const Pose& state, const Twist& command, CounterRng& rng) const override;
-  double scale() const override;
 
  private:
-  std::vector<double> sigma_;
   int nu_;
 };
 
