@@ -10,7 +10,8 @@ namespace cmdp_app {
 
 constexpr const char* kPerturbHelp =
     "evaluate in a changed world, KEY=VALUE, repeatable: friction=F, shift=DX,DY (obstacles and goals), "
-    "rotate=RAD (about the first goal's centre), body_scale=K, sigma=S[,S,S], substeps=N";
+    "rotate=RAD (about the first goal's centre), body_scale=K, sigma=S[,S,S], noise=MODEL (with nu=N, "
+    "contact_sigma=S or bias=B as the model needs), substeps=N";
 
 using cmdp::Method;
 
@@ -185,7 +186,7 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   robust_cmd->add_option("plans", robustness.files, "plan files (each its own curve)")->required();
   robust_cmd->add_option("--sweep", robustness.sweep,
                          "AXIS=V1,V2,... (once or twice; AXIS: friction, shift_x, shift_y, rotate, body_scale, sigma, "
-                         "nu, contact_sigma, substeps)")
+                         "nu, contact_sigma, bias, substeps)")
       ->required()
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);

@@ -84,9 +84,11 @@ int cmd_simulate(const SimulateArgs& a) {
     steps.push_back(row);
   };
   record(0, false);
+  cmdp::CounterRng bias_rng(a.seed, cmdp::Stream::Simulate, 0, 1);  // one run is one episode
+  const cmdp::EpisodeNoise run_noise(*noise, bias_rng);
   for (int k = 1; k <= a.steps; ++k) {
     cmdp::CounterRng rng(a.seed, cmdp::Stream::Simulate, static_cast<std::uint64_t>(k));
-    const cmdp::Twist w = noise->sample(pose, command, rng);
+    const cmdp::Twist w = run_noise.sample(pose, command, rng);
     const auto before = sim.stats().engine_calls;
     pose = sim.propagate(pose, command, w, scene.physics.dt);
     record(k, sim.stats().engine_calls > before);

@@ -16,6 +16,18 @@ Twist GaussianNoise::sample(const Pose&, const Twist&, CounterRng& rng) const {
 
 double IndependentNoise::scale() const { return *std::max_element(sigma_.begin(), sigma_.end()); }
 
+Twist BiasedGaussianNoise::sample(const Pose&, const Twist&, CounterRng& rng) const {
+  Twist w;
+  for (std::size_t i = 0; i < sigma_.size(); ++i) w[static_cast<int>(i)] = sigma_[i] * rng.normal();
+  return w;
+}
+
+Twist BiasedGaussianNoise::draw_bias(CounterRng& rng) const {
+  Twist b;
+  for (std::size_t i = 0; i < bias_.size(); ++i) b[static_cast<int>(i)] = bias_[i] * rng.normal();
+  return b;
+}
+
 Twist UniformNoise::sample(const Pose&, const Twist&, CounterRng& rng) const {
   Twist w;
   for (std::size_t i = 0; i < sigma_.size(); ++i) {
@@ -75,6 +87,11 @@ std::unique_ptr<NoiseModel> make_noise_model(const Scene& scene) {
     throw std::invalid_argument("noise: one sigma per twist component is needed");
   if (n.model == "gaussian") return std::make_unique<GaussianNoise>(n.sigma);
   if (n.model == "uniform") return std::make_unique<UniformNoise>(n.sigma);
+  if (n.model == "biased_gaussian") {
+    if (n.bias.size() != n.sigma.size())
+      throw std::invalid_argument("noise: biased_gaussian needs one bias per twist component");
+    return std::make_unique<BiasedGaussianNoise>(n.sigma, n.bias);
+  }
   if (n.model == "student_t") {
     if (n.nu < 3) throw std::invalid_argument("noise: student_t needs nu >= 3");
     return std::make_unique<StudentTNoise>(n.sigma, n.nu);

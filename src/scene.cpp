@@ -254,12 +254,13 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   }
 
   if (const YAML::Node noise = root["noise"]) {
-    rd.check_keys(noise, "noise", {"model", "sigma", "nu", "contact_sigma", "contact_distance"});
+    rd.check_keys(noise, "noise", {"model", "sigma", "nu", "contact_sigma", "contact_distance", "bias"});
     if (noise["model"]) s.noise.model = rd.text(noise["model"], "noise.model");
     const std::string& model = s.noise.model;
-    if (model != "gaussian" && model != "uniform" && model != "student_t" && model != "contact_gaussian")
-      rd.fail(noise["model"],
-              "unknown noise model '" + model + "' (known: gaussian, uniform, student_t, contact_gaussian)");
+    if (model != "gaussian" && model != "uniform" && model != "student_t" && model != "biased_gaussian" &&
+        model != "contact_gaussian")
+      rd.fail(noise["model"], "unknown noise model '" + model +
+                                  "' (known: gaussian, uniform, student_t, biased_gaussian, contact_gaussian)");
     // One number for every component, or one per component [vx, vy, omega]; standard deviations.
     const auto read_sigma = [&](const YAML::Node& sig, const std::string& key) {
       std::vector<double> out(3);
@@ -281,6 +282,8 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     only_for("nu", "student_t");
     only_for("contact_sigma", "contact_gaussian");
     only_for("contact_distance", "contact_gaussian");
+    only_for("bias", "biased_gaussian");
+    if (model == "biased_gaussian") s.noise.bias = read_sigma(rd.require(noise, "bias", "noise"), "noise.bias");
     if (noise["nu"]) {
       s.noise.nu = rd.integer(noise["nu"], "noise.nu");
       if (s.noise.nu < 3 || s.noise.nu > 100)

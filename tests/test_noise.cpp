@@ -95,3 +95,33 @@ TEST(Noise, SceneModelsRunEndToEnd) {
     EXPECT_GT(e.successes, 0) << noise;
   }
 }
+
+// biased_gaussian: a bias drawn once per episode, the same at every step of it; across episodes it
+// has standard deviation `bias`. Models without a bias draw nothing for it.
+TEST(Noise, BiasIsDrawnOncePerEpisode) {
+  const BiasedGaussianNoise model({0.1, 0.1, 0.1}, {0.05, 0.05, 0.05});
+  double s = 0, s2 = 0;
+  const int episodes = 4000, steps = 200;
+  for (int e = 0; e < episodes; ++e) {
+    CounterRng bias_rng(3, Stream::Validation, static_cast<std::uint64_t>(e), 1);
+    const EpisodeNoise noise(model, bias_rng);
+    double mean = 0;
+    for (int t = 0; t < steps; ++t) {
+      CounterRng rng(3, Stream::Validation, static_cast<std::uint64_t>(e), 2, static_cast<std::uint64_t>(t));
+      mean += noise.sample({}, {}, rng)[0] / steps;
+    }
+    s += mean;
+    s2 += mean * mean;
+  }
+  const double m = s / episodes, sd = std::sqrt(s2 / episodes - m * m);
+  // An episode's mean step noise is its bias plus 0.1 / sqrt(200) of averaged step noise.
+  EXPECT_NEAR(m, 0.0, 0.004);
+  EXPECT_NEAR(sd, std::sqrt(0.05 * 0.05 + 0.01 * 0.01 / 2), 0.003);
+  const GaussianNoise plain({0.1, 0.1, 0.1});
+  CounterRng a(9, Stream::Validation, 1), b(9, Stream::Validation, 1);
+  const EpisodeNoise unbiased(plain, a);
+  EXPECT_EQ(unbiased.sample({}, {}, a)[0], plain.sample({}, {}, b)[0]) << "no draws for a bias it does not have";
+  const Scene scene = with_noise("{model: biased_gaussian, sigma: 0.1, bias: 0.05}");
+  EXPECT_TRUE(make_noise_model(scene)->has_bias());
+  EXPECT_GT(cmdp_test::waypoint_baseline(scene, cmdp_test::trials(50, 0)).successes, 0);
+}

@@ -32,11 +32,11 @@ Axis parse_axis(const std::string& text) {
   const std::size_t eq = text.find('=');
   Axis a;
   a.name = text.substr(0, eq);
-  const char* known[] = {"friction", "shift_x", "shift_y", "rotate", "body_scale", "sigma", "nu", "contact_sigma", "substeps"};
+  const char* known[] = {"friction", "shift_x", "shift_y", "rotate", "body_scale", "sigma", "nu", "contact_sigma", "bias", "substeps"};
   if (eq == std::string::npos || std::none_of(std::begin(known), std::end(known), [&](const char* k) { return a.name == k; }))
     throw cmdp::InputError("cmdp", 0,
                            "--sweep expects AXIS=V1,V2,... with AXIS one of friction, shift_x, shift_y, rotate, "
-                           "body_scale, sigma, nu, contact_sigma, substeps; got '" + text + "'");
+                           "body_scale, sigma, nu, contact_sigma, bias, substeps; got '" + text + "'");
   std::size_t at = eq + 1;
   for (;;) {
     const std::size_t comma = text.find(',', at);

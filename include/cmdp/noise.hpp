@@ -18,6 +18,30 @@ class NoiseModel {
   virtual Twist sample(const Pose& state, const Twist& command, CounterRng& rng) const = 0;
   // Largest per-axis standard deviation (used to size safety margins, e.g. the contact cloud depth).
   virtual double scale() const = 0;
+  // A constant offset drawn once per episode and added to every step's noise (a miscalibrated
+  // robot): none for most models, which then draw nothing.
+  virtual bool has_bias() const { return false; }
+  virtual Twist draw_bias(CounterRng&) const { return {}; }
+};
+
+// One episode's noise (an evaluation trial, a SARSA episode, an option's flight, one Monte Carlo
+// outcome of a transition): the model's per-step draws plus the episode's bias, drawn from
+// `bias_rng` when the episode starts.
+class EpisodeNoise {
+ public:
+  EpisodeNoise(const NoiseModel& model, CounterRng& bias_rng)
+      : model_(model), biased_(model.has_bias()), bias_(biased_ ? model.draw_bias(bias_rng) : Twist{}) {}
+  Twist sample(const Pose& state, const Twist& command, CounterRng& rng) const {
+    Twist w = model_.sample(state, command, rng);
+    if (biased_)
+      for (int i = 0; i < kMaxCoords; ++i) w[i] += bias_[i];
+    return w;
+  }
+
+ private:
+  const NoiseModel& model_;
+  bool biased_;
+  Twist bias_;
 };
 
 // Noise drawn independently per twist component, component i with standard deviation sigma[i].
@@ -55,6 +79,20 @@ class StudentTNoise final : public IndependentNoise {
 
  private:
   int nu_;
+};
+
+// Gaussian per step plus a bias: per component an offset N(0, bias^2) drawn once per episode
+// (the robot's calibration error in that trial).
+class BiasedGaussianNoise final : public IndependentNoise {
+ public:
+  BiasedGaussianNoise(std::vector<double> sigma, std::vector<double> bias)
+      : IndependentNoise(std::move(sigma)), bias_(std::move(bias)) {}
+  Twist sample(const Pose& state, const Twist& command, CounterRng& rng) const override;
+  bool has_bias() const override { return true; }
+  Twist draw_bias(CounterRng& rng) const override;
+
+ private:
+  std::vector<double> bias_;
 };
 
 // State-dependent: Gaussian with `contact_sigma` where the body is within `distance` of an obstacle

@@ -21,11 +21,12 @@ struct PhysicsSpec {
 // The action noise (noise.hpp). Every model's sigma is its standard deviation per component, so
 // models compare at equal variance.
 struct NoiseSpec {
-  std::string model = "gaussian";  // gaussian | uniform | student_t | contact_gaussian
+  std::string model = "gaussian";  // gaussian | uniform | student_t | biased_gaussian | contact_gaussian
   std::vector<double> sigma = {0.167, 0.167, 0.167};  // per component of the unit command (vx, vy, omega)
   int nu = 5;                        // student_t: degrees of freedom (3..100)
   std::vector<double> contact_sigma;  // contact_gaussian: sigma within contact_distance of an obstacle
   double contact_distance = 0.05;
+  std::vector<double> bias;           // biased_gaussian: per-episode offset's standard deviation
 };
 
 struct Scene {

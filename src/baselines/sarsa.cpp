@@ -111,6 +111,8 @@ SceneEnvironment::SceneEnvironment(const Scene& scene, const Engine& engine, con
 std::uint32_t SceneEnvironment::reset(std::uint64_t episode, bool exploring) {
   episode_ = episode;
   t_ = 0;
+  CounterRng bias_rng(seed_, Stream::Learning, episode, 5);
+  episode_noise_.emplace(*noise_, bias_rng);
   if (exploring) {
     // A sampled state (valid by construction) outside the goal regions, drawn uniformly (a state
     // set inside the goals, which no scene has, falls back to the start region).
@@ -139,7 +141,7 @@ std::uint32_t SceneEnvironment::reset(std::uint64_t episode, bool exploring) {
 Environment::Step SceneEnvironment::step(std::uint32_t action) {
   CounterRng rng(seed_, Stream::Learning, episode_, 2, t_++);
   const Twist& u = actions_[action];
-  pose_ = sim_->propagate(pose_, u, noise_->sample(pose_, u, rng), scene_.physics.dt);
+  pose_ = sim_->propagate(pose_, u, episode_noise_->sample(pose_, u, rng), scene_.physics.dt);
   Step st;
   st.state = tree_.nearest(pose_);
   if (scene_.goal_index(pose_) >= 0) {

@@ -13,6 +13,7 @@ namespace cmdp {
 namespace {
 constexpr std::uint64_t kStartDraws = 0;
 constexpr std::uint64_t kStepNoise = 1;
+constexpr std::uint64_t kBiasDraw = 2;
 }  // namespace
 
 void wilson95(int k, int n, double& lo, double& hi) {
@@ -45,11 +46,13 @@ TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& con
   controller.reset();
   Pose pose = start_pose(scene, sim, seed, trial, stream);
   if (path) path->assign(1, pose);
+  CounterRng bias_rng(seed, stream, trial, kBiasDraw);
+  const EpisodeNoise trial_noise(noise, bias_rng);
   TrialResult result;
   for (int step = 1; step <= scene.step_budget; ++step) {
     const Twist u = controller.act(pose);
     CounterRng rng(seed, stream, trial, kStepNoise, static_cast<std::uint64_t>(step));
-    pose = sim.propagate(pose, u, noise.sample(pose, u, rng), scene.physics.dt);
+    pose = sim.propagate(pose, u, trial_noise.sample(pose, u, rng), scene.physics.dt);
     if (path) path->push_back(pose);
     result.steps = step;
     const int g = scene.goal_index(pose);

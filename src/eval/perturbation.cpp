@@ -69,6 +69,7 @@ std::vector<std::pair<std::string, std::string>> Perturbation::items() const {
   if (noise) out.emplace_back("noise", *noise);
   if (nu) out.emplace_back("nu", std::to_string(*nu));
   if (contact_sigma) out.emplace_back("contact_sigma", list_text(*contact_sigma));
+  if (bias) out.emplace_back("bias", list_text(*bias));
   if (substeps) out.emplace_back("substeps", std::to_string(*substeps));
   return out;
 }
@@ -79,7 +80,7 @@ Perturbation parse_perturbation(const std::vector<std::string>& items, const std
   for (const std::string& item : items) {
     const std::size_t eq = item.find('=');
     if (eq == std::string::npos)
-      throw InputError(source, 0, "expects KEY=VALUE (friction, shift, rotate, body_scale, sigma, noise, nu, contact_sigma, substeps), got '" + item + "'");
+      throw InputError(source, 0, "expects KEY=VALUE (friction, shift, rotate, body_scale, sigma, noise, nu, contact_sigma, bias, substeps), got '" + item + "'");
     const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
     for (const std::string& k : seen)
       if (k == key) throw InputError(source, 0, key + " is given twice");
@@ -97,8 +98,11 @@ Perturbation parse_perturbation(const std::vector<std::string>& items, const std
     } else if (key == "sigma") {
       p.sigma = numbers(source, key, value, 0.0, 100.0);
     } else if (key == "noise") {
-      if (value != "gaussian" && value != "uniform" && value != "student_t" && value != "contact_gaussian")
-        throw InputError(source, 0, "noise must be one of gaussian, uniform, student_t, contact_gaussian, got '" + value + "'");
+      if (value != "gaussian" && value != "uniform" && value != "student_t" && value != "biased_gaussian" &&
+          value != "contact_gaussian")
+        throw InputError(source, 0,
+                         "noise must be one of gaussian, uniform, student_t, biased_gaussian, contact_gaussian, got '" +
+                             value + "'");
       p.noise = value;
     } else if (key == "nu") {
       const double v = one_number(source, key, value, 3, 100);
@@ -106,6 +110,8 @@ Perturbation parse_perturbation(const std::vector<std::string>& items, const std
       p.nu = static_cast<int>(v);
     } else if (key == "contact_sigma") {
       p.contact_sigma = numbers(source, key, value, 0.0, 100.0);
+    } else if (key == "bias") {
+      p.bias = numbers(source, key, value, 0.0, 100.0);
     } else if (key == "substeps") {
       const double v = one_number(source, key, value, 1, 10000);
       if (v != std::floor(v)) throw InputError(source, 0, "substeps expects a whole number, got '" + value + "'");
@@ -113,7 +119,7 @@ Perturbation parse_perturbation(const std::vector<std::string>& items, const std
     } else {
       throw InputError(source, 0,
                        "unknown key '" + key +
-                           "' (known: friction, shift, rotate, body_scale, sigma, noise, nu, contact_sigma, substeps)");
+                           "' (known: friction, shift, rotate, body_scale, sigma, noise, nu, contact_sigma, bias, substeps)");
     }
   }
   return p;
@@ -135,6 +141,11 @@ Scene perturbed(const Scene& nominal, const Perturbation& p) {
   if (p.noise) s.noise.model = *p.noise;
   if (p.nu) s.noise.nu = *p.nu;
   if (p.contact_sigma) s.noise.contact_sigma = per_component(*p.contact_sigma, "contact_sigma");
+  if (p.bias) s.noise.bias = per_component(*p.bias, "bias");
+  if (p.bias && s.noise.model != "biased_gaussian")
+    throw InputError("--perturb", 0, "bias belongs to the biased_gaussian noise model, not " + s.noise.model);
+  if (s.noise.model == "biased_gaussian" && s.noise.bias.size() != n)
+    throw InputError("--perturb", 0, "noise=biased_gaussian needs bias=B");
   if (p.nu && s.noise.model != "student_t")
     throw InputError("--perturb", 0, "nu belongs to the student_t noise model, not " + s.noise.model);
   if (p.contact_sigma && s.noise.model != "contact_gaussian")

@@ -17,9 +17,10 @@ Flight fly_feedback(const Scene& scene, const NoiseModel& noise, Simulator& sim,
   Pose pose = start;
   Flight f;
   if (path) path->assign(1, start);
+  const EpisodeNoise flight_noise(noise, rng);  // a biased model's bias for the whole flight
   for (f.steps = 1; f.steps <= rule.max_steps; ++f.steps) {
     const Twist u = scene.space->feedback(pose, target);
-    pose = sim.propagate(pose, u, noise.sample(pose, u, rng), scene.physics.dt);
+    pose = sim.propagate(pose, u, flight_noise.sample(pose, u, rng), scene.physics.dt);
     if (path) path->push_back(pose);
     double d = 0.0;
     f.state = tree.nearest(pose, &d);

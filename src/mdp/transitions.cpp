@@ -8,8 +8,10 @@ namespace cmdp {
 
 Twist transition_noise(const NoiseModel& noise, const Pose& s, const Twist& u, std::uint64_t seed, std::uint32_t state,
                        std::uint32_t action, std::uint32_t sample) {
+  // One outcome is one episode: a biased model draws its bias first (other models draw nothing).
   CounterRng rng(seed, Stream::Transitions, state, action, sample);
-  return noise.sample(s, u, rng);
+  const EpisodeNoise outcome(noise, rng);
+  return outcome.sample(s, u, rng);
 }
 
 void simulate_action(const Scene& scene, const NoiseModel& noise, Simulator& sim, const Mdp& mdp,

@@ -7,6 +7,7 @@
 // replacing traces) and an epsilon that decays linearly over the budget.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "cmdp/nn/kdtree.hpp"
@@ -88,6 +89,7 @@ class SceneEnvironment final : public Environment {
   std::uint64_t seed_;
   std::unique_ptr<Simulator> sim_;
   std::unique_ptr<NoiseModel> noise_;
+  std::optional<EpisodeNoise> episode_noise_;
   Pose pose_;
   std::uint64_t episode_ = 0, t_ = 0;
 };

@@ -22,6 +22,7 @@ struct Perturbation {
   std::optional<std::string> noise;           // noise model (NoiseSpec::model)
   std::optional<int> nu;                      // student_t's degrees of freedom
   std::optional<std::vector<double>> contact_sigma;  // contact_gaussian's sigma in contact
+  std::optional<std::vector<double>> bias;           // biased_gaussian's per-trial offset sigma
   std::optional<int> substeps;                // engine substeps per step
 
   bool empty() const;
@@ -30,7 +31,7 @@ struct Perturbation {
 };
 
 // From KEY=VALUE items ("friction=2.5", "shift=0.05,0", "rotate=0.02", "body_scale=1.02",
-// "sigma=0.3" or "sigma=0.2,0.2,0.1", "noise=student_t", "nu=3", "contact_sigma=0.3",
+// "sigma=0.3" or "sigma=0.2,0.2,0.1", "noise=student_t", "nu=3", "contact_sigma=0.3", "bias=0.05",
 // "substeps=10"); InputError naming `source` for an unknown key, a value that is not a number or
 // out of range, or a key given twice.
 Perturbation parse_perturbation(const std::vector<std::string>& items, const std::string& source = "--perturb");
