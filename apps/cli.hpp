@@ -25,6 +25,10 @@ class Cli {
   CLI::App app;
   void resolve();
   int execute();
+  // The --perturb items of the parsed run or evaluate command (empty for other commands).
+  const std::vector<std::string>& perturbation() const {
+    return app.got_subcommand("evaluate") ? evaluate_args.perturb : run.perturb;
+  }
 
  private:
   const std::vector<cmdp::Method> planning = {cmdp::Method::Full, cmdp::Method::Composite, cmdp::Method::Sarsa};

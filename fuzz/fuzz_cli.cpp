@@ -1,5 +1,6 @@
 // libFuzzer target: arguments (the input split at NUL bytes) -> a resolved command or a usage
-// error (CLI11's, or an InputError), never a crash. Nothing is executed.
+// error (CLI11's, or an InputError), never a crash. Nothing is executed, but --perturb items are
+// parsed and applied to a built-in scene, as run and evaluate do first.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -7,6 +8,7 @@
 
 #include "cli.hpp"
 #include "cmdp/error.hpp"
+#include "cmdp/eval/perturbation.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<std::string> args;
@@ -25,6 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     cli.app.parse(reversed);
     cli.resolve();
+    if (!cli.perturbation().empty())
+      (void)cmdp::perturbed(cmdp::load_scene("peg_in_hole"), cmdp::parse_perturbation(cli.perturbation()));
   } catch (const CLI::Error&) {
   } catch (const cmdp::InputError&) {
   }
