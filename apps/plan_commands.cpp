@@ -171,8 +171,9 @@ int cmd_evaluate(const EvaluateArgs& a) {
   RunReport out = plan_report(scene, *engine, plan.method, art.options, &plan);
   out.threads = art.provenance.threads;
   // The executor believes the plan's scene; the trials run in `world` (the same unless perturbed).
-  const cmdp::Scene world = evaluation_world(scene, a.perturb, out);
-  const auto world_engine = a.perturb.empty() ? nullptr : cmdp::make_box2d_engine(world, art.engine, a.file);
+  out.perturbation = parse_perturb(a.perturb);
+  const cmdp::Scene world = evaluation_world(scene, out.perturbation);
+  const auto world_engine = out.perturbation ? cmdp::make_box2d_engine(world, art.engine, a.file) : nullptr;
   out.plan_file = a.file;
   EvalArgs e;
   e.trials = a.trials;

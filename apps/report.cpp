@@ -115,19 +115,19 @@ json to_json(const RunReport& r) {
                          {"goal_counts", goals},
                          {"feedback_searches", ev.searches}};
   }
-  if (!r.perturbation.empty()) {
-    // Numbers, or arrays of them (shift, sigma), from the items' text.
+  if (r.perturbation) {
+    const cmdp::Perturbation& q = *r.perturbation;
     json p = json::object();
-    for (const auto& [key, value] : r.perturbation) {
-      json v = json::array();
-      for (std::size_t at = 0;;) {
-        const std::size_t comma = value.find(',', at);
-        v.push_back(std::stod(value.substr(at, comma - at)));
-        if (comma == std::string::npos) break;
-        at = comma + 1;
-      }
-      p[key] = v.size() == 1 && key != "shift" && key != "sigma" ? v[0] : v;
-    }
+    if (q.friction) p["friction"] = *q.friction;
+    if (q.shift.x != 0.0 || q.shift.y != 0.0) p["shift"] = {q.shift.x, q.shift.y};
+    if (q.rotate != 0.0) p["rotate"] = q.rotate;
+    if (q.body_scale != 1.0) p["body_scale"] = q.body_scale;
+    if (q.sigma) p["sigma"] = *q.sigma;
+    if (q.noise) p["noise"] = *q.noise;
+    if (q.nu) p["nu"] = *q.nu;
+    if (q.contact_sigma) p["contact_sigma"] = *q.contact_sigma;
+    if (q.bias) p["bias"] = *q.bias;
+    if (q.substeps) p["substeps"] = *q.substeps;
     out["perturbation"] = p;
   }
   if (r.waypoint) {
@@ -194,9 +194,9 @@ void print_summary(const RunReport& r) {
                 w.retry_after > 0 ? (", retrying after " + std::to_string(w.retry_after) + " steps without progress").c_str()
                                   : "");
   }
-  if (!r.perturbation.empty()) {
+  if (r.perturbation) {
     std::string what;
-    for (const auto& [key, value] : r.perturbation) what += (what.empty() ? "" : ", ") + key + " " + value;
+    for (const auto& [key, value] : r.perturbation->items()) what += (what.empty() ? "" : ", ") + key + " " + value;
     std::printf("evaluated in a perturbed world: %s\n", what.c_str());
   }
   if (r.evaluation) {

@@ -9,6 +9,7 @@
 
 #include "cmdp/baselines/waypoint.hpp"
 #include "cmdp/eval/evaluate.hpp"
+#include "cmdp/eval/perturbation.hpp"
 #include "cmdp/method.hpp"
 #include "cmdp/planner.hpp"
 
@@ -50,7 +51,7 @@ struct RunReport {
   std::vector<std::string> goal_names;      // the scene's, for the evaluation's goal counts
   std::optional<PlanSummary> plan;          // none for the waypoint controller
   std::optional<cmdp::WaypointPlan> waypoint;  // the waypoint controller's
-  std::vector<std::pair<std::string, std::string>> perturbation;  // the evaluation's world, if changed
+  std::optional<cmdp::Perturbation> perturbation;  // the evaluation's world, if changed
   std::optional<EvaluationReport> evaluation;
   std::string plot, rollout_plot, learning_plot, plan_file;
 

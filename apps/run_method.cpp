@@ -59,11 +59,15 @@ void add_evaluation(RunReport& report, const cmdp::Scene& scene, const cmdp::Eng
   }
 }
 
-cmdp::Scene evaluation_world(const cmdp::Scene& scene, const std::vector<std::string>& perturb, RunReport& report) {
-  if (perturb.empty()) return scene;
-  const cmdp::Perturbation p = cmdp::parse_perturbation(perturb);
-  report.perturbation = p.items();
-  return cmdp::perturbed(scene, p);
+std::optional<cmdp::Perturbation> parse_perturb(const std::vector<std::string>& items) {
+  if (items.empty()) return std::nullopt;
+  const cmdp::Perturbation p = cmdp::parse_perturbation(items);  // checked even when it changes nothing
+  if (p.empty()) return std::nullopt;
+  return p;
+}
+
+cmdp::Scene evaluation_world(const cmdp::Scene& scene, const std::optional<cmdp::Perturbation>& perturbation) {
+  return perturbation ? cmdp::perturbed(scene, *perturbation) : scene;
 }
 
 EvalArgs eval_args(const RunArgs& a) {
@@ -94,8 +98,8 @@ RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
   if (!a.output.empty() && !cmdp::builds_transitions(a.method))
     throw cmdp::InputError("cmdp", 0, "-o writes a plan file: use it with full or composite");
   if (!a.output.empty()) cmdp::check_plan_output(a.output);
-  RunReport perturbation;  // holds the perturbation until the report is made
-  const cmdp::Scene world = evaluation_world(scene, a.perturb, perturbation);
+  const std::optional<cmdp::Perturbation> perturbation = parse_perturb(a.perturb);
+  const cmdp::Scene world = evaluation_world(scene, perturbation);
 
   const auto engine = cmdp::make_box2d_engine(scene, a.engine);
   std::unique_ptr<cmdp::Plan> plan;
@@ -115,9 +119,9 @@ RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
   RunReport report = plan_report(scene, *engine, a.method, a.plan, plan.get());
   report.threads = a.settings.threads;
   if (!plan) report.waypoint = waypoint;
-  report.perturbation = perturbation.perturbation;
+  report.perturbation = perturbation;
   // The controller believes `scene`; the trials run in `world` (the same scene unless perturbed).
-  const auto world_engine = a.perturb.empty() ? nullptr : cmdp::make_box2d_engine(world, a.engine);
+  const auto world_engine = perturbation ? cmdp::make_box2d_engine(world, a.engine) : nullptr;
   add_evaluation(report, world, world_engine ? *world_engine : *engine, factory, plan.get(), eval_args(a));
   report.plan_file = a.output;
   if (!a.learning_plot.empty()) {

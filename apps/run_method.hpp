@@ -42,9 +42,10 @@ struct EvalArgs {
 };
 EvalArgs eval_args(const RunArgs& args);
 
-// The world the trials run in: `scene` changed by the --perturb items (recorded in `report`), or
-// `scene` itself when there are none.
-cmdp::Scene evaluation_world(const cmdp::Scene& scene, const std::vector<std::string>& perturb, RunReport& report);
+// The world the trials run in: `scene` changed by `perturbation`, or `scene` itself without one.
+cmdp::Scene evaluation_world(const cmdp::Scene& scene, const std::optional<cmdp::Perturbation>& perturbation);
+// The --perturb items parsed (InputError for a bad one), or nothing when there are none.
+std::optional<cmdp::Perturbation> parse_perturb(const std::vector<std::string>& items);
 
 // Evaluates the controllers `factory` makes into report.evaluation, and draws the pictures asked for.
 void add_evaluation(RunReport& report, const cmdp::Scene& scene, const cmdp::Engine& engine,
