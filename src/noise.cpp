@@ -80,6 +80,23 @@ double ContactGaussianNoise::scale() const {
                   *std::max_element(contact_sigma_.begin(), contact_sigma_.end()));
 }
 
+namespace {
+const char* const kModels[] = {"gaussian", "uniform", "student_t", "biased_gaussian", "contact_gaussian"};
+}  // namespace
+
+bool is_noise_model(const std::string& name) {
+  return std::find(std::begin(kModels), std::end(kModels), name) != std::end(kModels);
+}
+
+const std::string& noise_model_names() {
+  static const std::string text = [] {
+    std::string t;
+    for (const char* m : kModels) t += (t.empty() ? "" : ", ") + std::string(m);
+    return t;
+  }();
+  return text;
+}
+
 std::unique_ptr<NoiseModel> make_noise_model(const Scene& scene) {
   // parse_scene() admits only the models constructed here, with one sigma per twist component.
   const NoiseSpec& n = scene.noise;

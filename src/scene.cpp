@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cmdp/error.hpp"
+#include "cmdp/noise.hpp"
 
 namespace cmdp {
 namespace {
@@ -257,10 +258,8 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     rd.check_keys(noise, "noise", {"model", "sigma", "nu", "contact_sigma", "contact_distance", "bias"});
     if (noise["model"]) s.noise.model = rd.text(noise["model"], "noise.model");
     const std::string& model = s.noise.model;
-    if (model != "gaussian" && model != "uniform" && model != "student_t" && model != "biased_gaussian" &&
-        model != "contact_gaussian")
-      rd.fail(noise["model"], "unknown noise model '" + model +
-                                  "' (known: gaussian, uniform, student_t, biased_gaussian, contact_gaussian)");
+    if (!is_noise_model(model))
+      rd.fail(noise["model"], "unknown noise model '" + model + "' (known: " + noise_model_names() + ")");
     // One number for every component, or one per component [vx, vy, omega]; standard deviations.
     const auto read_sigma = [&](const YAML::Node& sig, const std::string& key) {
       std::vector<double> out(3);

@@ -92,12 +92,13 @@ int run_robustness(const RobustnessArgs& a) {
 
   struct Controller {
     std::string label;
-    const cmdp::PlanArtifact* plan;  // null: the waypoint controller
+    std::size_t plan;  // the plan file it comes from (the waypoint controller: the first)
+    bool waypoint;
   };
   std::vector<Controller> controllers;
   for (std::size_t i = 0; i < plans.size(); ++i)
-    controllers.push_back({std::filesystem::path(a.files[i]).stem().string(), &plans[i]});
-  if (!a.no_waypoint) controllers.push_back({"waypoint controller", nullptr});
+    controllers.push_back({std::filesystem::path(a.files[i]).stem().string(), i, false});
+  if (!a.no_waypoint) controllers.push_back({"waypoint controller", 0, true});
 
   cmdp::EvalOptions eo;
   eo.trials = a.trials;
@@ -111,13 +112,13 @@ int run_robustness(const RobustnessArgs& a) {
               axes.size() > 1 ? ("  " + axes[1].name).c_str() : "", "success%", "95% interval", "mean_steps");
   for (const Controller& ctl : controllers) {
     // The waypoint controller believes the first plan's scene and runs in its engine.
-    const cmdp::PlanArtifact& src = ctl.plan ? *ctl.plan : plans[0];
-    const std::string& file = a.files[ctl.plan ? static_cast<std::size_t>(ctl.plan - plans.data()) : 0];
+    const cmdp::PlanArtifact& src = plans[ctl.plan];
+    const std::string& file = a.files[ctl.plan];
     const cmdp::Scene& belief = src.scene;
     const auto engine = cmdp::make_box2d_engine(belief, src.engine, file);
     cmdp::ControllerFactory factory;
-    if (ctl.plan) {
-      factory = [&, engine = engine.get()] { return cmdp::make_executor(belief, *engine, *ctl.plan->plan); };
+    if (!ctl.waypoint) {
+      factory = [&, engine = engine.get()] { return cmdp::make_executor(belief, *engine, *src.plan); };
     } else {
       const cmdp::WaypointPlan wp = cmdp::make_waypoint_plan(belief, *engine->make_checker());
       factory = [wp] { return std::make_unique<cmdp::WaypointController>(wp); };

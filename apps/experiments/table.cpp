@@ -2,6 +2,7 @@
 // controller), full MDP (25000), composite MDP (5000, 2 sigma) as the paper ran it and as cmdp runs
 // it, the full MDP with every step in the engine (as the paper ran it), and SARSA at the full MDP's
 // simulator budget (plain, as the paper, and with cmdp's learning aids), all on the same trials.
+#include <algorithm>
 #include <cstdio>
 
 #include "cmdp/scene.hpp"
@@ -38,8 +39,11 @@ int run_table(const TableArgs& a) {
       {"Composite MDP (2-sigma), cmdp (k-nearest outcomes, refined)", Method::Composite, 5000, false},
       {"SARSA (equal simulator budget), plain as the paper", Method::Sarsa, 25000, false, true},
       {"SARSA (equal simulator budget), exploring starts, traces, decaying epsilon", Method::Sarsa, 25000, false}};
-  if (a.skip_sarsa) rows.resize(rows.size() - 2);
-  if (a.skip_engine_only) rows.erase(rows.begin() + 3);
+  rows.erase(std::remove_if(rows.begin(), rows.end(),
+                            [&](const Row& r) {
+                              return (a.skip_sarsa && r.method == Method::Sarsa) || (a.skip_engine_only && r.engine_only);
+                            }),
+             rows.end());
   std::vector<RunReport> reports;
   std::string md = "| Method | # Samples | Computation time (s) | % Success (95% CI) | Mean solution length (steps) |\n"
                    "|---|---|---|---|---|\n";

@@ -1,6 +1,7 @@
 #pragma once
 // Action noise: the executed twist is command + noise. Models may depend on the state and command.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "cmdp/geometry.hpp"
@@ -111,6 +112,11 @@ class ContactGaussianNoise final : public NoiseModel {
   std::vector<double> sigma_, contact_sigma_;
   double distance_;
 };
+
+// The models make_noise_model knows, by the name a scene's noise.model gives, and that list as text
+// for messages ("gaussian, uniform, ...").
+bool is_noise_model(const std::string& name);
+const std::string& noise_model_names();
 
 // The model a scene names.
 std::unique_ptr<NoiseModel> make_noise_model(const Scene& scene);

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "cmdp/error.hpp"
+#include "cmdp/noise.hpp"
 #include "cmdp/space/se2.hpp"
 
 namespace cmdp {
@@ -55,6 +56,8 @@ Vec2 turn(const Vec2& p, const Vec2& about, double c, double s, const Vec2& shif
   return {about.x + c * dx - s * dy + shift.x, about.y + s * dx + c * dy + shift.y};
 }
 
+constexpr const char* kKeys = "friction, shift, rotate, body_scale, sigma, noise, nu, contact_sigma, bias, substeps";
+
 }  // namespace
 
 bool Perturbation::empty() const { return items().empty(); }
@@ -80,7 +83,7 @@ Perturbation parse_perturbation(const std::vector<std::string>& items, const std
   for (const std::string& item : items) {
     const std::size_t eq = item.find('=');
     if (eq == std::string::npos)
-      throw InputError(source, 0, "expects KEY=VALUE (friction, shift, rotate, body_scale, sigma, noise, nu, contact_sigma, bias, substeps), got '" + item + "'");
+      throw InputError(source, 0, std::string("expects KEY=VALUE (") + kKeys + "), got '" + item + "'");
     const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
     for (const std::string& k : seen)
       if (k == key) throw InputError(source, 0, key + " is given twice");
@@ -98,11 +101,8 @@ Perturbation parse_perturbation(const std::vector<std::string>& items, const std
     } else if (key == "sigma") {
       p.sigma = numbers(source, key, value, 0.0, 100.0);
     } else if (key == "noise") {
-      if (value != "gaussian" && value != "uniform" && value != "student_t" && value != "biased_gaussian" &&
-          value != "contact_gaussian")
-        throw InputError(source, 0,
-                         "noise must be one of gaussian, uniform, student_t, biased_gaussian, contact_gaussian, got '" +
-                             value + "'");
+      if (!is_noise_model(value))
+        throw InputError(source, 0, "noise must be one of " + noise_model_names() + ", got '" + value + "'");
       p.noise = value;
     } else if (key == "nu") {
       const double v = one_number(source, key, value, 3, 100);
@@ -119,7 +119,7 @@ Perturbation parse_perturbation(const std::vector<std::string>& items, const std
     } else {
       throw InputError(source, 0,
                        "unknown key '" + key +
-                           "' (known: friction, shift, rotate, body_scale, sigma, noise, nu, contact_sigma, bias, substeps)");
+                           "' (known: " + kKeys + ")");
     }
   }
   return p;
