@@ -65,6 +65,7 @@ add_library(cmdp_core STATIC
   src/space/state_space.cpp
   src/space/se2.cpp
   src/noise.cpp
+  src/engine/world.cpp
   src/nn/kdtree.cpp
   src/mdp/actions.cpp
   src/mdp/mdp.cpp
@@ -77,6 +78,7 @@ add_library(cmdp_core STATIC
   src/mdp/composite_transitions.cpp
   src/mdp/row_builder.cpp
   src/mdp/refinement.cpp
+  src/mdp/persistence.cpp
   src/policy/composite_executor.cpp
   src/policy/mdp_policy.cpp
   src/baselines/waypoint.cpp

@@ -8,10 +8,14 @@
 
 namespace cmdp_app {
 
+constexpr const char* kRobustHelp =
+    "plan over a spread of worlds, KEY=LO,HI, repeatable, in place of the scene's robust block: "
+    "shift_x, shift_y (the fixture), rotate (RAD, about the first goal's centre), friction, sigma";
+
 constexpr const char* kPerturbHelp =
     "evaluate in a changed world, KEY=VALUE, repeatable: friction=F, shift=DX,DY (obstacles and goals), "
     "rotate=RAD (about the first goal's centre), body_scale=K, sigma=S[,S,S], noise=MODEL (with nu=N, "
-    "contact_sigma=S or bias=B as the model needs), substeps=N";
+    "contact_sigma=S or bias=B as the model needs), substeps=N, step_budget=N (the trials' length)";
 
 using cmdp::Method;
 
@@ -84,6 +88,7 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   run_cmd->add_option("--perturb", run.perturb, kPerturbHelp)
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  run_cmd->add_option("--robust", run.robust, kRobustHelp)->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run_cmd->add_option("--waypoint-margin", run.waypoint_margin, "waypoint: clearance of the pre-insertion waypoint")
       ->capture_default_str();
   run_cmd->add_option("--waypoint-arrive", run.waypoint_arrive, "waypoint: distance at which it is reached")
@@ -98,6 +103,9 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   plan_flags.add(plan_cmd, mdps, {"seed"});
   plan_cmd->add_option("--threads", plan_args.run.settings.threads, "worker threads (0: all cores)")->capture_default_str();
   plan_cmd->add_flag("--quiet", plan_args.run.quiet, "no progress bars or summary");
+  plan_cmd->add_option("--robust", plan_args.run.robust, kRobustHelp)
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   plan_cmd->add_flag("--json", plan_args.run.json, "print the plan report as JSON");
   plan_cmd->add_flag("--engine-only", plan_args.run.engine_only, "every step through Box2D (no analytic free-space path)");
   add_planning(plan_cmd, plan_flags, mdps);
@@ -130,6 +138,9 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
 
   auto* plot_cmd = app.add_subcommand("plot", "pictures of a plan file: value, rollout, options, animation");
   plot_seed = add_plot_options(plot_cmd, plot_args);
+  plot_cmd->add_option("--perturb", plot_args.perturb,
+                       std::string("rollout, animation, value: the path in a changed world (as evaluate's) -- ") +
+                           kPerturbHelp);
   auto* plot_sweep_cmd = app.add_subcommand("plot-sweep", "the paper's Fig. 5 from the CSV of cmdp sweep");
   add_plot_sweep_options(plot_sweep_cmd, plot_sweep_args);
 
@@ -186,10 +197,12 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   robust_cmd->add_option("plans", robustness.files, "plan files (each its own curve)")->required();
   robust_cmd->add_option("--sweep", robustness.sweep,
                          "AXIS=V1,V2,... (once or twice; AXIS: friction, shift_x, shift_y, rotate, body_scale, sigma, "
-                         "nu, contact_sigma, bias, substeps)")
+                         "nu, contact_sigma, bias, substeps, step_budget)")
       ->required()
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  robust_cmd->add_option("--perturb", robustness.perturb,
+                         "KEY=VALUE held at every point, repeatable (evaluate's --perturb; not an axis's key)");
   robust_cmd->add_option("--trials", robustness.trials, "trials per point")->capture_default_str();
   robust_cmd->add_option("--seed", robustness.seed, "evaluation seed")->capture_default_str()->check(CLI::NonNegativeNumber);
   robust_cmd->add_option("--threads", robustness.threads, "worker threads (0: all cores)")->capture_default_str();
@@ -212,7 +225,7 @@ int Cli::execute() {
   if (app.got_subcommand("scenes")) return cmd_scenes();
   if (app.got_subcommand("simulate")) return cmd_simulate(sim);
   if (app.got_subcommand("run")) {
-    const RunReport report = run_method(cmdp::load_scene(run.scene), run);
+    const RunReport report = run_method(planning_scene(run), run);
     if (run.json) std::cout << to_json(report).dump(2) << "\n";
     else print_summary(report);
     return 0;

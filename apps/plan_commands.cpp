@@ -110,6 +110,8 @@ int cmd_plan(PlanArgs a) {
   if (!a.resume.empty()) {
     if (!a.run.output.empty() && a.run.output != a.resume)
       throw cmdp::InputError("cmdp", 0, "--resume continues the build in place: leave out -o");
+    if (!a.run.robust.empty())
+      throw cmdp::InputError("cmdp", 0, "--resume continues with the spread the plan file records: leave out --robust");
     cmdp::PlanArtifact art = cmdp::read_plan_file(a.resume);
     if (art.complete) {
       std::printf("%s is complete: nothing to resume\n", a.resume.c_str());
@@ -149,7 +151,7 @@ int cmd_plan(PlanArgs a) {
   }
   std::error_code ec;
   std::filesystem::remove_all(r.output + ".parts", ec);  // chunks of an older, overwritten plan
-  const cmdp::Scene scene = cmdp::load_scene(r.scene);
+  const cmdp::Scene scene = planning_scene(r);
   const auto engine = cmdp::make_box2d_engine(scene, r.engine);
   auto plan = cmdp::sample_plan(scene, *engine, r.plan, r.method, r.settings);
   cmdp::write_partial_plan_file(r.output, scene, engine->info(), r.plan, *plan);
@@ -206,6 +208,9 @@ int cmd_info(const InfoArgs& a) {
   out["goals"] = goals;
   const cmdp::NoiseSpec& noise = art.scene.noise;
   out["noise"] = {{"model", noise.model}, {"sigma", noise.sigma}};
+  if (!art.scene.robust.empty()) out["robust"] = to_json(art.scene.robust);
+  if (!p.persistence_failures.empty())
+    out["persistence"] = {{"failed_rollouts", p.persistence_failures}, {"scaled_rows", p.persistence_trapped}};
   if (noise.model == "student_t") out["noise"]["nu"] = noise.nu;
   if (noise.model == "contact_gaussian") {
     out["noise"]["contact_sigma"] = noise.contact_sigma;
@@ -266,6 +271,8 @@ int cmd_info(const InfoArgs& a) {
   for (const auto& g : art.scene.goals)
     std::printf("goal %s: %s\n", g.name.c_str(), region_text(*art.scene.space, g).c_str());
   std::printf("noise %s\n", out["noise"].dump().c_str());
+  if (!art.scene.robust.empty()) std::printf("robust %s\n", out["robust"].dump().c_str());
+  if (out.contains("persistence")) std::printf("persistence rounds %s\n", out["persistence"].dump().c_str());
   std::printf("%zu states (%zu in the goal), %zu primitive actions, %d outcomes per action\n", m.num_states(),
               m.num_goal_states(), m.actions.size(), o.samples_per_action);
   if (!art.complete) {

@@ -15,6 +15,7 @@
 #include "cmdp/noise.hpp"
 #include "cmdp/policy/composite_executor.hpp"
 #include "cmdp/rng.hpp"
+#include "run_method.hpp"
 
 namespace cmdp_app {
 namespace {
@@ -45,11 +46,18 @@ int cmd_plot(const PlotArgs& a) {
   const auto simulator = engine->make_simulator();
   cmdp::Simulator& sim = *simulator;
   const auto noise = cmdp::make_noise_model(scene);
+  // The executed path: the controller believes the plan's scene, the path runs in the world.
+  const std::optional<cmdp::Perturbation> perturbation = parse_perturb(a.perturb);
+  if (perturbation && a.kind == "options")
+    throw cmdp::InputError("cmdp", 0, "--perturb changes the executed path: use it with value, rollout or animation");
+  const cmdp::Scene world = evaluation_world(scene, perturbation);
   std::vector<cmdp::Pose> path;
   cmdp::TrialResult trial;
   if (a.kind == "value" || a.kind == "rollout" || a.kind == "animation") {
     auto controller = cmdp::make_executor(scene, *engine, plan);
-    trial = cmdp::rollout(scene, *noise, *controller, sim, seed, a.trial, &path);
+    const auto world_engine = cmdp::make_box2d_engine(world, art.engine, a.file);
+    const auto world_sim = world_engine->make_simulator();
+    trial = cmdp::rollout(world, *cmdp::make_noise_model(world), *controller, *world_sim, seed, a.trial, &path);
   }
   const std::string outcome = trial.success ? "reached the goal in " + std::to_string(trial.steps) + " steps"
                                             : "did not reach the goal";
@@ -58,10 +66,10 @@ int cmd_plot(const PlotArgs& a) {
     cmdp::plot_value(a.output, scene, plan.mdp, cmdp::state_values(plan), path, po, projection);
   } else if (a.kind == "rollout") {
     po.title = name + ": trial " + std::to_string(a.trial) + " (seed " + std::to_string(seed) + "), " + outcome;
-    cmdp::plot_rollout(a.output, scene, path, po);
+    cmdp::plot_rollout(a.output, world, path, po);
   } else if (a.kind == "animation") {
     po.title = name + ", " + outcome;
-    cmdp::animate_rollout(a.output, scene, path, po);
+    cmdp::animate_rollout(a.output, world, path, po);
   } else if (a.kind == "options") {
     // The cone (Fig. 2): the executor's first search from trial `a.trial`'s start pose picks a
     // target; the feedback law flies there `flights` times under noise.
@@ -90,7 +98,8 @@ int cmd_plot(const PlotArgs& a) {
   } else {
     throw cmdp::InputError("cmdp", 0, "--kind must be value, rollout, options or animation, got '" + a.kind + "'");
   }
-  std::printf("wrote %s\n", a.output.c_str());
+  if (path.empty()) std::printf("wrote %s\n", a.output.c_str());
+  else std::printf("wrote %s (trial %d %s)\n", a.output.c_str(), a.trial, outcome.c_str());
   return 0;
 }
 

@@ -19,6 +19,7 @@ struct PlotArgs {
   int trial = 0;                     // which evaluation trial is drawn
   int width = 900, height = 700;
   int flights = 40;                  // options: noisy flights in the cone
+  std::vector<std::string> perturb;  // the path runs in this changed world (evaluate's --perturb)
 };
 int cmd_plot(const PlotArgs& args);
 // cmdp plot's flags; returns the --seed option (to tell whether it was given).

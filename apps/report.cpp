@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cmdp/mdp/persistence.hpp"
 #include "parameter_flags.hpp"
 
 namespace cmdp_app {
@@ -29,6 +30,8 @@ PlanSummary summarize(const cmdp::Plan& p) {
   s.accepted_probe = p.accepted_probe;
   s.decimated = p.decimated;
   s.refined = p.refined;
+  s.persistence_failures = p.persistence_failures;
+  s.persistence_trapped = p.persistence_trapped;
   s.episodes = p.sarsa.episodes;
   s.learning_successes = p.sarsa.successes;
   s.start_episodes = p.sarsa.start_episodes;
@@ -44,9 +47,37 @@ RunReport plan_report(const cmdp::Scene& scene, const cmdp::Engine& engine, cmdp
   r.method = method;
   r.options = options;
   r.engine_only = !engine.analytic_free_space();
+  if (plan) r.robust = scene.robust;
   for (const auto& g : scene.goals) r.goal_names.push_back(g.name);
   if (plan) r.plan = summarize(*plan);
   return r;
+}
+
+json to_json(const cmdp::WorldSpread& spread) {
+  json out = json::object();
+  for (const auto& [key, range] : spread.ranges()) out[key] = {range.lo, range.hi};
+  return out;
+}
+
+void print_robust(const RunReport& r) {
+  if (!r.robust.empty()) {
+    std::string spread;
+    for (const auto& [key, iv] : r.robust.ranges()) {
+      char b[96];
+      std::snprintf(b, sizeof b, "%s%s %g to %g", spread.empty() ? "" : ", ", key.c_str(), iv.lo, iv.hi);
+      spread += b;
+    }
+    std::printf("robust: planned over worlds with %s\n", spread.c_str());
+  }
+  if (!r.plan || r.plan->persistence_failures.empty()) return;
+  const PlanSummary& p = *r.plan;
+  std::string failed, scaled;
+  for (std::size_t i = 0; i < p.persistence_failures.size(); ++i) {
+    failed += (i ? ", " : "") + std::to_string(p.persistence_failures[i]);
+    scaled += (i ? ", " : "") + std::to_string(p.persistence_trapped[i]);
+  }
+  std::printf("persistence rounds: failed rollouts %s (of %d each); rows scaled %s\n", failed.c_str(),
+              cmdp::PersistenceOptions{}.trials, scaled.c_str());
 }
 
 json to_json(const RunReport& r) {
@@ -92,7 +123,11 @@ json to_json(const RunReport& r) {
                         {"dropped_rows", p.dropped_rows},
                         {"refined_states", p.refined},
                         {"refine_s", p.timing.refine_s}};
+    if (!p.persistence_failures.empty())
+      out["composite"]["persistence"] = {{"failed_rollouts", p.persistence_failures},
+                                         {"scaled_rows", p.persistence_trapped}};
   }
+  if (!r.robust.empty()) out["robust"] = to_json(r.robust);
   out["timing"] = {{"sampling_s", p.timing.sampling_s},
                    {"transitions_s", p.timing.transitions_s},
                    {"solve_s", p.timing.solve_s},
@@ -128,6 +163,7 @@ json to_json(const RunReport& r) {
     if (q.contact_sigma) p["contact_sigma"] = *q.contact_sigma;
     if (q.bias) p["bias"] = *q.bias;
     if (q.substeps) p["substeps"] = *q.substeps;
+    if (q.step_budget) p["step_budget"] = *q.step_budget;
     out["perturbation"] = p;
   }
   if (r.waypoint) {
@@ -165,6 +201,7 @@ void print_summary(const RunReport& r) {
         std::printf("refinement: states added per round %s (%.1f s of the transitions)\n", added.c_str(), t.refine_s);
       }
     }
+    print_robust(r);
     if (r.method == cmdp::Method::Sarsa)
       std::printf("plan %.1f s (sampling %.1f, learning %.1f); %llu episodes, %llu reached the goal while learning "
                   "(%llu of the %llu from the start region)\n",
@@ -220,6 +257,7 @@ void print_plan(const RunReport& r, const std::string& path) {
               p.transitions, p.stats.calls / 1e6);
   std::printf("plan %.1f s (sampling %.1f, transitions %.1f, solve %.2f); value iteration %s\n", t.plan_s,
               t.sampling_s, t.transitions_s, t.solve_s, cmdp::to_string(p.status));
+  print_robust(r);
   std::printf("plan file: %s\n", path.c_str());
 }
 

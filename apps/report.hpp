@@ -29,6 +29,7 @@ struct PlanSummary {
   std::size_t surface_points = 0, dropped_rows = 0;
   std::uint64_t accepted_coerced = 0, accepted_probe = 0, decimated = 0;
   std::vector<std::uint64_t> refined;
+  std::vector<std::uint64_t> persistence_failures, persistence_trapped;
   // SARSA:
   std::uint64_t episodes = 0, learning_successes = 0, start_episodes = 0, start_successes = 0;
   std::vector<cmdp::LearningBlock> learning_curve;
@@ -52,6 +53,7 @@ struct RunReport {
   std::optional<PlanSummary> plan;          // none for the waypoint controller
   std::optional<cmdp::WaypointPlan> waypoint;  // the waypoint controller's
   std::optional<cmdp::Perturbation> perturbation;  // the evaluation's world, if changed
+  cmdp::WorldSpread robust;                       // the worlds the plan was built over (none: the scene's)
   std::optional<EvaluationReport> evaluation;
   std::string plot, rollout_plot, learning_plot, plan_file;
 
@@ -64,6 +66,11 @@ RunReport plan_report(const cmdp::Scene& scene, const cmdp::Engine& engine, cmdp
                       const cmdp::PlanOptions& options, const cmdp::Plan* plan);
 
 json to_json(const RunReport& report);
+// {"shift_x": [lo, hi], ...} for what the spread sets.
+json to_json(const cmdp::WorldSpread& spread);
+// The lines saying what a robust plan was built over and what its persistence rounds found (none
+// for other plans).
+void print_robust(const RunReport& report);
 // The human-readable summaries: of a run (plan and evaluation), of a plan file just written.
 void print_summary(const RunReport& report);
 void print_plan(const RunReport& report, const std::string& path);

@@ -66,6 +66,15 @@ std::optional<cmdp::Perturbation> parse_perturb(const std::vector<std::string>& 
   return p;
 }
 
+cmdp::Scene planning_scene(const RunArgs& a) {
+  cmdp::Scene scene = cmdp::load_scene(a.scene);
+  if (a.robust.empty()) return scene;
+  if (!cmdp::builds_transitions(a.method))
+    throw cmdp::InputError("--robust", 0, "plans over a spread of worlds: use it with full or composite");
+  scene.robust = cmdp::parse_world_spread(a.robust);
+  return scene;
+}
+
 cmdp::Scene evaluation_world(const cmdp::Scene& scene, const std::optional<cmdp::Perturbation>& perturbation) {
   return perturbation ? cmdp::perturbed(scene, *perturbation) : scene;
 }

@@ -27,7 +27,12 @@ struct RunArgs {
   std::string rollout_plot;  // PNG/SVG of the scene with the body along one executed path
   std::string learning_plot;  // PNG/SVG of SARSA's learning curve
   std::vector<std::string> perturb;  // KEY=VALUE: evaluate in a changed world (cmdp/eval/perturbation.hpp)
+  std::vector<std::string> robust;   // KEY=LO,HI: plan over a spread of worlds (replaces the scene's robust block)
 };
+
+// The scene `args` plans in: loaded, with --robust's spread in place of the scene's own. InputError
+// for a bad item, or --robust with a method that builds no transitions.
+cmdp::Scene planning_scene(const RunArgs& args);
 
 // Resolves the run-time settings of `args` (threads, progress, engine) and checks trials.
 void prepare(RunArgs& args);

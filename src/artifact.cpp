@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "cmdp/eval/perturbation.hpp"
 #include "cmdp/parameters.hpp"
 #include "cmdp/policy/composite_executor.hpp"
 #include "io/hdf5_file.hpp"
@@ -157,6 +158,8 @@ void write_common(h5::File& f, const Scene& scene, const EngineInfo& engine, con
   f.write_text("/scene/text", scene.text);
   f.set_string("/scene", "source", scene.source);
   f.set_string("/scene", "name", scene.name);
+  // The spread planned over, --robust's included (the stored text may lack it).
+  if (!scene.robust.empty()) f.set_string("/scene", "robust", scene.robust.text());
   write_parameters(f, options);
   write_engine(f, engine);
   write_goals(f, scene);
@@ -270,6 +273,10 @@ void write_plan_file(const std::string& path, const Scene& scene, const EngineIn
     f.write("/solution/value", plan.solution.value);
     f.write("/solution/policy", plan.solution.policy);
     f.write("/refined", plan.refined);
+    if (!plan.persistence_failures.empty()) {
+      f.write("/persistence/failures", plan.persistence_failures);
+      f.write("/persistence/trapped_rows", plan.persistence_trapped);
+    }
     f.set_double("/provenance", "refine_s", plan.timing.refine_s);
     f.set_string("/solution", "status", to_string(plan.solution.status));
     f.set_int("/solution", "iterations", plan.solution.iterations);
@@ -296,7 +303,7 @@ PlanArtifact read_plan_file(const std::string& path) {
   if (!f.has("/", "format") || f.get_string("/", "format") != kFormat)
     f.fail("an HDF5 file but not a cmdp plan (no format = \"cmdp-plan\" attribute on /)");
   const std::int64_t version = f.get_int("/", "format_version");
-  if (version != kArtifactFormatVersion)
+  if (version != kArtifactFormatVersion && version != 4)
     f.fail("format version " + std::to_string(version) + " is not supported (this cmdp reads version " +
            std::to_string(kArtifactFormatVersion) + ")");
 
@@ -311,6 +318,20 @@ PlanArtifact read_plan_file(const std::string& path) {
     a.scene = parse_scene(f.read_text("/scene/text"), scene_source);
   } catch (const InputError& e) {
     f.fail(std::string("the stored scene does not parse: ") + e.what());
+  }
+  if (f.has("/scene", "robust")) {
+    std::vector<std::string> items;
+    const std::string text = f.get_string("/scene", "robust");
+    for (std::size_t at = 0; at <= text.size();) {
+      const std::size_t semi = std::min(text.find(';', at), text.size());
+      items.push_back(text.substr(at, semi - at));
+      at = semi + 1;
+    }
+    try {
+      a.scene.robust = parse_world_spread(items, "/scene robust");
+    } catch (const InputError& e) {
+      f.fail(std::string("the stored world spread does not parse: ") + e.what());
+    }
   }
   a.scene.goals = read_goals(f, *a.scene.space);
   a.options = read_parameters(f);
@@ -344,7 +365,7 @@ PlanArtifact read_plan_file(const std::string& path) {
   if (!a.complete) return a;
 
   visit_transition_arrays(m, [&](const char* path, auto& array) { f.read(path, array); });
-  const std::string why = m.check();
+  const std::string why = m.check(/*partial_rows=*/!a.scene.robust.empty());
   if (!why.empty()) f.fail("inconsistent transitions: " + why);
   for (std::uint32_t t : m.option_target)
     if (t >= S) f.fail("/options/target names state " + std::to_string(t) + " of " + std::to_string(S));
@@ -367,6 +388,12 @@ PlanArtifact read_plan_file(const std::string& path) {
   p.timing.transitions_compute_s = f.get_double("/provenance", "transitions_compute_s");
   p.timing.refine_s = f.get_double("/provenance", "refine_s");
   f.read("/refined", p.refined);
+  if (f.exists("/persistence/failures")) {
+    f.read("/persistence/failures", p.persistence_failures);
+    f.read("/persistence/trapped_rows", p.persistence_trapped);
+    if (p.persistence_trapped.size() != p.persistence_failures.size())
+      f.fail("/persistence/failures and /persistence/trapped_rows differ in length");
+  }
   std::uint64_t refined = 0;
   for (std::uint64_t n : p.refined) refined += n;
   if (refined > m.states.size()) f.fail("/refined counts more added states than /states holds");

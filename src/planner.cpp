@@ -11,6 +11,7 @@
 #include "cmdp/baselines/sarsa.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/mdp/actions.hpp"
+#include "cmdp/mdp/persistence.hpp"
 #include "cmdp/mdp/refinement.hpp"
 #include "cmdp/mdp/sampler.hpp"
 #include "cmdp/mdp/transitions.hpp"
@@ -174,6 +175,8 @@ std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, cons
 }
 
 namespace {
+constexpr int kPersistenceRounds = 8;  // a robust plan's (mdp/persistence.hpp)
+
 template <class Built>  // RowBuildResult or BuildCost
 void sum_cost(Plan& plan, const Built& built) {
   plan.stats.calls += built.stats.calls;
@@ -192,6 +195,8 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
   sum_cost(plan, built);
   std::vector<StateRows> rows = std::move(built.rows);
   plan.refined.clear();
+  plan.persistence_failures.clear();
+  plan.persistence_trapped.clear();
   const auto t0 = std::chrono::steady_clock::now();
   for (int round = 1; round <= cp.refine_rounds; ++round) {
     assemble(plan.mdp, rows, /*keep=*/true);
@@ -226,6 +231,30 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
       reassign_outcomes(plan.mdp, *plan.tree, to, scene.physics.dt, s, rows[s]);
     }, 64);
     std::move(built.rows.begin(), built.rows.end(), std::back_inserter(rows));
+  }
+  if (!scene.robust.empty()) {
+    for (int round = 1; round <= kPersistenceRounds; ++round) {
+      assemble(plan.mdp, rows, /*keep=*/true);
+      solve_plan(scene, opt, plan, run);
+      PersistenceOptions po;
+      po.seed = opt.seed;
+      po.round = static_cast<std::size_t>(round);
+      const SimStats before = sims.total();
+      const PersistenceRound found = find_traps(
+          scene, noise,
+          [&] {
+            return std::make_unique<CompositeExecutor>(scene, engine.make_checker(), plan.mdp, plan.solution,
+                                                       *plan.tree, plan.executor);
+          },
+          sims, po);
+      const SimStats after = sims.total();
+      plan.stats.calls += after.calls - before.calls;
+      plan.stats.engine_calls += after.engine_calls - before.engine_calls;
+      plan.persistence_failures.push_back(static_cast<std::uint64_t>(found.failures));
+      plan.persistence_trapped.push_back(found.trapped.size());
+      if (found.trapped.empty()) break;
+      scale_trapped_rows(plan.mdp, found.trapped, rows);
+    }
   }
   plan.composite = composite_stats(rows);
   plan.timing.refine_s = seconds_since(t0);

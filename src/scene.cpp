@@ -217,7 +217,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   if (!root.IsDefined() || root.IsNull()) throw InputError(source, 1, "the scene file is empty (see docs/scene-format.md)");
   if (!root.IsMap()) rd.fail(root, "a scene file must be a YAML mapping (see docs/scene-format.md)");
   rd.check_keys(root, "scene",
-                {"name", "description", "body", "obstacles", "workspace", "goals", "start", "physics", "noise", "task"});
+                {"name", "description", "body", "obstacles", "workspace", "goals", "start", "physics", "noise", "robust", "task"});
 
   Scene s;
   s.source = source;
@@ -293,6 +293,17 @@ Scene parse_scene(const std::string& text, const std::string& source) {
       if (noise["contact_distance"]) {
         s.noise.contact_distance = rd.number(noise["contact_distance"], "noise.contact_distance", 0, kMaxLength);
       }
+    }
+  }
+
+  if (const YAML::Node robust = root["robust"]) {
+    rd.check_keys(robust, "robust", world_spread_keys());
+    for (const std::string& key : world_spread_keys()) {
+      const YAML::Node n = robust[key];
+      if (!n) continue;
+      const Interval range = rd.interval(n, "robust." + key, kMaxLength);
+      if (const auto why = world_range_problem(key, range)) rd.fail(n, "'robust." + key + "' " + *why);
+      spread_range(s.robust, key) = range;
     }
   }
 

@@ -25,6 +25,7 @@ add_executable(cmdp_tests
   test_noise_free_search.cpp
   test_golden.cpp
   test_shared_plans.cpp
+  test_world.cpp
 )
 target_link_libraries(cmdp_tests PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   box2d::box2d Eigen3::Eigen PkgConfig::CAIRO PkgConfig::HDF5 GIF::GIF)
@@ -42,10 +43,11 @@ add_dependencies(cmdp_tests cmdp_cli)
 # end to end, `-L slow` holds the full-size studies. The slow tests that evaluate the same plans
 # share them (tests/shared_plans.hpp): the fixture SharedPlans.* builds them first.
 set(CMDP_SLOW_TESTS "Refinement.*:CompositeMdp.NarrowCorridorPrefersTheAngledSide:\
-CompositeMdp.EndToEndBeatsTheWaypointControllerOnTheSameTrials:CompositeMdp.BlockIntoOpeningBeatsTheWaypointController")
+CompositeMdp.EndToEndBeatsTheWaypointControllerOnTheSameTrials:CompositeMdp.BlockIntoOpeningBeatsTheWaypointController:\
+RobustPlanning.*")
 set(CMDP_SHARED_PLAN_TESTS "NoiseFreeSearch.CorridorPolicyIsNearTheBestNoiseFreePaths:\
 CompositeMdp.NoiseFreeCorridorBluntFirstDoesNotJam")
-set(CMDP_E2E_TESTS "Artifact.*:Cli.*:*GoldenDigest*:FullMdp.*:CompositeMdp.*:NoiseFreeSearch.*:*Plots*:*EveryScene*:\
+set(CMDP_E2E_TESTS "World.RobustPlans*:Artifact.*:Cli.*:*GoldenDigest*:FullMdp.*:CompositeMdp.*:NoiseFreeSearch.*:*Plots*:*EveryScene*:\
 Scene.CliExitsWithCode2OnEveryBadScene")
 gtest_discover_tests(cmdp_tests DISCOVERY_TIMEOUT 60
   TEST_FILTER "*-${CMDP_E2E_TESTS}:${CMDP_SLOW_TESTS}:${CMDP_SHARED_PLAN_TESTS}:SharedPlans.*"

@@ -37,7 +37,7 @@ TEST(Perturbation, ParsesEveryKeyAndRefusesWhatItCannotUse) {
   EXPECT_TRUE(parse_perturbation({}).empty());
   EXPECT_TRUE(parse_perturbation({"shift=0,0"}).empty()) << "no change is no perturbation";
   expect_refused({"frction=2"}, "unknown key 'frction' (known: friction, shift, rotate, body_scale, sigma, noise, nu, "
-                                "contact_sigma, bias, substeps)");
+                                "contact_sigma, bias, substeps, step_budget)");
   expect_refused({"noise=laplace"}, "noise must be one of gaussian, uniform, student_t, biased_gaussian, contact_gaussian");
   expect_refused({"nu=2"}, "nu must be from 3 to 100");
   expect_refused({"friction"}, "expects KEY=VALUE");

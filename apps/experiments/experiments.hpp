@@ -66,6 +66,7 @@ int run_tune_waypoint(const TuneArgs& args);
 struct RobustnessArgs {
   std::vector<std::string> files;  // plan files, each a line per value of the second axis
   std::vector<std::string> sweep;  // AXIS=V1,V2,...: one or two axes
+  std::vector<std::string> perturb;  // KEY=VALUE held at every point (evaluate's --perturb)
   int trials = 300;
   unsigned long long seed = 0;
   int threads = 0;

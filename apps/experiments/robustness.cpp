@@ -32,11 +32,11 @@ Axis parse_axis(const std::string& text) {
   const std::size_t eq = text.find('=');
   Axis a;
   a.name = text.substr(0, eq);
-  const char* known[] = {"friction", "shift_x", "shift_y", "rotate", "body_scale", "sigma", "nu", "contact_sigma", "bias", "substeps"};
+  const char* known[] = {"friction", "shift_x", "shift_y", "rotate", "body_scale", "sigma", "nu", "contact_sigma", "bias", "substeps", "step_budget"};
   if (eq == std::string::npos || std::none_of(std::begin(known), std::end(known), [&](const char* k) { return a.name == k; }))
     throw cmdp::InputError("cmdp", 0,
                            "--sweep expects AXIS=V1,V2,... with AXIS one of friction, shift_x, shift_y, rotate, "
-                           "body_scale, sigma, nu, contact_sigma, bias, substeps; got '" + text + "'");
+                           "body_scale, sigma, nu, contact_sigma, bias, substeps, step_budget; got '" + text + "'");
   std::size_t at = eq + 1;
   for (;;) {
     const std::size_t comma = text.find(',', at);
@@ -52,9 +52,11 @@ Axis parse_axis(const std::string& text) {
   return a;
 }
 
-// The --perturb items of one point: each axis at its value (shift_x and shift_y into one shift).
-std::vector<std::string> point_items(const std::vector<Axis>& axes, const std::vector<double>& at) {
-  std::vector<std::string> items;
+// The --perturb items of one point: the fixed ones, then each axis at its value (shift_x and
+// shift_y into one shift).
+std::vector<std::string> point_items(const std::vector<std::string>& fixed, const std::vector<Axis>& axes,
+                                     const std::vector<double>& at) {
+  std::vector<std::string> items = fixed;
   double sx = 0, sy = 0;
   bool shift = false;
   for (std::size_t i = 0; i < axes.size(); ++i) {
@@ -88,7 +90,7 @@ int run_robustness(const RobustnessArgs& a) {
       for (double v1 : axes[1].values) points.push_back({v0, v1});
   }
   for (const auto& p : points)
-    for (const auto& art : plans) cmdp::perturbed(art.scene, cmdp::parse_perturbation(point_items(axes, p)));
+    for (const auto& art : plans) cmdp::perturbed(art.scene, cmdp::parse_perturbation(point_items(a.perturb, axes, p)));
 
   struct Controller {
     std::string label;
@@ -124,7 +126,7 @@ int run_robustness(const RobustnessArgs& a) {
       factory = [wp] { return std::make_unique<cmdp::WaypointController>(wp); };
     }
     for (const auto& p : points) {
-      const cmdp::Scene world = cmdp::perturbed(belief, cmdp::parse_perturbation(point_items(axes, p)));
+      const cmdp::Scene world = cmdp::perturbed(belief, cmdp::parse_perturbation(point_items(a.perturb, axes, p)));
       const auto world_engine = cmdp::make_box2d_engine(world, src.engine, file);
       const cmdp::Evaluation e = cmdp::evaluate(world, *world_engine, factory, eo, nullptr);
       const std::string key = ctl.label + (axes.size() > 1 ? ", " + axes[1].name + " " + csv_number(p[1]) : "");

@@ -16,8 +16,10 @@
 namespace cmdp {
 
 // 2: refinement (parameters, /refined, refine_s); 3: assign_k; 4: the engine in /engine (name and its
-// definition's parameters; before, Box2D's options were among /parameters)
-constexpr int kArtifactFormatVersion = 4;
+// definition's parameters; before, Box2D's options were among /parameters); 5: robust plans (the
+// world spread as /scene's "robust" attribute, /persistence; rows may sum below 1). Version 4 files
+// are read too (they hold no robust plan).
+constexpr int kArtifactFormatVersion = 5;
 
 struct Provenance {
   std::string cmdp_version;

@@ -27,13 +27,15 @@ class NoiseModel {
 
 // One episode's noise (an evaluation trial, a SARSA episode, an option's flight, one Monte Carlo
 // outcome of a transition): the model's per-step draws plus the episode's bias, drawn from
-// `bias_rng` when the episode starts.
+// `bias_rng` when the episode starts. A robust world (engine/world.hpp) scales the per-step draws.
 class EpisodeNoise {
  public:
-  EpisodeNoise(const NoiseModel& model, CounterRng& bias_rng)
-      : model_(model), biased_(model.has_bias()), bias_(biased_ ? model.draw_bias(bias_rng) : Twist{}) {}
+  EpisodeNoise(const NoiseModel& model, CounterRng& bias_rng, double scale = 1.0)
+      : model_(model), biased_(model.has_bias()), bias_(biased_ ? model.draw_bias(bias_rng) : Twist{}), scale_(scale) {}
   Twist sample(const Pose& state, const Twist& command, CounterRng& rng) const {
     Twist w = model_.sample(state, command, rng);
+    if (scale_ != 1.0)
+      for (int i = 0; i < kMaxCoords; ++i) w[i] *= scale_;
     if (biased_)
       for (int i = 0; i < kMaxCoords; ++i) w[i] += bias_[i];
     return w;
@@ -43,6 +45,7 @@ class EpisodeNoise {
   const NoiseModel& model_;
   bool biased_;
   Twist bias_;
+  double scale_;
 };
 
 // Noise drawn independently per twist component, component i with standard deviation sigma[i].

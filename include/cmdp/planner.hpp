@@ -112,6 +112,9 @@ struct Plan {
   CompositeStats composite;
   std::uint64_t accepted_coerced = 0, accepted_probe = 0, decimated = 0;
   std::vector<std::uint64_t> refined;  // states added by each refinement round (they follow the sampled ones)
+  // A robust composite plan's persistence rounds (mdp/persistence.hpp): per round, the rollouts
+  // that failed and the rows scaled.
+  std::vector<std::uint64_t> persistence_failures, persistence_trapped;
   ExecutorOptions executor;
   // SARSA only (its states and actions are in mdp, without transitions; solution stays empty):
   SarsaResult sarsa;

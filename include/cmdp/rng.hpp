@@ -18,6 +18,9 @@ enum class Stream : std::uint64_t {
   Learning = 6,
   Validation = 7,
   Refinement = 8,
+  Worlds = 9,        // robust planning: the world of a primitive action's outcome
+  OptionWorlds = 10,  // ... and of an option's flight
+  Persistence = 11,   // ... and the rollouts that look for its traps (mdp/persistence.hpp)
 };
 
 class CounterRng {

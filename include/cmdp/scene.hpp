@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cmdp/engine/world.hpp"
 #include "cmdp/geometry.hpp"
 #include "cmdp/pose.hpp"
 #include "cmdp/space/region.hpp"
@@ -42,6 +43,7 @@ struct Scene {
   Region start;
   PhysicsSpec physics;
   NoiseSpec noise;
+  WorldSpread robust;  // the worlds a robust plan is built over (none: the scene as declared)
   double gamma = 0.98;
   int step_budget = 100;
 

@@ -14,6 +14,7 @@ namespace {
 constexpr std::uint64_t kStartDraws = 0;
 constexpr std::uint64_t kStepNoise = 1;
 constexpr std::uint64_t kBiasDraw = 2;
+constexpr std::uint64_t kWorldDraw = 3;
 }  // namespace
 
 void wilson95(int k, int n, double& lo, double& hi) {
@@ -42,12 +43,15 @@ Pose start_pose(const Scene& scene, const GeometryChecker& sim, std::uint64_t se
 }
 
 TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& controller, Simulator& sim,
-                    std::uint64_t seed, std::uint64_t trial, std::vector<Pose>* path, Stream stream) {
+                    std::uint64_t seed, std::uint64_t trial, std::vector<Pose>* path, Stream stream, bool robust) {
   controller.reset();
   Pose pose = start_pose(scene, sim, seed, trial, stream);
   if (path) path->assign(1, pose);
+  CounterRng world_rng(seed, stream, trial, kWorldDraw);
+  const World world = robust ? draw_world_at(scene, scene.robust, sim, pose, world_rng) : World{};
+  const WorldScope in(sim, world);
   CounterRng bias_rng(seed, stream, trial, kBiasDraw);
-  const EpisodeNoise trial_noise(noise, bias_rng);
+  const EpisodeNoise trial_noise(noise, bias_rng, world.noise_scale);
   TrialResult result;
   for (int step = 1; step <= scene.step_budget; ++step) {
     const Twist u = controller.act(pose);

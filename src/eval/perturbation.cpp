@@ -1,5 +1,6 @@
 #include "cmdp/eval/perturbation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -56,7 +57,8 @@ Vec2 turn(const Vec2& p, const Vec2& about, double c, double s, const Vec2& shif
   return {about.x + c * dx - s * dy + shift.x, about.y + s * dx + c * dy + shift.y};
 }
 
-constexpr const char* kKeys = "friction, shift, rotate, body_scale, sigma, noise, nu, contact_sigma, bias, substeps";
+constexpr const char* kKeys =
+    "friction, shift, rotate, body_scale, sigma, noise, nu, contact_sigma, bias, substeps, step_budget";
 
 }  // namespace
 
@@ -74,6 +76,7 @@ std::vector<std::pair<std::string, std::string>> Perturbation::items() const {
   if (contact_sigma) out.emplace_back("contact_sigma", list_text(*contact_sigma));
   if (bias) out.emplace_back("bias", list_text(*bias));
   if (substeps) out.emplace_back("substeps", std::to_string(*substeps));
+  if (step_budget) out.emplace_back("step_budget", std::to_string(*step_budget));
   return out;
 }
 
@@ -116,6 +119,10 @@ Perturbation parse_perturbation(const std::vector<std::string>& items, const std
       const double v = one_number(source, key, value, 1, 10000);
       if (v != std::floor(v)) throw InputError(source, 0, "substeps expects a whole number, got '" + value + "'");
       p.substeps = static_cast<int>(v);
+    } else if (key == "step_budget") {
+      const double v = one_number(source, key, value, 1, 1000000);
+      if (v != std::floor(v)) throw InputError(source, 0, "step_budget expects a whole number, got '" + value + "'");
+      p.step_budget = static_cast<int>(v);
     } else {
       throw InputError(source, 0,
                        "unknown key '" + key +
@@ -125,11 +132,31 @@ Perturbation parse_perturbation(const std::vector<std::string>& items, const std
   return p;
 }
 
+WorldSpread parse_world_spread(const std::vector<std::string>& items, const std::string& source) {
+  WorldSpread spread;
+  for (const std::string& item : items) {
+    const std::size_t eq = item.find('=');
+    const std::string key = item.substr(0, eq);
+    const auto& keys = world_spread_keys();
+    if (eq == std::string::npos || std::find(keys.begin(), keys.end(), key) == keys.end())
+      throw InputError(source, 0, "expects KEY=LO,HI with KEY one of " + world_spread_key_list() + ", got '" + item + "'");
+    std::optional<Interval>& range = spread_range(spread, key);
+    if (range) throw InputError(source, 0, key + " is given twice");
+    const std::vector<double> v = numbers(source, key, item.substr(eq + 1), -1e300, 1e300, "two numbers LO,HI");
+    if (v.size() != 2) throw InputError(source, 0, key + " expects two numbers LO,HI, got '" + item.substr(eq + 1) + "'");
+    const Interval r{v[0], v[1]};
+    if (const auto why = world_range_problem(key, r)) throw InputError(source, 0, key + " " + *why);
+    range = r;
+  }
+  return spread;
+}
+
 Scene perturbed(const Scene& nominal, const Perturbation& p) {
   Scene s = nominal;
   const std::string where = nominal.source + " (perturbed)";
   if (p.friction) s.physics.friction = *p.friction;
   if (p.substeps) s.physics.substeps = *p.substeps;
+  if (p.step_budget) s.step_budget = *p.step_budget;
   const auto n = static_cast<std::size_t>(s.space->twist_dim());
   const auto per_component = [&](const std::vector<double>& v, const char* key) {
     if (v.size() == 1) return std::vector<double>(n, v[0]);

@@ -61,7 +61,11 @@ RowBuildResult build_composite_rows(const Scene& scene, const NoiseModel& noise,
       outcomes.clear();
       for (int m = 0; m < opt.option_samples; ++m) {
         CounterRng rng(opt.primitive.seed, Stream::Options, s, t, static_cast<std::uint64_t>(m));
-        const Flight f = fly_feedback(scene, noise, sim, tree, mdp.states, origin, mdp.states[t], opt.flight, rng);
+        CounterRng world_rng(opt.primitive.seed, Stream::OptionWorlds, s, t, static_cast<std::uint64_t>(m));
+        const World world = draw_world_at(scene, scene.robust, sim, origin, world_rng);  // for the whole flight
+        const WorldScope in(sim, world);
+        const Flight f = fly_feedback(scene, noise, sim, tree, mdp.states, origin, mdp.states[t], opt.flight, rng,
+                                      nullptr, world.noise_scale);
         outcomes.push_back(f.state);
         taus.push_back(option_tau(space, opt, dt, origin, mdp.states[f.state], f.steps));
         keep_raw(rows, dim, f.pose, f.steps);

@@ -12,6 +12,7 @@ namespace cmdp {
 namespace {
 constexpr std::uint64_t kWorkspaceStream = 0;
 constexpr std::uint64_t kProbeStream = 1;
+constexpr std::uint64_t kWorldStream = 2;
 }  // namespace
 
 ContactTest parse_contact_test(const std::string& name) {
@@ -75,6 +76,9 @@ ContactSamples sample_contact_likely(const Scene& scene, const ContactSamplerOpt
   const Acceptor accept = [&](std::uint64_t c, int worker) -> std::optional<Pose> {
     const Pose p = random_pose(*scene.space, scene.workspace, opt.base.seed, kWorkspaceStream, c);
     Simulator& sim = sims[worker];
+    // A robust plan's contacts are where the fixture may be: each candidate in its own world.
+    CounterRng world_rng(opt.base.seed, Stream::Sampling, kWorldStream, c);
+    const WorldScope in(sim, draw_world(scene, scene.robust, world_rng));
     auto tag = [&](char kind) {
       std::lock_guard<std::mutex> lock(kinds_mutex);
       kinds.emplace_back(c, kind);

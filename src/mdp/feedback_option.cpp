@@ -13,11 +13,11 @@ bool flight_over(const Pose& pose, const Pose& origin, const Pose& target, const
 
 Flight fly_feedback(const Scene& scene, const NoiseModel& noise, Simulator& sim, const KdTree& tree,
                     const std::vector<Pose>& states, const Pose& start, const Pose& target, const FlightRule& rule,
-                    CounterRng& rng, std::vector<Pose>* path) {
+                    CounterRng& rng, std::vector<Pose>* path, double noise_scale) {
   Pose pose = start;
   Flight f;
   if (path) path->assign(1, start);
-  const EpisodeNoise flight_noise(noise, rng);  // a biased model's bias for the whole flight
+  const EpisodeNoise flight_noise(noise, rng, noise_scale);  // a biased model's bias for the whole flight
   for (f.steps = 1; f.steps <= rule.max_steps; ++f.steps) {
     const Twist u = scene.space->feedback(pose, target);
     pose = sim.propagate(pose, u, flight_noise.sample(pose, u, rng), scene.physics.dt);

@@ -23,7 +23,7 @@ std::size_t Mdp::bytes() const {
          bytes_of(row_action) + bytes_of(row_outcomes) + bytes_of(next) + bytes_of(prob) + bytes_of(tau);
 }
 
-std::string Mdp::check() const {
+std::string Mdp::check(bool partial_rows) const {
   std::ostringstream why;
   const std::size_t S = states.size();
   if (goal.size() != S) return "goal flags do not match the state count";
@@ -63,7 +63,7 @@ std::string Mdp::check() const {
       }
       sum += prob[k];
     }
-    if (std::abs(sum - 1.0) > 1e-4) {
+    if (partial_rows ? sum > 1.0 + 1e-4 : std::abs(sum - 1.0) > 1e-4) {
       why << "probabilities of row " << r << " sum to " << sum;
       return why.str();
     }

@@ -17,7 +17,7 @@ std::vector<Pose> refinement_poses(const Scene& scene, const NoiseModel& noise, 
   parallel_for(trials, sims.size(), [&](std::size_t i, int worker) {
     std::vector<Pose> path;
     rollout(scene, noise, *controllers[worker], sims[worker], opt.seed, (opt.round << 32) | i, &path,
-            Stream::Refinement);
+            Stream::Refinement, /*robust=*/true);
     for (const Pose& p : path) {
       if (scene.goal_index(p) >= 0 || sims[worker].clearance(p) > opt.contact_depth) continue;
       double d = 0.0;

@@ -7,10 +7,10 @@
 namespace cmdp {
 
 Twist transition_noise(const NoiseModel& noise, const Pose& s, const Twist& u, std::uint64_t seed, std::uint32_t state,
-                       std::uint32_t action, std::uint32_t sample) {
+                       std::uint32_t action, std::uint32_t sample, double scale) {
   // One outcome is one episode: a biased model draws its bias first (other models draw nothing).
   CounterRng rng(seed, Stream::Transitions, state, action, sample);
-  const EpisodeNoise outcome(noise, rng);
+  const EpisodeNoise outcome(noise, rng, scale);
   return outcome.sample(s, u, rng);
 }
 
@@ -20,7 +20,11 @@ void simulate_action(const Scene& scene, const NoiseModel& noise, Simulator& sim
   const Twist& u = mdp.actions[action];
   poses.clear();
   for (int m = 0; m < opt.samples_per_action; ++m) {
-    const Twist w = transition_noise(noise, s, u, opt.seed, state, action, static_cast<std::uint32_t>(m));
+    const auto sample = static_cast<std::uint32_t>(m);
+    CounterRng world_rng(opt.seed, Stream::Worlds, state, action, sample);
+    const World world = draw_world_at(scene, scene.robust, sim, s, world_rng);
+    const WorldScope in(sim, world);
+    const Twist w = transition_noise(noise, s, u, opt.seed, state, action, sample, world.noise_scale);
     poses.push_back(sim.propagate(s, u, w, scene.physics.dt));
   }
 }

@@ -135,6 +135,7 @@ Twist CompositeExecutor::act(const Pose& pose) {
     if (looped >= 0) row = best_primitive_row(s, looped);
   }
   history_.push_back({pose, row, s});
+  if (log_ && row >= 0) log_->push_back(row);
   if (history_.size() > kHistory) history_.erase(history_.begin());
   const bool dead_end = !mdp_.is_goal(s) && (row < 0 || solution_.value[s] <= 0.0);
   if ((clearance > options_.flight.contact_depth && d > options_.flight.close_radius) || dead_end) {

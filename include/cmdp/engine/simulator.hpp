@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "cmdp/engine/world.hpp"
 #include "cmdp/pose.hpp"
 
 namespace cmdp {
@@ -44,6 +45,10 @@ class Simulator : public GeometryChecker {
   virtual Pose propagate(const Pose& pose, const Twist& command, const Twist& noise, double dt) = 0;
   // Zero-command steps until the pose is valid or max_iterations steps were taken.
   virtual CoerceResult coerce(const Pose& pose, int max_iterations) = 0;
+  // Every later call (propagate, coerce, is_valid, clearance) runs in `world` until the next
+  // set_world; poses and twists stay in the scene's frame (robust planning, engine/world.hpp).
+  // An engine that cannot change its world refuses any but the nominal one (std::invalid_argument).
+  virtual void set_world(const World& world);
 
   const SimStats& stats() const { return stats_; }
   void reset_stats() { stats_ = {}; }

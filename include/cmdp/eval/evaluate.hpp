@@ -45,10 +45,11 @@ void wilson95(int k, int n, double& lo, double& hi);
 Pose start_pose(const Scene& scene, const GeometryChecker& sim, std::uint64_t seed, std::uint64_t trial,
                 Stream stream = Stream::Evaluation);
 
-// One trial; `path` (optional) receives every pose from the start to the end.
+// One trial; `path` (optional) receives every pose from the start to the end. `robust`: the trial
+// runs in a world drawn from the scene's robust spread (refinement's rollouts for a robust plan).
 TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& controller, Simulator& sim,
                     std::uint64_t seed, std::uint64_t trial, std::vector<Pose>* path = nullptr,
-                    Stream stream = Stream::Evaluation);
+                    Stream stream = Stream::Evaluation, bool robust = false);
 
 // The trials run in simulators made from `engine` (one per thread).
 Evaluation evaluate(const Scene& scene, const Engine& engine, const ControllerFactory& make_controller,

@@ -24,6 +24,9 @@ struct Perturbation {
   std::optional<std::vector<double>> contact_sigma;  // contact_gaussian's sigma in contact
   std::optional<std::vector<double>> bias;           // biased_gaussian's per-trial offset sigma
   std::optional<int> substeps;                // engine substeps per step
+  // Not the world but the trial's length: a slower world may need more steps than the task gives
+  // (whether its failures are timeouts or traps).
+  std::optional<int> step_budget;
 
   bool empty() const;
   // What is changed, as (key, value text) in the order above; the keys parse_perturbation reads.
@@ -32,9 +35,14 @@ struct Perturbation {
 
 // From KEY=VALUE items ("friction=2.5", "shift=0.05,0", "rotate=0.02", "body_scale=1.02",
 // "sigma=0.3" or "sigma=0.2,0.2,0.1", "noise=student_t", "nu=3", "contact_sigma=0.3", "bias=0.05",
-// "substeps=10"); InputError naming `source` for an unknown key, a value that is not a number or
+// "substeps=10", "step_budget=100"); InputError naming `source` for an unknown key, a value that is not a number or
 // out of range, or a key given twice.
 Perturbation parse_perturbation(const std::vector<std::string>& items, const std::string& source = "--perturb");
+
+// A robust plan's spread of worlds (engine/world.hpp) from KEY=LO,HI items ("shift_x=-0.05,0.05",
+// "friction=0.1,2.5", "sigma=0.167,0.5"; keys: world_spread_keys()); InputError naming `source`
+// for an unknown or repeated key, anything but two numbers, or a range world_range_problem refuses.
+WorldSpread parse_world_spread(const std::vector<std::string>& items, const std::string& source = "--robust");
 
 // `nominal` changed by `p`. The goal regions move with the fixture: under a rotation each box's
 // centre turns about the pivot and its theta range turns with it, its extents kept (exact for the

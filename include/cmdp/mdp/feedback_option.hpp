@@ -35,6 +35,7 @@ struct Flight {
 
 Flight fly_feedback(const Scene& scene, const NoiseModel& noise, Simulator& sim, const KdTree& tree,
                     const std::vector<Pose>& states, const Pose& start, const Pose& target, const FlightRule& rule,
-                    CounterRng& rng, std::vector<Pose>* path = nullptr);  // path: start and every pose flown
+                    CounterRng& rng, std::vector<Pose>* path = nullptr,  // path: start and every pose flown
+                    double noise_scale = 1.0);                           // a robust flight's world's
 
 }  // namespace cmdp

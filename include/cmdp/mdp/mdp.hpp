@@ -35,8 +35,9 @@ struct Mdp {
   // Memory held by the arrays.
   std::size_t bytes() const;
 
-  // Empty if consistent, else what is wrong (offsets, indices, probabilities summing to 1).
-  std::string check() const;
+  // Empty if consistent, else what is wrong (offsets, indices, probabilities summing to 1, or at
+  // most 1 with `partial_rows`: a robust plan's trapped rows lose mass, mdp/persistence.hpp).
+  std::string check(bool partial_rows = false) const;
 };
 
 // Accumulates one state's rows while building; append() moves them into the CSR arrays in order.

@@ -23,11 +23,14 @@ struct TransitionOptions {
   bool goal_rows = false;
 };
 
-// The noise of sample m of action a from state s: keyed by (seed, state, action, sample) only.
+// The noise of sample m of action a from state s: keyed by (seed, state, action, sample) only,
+// its draws times `scale` (a robust outcome's world).
 Twist transition_noise(const NoiseModel& noise, const Pose& s, const Twist& u, std::uint64_t seed, std::uint32_t state,
-                       std::uint32_t action, std::uint32_t sample);
+                       std::uint32_t action, std::uint32_t sample, double scale = 1.0);
 
-// The poses of M noisy steps of primitive `action` from state `state` (replaces `poses`).
+// The poses of M noisy steps of primitive `action` from state `state` (replaces `poses`). With a
+// robust spread in the scene, each sample runs in its own world (engine/world.hpp), keyed like its
+// noise.
 void simulate_action(const Scene& scene, const NoiseModel& noise, Simulator& sim, const Mdp& mdp,
                      std::uint32_t state, std::uint32_t action, const TransitionOptions& opt, std::vector<Pose>& poses);
 

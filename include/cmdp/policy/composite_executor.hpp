@@ -42,6 +42,9 @@ class CompositeExecutor final : public Controller {
   std::uint32_t search(const Pose& pose) const;
   // The straight flight from `from` stays in free space until it is close to `to`.
   bool flight_is_free(const Pose& from, const Pose& to) const;
+  // From now on append the row of every policy decision (not of the steps of a flight) to `rows`
+  // (nullptr: stop); kept across reset(), for a caller that reads it per rollout.
+  void log_decisions(std::vector<std::int64_t>* rows) { log_ = rows; }
 
  private:
   void fly(std::uint32_t target, const Pose& origin);
@@ -71,6 +74,7 @@ class CompositeExecutor final : public Controller {
   std::vector<Decision> history_;  // the last kHistory policy decisions (loop detection)
   int flight_steps_ = 0;
   std::uint64_t searches_ = 0;
+  std::vector<std::int64_t>* log_ = nullptr;
 };
 
 }  // namespace cmdp

@@ -118,8 +118,32 @@ std::unique_ptr<Engine> make_box2d_engine(const Scene& scene, const EngineInfo& 
   return make_box2d_engine(scene, def);
 }
 
-Box2DSimulator::Box2DSimulator(const Box2DEngine& engine) : engine_(engine), scene_(engine_.scene()) {
+Box2DSimulator::Box2DSimulator(const Box2DEngine& engine)
+    : engine_(engine), scene_(engine_.scene()), friction_(static_cast<float>(scene_.physics.friction)) {
   placed_.resize(scene_.body.size());
+}
+
+void Box2DSimulator::set_world(const World& world) {
+  moved_ = world.fixture.has_value();
+  const Pose f = world.fixture.value_or(Pose{});
+  fixture_x_ = f[kX];
+  fixture_y_ = f[kY];
+  fixture_angle_ = f[kTheta];
+  fixture_cos_ = std::cos(fixture_angle_);
+  fixture_sin_ = std::sin(fixture_angle_);
+  friction_ = static_cast<float>(world.friction >= 0.0 ? world.friction : scene_.physics.friction);
+}
+
+// The body relative to the fixture is what the shapes see: p in the world is R^T (p - f) in the
+// scene's frame, its angle less the fixture's.
+Pose Box2DSimulator::to_scene(const Pose& p) const {
+  const double dx = p[kX] - fixture_x_, dy = p[kY] - fixture_y_;
+  return {fixture_cos_ * dx + fixture_sin_ * dy, -fixture_sin_ * dx + fixture_cos_ * dy, p[kTheta] - fixture_angle_};
+}
+
+Pose Box2DSimulator::from_scene(const Pose& p) const {
+  return {fixture_cos_ * p[kX] - fixture_sin_ * p[kY] + fixture_x_, fixture_sin_ * p[kX] + fixture_cos_ * p[kY] + fixture_y_,
+          p[kTheta] + fixture_angle_};
 }
 
 double Box2DSimulator::sweep(const Twist& v, double dt) const {
@@ -161,7 +185,9 @@ double Box2DSimulator::signed_distance(const Pose& pose, std::vector<double>* pa
   return best;
 }
 
-bool Box2DSimulator::is_valid(const Pose& pose) const {
+bool Box2DSimulator::is_valid(const Pose& pose) const { return is_valid_in_scene(moved_ ? to_scene(pose) : pose); }
+
+bool Box2DSimulator::is_valid_in_scene(const Pose& pose) const {
   for (size_t i = 0; i < placed_.size(); ++i) {
     place_into(scene_.body[i], pose, placed_[i]);
     for (const auto& obstacle : scene_.obstacles)
@@ -170,7 +196,9 @@ bool Box2DSimulator::is_valid(const Pose& pose) const {
   return true;
 }
 
-double Box2DSimulator::clearance(const Pose& pose) const { return signed_distance(pose) - 2.0 * b2_polygonRadius; }
+double Box2DSimulator::clearance(const Pose& pose) const {
+  return signed_distance(moved_ ? to_scene(pose) : pose) - 2.0 * b2_polygonRadius;
+}
 
 
 namespace {
@@ -187,6 +215,14 @@ Pose Box2DSimulator::propagate(const Pose& pose, const Twist& command, const Twi
   ++stats_.calls;
   const Twist v = command + noise;
   require_finite(pose, v, dt);
+  if (!moved_) return propagate_in_scene(pose, v, dt);
+  Twist turned = v;  // the pivot's velocity in the scene's frame
+  turned[kX] = fixture_cos_ * v[kX] + fixture_sin_ * v[kY];
+  turned[kY] = -fixture_sin_ * v[kX] + fixture_cos_ * v[kY];
+  return from_scene(propagate_in_scene(to_scene(pose), turned, dt));
+}
+
+Pose Box2DSimulator::propagate_in_scene(const Pose& pose, const Twist& v, double dt) {
   const Pose free{pose[kX] + v[kX] * dt, pose[kY] + v[kY] * dt, pose[kTheta] + v[kTheta] * dt};  // s' = s + (u + w) dt
   if (engine_.def().analytic_free_space && (free_motion_is_clear(pose, v, dt) || contact_motion_is_free(pose, v, dt)))
     return free;
@@ -292,7 +328,9 @@ bool Box2DSimulator::free_motion_is_clear(const Pose& pose, const Twist& v, doub
   double previous = memo_clearance_;
   for (int k = 1; k <= kIntervals; ++k) {
     const double t = dt * k / kIntervals;
-    const double c = clearance({pose[kX] + v[kX] * t, pose[kY] + v[kY] * t, pose[kTheta] + v[kTheta] * t});
+    const double c =  // in the scene's frame, as everything here
+        signed_distance({pose[kX] + v[kX] * t, pose[kY] + v[kY] * t, pose[kTheta] + v[kTheta] * t}) -
+        2.0 * b2_polygonRadius;
     if (previous + c <= L / kIntervals + kAnalyticMargin) return false;
     previous = c;
   }
@@ -301,13 +339,20 @@ bool Box2DSimulator::free_motion_is_clear(const Pose& pose, const Twist& v, doub
 
 CoerceResult Box2DSimulator::coerce(const Pose& pose, int max_iterations) {
   require_finite(pose, Twist{}, scene_.physics.dt);
-  CoerceResult r{pose, is_valid(pose), 0};
+  if (!moved_) return coerce_in_scene(pose, max_iterations);
+  CoerceResult r = coerce_in_scene(to_scene(pose), max_iterations);
+  r.pose = from_scene(r.pose);
+  return r;
+}
+
+CoerceResult Box2DSimulator::coerce_in_scene(const Pose& pose, int max_iterations) {
+  CoerceResult r{pose, is_valid_in_scene(pose), 0};
   while (!r.ok && r.iterations < max_iterations) {
     ++stats_.calls;
     ++stats_.engine_calls;
     r.pose = engine_step(r.pose, Twist{}, scene_.physics.dt);
     ++r.iterations;
-    r.ok = is_valid(r.pose);
+    r.ok = is_valid_in_scene(r.pose);
   }
   return r;
 }
@@ -318,7 +363,7 @@ Pose Box2DSimulator::engine_step(const Pose& pose, const Twist& v, double dt) {
   b2World world(b2Vec2(0.0f, 0.0f));
   world.SetAllowSleeping(false);
   world.SetContinuousPhysics(false);  // substeps are short enough (kMaxSubstepMotion): no tunnelling
-  const float friction = static_cast<float>(scene_.physics.friction);
+  const float friction = friction_;
 
   b2BodyDef ground_def;
   b2Body* ground = world.CreateBody(&ground_def);

@@ -49,6 +49,7 @@ class Box2DSimulator final : public Simulator {
   bool is_valid(const Pose& pose) const override;
   double clearance(const Pose& pose) const override;
   CoerceResult coerce(const Pose& pose, int max_iterations) override;
+  void set_world(const World& world) override;
 
   // Upper bound on how far any body point moves in a step with `twist` lasting dt.
   double sweep(const Twist& twist, double dt) const;
@@ -56,6 +57,12 @@ class Box2DSimulator final : public Simulator {
   double signed_distance(const Pose& pose) const;
 
  private:
+  // The same in the scene's frame, where the shapes are: a moved fixture is the body moved back.
+  Pose propagate_in_scene(const Pose& pose, const Twist& v, double dt);
+  bool is_valid_in_scene(const Pose& pose) const;
+  CoerceResult coerce_in_scene(const Pose& pose, int max_iterations);
+  Pose to_scene(const Pose& p) const;
+  Pose from_scene(const Pose& p) const;
   Pose engine_step(const Pose& pose, const Twist& twist, double dt);
   // Also the separating-axis separation of every (body part, obstacle) pair, row-major by part.
   double signed_distance(const Pose& pose, std::vector<double>* pair_separation) const;
@@ -68,6 +75,10 @@ class Box2DSimulator final : public Simulator {
 
   const Box2DEngine engine_;  // a copy (shapes and scene): cheap, made once per thread
   const Scene& scene_;        // engine_'s
+  // The world set (set_world): the fixture's placement (cos, sin of its angle) and the friction.
+  bool moved_ = false;
+  double fixture_x_ = 0.0, fixture_y_ = 0.0, fixture_angle_ = 0.0, fixture_cos_ = 1.0, fixture_sin_ = 0.0;
+  float friction_;
   mutable std::vector<Polygon> placed_;  // scratch for queries; why instances are per thread
   std::vector<std::pair<std::size_t, std::size_t>> near_;  // scratch: (body part, obstacle) pairs in reach
   // The planner propagates the same pose under many actions and noise draws: remember its clearance.

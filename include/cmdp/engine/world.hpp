@@ -1,0 +1,74 @@
+#pragma once
+// Robust planning's worlds (issue 19): the world a Monte Carlo outcome is simulated in, drawn from
+// the spread a scene declares (`robust:`) or the command line gives. The state stays the body's
+// pose as the planner believes it; what changes is where the fixture really is, its friction and
+// the noise's size. Each outcome (one transition sample, one option flight, one refinement rollout)
+// draws its world once, from its own counter, and keeps it throughout.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cmdp/pose.hpp"
+#include "cmdp/rng.hpp"
+#include "cmdp/space/region.hpp"
+
+namespace cmdp {
+
+struct Scene;
+class GeometryChecker;
+class Simulator;
+
+struct World {
+  // The fixture (every obstacle) placed by this rigid motion of the scene's frame, as a pose of the
+  // space (SE2: a scene point q is really at R(theta) q + (x, y)). None: where the scene says.
+  std::optional<Pose> fixture;
+  double friction = -1.0;    // Coulomb coefficient; negative: the scene's
+  double noise_scale = 1.0;  // every noise draw times this
+
+  bool nominal() const { return !fixture && friction < 0.0 && noise_scale == 1.0; }
+};
+
+// Uniform ranges, each optional: the fixture's shift in x and y, its rotation (radians) about the
+// first goal region's centre, the friction coefficient, and the noise's sigma (the model's largest
+// per-component sigma, every component scaled alike).
+struct WorldSpread {
+  std::optional<Interval> shift_x, shift_y, rotate, friction, sigma;
+
+  bool empty() const { return !shift_x && !shift_y && !rotate && !friction && !sigma; }
+  // (key, range) for what is set, in the order above.
+  std::vector<std::pair<std::string, Interval>> ranges() const;
+  // "KEY=LO,HI;KEY=LO,HI" with every digit, what parse_world_spread reads split at ';'.
+  std::string text() const;
+};
+
+// The keys a spread has, in order, and as text for messages ("shift_x, shift_y, ...").
+const std::vector<std::string>& world_spread_keys();
+const std::string& world_spread_key_list();
+// The range of `key` (one of world_spread_keys()).
+std::optional<Interval>& spread_range(WorldSpread& spread, const std::string& key);
+// What is wrong with `range` for `key` (the scene loader's and the command line's rule), if anything:
+// lo < hi, shifts within +-1000, rotation within +-pi, friction from 0 to 100, sigma above 0 to 100.
+std::optional<std::string> world_range_problem(const std::string& key, const Interval& range);
+
+// One world drawn from the spread (a uniform draw per range set, in the order above).
+World draw_world(const Scene& scene, const WorldSpread& spread, CounterRng& rng);
+// A world the outcome starting at `pose` can be in: drawn until `pose` is valid in it (the state
+// rules those out), at most kWorldDraws times; then the scene's own. Nominal if the spread is empty.
+constexpr int kWorldDraws = 64;
+World draw_world_at(const Scene& scene, const WorldSpread& spread, Simulator& sim, const Pose& pose, CounterRng& rng);
+
+// Runs a simulator in a world for the scope's lifetime (outcomes are sequential per simulator).
+class WorldScope {
+ public:
+  WorldScope(Simulator& sim, const World& world);
+  ~WorldScope();
+  WorldScope(const WorldScope&) = delete;
+  WorldScope& operator=(const WorldScope&) = delete;
+
+ private:
+  Simulator& sim_;
+  bool set_;
+};
+
+}  // namespace cmdp

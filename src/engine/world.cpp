@@ -1,0 +1,119 @@
+#include "cmdp/engine/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "cmdp/engine/simulator.hpp"
+#include "cmdp/scene.hpp"
+#include "cmdp/space/se2.hpp"
+
+namespace cmdp {
+
+void Simulator::set_world(const World& world) {
+  if (!world.nominal()) throw std::invalid_argument("this engine cannot simulate a world other than its scene's");
+}
+
+const std::vector<std::string>& world_spread_keys() {
+  static const std::vector<std::string> keys = {"shift_x", "shift_y", "rotate", "friction", "sigma"};
+  return keys;
+}
+
+const std::string& world_spread_key_list() {
+  static const std::string list = [] {
+    std::string s;
+    for (const std::string& k : world_spread_keys()) s += (s.empty() ? "" : ", ") + k;
+    return s;
+  }();
+  return list;
+}
+
+std::optional<Interval>& spread_range(WorldSpread& spread, const std::string& key) {
+  if (key == "shift_x") return spread.shift_x;
+  if (key == "shift_y") return spread.shift_y;
+  if (key == "rotate") return spread.rotate;
+  if (key == "friction") return spread.friction;
+  if (key == "sigma") return spread.sigma;
+  throw std::invalid_argument("unknown world spread key '" + key + "'");
+}
+
+std::optional<std::string> world_range_problem(const std::string& key, const Interval& r) {
+  double lo = -1000.0, hi = 1000.0;
+  if (key == "rotate") lo = -M_PI, hi = M_PI;
+  if (key == "friction") lo = 0.0, hi = 100.0;
+  if (key == "sigma") lo = 0.0, hi = 100.0;
+  char b[160];
+  if (!(std::isfinite(r.lo) && std::isfinite(r.hi) && r.lo < r.hi)) {
+    std::snprintf(b, sizeof b, "needs finite bounds lo < hi, got [%g, %g]", r.lo, r.hi);
+    return std::string(b);
+  }
+  if (r.lo < lo || r.hi > hi || (key == "sigma" && r.lo <= 0.0)) {
+    std::snprintf(b, sizeof b, "must lie within %s%g, %g], got [%g, %g]", key == "sigma" ? "(" : "[", lo, hi, r.lo,
+                  r.hi);
+    return std::string(b);
+  }
+  return std::nullopt;
+}
+
+std::vector<std::pair<std::string, Interval>> WorldSpread::ranges() const {
+  std::vector<std::pair<std::string, Interval>> out;
+  WorldSpread copy = *this;
+  for (const std::string& key : world_spread_keys())
+    if (const auto& r = spread_range(copy, key)) out.emplace_back(key, *r);
+  return out;
+}
+
+std::string WorldSpread::text() const {
+  std::string out;
+  for (const auto& [key, r] : ranges()) {
+    char b[96];
+    std::snprintf(b, sizeof b, "%s%s=%.17g,%.17g", out.empty() ? "" : ";", key.c_str(), r.lo, r.hi);
+    out += b;
+  }
+  return out;
+}
+
+World draw_world(const Scene& scene, const WorldSpread& spread, CounterRng& rng) {
+  World w;
+  if (spread.empty()) return w;
+  const auto draw = [&](const std::optional<Interval>& r) { return r ? rng.uniform(r->lo, r->hi) : 0.0; };
+  const double dx = draw(spread.shift_x), dy = draw(spread.shift_y), angle = draw(spread.rotate);
+  if (spread.shift_x || spread.shift_y || spread.rotate) {
+    // Turned about the first goal's centre c, then shifted: q -> R (q - c) + c + d.
+    const Pose c = scene.goals.front().center();
+    const double cs = std::cos(angle), sn = std::sin(angle);
+    Pose f;
+    f[se2::kX] = c[se2::kX] + dx - (cs * c[se2::kX] - sn * c[se2::kY]);
+    f[se2::kY] = c[se2::kY] + dy - (sn * c[se2::kX] + cs * c[se2::kY]);
+    f[se2::kTheta] = angle;
+    w.fixture = f;
+  }
+  if (spread.friction) w.friction = draw(spread.friction);
+  if (spread.sigma) {
+    double sigma = 0.0;  // the model's sigma: its largest component
+    for (double v : scene.noise.sigma) sigma = std::max(sigma, v);
+    w.noise_scale = draw(spread.sigma) / sigma;
+  }
+  return w;
+}
+
+World draw_world_at(const Scene& scene, const WorldSpread& spread, Simulator& sim, const Pose& pose, CounterRng& rng) {
+  if (spread.empty()) return {};
+  for (int k = 0; k < kWorldDraws; ++k) {
+    const World w = draw_world(scene, spread, rng);
+    WorldScope in(sim, w);
+    if (sim.is_valid(pose)) return w;
+  }
+  return {};
+}
+
+WorldScope::WorldScope(Simulator& sim, const World& world) : sim_(sim), set_(!world.nominal()) {
+  if (set_) sim_.set_world(world);
+}
+
+WorldScope::~WorldScope() {
+  if (set_) sim_.set_world(World{});
+}
+
+}  // namespace cmdp
