@@ -233,9 +233,9 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     std::move(built.rows.begin(), built.rows.end(), std::back_inserter(rows));
   }
   if (!scene.robust.empty()) {
+    assemble(plan.mdp, rows, /*keep=*/true);
     for (int round = 1; round <= kPersistenceRounds; ++round) {
-      assemble(plan.mdp, rows, /*keep=*/true);
-      solve_plan(scene, opt, plan, run);
+      solve_plan(scene, opt, plan, run, /*warm=*/round > 1);
       PersistenceOptions po;
       po.seed = opt.seed;
       po.round = static_cast<std::size_t>(round);
@@ -253,7 +253,7 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
       plan.persistence_failures.push_back(static_cast<std::uint64_t>(found.failures));
       plan.persistence_trapped.push_back(found.trapped.size());
       if (found.trapped.empty()) break;
-      scale_trapped_rows(plan.mdp, found.trapped, rows);
+      scale_trapped_rows(found.trapped, plan.mdp, rows);
     }
   }
   plan.composite = composite_stats(rows);
@@ -288,13 +288,15 @@ void finish_plan(const Scene& scene, const Engine& engine, const PlanOptions& op
   solve_plan(scene, opt, plan, run);
 }
 
-void solve_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, const RunSettings& run) {
+void solve_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, const RunSettings& run, bool warm) {
   const auto t0 = std::chrono::steady_clock::now();
   SolveOptions so;
   so.gamma = scene.gamma;
   so.tolerance = opt.tolerance;
   so.max_iterations = opt.max_iterations;
   so.threads = resolve_threads(run.threads);
+  const std::vector<double> start = warm ? plan.solution.value : std::vector<double>{};
+  if (warm) so.initial = &start;
   plan.solution = value_iteration(plan.mdp, so);
   plan.timing.solve_s = seconds_since(t0);
   plan.timing.plan_s = plan.timing.sampling_s + plan.timing.transitions_s + plan.timing.solve_s;

@@ -134,7 +134,8 @@ std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, cons
                                   const RunSettings& run = {});
 void finish_plan(const Scene& scene, const Engine& engine, const PlanOptions& opt, Plan& plan,
                  const RunSettings& run = {});
-void solve_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, const RunSettings& run = {});
+// warm: start value iteration from plan.solution's values (SolveOptions::initial).
+void solve_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, const RunSettings& run = {}, bool warm = false);
 // The composite executor's settings follow from the scene and the options (done by solve_plan).
 void set_executor_options(const Scene& scene, const PlanOptions& opt, Plan& plan);
 

@@ -51,7 +51,7 @@ PersistenceRound find_traps(const Scene& scene, const NoiseModel& noise, const E
   return out;
 }
 
-void scale_trapped_rows(const Mdp& mdp, const std::vector<TrappedRow>& trapped, std::vector<StateRows>& rows) {
+void scale_trapped_rows(const std::vector<TrappedRow>& trapped, Mdp& mdp, std::vector<StateRows>& rows) {
   std::size_t s = 0;
   for (const TrappedRow& t : trapped) {
     while (mdp.state_rows[s + 1] <= t.row) ++s;  // the state the row belongs to (rows ascend)
@@ -62,6 +62,7 @@ void scale_trapped_rows(const Mdp& mdp, const std::vector<TrappedRow>& trapped, 
     // (uses - traps + 1) / (uses + 1): the share not trapped, kept above 0 for a row seen rarely.
     const float keep = static_cast<float>(static_cast<double>(t.uses - t.traps + 1) / (t.uses + 1));
     for (std::size_t k = first; k < first + sr.count[local]; ++k) sr.prob[k] *= keep;
+    for (std::uint64_t k = mdp.row_outcomes[t.row]; k < mdp.row_outcomes[t.row + 1]; ++k) mdp.prob[k] *= keep;
   }
 }
 

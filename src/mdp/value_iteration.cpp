@@ -46,7 +46,8 @@ Solution value_iteration(const Mdp& mdp, const SolveOptions& opt) {
 
   // target[s] = R(s) + V(s): 1 for goal states (absorbing, V = 0), V(s) otherwise.
   std::vector<double> target(S, 0.0), fresh(S, 0.0), change(S, 0.0);
-  for (std::size_t s = 0; s < S; ++s) target[s] = mdp.is_goal(s) ? 1.0 : 0.0;
+  for (std::size_t s = 0; s < S; ++s)
+    target[s] = mdp.is_goal(s) ? 1.0 : (opt.initial && opt.initial->size() == S ? (*opt.initial)[s] : 0.0);
 
   Solution sol;
   for (sol.iterations = 1; sol.iterations <= opt.max_iterations; ++sol.iterations) {

@@ -46,8 +46,8 @@ PersistenceRound find_traps(const Scene& scene, const NoiseModel& noise, const E
                             SimPool& sims, const PersistenceOptions& opt);
 
 // Scales each trapped row's probabilities by (uses - traps + 1) / (uses + 1) -- the share of its
-// trials it did not trap, kept above 0 for a row seen rarely -- in `rows`, the per-state rows `mdp`
-// was assembled from (assemble(mdp, rows, keep = true)).
-void scale_trapped_rows(const Mdp& mdp, const std::vector<TrappedRow>& trapped, std::vector<StateRows>& rows);
+// trials it did not trap, kept above 0 for a row seen rarely -- in `mdp` and in `rows`, the
+// per-state rows it was assembled from (assemble(mdp, rows, keep = true)).
+void scale_trapped_rows(const std::vector<TrappedRow>& trapped, Mdp& mdp, std::vector<StateRows>& rows);
 
 }  // namespace cmdp

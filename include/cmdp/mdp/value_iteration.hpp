@@ -20,6 +20,9 @@ struct SolveOptions {
   double tolerance = 1e-7;   // stop when no value changes by more than this
   int max_iterations = 20000;
   int threads = 1;
+  // Start from these values (one per state) instead of 0: a robust plan's persistence rounds only
+  // lower probabilities, so the last round's values are an upper bound the sweeps come down from.
+  const std::vector<double>* initial = nullptr;
 };
 
 struct Solution {
