@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates the pictures in docs/img/ (see docs/pictures.md) from fresh plans of every built-in
-# scene. Needs a build (bash scripts/setup.sh); takes about two minutes on 2 cores.
+# scene. Needs a build (bash scripts/setup.sh); takes about three minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmdp=build/cmdp
@@ -20,5 +20,15 @@ done
 "$cmdp" plan --scene peg_in_hole --method full --quiet -o "$work/peg_full.h5"
 "$cmdp" plot "$work/peg_full.h5" --kind value "${size[@]}" -o "$img/peg_in_hole_full_value.png"
 "$cmdp" plot "$work/peg_full.h5" --kind options "${size[@]}" -o "$img/peg_in_hole_full_options.png"
+# docs/robustness.md: the nominal and the robust plan along the perturbation axes (curves by file name).
+cp "$work/peg_in_hole.h5" "$work/nominal.h5"
+"$cmdp" plan --scene peg_in_hole --method composite --quiet -o "$work/robust.h5" \
+  --robust shift_x=-0.05,0.05 --robust friction=0.1,2.5 --robust sigma=0.167,0.5
+for axis in shift_x=-0.1,-0.075,-0.05,-0.025,0,0.025,0.05,0.075,0.1 sigma=0.1,0.167,0.3,0.5,0.8 \
+            friction=0.1,0.5,1,1.5,2.5,4; do
+  name=${axis%%=*}
+  "$cmdp" robustness "$work/nominal.h5" "$work/robust.h5" --sweep "$axis" -o "$work/robustness_$name" >/dev/null
+  cp "$work/robustness_$name.png" "$img/robustness_peg_in_hole_${name/shift_x/shift}.png"
+done
 "$cmdp" plot-sweep docs/data/sweep_peg_in_hole.csv --width 800 --height 560 -o "$img/fig5_peg_in_hole.png"
 ls -l "$img"

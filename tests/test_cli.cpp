@@ -295,3 +295,32 @@ TEST(Cli, RobustnessSweepsAPerturbationAxis) {
   EXPECT_EQ(bad_value.code, 2);
   EXPECT_NE(bad_value.out.find("friction must be from 0 to 100, got -1"), std::string::npos) << bad_value.out;
 }
+
+// A robust plan from the command line: the spread in the plan's report, in the file (info) and
+// reused on evaluation; bad items, a method that cannot use it, and --resume with it are refused.
+TEST(Cli, PlanOverASpreadOfWorlds) {
+  const std::string p = ::testing::TempDir() + "/cmdp_cli_robust.h5";
+  const CliResult r = run("plan --scene peg_in_hole --method composite --samples 800 --sims 4 --quiet --json -o " + p +
+                          " --robust shift_x=-0.05,0.05 --robust friction=0.1,2.5");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["robust"]["shift_x"], nlohmann::json::array({-0.05, 0.05}));
+  EXPECT_EQ(j["robust"]["friction"], nlohmann::json::array({0.1, 2.5}));
+  EXPECT_FALSE(j["robust"].contains("sigma"));
+  EXPECT_GE(j["composite"]["persistence"]["failed_rollouts"].size(), 1u);
+  const auto info = nlohmann::json::parse(run("info " + p + " --json").out);
+  EXPECT_EQ(info["robust"], j["robust"]);
+  EXPECT_EQ(info["persistence"]["failed_rollouts"], j["composite"]["persistence"]["failed_rollouts"]);
+  EXPECT_EQ(run("evaluate " + p + " --trials 10 --quiet").code, 0);
+  const auto refused = [](const std::string& args, const std::string& message) {
+    const CliResult bad = run_with_errors(args);
+    EXPECT_EQ(bad.code, 2) << args;
+    EXPECT_NE(bad.out.find(message), std::string::npos) << bad.out;
+  };
+  refused("plan --scene peg_in_hole --method composite -o /tmp/cmdp_cli_never.h5 --robust friction=2.5,0.5",
+          "--robust: error: friction needs finite bounds lo < hi");
+  refused("plan --scene peg_in_hole --method composite -o /tmp/cmdp_cli_never.h5 --robust mass=1,2",
+          "KEY one of shift_x, shift_y, rotate, friction, sigma");
+  refused("run --method waypoint --trials 2 --robust friction=0.1,2.5", "use it with full or composite");
+  refused("plan --resume " + p + " --robust friction=0.1,2.5", "leave out --robust");
+}
