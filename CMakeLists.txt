@@ -101,6 +101,10 @@ target_link_libraries(cmdp_box2d PUBLIC cmdp_core PRIVATE box2d::box2d)
 add_library(cmdp_io STATIC src/artifact.cpp src/io/hdf5_file.cpp)
 target_link_libraries(cmdp_io PUBLIC cmdp_core PRIVATE PkgConfig::HDF5 OpenSSL::Crypto)
 
+# What a robot's control loop links (include/cmdp/runtime.hpp): no pictures.
+add_library(cmdp_runtime STATIC src/runtime.cpp)
+target_link_libraries(cmdp_runtime PUBLIC cmdp_core cmdp_box2d cmdp_io)
+
 add_library(cmdp_viz STATIC
   src/viz/canvas.cpp
   src/viz/value_plot.cpp
@@ -114,9 +118,9 @@ add_library(cmdp_viz STATIC
 target_link_libraries(cmdp_viz PUBLIC cmdp_core PRIVATE PkgConfig::CAIRO GIF::GIF)
 
 add_library(cmdp INTERFACE)
-target_link_libraries(cmdp INTERFACE cmdp_core cmdp_box2d cmdp_io cmdp_viz)
+target_link_libraries(cmdp INTERFACE cmdp_core cmdp_box2d cmdp_io cmdp_runtime cmdp_viz)
 add_library(cmdp::cmdp ALIAS cmdp)
-foreach(t cmdp_core cmdp_box2d cmdp_io cmdp_viz)
+foreach(t cmdp_core cmdp_box2d cmdp_io cmdp_runtime cmdp_viz)
   add_library(cmdp::${t} ALIAS ${t})
   target_include_directories(${t}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
@@ -147,6 +151,11 @@ set(CMDP_CLI_SOURCES
   apps/experiments/corridor.cpp
   apps/experiments/tune_waypoint.cpp
   apps/experiments/robustness.cpp)
+# examples/: a control loop's interface to a plan, linking only the runtime.
+add_executable(cmdp_act examples/act_from_stdin.cpp)
+target_link_libraries(cmdp_act PRIVATE cmdp_runtime)
+target_compile_options(cmdp_act PRIVATE -Wall -Wextra -Wpedantic)
+
 add_executable(cmdp_cli apps/cmdp.cpp ${CMDP_CLI_SOURCES})
 set_target_properties(cmdp_cli PROPERTIES OUTPUT_NAME cmdp)
 target_link_libraries(cmdp_cli PRIVATE cmdp::cmdp CLI11::CLI11 nlohmann_json::nlohmann_json)
@@ -175,7 +184,7 @@ endif()
 
 # Install + exported package: find_package(cmdp CONFIG) gives cmdp::cmdp.
 include(CMakePackageConfigHelpers)
-install(TARGETS cmdp cmdp_core cmdp_box2d cmdp_io cmdp_viz EXPORT cmdpTargets
+install(TARGETS cmdp cmdp_core cmdp_box2d cmdp_io cmdp_runtime cmdp_viz EXPORT cmdpTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS cmdp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/cmdp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

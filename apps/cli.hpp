@@ -29,6 +29,10 @@ class Cli {
   const std::vector<std::string>& perturbation() const {
     return app.got_subcommand("evaluate") ? evaluate_args.perturb : run.perturb;
   }
+  // The --robust items of the parsed run or plan command (empty for other commands).
+  const std::vector<std::string>& robust_items() const {
+    return app.got_subcommand("plan") ? plan_args.run.robust : run.robust;
+  }
 
  private:
   const std::vector<cmdp::Method> planning = {cmdp::Method::Full, cmdp::Method::Composite, cmdp::Method::Sarsa};

@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(cmdp_bench bench_simulator.cpp bench_assignment.cpp)
+add_executable(cmdp_bench bench_simulator.cpp bench_assignment.cpp bench_runtime.cpp)
 target_link_libraries(cmdp_bench PRIVATE cmdp::cmdp benchmark::benchmark benchmark::benchmark_main)
 target_compile_options(cmdp_bench PRIVATE -Wall -Wextra -Wpedantic)
 target_include_directories(cmdp_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

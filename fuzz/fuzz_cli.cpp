@@ -1,6 +1,6 @@
 // libFuzzer target: arguments (the input split at NUL bytes) -> a resolved command or a usage
 // error (CLI11's, or an InputError), never a crash. Nothing is executed, but --perturb items are
-// parsed and applied to a built-in scene, as run and evaluate do first.
+// parsed and applied to a built-in scene, as run and evaluate do first, and --robust items parsed.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -29,6 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     cli.resolve();
     if (!cli.perturbation().empty())
       (void)cmdp::perturbed(cmdp::load_scene("peg_in_hole"), cmdp::parse_perturbation(cli.perturbation()));
+    if (!cli.robust_items().empty()) (void)cmdp::parse_world_spread(cli.robust_items());
   } catch (const CLI::Error&) {
   } catch (const cmdp::InputError&) {
   }

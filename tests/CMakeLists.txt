@@ -26,6 +26,7 @@ add_executable(cmdp_tests
   test_golden.cpp
   test_shared_plans.cpp
   test_world.cpp
+  test_runtime.cpp
 )
 target_link_libraries(cmdp_tests PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   box2d::box2d Eigen3::Eigen PkgConfig::CAIRO PkgConfig::HDF5 GIF::GIF)
@@ -36,8 +37,9 @@ target_compile_definitions(cmdp_tests PRIVATE
   CMDP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CMDP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CMDP_EXE="$<TARGET_FILE:cmdp_cli>"
+  CMDP_ACT_EXE="$<TARGET_FILE:cmdp_act>"
   CMDP_SHARED_PLAN_DIR="${CMAKE_CURRENT_BINARY_DIR}/shared_plans")
-add_dependencies(cmdp_tests cmdp_cli)
+add_dependencies(cmdp_tests cmdp_cli cmdp_act)
 
 # Labels: `ctest -L unit` runs in seconds (no end-to-end planning), `-L e2e` plans small problems
 # end to end, `-L slow` holds the full-size studies. The slow tests that evaluate the same plans
@@ -47,7 +49,7 @@ CompositeMdp.EndToEndBeatsTheWaypointControllerOnTheSameTrials:CompositeMdp.Bloc
 RobustPlanning.*")
 set(CMDP_SHARED_PLAN_TESTS "NoiseFreeSearch.CorridorPolicyIsNearTheBestNoiseFreePaths:\
 CompositeMdp.NoiseFreeCorridorBluntFirstDoesNotJam")
-set(CMDP_E2E_TESTS "World.RobustPlans*:Artifact.*:Cli.*:*GoldenDigest*:FullMdp.*:CompositeMdp.*:NoiseFreeSearch.*:*Plots*:*EveryScene*:\
+set(CMDP_E2E_TESTS "Runtime.*:World.RobustPlans*:Artifact.*:Cli.*:*GoldenDigest*:FullMdp.*:CompositeMdp.*:NoiseFreeSearch.*:*Plots*:*EveryScene*:\
 Scene.CliExitsWithCode2OnEveryBadScene")
 gtest_discover_tests(cmdp_tests DISCOVERY_TIMEOUT 60
   TEST_FILTER "*-${CMDP_E2E_TESTS}:${CMDP_SLOW_TESTS}:${CMDP_SHARED_PLAN_TESTS}:SharedPlans.*"

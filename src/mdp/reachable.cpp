@@ -1,11 +1,108 @@
 #include "cmdp/mdp/reachable.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
 namespace cmdp {
 namespace {
+
+struct Cone {
+  double u[kMaxCoords];  // unit direction in the embedding
+  double cosine;         // of its half-angle
+};
+
+// The cones accepted so far, for the question "does one of them hide direction u?". With a 3D
+// embedding (SE2) the narrow cones are filed by their axis in grids over [-1, 1]^3: a cone hides u
+// only if u is within its chord 2 sin(half-angle / 2) = sqrt(2 (1 - cosine)) of the axis, so a cone
+// whose chord is at most a grid's cell size can only hide directions in the 27 cells around its own.
+// Each cone goes to the finest grid that allows it (the far states' narrow cones to the fine one),
+// wider ones (the near states') to a list. The answer is the same as asking every cone; the
+// executor's search from free space asks thousands of directions against hundreds of cones.
+class ConeGrid {
+ public:
+  explicit ConeGrid(int cells) : cells_(cells), size_(2.0 / cells), buckets_(static_cast<std::size_t>(cells) * cells * cells) {}
+  double cell_size() const { return size_; }
+  int cell(double v) const { return std::min(cells_ - 1, std::max(0, static_cast<int>((v + 1.0) / size_))); }
+  std::size_t bucket(int x, int y, int z) const { return (static_cast<std::size_t>(x) * cells_ + y) * cells_ + z; }
+  void add(const double* u, std::uint32_t cone) {
+    const std::size_t b = bucket(cell(u[0]), cell(u[1]), cell(u[2]));
+    if (buckets_[b].empty()) touched_.push_back(b);
+    buckets_[b].push_back(cone);
+  }
+  template <class Covers>
+  bool any_near(const double* u, const Covers& covers) const {
+    if (touched_.empty()) return false;
+    int at[3];
+    for (int k = 0; k < 3; ++k) at[k] = cell(u[k]);
+    for (int x = std::max(0, at[0] - 1); x <= std::min(cells_ - 1, at[0] + 1); ++x)
+      for (int y = std::max(0, at[1] - 1); y <= std::min(cells_ - 1, at[1] + 1); ++y)
+        for (int z = std::max(0, at[2] - 1); z <= std::min(cells_ - 1, at[2] + 1); ++z)
+          for (std::uint32_t c : buckets_[bucket(x, y, z)])
+            if (covers(c)) return true;
+    return false;
+  }
+  void clear() {
+    for (std::size_t b : touched_) buckets_[b].clear();
+    touched_.clear();
+  }
+
+ private:
+  int cells_;
+  double size_;
+  std::vector<std::vector<std::uint32_t>> buckets_;
+  std::vector<std::size_t> touched_;  // buckets to empty for the next search
+};
+
+template <int N>
+class ConeSet {
+ public:
+  explicit ConeSet(int n) : n_(n) {}
+  ~ConeSet() {
+    if (N == 3)
+      for (ConeGrid& g : grids()) g.clear();
+  }
+
+  bool hides(const double* u) const {
+    const auto covers = [&](std::uint32_t c) {
+      const int n = N > 0 ? N : n_;
+      double dot = 0.0;
+      for (int k = 0; k < n; ++k) dot += u[k] * cones_[c].u[k];
+      return dot > cones_[c].cosine;
+    };
+    for (std::uint32_t c : wide_)
+      if (covers(c)) return true;
+    if (N == 3)
+      for (const ConeGrid& g : grids())
+        if (g.any_near(u, covers)) return true;
+    return false;
+  }
+
+  void add(const Cone& cone) {
+    const auto index = static_cast<std::uint32_t>(cones_.size());
+    cones_.push_back(cone);
+    const double chord2 = 2.0 * (1.0 - cone.cosine);
+    if (N == 3)
+      for (ConeGrid& g : grids())  // finest first
+        if (chord2 <= g.cell_size() * g.cell_size()) {
+          g.add(cone.u, index);
+          return;
+        }
+    wide_.push_back(index);
+  }
+
+ private:
+  // Per thread, kept between searches (emptied after each): fine then coarse.
+  static std::array<ConeGrid, 2>& grids() {
+    thread_local std::array<ConeGrid, 2> g{ConeGrid(48), ConeGrid(12)};
+    return g;
+  }
+
+  int n_;
+  std::vector<Cone> cones_;
+  std::vector<std::uint32_t> wide_;
+};
 
 // N: the embedding's dimension when fixed at compile time (the common case, unrolled), else -1.
 template <int N>
@@ -13,11 +110,7 @@ std::vector<std::uint32_t> visit(const StateSpace& space, const std::vector<Pose
                                  const std::vector<std::pair<std::uint32_t, double>>& candidates,
                                  const ReachableOptions& opt) {
   const int n = N > 0 ? N : space.embedding_dim();
-  struct Cone {
-    double u[kMaxCoords];  // unit direction in the embedding
-    double cosine;
-  };
-  std::vector<Cone> cones;
+  ConeSet<N> cones(n);
   std::vector<std::uint32_t> visible;
   const double r2 = opt.occlusion_radius * opt.occlusion_radius;
   for (const auto& [i, d] : candidates) {
@@ -26,18 +119,9 @@ std::vector<std::uint32_t> visit(const StateSpace& space, const std::vector<Pose
     Cone next;
     space.displacement(s0, states[i], next.u);
     for (int k = 0; k < n; ++k) next.u[k] /= d;
-    bool hidden = false;
-    for (const Cone& c : cones) {
-      double dot = 0.0;
-      for (int k = 0; k < n; ++k) dot += next.u[k] * c.u[k];
-      if (dot > c.cosine) {
-        hidden = true;
-        break;
-      }
-    }
-    if (hidden) continue;
+    if (cones.hides(next.u)) continue;
     next.cosine = d / std::sqrt(d * d + r2);
-    cones.push_back(next);
+    cones.add(next);
     if (d > opt.min_distance) {
       visible.push_back(i);
       if (visible.size() >= opt.max_targets) break;

@@ -1,0 +1,40 @@
+#pragma once
+// A plan in a robot's control loop (issue 15): load a plan file once, then ask for a command at
+// every measured pose. What it links is the library target cmdp::cmdp_runtime -- the pipeline's core,
+// Box2D for the executor's free-space test, the plan-file reader -- and not the pictures (Cairo).
+// The commands are those `cmdp evaluate` executes: the same executor, made from the same file, so
+// a loop that measures the poses `cmdp evaluate` simulates gets its commands bit for bit.
+#include <memory>
+#include <string>
+
+#include "cmdp/artifact.hpp"
+#include "cmdp/engine/simulator.hpp"
+#include "cmdp/policy/controller.hpp"
+#include "cmdp/pose.hpp"
+
+namespace cmdp {
+
+class PlanRuntime final : public Controller {
+ public:
+  // A complete plan file; InputError naming the file for anything else (not HDF5, not a plan, an
+  // unfinished build, a damaged array).
+  explicit PlanRuntime(const std::string& plan_file);
+
+  // A new execution: a composite plan forgets the feedback flight it was flying.
+  void reset() override;
+  // The command (the unit twist of the plan's action, or the feedback law towards a target) for the
+  // body measured at `pose`, in the scene's coordinates (SE2: x, y, theta of the grasp pivot).
+  Twist act(const Pose& pose) override;
+  std::uint64_t searches() const override { return controller_->searches(); }
+
+  const Scene& scene() const { return artifact_.scene; }
+  const Plan& plan() const { return *artifact_.plan; }
+  const PlanArtifact& artifact() const { return artifact_; }
+
+ private:
+  PlanArtifact artifact_;
+  std::unique_ptr<Engine> engine_;
+  std::unique_ptr<Controller> controller_;
+};
+
+}  // namespace cmdp

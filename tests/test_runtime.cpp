@@ -1,0 +1,117 @@
+// The control-loop runtime (include/cmdp/runtime.hpp): a plan file loaded as a robot would load
+// it gives the commands `cmdp evaluate` executes, trial by trial and bit for bit; what is not a
+// complete plan is refused; the example program answers poses on stdin.
+#include "cmdp/runtime.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "cmdp/artifact.hpp"
+#include "cmdp/engines/box2d.hpp"
+#include "cmdp/error.hpp"
+#include "cmdp/eval/evaluate.hpp"
+#include "cmdp/noise.hpp"
+#include "test_support.hpp"
+
+using namespace cmdp;
+
+namespace {
+
+std::string small_composite_plan_file(const std::string& name) {
+  const Scene scene = load_scene("peg_in_hole");
+  const auto engine = make_box2d_engine(scene);
+  const PlanOptions po = cmdp_test::plan_options(800, 0);
+  const auto plan = make_plan(scene, *engine, po, Method::Composite);
+  const std::string file = (std::filesystem::temp_directory_path() / ("cmdp_runtime_" + name + ".h5")).string();
+  write_plan_file(file, scene, engine->info(), po, *plan, {});
+  return file;
+}
+
+}  // namespace
+
+TEST(Runtime, GivesTheCommandsEvaluateExecutes) {
+  const std::string file = small_composite_plan_file("evaluate");
+  const PlanArtifact art = read_plan_file(file);
+  const auto engine = make_box2d_engine(art.scene, art.engine, file);
+  EvalOptions eo = cmdp_test::trials(40, 3);
+  const Evaluation ev =
+      evaluate(art.scene, *engine, [&] { return make_executor(art.scene, *engine, *art.plan); }, eo, nullptr);
+  PlanRuntime runtime(file);
+  const auto sim = engine->make_simulator();
+  const auto noise = make_noise_model(art.scene);
+  for (int trial = 0; trial < eo.trials; ++trial) {
+    std::vector<Pose> path;
+    const TrialResult r = rollout(art.scene, *noise, runtime, *sim, eo.seed, static_cast<std::uint64_t>(trial), &path);
+    EXPECT_EQ(r.success, ev.results[trial].success) << trial;
+    EXPECT_EQ(r.steps, ev.results[trial].steps) << trial;
+    if (trial != 0) continue;
+    // Along that path, the commands of the runtime and of a fresh executor are the same bits.
+    auto executor = make_executor(art.scene, *engine, *art.plan);
+    runtime.reset();
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      const Twist a = runtime.act(path[k]), b = executor->act(path[k]);
+      for (int i = 0; i < 3; ++i) ASSERT_EQ(a[i], b[i]) << "step " << k;
+    }
+  }
+  EXPECT_GT(ev.successes, 0);
+  std::filesystem::remove(file);
+}
+
+TEST(Runtime, RefusesWhatIsNotACompletePlan) {
+  const auto refused = [](const std::string& file, const std::string& message) {
+    try {
+      PlanRuntime r(file);
+      ADD_FAILURE() << "loaded " << file;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind(file + ":", 0), 0u) << e.what();
+    }
+  };
+  refused("/nonexistent/plan.h5", "error");
+  const Scene scene = load_scene("peg_in_hole");
+  const auto engine = make_box2d_engine(scene);
+  const PlanOptions po = cmdp_test::plan_options(300, 0);
+  const auto partial = sample_plan(scene, *engine, po, Method::Composite);
+  const std::string file = (std::filesystem::temp_directory_path() / "cmdp_runtime_partial.h5").string();
+  write_partial_plan_file(file, scene, engine->info(), po, *partial);
+  refused(file, "this plan is unfinished");
+  std::filesystem::remove(file);
+}
+
+// examples/act_from_stdin.cpp: a command per pose line, a new execution at an empty line, the same
+// commands as the runtime in this process; a bad line is refused at its line number, exit code 2.
+TEST(Runtime, TheExampleLoopAnswersPosesOnStdin) {
+  const std::string file = small_composite_plan_file("example");
+  const auto run = [&](const std::string& input, int& code) {
+    const std::string cmd = "printf '" + input + "' | " + std::string(CMDP_ACT_EXE) + " " + file + " 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    std::string out;
+    char buf[4096];
+    std::size_t n;
+    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
+    const int status = pclose(pipe);
+    code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return out;
+  };
+  int code = -1;
+  const std::string out = run("0.3 2.3 0.1\\n0.2 1.6 0\\n\\n0.3 2.3 0.1\\n", code);
+  ASSERT_EQ(code, 0) << out;
+  PlanRuntime runtime(file);
+  std::ostringstream expected;
+  for (const Pose& p : {Pose{0.3, 2.3, 0.1}, Pose{0.2, 1.6, 0.0}, Pose{0.3, 2.3, 0.1}}) {
+    if (p[1] == 2.3 && expected.tellp() > 0) runtime.reset();
+    const Twist u = runtime.act(p);
+    char line[128];
+    std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", u[0], u[1], u[2]);
+    expected << line;
+  }
+  EXPECT_EQ(out, expected.str());
+  const std::string bad = run("0.3 2.3 0.1\\n0.3 x 0.1\\n", code);
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(bad.find("stdin:2: error: expected 3 finite numbers (a pose), got '0.3 x 0.1'"), std::string::npos) << bad;
+  std::filesystem::remove(file);
+}
