@@ -186,7 +186,7 @@ endif()
 include(CMakePackageConfigHelpers)
 install(TARGETS cmdp cmdp_core cmdp_box2d cmdp_io cmdp_runtime cmdp_viz EXPORT cmdpTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS cmdp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS cmdp_cli cmdp_act RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/cmdp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cmdp/scenes)
 install(EXPORT cmdpTargets NAMESPACE cmdp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cmdp)
