@@ -198,7 +198,8 @@ void print_summary(const RunReport& r) {
       if (!p.refined.empty()) {
         std::string added;
         for (std::uint64_t n : p.refined) added += (added.empty() ? "" : ", ") + std::to_string(n);
-        std::printf("refinement: states added per round %s (%.1f s of the transitions)\n", added.c_str(), t.refine_s);
+        std::printf("refinement: states added per round %s (%.1f s of the transitions%s)\n", added.c_str(), t.refine_s,
+                    p.persistence_failures.empty() ? "" : ", persistence rounds included");
       }
     }
     print_robust(r);
