@@ -197,7 +197,7 @@ int cmd_info(const InfoArgs& a) {
   json out;
   out["file"] = a.file;
   out["file_bytes"] = std::filesystem::file_size(a.file);
-  out["format_version"] = cmdp::kArtifactFormatVersion;
+  out["format_version"] = art.format_version;
   out["complete"] = art.complete;
   out["method"] = cmdp::to_string(p.method);
   out["scene"] = art.scene.name;
@@ -253,7 +253,7 @@ int cmd_info(const InfoArgs& a) {
     std::cout << out.dump(2) << "\n";
     return 0;
   }
-  std::printf("%s: cmdp plan, format %d, %s\n", a.file.c_str(), cmdp::kArtifactFormatVersion,
+  std::printf("%s: cmdp plan, format %d, %s\n", a.file.c_str(), art.format_version,
               art.complete ? "complete" : "UNFINISHED");
   std::printf("scene %s (%s), method %s\n", art.scene.name.c_str(), art.scene.source.c_str(),
               cmdp::to_string(p.method));

@@ -308,6 +308,7 @@ PlanArtifact read_plan_file(const std::string& path) {
            std::to_string(kArtifactFormatVersion) + ")");
 
   PlanArtifact a;
+  a.format_version = static_cast<int>(version);
   a.complete = f.get_int("/", "complete") != 0;
   const std::string method_name = f.get_string("/", "method");
   const std::optional<Method> method = parse_method(method_name);

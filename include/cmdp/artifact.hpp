@@ -38,6 +38,7 @@ struct PlanArtifact {
   bool complete = false;
   Provenance provenance;
   std::string digest;          // transitions_digest of the stored MDP (complete files)
+  int format_version = kArtifactFormatVersion;  // the file's (4 or 5)
 };
 
 // SHA-256 (hex) of the states, actions, option targets and CSR arrays: equal for equal transition
