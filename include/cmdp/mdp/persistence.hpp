@@ -4,10 +4,10 @@
 // at every step, while a robot's world stays what it is for a whole execution. A move that jams or
 // rocks in place in some worlds then looks like a retry worth making, and in those worlds the policy
 // repeats it until the budget ends. Persistence rounds find those moves by measurement: the solved
-// policy is rolled out in persistent worlds (one per trial, drawn from the spread), the decisions a failed trial keeps
-// repeating at its end are its traps, and each trapped row loses the share of the trials deciding
-// it that it trapped (its probabilities scaled by about 1 - traps / uses: the mass lost, worth nothing).
-// Then the MDP is solved again and rolled out again.
+// policy is rolled out in persistent worlds (one per trial, drawn from the spread), the decisions a
+// failed trial keeps repeating at its end are its traps, and each trapped row loses the share of
+// the trials deciding it that it trapped (its probabilities scaled by about 1 - traps / uses: the
+// mass lost, worth nothing). Then the MDP is solved again and rolled out again.
 #include <cstdint>
 #include <functional>
 #include <memory>
