@@ -4,6 +4,8 @@
 #include "cmdp/engines/box2d.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstring>
 
 #include "cmdp/baselines/waypoint.hpp"
@@ -79,6 +81,48 @@ TEST(Reachable, TreeVersionMatchesTheSortedList) {
   EXPECT_EQ(a, b);
   EXPECT_GT(a.size(), 10u);
   EXPECT_LT(a.size(), 400u) << "occlusion must hide many";
+}
+
+// Candidates in index order take the radix path, any other order the comparator sort; both visit
+// by (distance, index), ties included (a grid of states gives many equal distances), and the
+// cones' grids answer as testing every cone would (wide and narrow occluders, no distance limit).
+TEST(Reachable, IndexOrderAndShuffledCandidatesGiveTheSameStates) {
+  std::vector<Pose> states;
+  for (int i = -6; i <= 6; ++i)
+    for (int j = -6; j <= 6; ++j)
+      for (int k = -2; k <= 2; ++k) states.push_back({0.1 * i, 0.1 * j, 0.1 * k});
+  CounterRng rng(5, Stream::Validation);
+  for (int n = 0; n < 3000; ++n) states.push_back({rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-1, 1)});
+  const auto space = std::make_shared<Se2Space>(1.0);
+  for (const double r : {0.02, 0.05, 0.3}) {
+    ReachableOptions opt;
+    opt.occlusion_radius = r;
+    const Pose s0{0.05, 0.02, 0.0};
+    std::vector<std::pair<std::uint32_t, double>> in_order;
+    for (std::uint32_t i = 0; i < states.size(); ++i) in_order.emplace_back(i, space->distance(s0, states[i]));
+    std::vector<std::pair<std::uint32_t, double>> shuffled(in_order.rbegin(), in_order.rend());
+    const auto a = reachable_from(*space, states, s0, in_order, opt);
+    const auto b = reachable_from(*space, states, s0, shuffled, opt);
+    EXPECT_EQ(a, b) << r;
+    // Brute force: every candidate against every accepted cone, in (distance, index) order.
+    std::sort(in_order.begin(), in_order.end(),
+              [](const auto& x, const auto& y) { return x.second != y.second ? x.second < y.second : x.first < y.first; });
+    std::vector<std::array<double, 4>> cones;  // unit direction, cosine
+    std::vector<std::uint32_t> expected;
+    for (const auto& [i, d] : in_order) {
+      if (d <= 0.0) continue;
+      double u[kMaxCoords];
+      space->displacement(s0, states[i], u);
+      for (int k = 0; k < 3; ++k) u[k] /= d;
+      bool hidden = false;
+      for (const auto& c : cones) hidden = hidden || u[0] * c[0] + u[1] * c[1] + u[2] * c[2] > c[3];
+      if (hidden) continue;
+      cones.push_back({u[0], u[1], u[2], d / std::sqrt(d * d + r * r)});
+      expected.push_back(i);
+    }
+    EXPECT_EQ(a, expected) << r;
+    EXPECT_GT(a.size(), r < 0.1 ? 20u : 3u) << r;  // wide cones (r = 0.3) hide nearly everything
+  }
 }
 
 TEST(OutcomeAssignment, NearestStatesWithInverseDistanceMasses) {

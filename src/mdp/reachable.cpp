@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace cmdp {
@@ -130,6 +131,31 @@ std::vector<std::uint32_t> visit(const StateSpace& space, const std::vector<Pose
   return visible;
 }
 
+// LSD radix sort on the distances' bits (non-negative doubles order as their bit patterns), stable,
+// so candidates given in index order come out as the comparator sort would order them (distance,
+// then index), in a fifth of its time at the executor's 5656 candidates. Bytes that every key
+// shares are skipped.
+void sort_by_distance_stably(std::vector<std::pair<std::uint32_t, double>>& items) {
+  const std::size_t n = items.size();
+  if (n < 2) return;
+  std::vector<std::uint64_t> keys(n), keys_out(n);
+  std::vector<std::pair<std::uint32_t, double>> out(n);
+  for (std::size_t i = 0; i < n; ++i) std::memcpy(&keys[i], &items[i].second, sizeof(double));
+  for (int shift = 0; shift < 64; shift += 8) {
+    std::size_t count[257] = {};
+    for (std::uint64_t k : keys) ++count[((k >> shift) & 0xff) + 1];
+    if (count[((keys[0] >> shift) & 0xff) + 1] == n) continue;  // all alike in this byte
+    for (int b = 0; b < 256; ++b) count[b + 1] += count[b];
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t at = count[(keys[i] >> shift) & 0xff]++;
+      keys_out[at] = keys[i];
+      out[at] = items[i];
+    }
+    keys.swap(keys_out);
+    items.swap(out);
+  }
+}
+
 }  // namespace
 
 std::vector<std::uint32_t> reachable_from(const StateSpace& space, const std::vector<Pose>& states, const Pose& s0,
@@ -137,9 +163,13 @@ std::vector<std::uint32_t> reachable_from(const StateSpace& space, const std::ve
                                           const ReachableOptions& opt) {
   // Nearest first, ties to the lower index. (Taking them from a heap instead, in the hope that the
   // visit ends early, cost more: most visits see most candidates.)
-  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
-    return a.second != b.second ? a.second < b.second : a.first < b.first;
-  });
+  const bool by_index = std::is_sorted(candidates.begin(), candidates.end(),
+                                       [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (by_index) sort_by_distance_stably(candidates);  // the executor's search over every state
+  else
+    std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
+      return a.second != b.second ? a.second < b.second : a.first < b.first;
+    });
   if (space.embedding_dim() == 3) return visit<3>(space, states, s0, candidates, opt);
   return visit<-1>(space, states, s0, candidates, opt);
 }
