@@ -52,8 +52,9 @@ TEST(World, AMovedFixtureActsLikeTheSceneMovedAlike) {
     SCOPED_TRACE(key);
     const World w = narrow_world(scene, key, value);
     ASSERT_TRUE(w.fixture.has_value());
-    const Perturbation p = parse_perturbation({key == "rotate" ? "rotate=" + std::to_string(value + 5e-10)
-                                                                : "shift=" + std::to_string(value + 5e-10) + ",0"});
+    // The world's draw is within 1e-9 of `value`; the scene is moved by `value` itself.
+    const Perturbation p =
+        parse_perturbation({key == "rotate" ? "rotate=" + std::to_string(value) : "shift=" + std::to_string(value) + ",0"});
     const auto moved = make_box2d_engine(perturbed(scene, p))->make_simulator();
     const auto sim = make_box2d_engine(scene)->make_simulator();
     sim->set_world(w);

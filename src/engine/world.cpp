@@ -38,6 +38,10 @@ std::optional<Interval>& spread_range(WorldSpread& spread, const std::string& ke
   throw std::invalid_argument("unknown world spread key '" + key + "'");
 }
 
+const std::optional<Interval>& spread_range(const WorldSpread& spread, const std::string& key) {
+  return spread_range(const_cast<WorldSpread&>(spread), key);  // the same lookup; nothing is written
+}
+
 std::optional<std::string> world_range_problem(const std::string& key, const Interval& r) {
   double lo = -1000.0, hi = 1000.0;
   if (key == "rotate") lo = -M_PI, hi = M_PI;
@@ -58,9 +62,8 @@ std::optional<std::string> world_range_problem(const std::string& key, const Int
 
 std::vector<std::pair<std::string, Interval>> WorldSpread::ranges() const {
   std::vector<std::pair<std::string, Interval>> out;
-  WorldSpread copy = *this;
   for (const std::string& key : world_spread_keys())
-    if (const auto& r = spread_range(copy, key)) out.emplace_back(key, *r);
+    if (const auto& r = spread_range(*this, key)) out.emplace_back(key, *r);
   return out;
 }
 

@@ -47,6 +47,7 @@ const std::vector<std::string>& world_spread_keys();
 const std::string& world_spread_key_list();
 // The range of `key` (one of world_spread_keys()).
 std::optional<Interval>& spread_range(WorldSpread& spread, const std::string& key);
+const std::optional<Interval>& spread_range(const WorldSpread& spread, const std::string& key);
 // What is wrong with `range` for `key` (the scene loader's and the command line's rule), if anything:
 // lo < hi, shifts within +-1000, rotation within +-pi, friction from 0 to 100, sigma above 0 to 100.
 std::optional<std::string> world_range_problem(const std::string& key, const Interval& range);
