@@ -136,7 +136,9 @@ if(NOT git_result EQUAL 0 OR CMDP_GIT_REVISION STREQUAL "")
   set(CMDP_GIT_REVISION unknown)
 endif()
 
-set(CMDP_CLI_SOURCES
+# The commands' shared layer (apps/: reports, runs, plan-file commands, experiments), used by the
+# CLI, the fuzzer of the CLI and the Python module, so that they report alike.
+add_library(cmdp_app STATIC
   apps/cli.cpp
   apps/parameter_flags.cpp
   apps/report.cpp
@@ -151,16 +153,34 @@ set(CMDP_CLI_SOURCES
   apps/experiments/corridor.cpp
   apps/experiments/tune_waypoint.cpp
   apps/experiments/robustness.cpp)
+target_link_libraries(cmdp_app PUBLIC cmdp::cmdp CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(cmdp_app PUBLIC ${PROJECT_SOURCE_DIR}/apps)
+target_compile_options(cmdp_app PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(cmdp_app PRIVATE CMDP_VERSION="${PROJECT_VERSION}" CMDP_GIT_REVISION="${CMDP_GIT_REVISION}")
+set_target_properties(cmdp_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # examples/: a control loop's interface to a plan, linking only the runtime.
 add_executable(cmdp_act examples/act_from_stdin.cpp)
 target_link_libraries(cmdp_act PRIVATE cmdp_runtime)
 target_compile_options(cmdp_act PRIVATE -Wall -Wextra -Wpedantic)
 
-add_executable(cmdp_cli apps/cmdp.cpp ${CMDP_CLI_SOURCES})
+add_executable(cmdp_cli apps/cmdp.cpp)
 set_target_properties(cmdp_cli PROPERTIES OUTPUT_NAME cmdp)
-target_link_libraries(cmdp_cli PRIVATE cmdp::cmdp CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(cmdp_cli PRIVATE cmdp_app)
 target_compile_options(cmdp_cli PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(cmdp_cli PRIVATE CMDP_VERSION="${PROJECT_VERSION}" CMDP_GIT_REVISION="${CMDP_GIT_REVISION}")
+
+# The Python module (python/, docs/python.md), when pybind11 and Python's headers are found. Built
+# for Debian's interpreter, whose numpy, pytest and matplotlib apt installs, unless another is named
+# with -DPython3_EXECUTABLE=...
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG QUIET)
+option(CMDP_BUILD_PYTHON "Build the cmdp Python module" ${pybind11_FOUND})
+if(CMDP_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(CMDP_FUZZ)
   foreach(target fuzz_scene fuzz_scene_plan fuzz_plan_file fuzz_cli)
@@ -168,10 +188,7 @@ if(CMDP_FUZZ)
     target_link_libraries(${target} PRIVATE cmdp::cmdp)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
-  target_sources(fuzz_cli PRIVATE ${CMDP_CLI_SOURCES})
-  target_include_directories(fuzz_cli PRIVATE ${PROJECT_SOURCE_DIR}/apps)
-  target_link_libraries(fuzz_cli PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
-  target_compile_definitions(fuzz_cli PRIVATE CMDP_VERSION="${PROJECT_VERSION}" CMDP_GIT_REVISION="fuzz")
+  target_link_libraries(fuzz_cli PRIVATE cmdp_app)
 endif()
 
 if(CMDP_BUILD_TESTS)

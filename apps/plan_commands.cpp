@@ -29,29 +29,18 @@ std::size_t saved_chunks(const std::string& plan_path) {
   return n;
 }
 
-// Builds the transitions of `plan` into `path` with a chunk journal, then writes the complete file.
+// build_plan_file, saying on stderr what an interruption saved and how to resume (exit code 130).
 int build_and_write(const std::string& path, const cmdp::Scene& scene, const cmdp::Engine& engine,
                     const cmdp::PlanOptions& opt, cmdp::RunSettings run, cmdp::Plan& plan, bool quiet) {
-  cmdp::ChunkDirectory journal(path, cmdp::build_tag(plan, engine.info(), opt));
   cmdp::install_stop_handlers();
+  run.stop = &cmdp::stop_requested();
   std::size_t loaded = 0;
   try {
-    run.journal = &journal;
-    run.stop = &cmdp::stop_requested();
-    cmdp::finish_plan(scene, engine, opt, plan, run);
-    loaded = journal.loaded();
+    loaded = build_plan_file(path, scene, engine, opt, run, plan);
   } catch (const cmdp::BuildInterrupted& e) {
-    const std::string stage = e.stage ? " (refinement round " + std::to_string(e.stage) + ")" : "";
-    std::fprintf(stderr,
-                 "\ninterrupted: %zu of %zu chunks of transitions%s are saved in %s\n"
-                 "resume with: cmdp plan --resume %s\n",
-                 e.saved_chunks, e.total_chunks, stage.c_str(), journal.directory().c_str(), path.c_str());
+    std::fprintf(stderr, "\n%s\n", interrupted_message(path, e).c_str());
     return 130;
   }
-  cmdp::Provenance prov = provenance(run.threads);
-  prov.resumed_chunks = loaded;
-  cmdp::write_plan_file(path, scene, engine.info(), opt, plan, prov);
-  journal.remove_all();
   if (!quiet && loaded) std::printf("resumed: %zu chunks came from the interrupted build\n", loaded);
   return 0;
 }
@@ -96,6 +85,40 @@ bool parse_region(const cmdp::StateSpace& space, const std::string& text, cmdp::
 
 }  // namespace
 
+std::size_t build_plan_file(const std::string& path, const cmdp::Scene& scene, const cmdp::Engine& engine,
+                            const cmdp::PlanOptions& opt, cmdp::RunSettings run, cmdp::Plan& plan) {
+  cmdp::ChunkDirectory journal(path, cmdp::build_tag(plan, engine.info(), opt));
+  run.journal = &journal;
+  cmdp::finish_plan(scene, engine, opt, plan, run);
+  cmdp::Provenance prov = provenance(run.threads);
+  prov.resumed_chunks = journal.loaded();
+  cmdp::write_plan_file(path, scene, engine.info(), opt, plan, prov);
+  journal.remove_all();
+  return prov.resumed_chunks;
+}
+
+std::string interrupted_message(const std::string& path, const cmdp::BuildInterrupted& e) {
+  const std::string stage = e.stage ? " (refinement round " + std::to_string(e.stage) + ")" : "";
+  return "interrupted: " + std::to_string(e.saved_chunks) + " of " + std::to_string(e.total_chunks) +
+         " chunks of transitions" + stage + " are saved in " + path + ".parts\nresume with: cmdp plan --resume " + path;
+}
+
+void check_plan_target(const std::string& path) {
+  check_output_directory(path);
+  cmdp::check_plan_output(path);
+  if (!std::filesystem::exists(path)) return;
+  bool partial = false;
+  try {
+    partial = !cmdp::read_plan_file(path).complete;
+  } catch (const cmdp::InputError&) {
+    // not a plan (or damaged): overwritten like any output file
+  }
+  if (partial)
+    throw cmdp::InputError(path, 0,
+                           "holds an unfinished build: resume it with 'cmdp plan --resume " + path +
+                               "', or delete it and " + path + ".parts to start over");
+}
+
 cmdp::PlanArtifact read_complete(const std::string& path) {
   cmdp::PlanArtifact a = cmdp::read_plan_file(path);
   if (!a.complete)
@@ -135,20 +158,7 @@ int cmd_plan(PlanArgs a) {
     throw cmdp::InputError("cmdp", 0, std::string("cmdp plan makes full or composite plans, got --method ") +
                                           cmdp::to_string(r.method));
   prepare(r);
-  check_output_directory(r.output);
-  cmdp::check_plan_output(r.output);
-  if (std::filesystem::exists(r.output)) {
-    bool partial = false;
-    try {
-      partial = !cmdp::read_plan_file(r.output).complete;
-    } catch (const cmdp::InputError&) {
-      // not a plan (or damaged): overwritten like any output file
-    }
-    if (partial)
-      throw cmdp::InputError(r.output, 0,
-                             "holds an unfinished build: resume it with 'cmdp plan --resume " + r.output +
-                                 "', or delete it and " + r.output + ".parts to start over");
-  }
+  check_plan_target(r.output);
   std::error_code ec;
   std::filesystem::remove_all(r.output + ".parts", ec);  // chunks of an older, overwritten plan
   const cmdp::Scene scene = planning_scene(r);
@@ -164,9 +174,8 @@ int cmd_plan(PlanArgs a) {
   return 0;
 }
 
-int cmd_evaluate(const EvaluateArgs& a) {
+RunReport evaluate_plan(const cmdp::PlanArtifact& art, const EvaluateArgs& a) {
   if (a.trials < 1) throw cmdp::InputError("cmdp", 0, "--trials must be at least 1");
-  cmdp::PlanArtifact art = read_complete(a.file);
   const cmdp::Plan& plan = *art.plan;
   const cmdp::Scene& scene = art.scene;
   const auto engine = cmdp::make_box2d_engine(scene, art.engine, a.file);
@@ -185,6 +194,12 @@ int cmd_evaluate(const EvaluateArgs& a) {
   e.plot = a.plot;
   add_evaluation(out, world, world_engine ? *world_engine : *engine,
                  [&] { return cmdp::make_executor(scene, *engine, plan); }, &plan, e);
+  return out;
+}
+
+int cmd_evaluate(const EvaluateArgs& a) {
+  const cmdp::PlanArtifact art = read_complete(a.file);
+  const RunReport out = evaluate_plan(art, a);
   if (a.json) std::cout << to_json(out).dump(2) << "\n";
   else print_summary(out);
   return 0;
@@ -293,26 +308,24 @@ int cmd_info(const InfoArgs& a) {
   return 0;
 }
 
-int cmd_resolve(const ResolveArgs& a) {
-  if (a.output.empty()) throw cmdp::InputError("cmdp", 0, "cmdp resolve needs -o NEW.h5");
-  cmdp::PlanArtifact art = read_complete(a.file);
+json resolve_plan(cmdp::PlanArtifact& art, const std::string& goal_text, int threads) {
   cmdp::Plan& plan = *art.plan;
   cmdp::Mdp& m = plan.mdp;
   // The goal: a region of the scene file by name, or six numbers.
   cmdp::Region goal;
-  if (!parse_region(*art.scene.space, a.goal, goal)) {
+  if (!parse_region(*art.scene.space, goal_text, goal)) {
     const cmdp::Scene original = cmdp::parse_scene(art.scene.text, art.scene.source);
     std::string names;
     bool found = false;
     for (const auto& g : original.goals) {
       names += (names.empty() ? "" : ", ") + g.name;
-      if (g.name == a.goal) {
+      if (g.name == goal_text) {
         goal = g;
         found = true;
       }
     }
     if (!found)
-      throw cmdp::InputError("cmdp", 0, "--goal '" + a.goal + "' is neither a goal region of scene " + original.name +
+      throw cmdp::InputError("cmdp", 0, "--goal '" + goal_text + "' is neither a goal region of scene " + original.name +
                                             " (" + names + ") nor six numbers x0,x1,y0,y1,theta0,theta1");
   }
   for (int i = 0; i < goal.dim; ++i)
@@ -332,15 +345,10 @@ int cmd_resolve(const ResolveArgs& a) {
     throw cmdp::InputError("cmdp", 0, "goal region '" + goal.name + "' holds none of the plan's " +
                                           std::to_string(m.num_states()) +
                                           " states: the stored transitions cannot reach it (plan again with this goal)");
-  if (dead)
-    std::fprintf(stderr,
-                 "note: %zu states of the old goal have no stored actions (planned without --goal-rows); they are "
-                 "dead ends for the new goal\n",
-                 dead);
   m.goal = std::move(flags);
   art.scene.goals = {goal};
   cmdp::RunSettings run;
-  run.threads = cmdp::resolve_threads(a.threads);
+  run.threads = cmdp::resolve_threads(threads);
   const double original_plan_s = plan.timing.plan_s;
   const double original_solve_s = plan.timing.solve_s;
   const auto t0 = std::chrono::steady_clock::now();
@@ -351,24 +359,36 @@ int cmd_resolve(const ResolveArgs& a) {
   plan.timing.sampling_s = sampling;
   plan.timing.transitions_s = transitions;
   plan.timing.plan_s = original_plan_s - original_solve_s + plan.timing.solve_s;
-  cmdp::Provenance prov = art.provenance;
-  cmdp::write_plan_file(a.output, art.scene, art.engine, art.options, plan, prov);
-  json out = {{"file", a.output},
-              {"from", a.file},
-              {"goal", region_json(*art.scene.space, goal)},
-              {"goal_states", inside},
-              {"dead_end_states", dead},
-              {"solve", {{"status", cmdp::to_string(plan.solution.status)}, {"iterations", plan.solution.iterations}}},
-              {"resolve_s", resolve_s},
-              {"original_plan_s", original_plan_s},
-              {"ratio", original_plan_s > 0 ? resolve_s / original_plan_s : 0.0}};
+  return {{"goal", region_json(*art.scene.space, goal)},
+          {"goal_states", inside},
+          {"dead_end_states", dead},
+          {"solve", {{"status", cmdp::to_string(plan.solution.status)}, {"iterations", plan.solution.iterations}}},
+          {"resolve_s", resolve_s},
+          {"original_plan_s", original_plan_s},
+          {"ratio", original_plan_s > 0 ? resolve_s / original_plan_s : 0.0}};
+}
+
+int cmd_resolve(const ResolveArgs& a) {
+  if (a.output.empty()) throw cmdp::InputError("cmdp", 0, "cmdp resolve needs -o NEW.h5");
+  cmdp::PlanArtifact art = read_complete(a.file);
+  const json result = resolve_plan(art, a.goal, a.threads);
+  if (const std::size_t dead = result["dead_end_states"]; dead)
+    std::fprintf(stderr,
+                 "note: %zu states of the old goal have no stored actions (planned without --goal-rows); they are "
+                 "dead ends for the new goal\n",
+                 dead);
+  cmdp::write_plan_file(a.output, art.scene, art.engine, art.options, *art.plan, art.provenance);
+  json out = {{"file", a.output}, {"from", a.file}};
+  out.update(result);
+  const cmdp::Plan& plan = *art.plan;
   if (a.json) {
     std::cout << out.dump(2) << "\n";
   } else {
     std::printf("resolved %s for goal %s (%zu states inside): value iteration %s after %d iterations\n", a.file.c_str(),
-                goal.name.c_str(), inside, cmdp::to_string(plan.solution.status), plan.solution.iterations);
-    std::printf("resolve %.3f s against the original plan's %.1f s (%.2f%%), no new simulation\n", resolve_s,
-                original_plan_s, 100.0 * out["ratio"].get<double>());
+                art.scene.goals[0].name.c_str(), out["goal_states"].get<std::size_t>(), cmdp::to_string(plan.solution.status),
+                plan.solution.iterations);
+    std::printf("resolve %.3f s against the original plan's %.1f s (%.2f%%), no new simulation\n",
+                out["resolve_s"].get<double>(), out["original_plan_s"].get<double>(), 100.0 * out["ratio"].get<double>());
     std::printf("plan file: %s\n", a.output.c_str());
   }
   return 0;

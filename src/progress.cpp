@@ -5,9 +5,16 @@
 #include <cstdio>
 
 namespace cmdp {
+namespace {
+std::atomic<const ProgressObserver*> g_observer{nullptr};
+}  // namespace
+
+ProgressObserver::ProgressObserver(Callback callback) : callback_(std::move(callback)) { g_observer.store(this); }
+ProgressObserver::~ProgressObserver() { g_observer.store(nullptr); }
+const ProgressObserver* ProgressObserver::current() { return g_observer.load(); }
 
 Progress::Progress(std::string label, std::uint64_t total, bool enabled)
-    : label_(std::move(label)), total_(total), enabled_(enabled) {
+    : label_(std::move(label)), total_(total), enabled_(enabled), observer_(ProgressObserver::current()) {
   start_ = last_draw_ = std::chrono::steady_clock::now();
 }
 
@@ -17,21 +24,26 @@ bool Progress::wanted(bool quiet) { return !quiet && isatty(STDERR_FILENO); }
 
 void Progress::tick(std::uint64_t n) {
   done_.fetch_add(n, std::memory_order_relaxed);
-  if (!enabled_) return;
+  if (!enabled_ && !observer_) return;
+  std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
+  if (!lock.owns_lock() || finished_) return;
   const auto now = std::chrono::steady_clock::now();
   if (now - last_draw_ < std::chrono::milliseconds(100)) return;
-  std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
-  if (!lock.owns_lock()) return;
   last_draw_ = now;
-  draw(false);
+  report(false);
 }
 
 void Progress::finish() {
-  if (!enabled_ || finished_) return;
+  if ((!enabled_ && !observer_) || finished_) return;
   std::lock_guard<std::mutex> lock(mutex_);
   finished_ = true;
-  draw(true);
-  std::fputc('\n', stderr);
+  report(true);
+  if (enabled_) std::fputc('\n', stderr);
+}
+
+void Progress::report(bool final) {
+  if (enabled_) draw(final);
+  if (observer_) observer_->notify(label_, final ? total_ : std::min(done_.load(), total_), total_);
 }
 
 void Progress::draw(bool final) {

@@ -42,6 +42,15 @@ Pose start_pose(const Scene& scene, const GeometryChecker& sim, std::uint64_t se
   throw std::runtime_error("no collision-free start pose found in the start region");
 }
 
+TrialNoise::TrialNoise(const NoiseModel& model, std::uint64_t seed, std::uint64_t trial, Stream stream, double scale)
+    : seed_(seed), trial_(trial), stream_(stream), bias_rng_(seed, stream, trial, kBiasDraw),
+      noise_(model, bias_rng_, scale) {}
+
+Twist TrialNoise::sample(int step, const Pose& pose, const Twist& command) const {
+  CounterRng rng(seed_, stream_, trial_, kStepNoise, static_cast<std::uint64_t>(step));
+  return noise_.sample(pose, command, rng);
+}
+
 TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& controller, Simulator& sim,
                     std::uint64_t seed, std::uint64_t trial, std::vector<Pose>* path, Stream stream, bool robust) {
   controller.reset();
@@ -50,13 +59,11 @@ TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& con
   CounterRng world_rng(seed, stream, trial, kWorldDraw);
   const World world = robust ? draw_world_at(scene, scene.robust, sim, pose, world_rng) : World{};
   const WorldScope in(sim, world);
-  CounterRng bias_rng(seed, stream, trial, kBiasDraw);
-  const EpisodeNoise trial_noise(noise, bias_rng, world.noise_scale);
+  const TrialNoise trial_noise(noise, seed, trial, stream, world.noise_scale);
   TrialResult result;
   for (int step = 1; step <= scene.step_budget; ++step) {
     const Twist u = controller.act(pose);
-    CounterRng rng(seed, stream, trial, kStepNoise, static_cast<std::uint64_t>(step));
-    pose = sim.propagate(pose, u, trial_noise.sample(pose, u, rng), scene.physics.dt);
+    pose = sim.propagate(pose, u, trial_noise.sample(step, pose, u), scene.physics.dt);
     if (path) path->push_back(pose);
     result.steps = step;
     const int g = scene.goal_index(pose);

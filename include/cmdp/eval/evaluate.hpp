@@ -45,6 +45,23 @@ void wilson95(int k, int n, double& lo, double& hi);
 Pose start_pose(const Scene& scene, const GeometryChecker& sim, std::uint64_t seed, std::uint64_t trial,
                 Stream stream = Stream::Evaluation);
 
+// One trial's noise as rollout draws it: the model's draw for each step, keyed by (seed, stream,
+// trial, step), plus the episode's bias, scaled by a robust world's noise scale. What a loop outside
+// cmdp (the Python module's) needs, with start_pose, to run trial `trial` exactly as evaluate() does.
+class TrialNoise {
+ public:
+  TrialNoise(const NoiseModel& model, std::uint64_t seed, std::uint64_t trial, Stream stream = Stream::Evaluation,
+             double scale = 1.0);
+  // The noise of step `step` (1-based: the first command is step 1) for `command` at `pose`.
+  Twist sample(int step, const Pose& pose, const Twist& command) const;
+
+ private:
+  std::uint64_t seed_, trial_;
+  Stream stream_;
+  CounterRng bias_rng_;
+  EpisodeNoise noise_;
+};
+
 // One trial; `path` (optional) receives every pose from the start to the end. `robust`: the trial
 // runs in a world drawn from the scene's robust spread (refinement's rollouts for a robust plan).
 TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& controller, Simulator& sim,
