@@ -54,11 +54,13 @@ const double* numbers(const Doubles& a, py::ssize_t n, const std::string& what) 
 }
 
 Doubles as_doubles(py::handle obj, const std::string& what) {
+  Doubles a;
   try {
-    return Doubles::ensure(obj);
+    a = Doubles::ensure(obj);  // null when numpy cannot make numbers of it
   } catch (const py::error_already_set&) {
-    throw cmdp::InputError("cmdp", 0, what + " must be numbers");
   }
+  if (!a) throw cmdp::InputError("cmdp", 0, what + " must be numbers");
+  return a;
 }
 
 std::string names_of(const cmdp::StateSpace& space, bool twist) {
@@ -157,6 +159,15 @@ std::vector<std::string> items_of(const py::object& dict, const char* what) {
     items.push_back(key + "=" + value);
   }
   return items;
+}
+
+// A `perturb=` dict as cmdp evaluate --perturb's items (errors name "perturb").
+std::optional<cmdp::Perturbation> perturbation_of(const py::object& dict) {
+  const std::vector<std::string> items = items_of(dict, "perturb");
+  if (items.empty()) return std::nullopt;
+  const cmdp::Perturbation p = cmdp::parse_perturbation(items, "perturb");
+  if (p.empty()) return std::nullopt;
+  return p;
 }
 
 // ---- errors -----------------------------------------------------------------------------------
@@ -439,7 +450,7 @@ struct PySimulator {
 
 std::shared_ptr<PySimulator> make_simulator(const cmdp::Scene& scene, const py::object& perturb,
                                             bool analytic_free_space) {
-  const auto p = cmdp_app::parse_perturb(items_of(perturb, "perturb"));
+  const auto p = perturbation_of(perturb);
   cmdp::Scene world = cmdp_app::evaluation_world(scene, p);
   cmdp::Box2DDef def;
   def.analytic_free_space = analytic_free_space;
@@ -756,7 +767,7 @@ PYBIND11_MODULE(_cmdp, m) {
          "Rolls the plan out in the simulator: the dictionary `cmdp evaluate --json` prints.")
       .def("rollout", [](const PyPlan& p, std::uint64_t trial, const py::object& seed, const py::object& perturb) {
         const cmdp::Scene& scene = p.art.scene;
-        const auto pert = cmdp_app::parse_perturb(items_of(perturb, "perturb"));
+        const auto pert = perturbation_of(perturb);
         const cmdp::Scene world = cmdp_app::evaluation_world(scene, pert);
         const auto world_engine = cmdp::make_box2d_engine(world, p.art.engine, "plan");
         const auto sim = world_engine->make_simulator();
@@ -777,7 +788,7 @@ PYBIND11_MODULE(_cmdp, m) {
       }, "trial"_a = 0, "seed"_a = py::none(), "perturb"_a = py::none(),
          "Evaluation trial `trial` as cmdp evaluate runs it: its poses from the start, success, steps, goal.")
       .def("simulator", [](const PyPlan& p, const py::object& perturb) {
-        const auto pert = cmdp_app::parse_perturb(items_of(perturb, "perturb"));
+        const auto pert = perturbation_of(perturb);
         cmdp::Scene world = cmdp_app::evaluation_world(p.art.scene, pert);
         auto engine = cmdp::make_box2d_engine(world, p.art.engine, "plan");
         return std::make_shared<PySimulator>(std::move(world), std::move(engine));

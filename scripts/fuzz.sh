@@ -15,7 +15,7 @@ seconds=${1:-60}
 # still ends the run).
 timeout=${CMDP_FUZZ_TIMEOUT:-20}
 CXX=clang++-14 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
-  -DCMDP_FUZZ=ON -DCMDP_SANITIZE=address,undefined -DCMDP_BUILD_BENCHMARKS=OFF >/dev/null
+  -DCMDP_FUZZ=ON -DCMDP_SANITIZE=address,undefined -DCMDP_BUILD_BENCHMARKS=OFF -DCMDP_BUILD_PYTHON=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)" --target fuzz_scene fuzz_scene_plan fuzz_plan_file fuzz_cli
 mkdir -p build-asan/fuzz/crashes
 # allocator_may_return_null: a damaged HDF5 header can make the library ask for petabytes; like

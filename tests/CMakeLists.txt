@@ -74,3 +74,10 @@ set_tests_properties(PlanFile.ReadableWithH5py PROPERTIES FIXTURES_REQUIRED smal
 add_test(NAME PlanFile.InterruptedBuildsResume
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/interrupt_resume.sh $<TARGET_FILE:cmdp_cli>)
 set_tests_properties(PlanFile.InterruptedBuildsResume PROPERTIES RUN_SERIAL TRUE LABELS slow)
+
+# The Python module's tests (tests/python, pytest), against the CLI beside it.
+if(TARGET cmdp_python)
+  add_test(NAME Python.Module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.Module PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} LABELS e2e
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;CMDP_CLI=$<TARGET_FILE:cmdp_cli>")
+endif()

@@ -1,0 +1,171 @@
+"""Plans in Python against the CLI: the same digests both ways, arrays, evaluation, resolve,
+the controller reproducing cmdp evaluate bit for bit, errors, interruption and resume."""
+import numpy as np
+import pytest
+
+import cmdp
+from conftest import SMALL, run_cli
+
+
+def test_a_python_plan_is_the_clis_plan(tmp_path, composite, composite_file):
+    info = run_cli("info", composite_file, "--json")
+    assert info["transitions_digest"] == composite.digest
+    assert info["num_states"] == len(composite.states)
+    cli_file = tmp_path / "cli.h5"
+    run_cli("plan", "--scene", "peg_in_hole", "--method", "composite", "--samples", 500, "--sims", 4, "--quiet",
+            "-o", cli_file)
+    assert cmdp.Plan.load(str(cli_file)).digest == composite.digest
+    loaded = cmdp.Plan.load(str(composite_file))
+    assert loaded.digest == composite.digest and loaded.file == str(composite_file)
+    assert np.array_equal(loaded.values, composite.values)
+    assert np.array_equal(loaded.policy, composite.policy)
+
+
+def test_full_plans_agree_too(tmp_path, scene):
+    plan = cmdp.plan(scene, "full", samples=600, samples_per_action=2, threads=2)
+    path = tmp_path / "full.h5"
+    plan.save(str(path))
+    assert run_cli("info", path, "--json")["transitions_digest"] == plan.digest
+    assert cmdp.plan(scene, "full", samples=600, samples_per_action=2, threads=1).digest == plan.digest
+
+
+def test_arrays_have_their_shapes_and_types_and_are_views(composite):
+    S = len(composite.states)
+    t = composite.transitions
+    assert composite.states.shape == (S, 3) and composite.states.dtype == np.float64
+    assert composite.actions.shape == (26, 3) and composite.actions.dtype == np.float64
+    assert composite.values.shape == (S,) and composite.values.dtype == np.float64
+    assert composite.policy.shape == (S,) and composite.policy.dtype == np.int64
+    assert composite.goal.shape == (S,) and composite.goal.dtype == np.int32
+    dtypes = {"state_rows": np.uint64, "row_action": np.int32, "row_outcomes": np.uint64, "next": np.uint32,
+              "prob": np.float32, "tau": np.float32, "option_target": np.uint32}
+    assert {k: v.dtype.type for k, v in t.items()} == dtypes
+    rows, outcomes = len(t["row_action"]), len(t["next"])
+    assert t["state_rows"].shape == (S + 1,) and t["state_rows"][-1] == rows
+    assert t["row_outcomes"].shape == (rows + 1,) and t["row_outcomes"][-1] == outcomes
+    assert len(t["prob"]) == len(t["tau"]) == outcomes and (t["next"] < S).all()
+    sums = np.add.reduceat(t["prob"].astype(np.float64), t["row_outcomes"][:-1].astype(np.int64))
+    assert np.allclose(sums, 1.0, atol=1e-5)
+    assert (t["row_action"] < 0).any(), "a composite plan has options"
+    for big in (composite.states, t["next"], t["prob"]):  # no copies, and not writable
+        assert not big.flags.owndata and not big.flags.writeable
+    assert np.shares_memory(composite.states, composite.states)
+    with pytest.raises(ValueError):
+        composite.states[0, 0] = 1.0
+    pol = composite.policy
+    in_goal = composite.goal >= 0
+    assert (pol[in_goal] == -1).all()
+    chosen = pol[~in_goal & (pol >= 0)]
+    assert len(chosen) > 0.9 * (~in_goal).sum()
+    owners = np.searchsorted(t["state_rows"], chosen, side="right") - 1
+    assert np.array_equal(owners, np.flatnonzero(~in_goal & (pol >= 0)))
+
+
+def test_evaluate_returns_what_the_cli_prints(composite, composite_file):
+    py = cmdp.Plan.load(str(composite_file)).evaluate(trials=60, seed=3, threads=2)
+    cli = run_cli("evaluate", composite_file, "--trials", 60, "--seed", 3, "--json")
+    for report in (py, cli):
+        report["timing"].pop("evaluate_s")  # the one field that differs: the wall time
+    assert py == cli
+    assert py["evaluation"]["trials"] == 60 and py["evaluation"]["success_rate"] > 0.8
+    again = composite.evaluate(trials=60, seed=3, threads=1)
+    assert again["evaluation"]["successes"] == py["evaluation"]["successes"]
+    assert again["evaluation"]["mean_steps"] == py["evaluation"]["mean_steps"]
+
+
+def test_a_python_loop_with_the_controller_reproduces_evaluate(composite):
+    """The loop a robot runs, with the simulator standing in for it: the same poses, bit for bit."""
+    seed, trials = 5, 30
+    sim = composite.simulator()
+    controller = cmdp.Controller(composite)
+    scene = composite.scene
+    successes, steps = 0, []
+    for trial in range(trials):
+        pose = sim.start_pose(seed, trial)
+        controller.reset(pose)
+        noise = sim.trial_noise(seed, trial)
+        path = [pose]
+        for step in range(1, scene.step_budget + 1):
+            u = controller.act(pose)
+            pose = sim.propagate(pose, u, noise.sample(step, pose, u))
+            path.append(pose)
+            if scene.goal_index(pose) >= 0:
+                successes += 1
+                steps.append(step)
+                break
+        expected = composite.rollout(trial, seed=seed)
+        assert np.array_equal(np.array(path), expected["path"]), f"trial {trial} differs"
+    report = composite.evaluate(trials=trials, seed=seed)["evaluation"]
+    assert successes == report["successes"]
+    assert np.mean(steps) == pytest.approx(report["mean_steps"], rel=0, abs=1e-12)
+    assert controller.searches > 0
+
+
+def test_resolve_solves_for_another_goal_in_place(scene):
+    plan = cmdp.plan(scene, "composite", goal_rows=True, **SMALL)
+    before = plan.values
+    out = plan.resolve("-0.1,0.1,-0.1,0.3,-0.2,0.2")
+    assert out["goal_states"] > 0 and out["solve"]["status"] == "converged"
+    assert plan.scene.goals[0]["name"] == "custom"
+    assert not np.array_equal(before, plan.values)
+    with pytest.raises(ValueError, match="neither a goal region"):
+        plan.resolve("nowhere")
+
+
+def test_errors_raise_value_error_with_the_clis_messages(tmp_path, scene, composite):
+    not_a_plan = tmp_path / "scene.h5"
+    not_a_plan.write_text("hello")
+    cli = run_cli("info", not_a_plan, check=False)
+    assert cli.returncode == 2
+    with pytest.raises(ValueError) as e:
+        cmdp.Plan.load(str(not_a_plan))
+    assert str(e.value) == cli.stderr.strip()
+    with pytest.raises(ValueError, match="unknown parameter 'smaples'"):
+        cmdp.plan(scene, "composite", smaples=100)
+    with pytest.raises(ValueError, match="samples"):
+        cmdp.plan(scene, "composite", samples=-4)
+    with pytest.raises(ValueError, match="depth shapes composite plans only"):
+        cmdp.plan(scene, "full", depth=1.0)
+    with pytest.raises(ValueError, match="method must be full, composite or sarsa"):
+        cmdp.plan(scene, "waypoint")
+    with pytest.raises(ValueError, match="does not exist"):
+        composite.save(str(tmp_path / "no" / "such" / "dir.h5"))
+    with pytest.raises(ValueError, match="--trials must be at least 1"):
+        composite.evaluate(trials=0)
+    with pytest.raises(ValueError, match="pose"):
+        cmdp.Controller(composite).act([1.0, 2.0])
+
+
+def test_a_robust_plan_records_its_spread(scene):
+    plan = cmdp.plan(scene, "composite", robust={"shift_x": (-0.02, 0.02)}, **SMALL)
+    assert plan.scene.robust == {"shift_x": [-0.02, 0.02]}
+    assert plan.report()["robust"] == {"shift_x": [-0.02, 0.02]}
+    with pytest.raises(ValueError, match="robust"):
+        cmdp.plan(scene, "composite", robust={"shift_x": (0.1, -0.1)}, **SMALL)
+
+
+def test_interrupted_builds_keep_their_chunks_and_resume_to_the_same_plan(tmp_path, scene, composite):
+    path = tmp_path / "interrupted.h5"
+    seen = []
+
+    def stop_midway(label, done, total):
+        seen.append((label, done, total))
+        if label == "transitions" and done > 0:
+            raise KeyboardInterrupt
+
+    options = dict(SMALL, chunk_states=32)
+    with pytest.raises(cmdp.Interrupted, match="resume with: cmdp plan --resume"):
+        cmdp.plan(scene, "composite", output=str(path), progress=stop_midway, threads=1, **options)
+    assert any(label == "sampling" for label, _, _ in seen)
+    assert run_cli("info", path, "--json")["complete"] is False
+    resumed = cmdp.resume(str(path), threads=2)
+    assert resumed.digest == cmdp.plan(scene, "composite", **options).digest
+    assert run_cli("info", path, "--json")["transitions_digest"] == resumed.digest
+
+
+def test_a_progress_callback_that_raises_stops_the_plan(scene):
+    def fail(label, done, total):
+        raise RuntimeError("enough")
+
+    with pytest.raises(RuntimeError, match="enough"):
+        cmdp.plan(scene, "composite", progress=fail, **SMALL)
