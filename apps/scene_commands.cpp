@@ -69,6 +69,7 @@ int cmd_simulate(const SimulateArgs& a) {
   const auto simulator = engine->make_simulator();
   cmdp::Simulator& sim = *simulator;
   cmdp::Pose pose{p[0], p[1], p[2]};
+  cmdp::check_pose(scene, pose, "cmdp", 0, "--pose");
   const cmdp::Twist command{c[0], c[1], c[2]};
 
   json steps = json::array();

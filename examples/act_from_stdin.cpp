@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
       if (in.fail() || (in >> rest) || !finite)
         throw cmdp::InputError("stdin", static_cast<int>(n),
                                "expected " + std::to_string(dim) + " finite numbers (a pose), got '" + line + "'");
+      cmdp::check_pose(runtime.scene(), pose, "stdin", static_cast<int>(n), "the pose");
       const cmdp::Twist u = runtime.act(pose);
       for (int i = 0; i < twist_dim; ++i) std::printf(i ? " %.17g" : "%.17g", u[i]);
       std::printf("\n");

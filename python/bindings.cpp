@@ -70,11 +70,13 @@ std::string names_of(const cmdp::StateSpace& space, bool twist) {
   return out;
 }
 
-cmdp::Pose to_pose(const cmdp::StateSpace& space, py::handle obj, const char* what = "pose") {
+cmdp::Pose to_pose(const cmdp::Scene& scene, py::handle obj, const char* what = "pose") {
+  const cmdp::StateSpace& space = *scene.space;
   const Doubles a = as_doubles(obj, what);
   const double* d = numbers(a, space.dim(), std::string(what) + " (" + names_of(space, false) + ")");
   cmdp::Pose p;
   for (int i = 0; i < space.dim(); ++i) p[i] = d[i];
+  cmdp::check_pose(scene, p, "cmdp", 0, what);
   return p;
 }
 
@@ -120,6 +122,17 @@ Rows rows_of(py::handle obj, int width, const std::string& what, py::ssize_t n_e
   const py::ssize_t count = r.single ? width : r.n * width;
   for (py::ssize_t i = 0; i < count; ++i)
     if (!std::isfinite(r.a.data()[i])) throw cmdp::InputError("cmdp", 0, what + " must be finite numbers");
+  return r;
+}
+
+// An (N, dim) array of poses, each checked as to_pose checks one.
+Rows pose_rows(const cmdp::Scene& scene, py::handle obj) {
+  Rows r = rows_of(obj, scene.space->dim(), "poses", -1, false);
+  for (py::ssize_t i = 0; i < r.n; ++i) {
+    cmdp::Pose p;
+    for (int k = 0; k < scene.space->dim(); ++k) p[k] = r.row(i)[k];
+    cmdp::check_pose(scene, p, "cmdp", 0, "poses[" + std::to_string(i) + "]");
+  }
   return r;
 }
 
@@ -573,9 +586,9 @@ PYBIND11_MODULE(_cmdp, m) {
       .def_property_readonly("robust", [](const cmdp::Scene& s) { return json_to_python(cmdp_app::to_json(s.robust)); })
       .def_readonly("gamma", &cmdp::Scene::gamma)
       .def_readonly("step_budget", &cmdp::Scene::step_budget)
-      .def("goal_index", [](const cmdp::Scene& s, py::handle pose) { return s.goal_index(to_pose(*s.space, pose)); },
+      .def("goal_index", [](const cmdp::Scene& s, py::handle pose) { return s.goal_index(to_pose(s, pose)); },
            "pose"_a, "Index of the first goal region holding the pose, or -1.")
-      .def("collides", [](const cmdp::Scene& s, py::handle pose) { return cmdp::collides(s, to_pose(*s.space, pose)); },
+      .def("collides", [](const cmdp::Scene& s, py::handle pose) { return cmdp::collides(s, to_pose(s, pose)); },
            "pose"_a, "The true body shapes overlap an obstacle at the pose.")
       .def("__repr__", [](const cmdp::Scene& s) { return "<cmdp.Scene '" + s.name + "' from " + s.source + ">"; });
 
@@ -584,7 +597,7 @@ PYBIND11_MODULE(_cmdp, m) {
       .def("sample", [](const PyTrialNoise& t, int step, py::handle pose, py::handle command) {
         const cmdp::StateSpace& sp = t.sim->space();
         if (step < 1) throw cmdp::InputError("cmdp", 0, "step counts from 1 (the first command)");
-        return from_twist(sp, t.noise.sample(step, to_pose(sp, pose), to_twist(sp, command)));
+        return from_twist(sp, t.noise.sample(step, to_pose(t.sim->scene, pose), to_twist(sp, command)));
       }, "step"_a, "pose"_a, "command"_a, "The noise added to `command` at `pose` in step `step` (1-based).");
 
   py::class_<PySimulator, std::shared_ptr<PySimulator>>(m, "Simulator",
@@ -595,13 +608,13 @@ PYBIND11_MODULE(_cmdp, m) {
       .def("propagate", [](PySimulator& s, py::handle pose, py::handle command, py::handle noise, const py::object& dt) {
         cmdp::Twist w;
         if (!noise.is_none()) w = to_twist(s.space(), noise, "noise");
-        return from_pose(s.space(), s.sim->propagate(to_pose(s.space(), pose), to_twist(s.space(), command), w, s.dt_or(dt)));
+        return from_pose(s.space(), s.sim->propagate(to_pose(s.scene, pose), to_twist(s.space(), command), w, s.dt_or(dt)));
       }, "pose"_a, "command"_a, "noise"_a = py::none(), "dt"_a = py::none(),
          "One step: the pose after following command + noise for dt (the scene's by default).")
       .def("propagate_batch", [](PySimulator& s, py::handle poses, py::handle commands, py::handle noises,
                                  const py::object& dt, int threads) {
         const cmdp::StateSpace& sp = s.space();
-        const Rows p = rows_of(poses, sp.dim(), "poses", -1, false);
+        const Rows p = pose_rows(s.scene, poses);
         const Rows c = rows_of(commands, sp.twist_dim(), "commands", p.n, true);
         const bool has_noise = !noises.is_none();
         const Rows w = has_noise ? rows_of(noises, sp.twist_dim(), "noises", p.n, true) : Rows{};
@@ -623,9 +636,9 @@ PYBIND11_MODULE(_cmdp, m) {
       }, "poses"_a, "commands"_a, "noises"_a = py::none(), "dt"_a = py::none(), "threads"_a = 1,
          "propagate over N poses ((N, dim) arrays; one command or noise row is used for all), "
          "without the GIL, on `threads` threads (0: all cores).")
-      .def("is_valid", [](PySimulator& s, py::handle pose) { return s.sim->is_valid(to_pose(s.space(), pose)); }, "pose"_a)
+      .def("is_valid", [](PySimulator& s, py::handle pose) { return s.sim->is_valid(to_pose(s.scene, pose)); }, "pose"_a)
       .def("is_valid_batch", [](PySimulator& s, py::handle poses, int threads) {
-        const Rows p = rows_of(poses, s.space().dim(), "poses", -1, false);
+        const Rows p = pose_rows(s.scene, poses);
         py::array_t<bool> out(p.n);
         bool* o = out.mutable_data();
         s.batch(p.n, threads, [&](cmdp::Simulator& sim, std::size_t i) {
@@ -635,10 +648,10 @@ PYBIND11_MODULE(_cmdp, m) {
         });
         return out;
       }, "poses"_a, "threads"_a = 1)
-      .def("clearance", [](PySimulator& s, py::handle pose) { return s.sim->clearance(to_pose(s.space(), pose)); }, "pose"_a,
+      .def("clearance", [](PySimulator& s, py::handle pose) { return s.sim->clearance(to_pose(s.scene, pose)); }, "pose"_a,
            "Signed gap between the engine's contact surfaces: > 0 free, <= 0 touching.")
       .def("clearance_batch", [](PySimulator& s, py::handle poses, int threads) {
-        const Rows p = rows_of(poses, s.space().dim(), "poses", -1, false);
+        const Rows p = pose_rows(s.scene, poses);
         py::array_t<double> out(p.n);
         double* o = out.mutable_data();
         s.batch(p.n, threads, [&](cmdp::Simulator& sim, std::size_t i) {
@@ -650,13 +663,13 @@ PYBIND11_MODULE(_cmdp, m) {
       }, "poses"_a, "threads"_a = 1)
       .def("coerce", [](PySimulator& s, py::handle pose, int max_iterations) {
         if (max_iterations < 0) throw cmdp::InputError("cmdp", 0, "max_iterations must not be negative");
-        const cmdp::CoerceResult r = s.sim->coerce(to_pose(s.space(), pose), max_iterations);
+        const cmdp::CoerceResult r = s.sim->coerce(to_pose(s.scene, pose), max_iterations);
         return py::make_tuple(from_pose(s.space(), r.pose), r.ok, r.iterations);
       }, "pose"_a, "max_iterations"_a = 100, "Zero-command steps until valid: (pose, ok, iterations).")
       .def("coerce_batch", [](PySimulator& s, py::handle poses, int max_iterations, int threads) {
         if (max_iterations < 0) throw cmdp::InputError("cmdp", 0, "max_iterations must not be negative");
         const int d = s.space().dim();
-        const Rows p = rows_of(poses, d, "poses", -1, false);
+        const Rows p = pose_rows(s.scene, poses);
         py::array_t<double> out({p.n, static_cast<py::ssize_t>(d)});
         py::array_t<bool> ok(p.n);
         py::array_t<int> its(p.n);
@@ -822,13 +835,13 @@ PYBIND11_MODULE(_cmdp, m) {
         return PyController{std::move(plan), std::move(c)};
       }), "plan"_a)
       .def("reset", [](PyController& c, py::handle pose) {
-        if (!pose.is_none()) to_pose(*c.plan->art.scene.space, pose);  // checked like act's
+        if (!pose.is_none()) to_pose(c.plan->art.scene, pose);  // checked like act's
         c.controller->reset();
       }, "pose"_a = py::none(),
          "A new execution (forgets a feedback flight in progress); a pose given is checked like act's.")
       .def("act", [](PyController& c, py::handle pose) {
         const cmdp::StateSpace& sp = *c.plan->art.scene.space;
-        return from_twist(sp, c.controller->act(to_pose(sp, pose)));
+        return from_twist(sp, c.controller->act(to_pose(c.plan->art.scene, pose)));
       }, "pose"_a, "The command for the body measured at `pose` (unit twist, for the plan's dt).")
       .def_property_readonly("searches", [](const PyController& c) { return c.controller->searches(); },
                              "Feedback-target searches so far (composite plans).");

@@ -15,6 +15,9 @@ PlanRuntime::PlanRuntime(const std::string& plan_file) : artifact_(read_plan_fil
 
 void PlanRuntime::reset() { controller_->reset(); }
 
-Twist PlanRuntime::act(const Pose& pose) { return controller_->act(pose); }
+Twist PlanRuntime::act(const Pose& pose) {
+  check_pose(artifact_.scene, pose, "runtime", 0, "the measured pose");
+  return controller_->act(pose);
+}
 
 }  // namespace cmdp

@@ -29,6 +29,19 @@ constexpr std::size_t kMaxSceneBytes = 16u << 20;
 double axis_limit(int axis) { return axis == se2::kTheta ? kMaxAngle : kMaxLength; }
 }  // namespace
 
+double coordinate_limit(const Scene&, int axis) { return axis_limit(axis); }
+
+void check_pose(const Scene& scene, const Pose& pose, const std::string& source, int line, const std::string& what) {
+  for (int i = 0; i < scene.space->dim(); ++i) {
+    const double limit = coordinate_limit(scene, i);
+    if (!std::isfinite(pose[i]) || std::abs(pose[i]) > limit) {
+      char b[64];
+      std::snprintf(b, sizeof b, "%g", limit);
+      throw InputError(source, line, what + ": " + scene.space->axis_name(i) + " must be a finite number within +-" + b);
+    }
+  }
+}
+
 namespace {
 
 // Reads YAML nodes into typed values; every failure names the file, the line and the key path.

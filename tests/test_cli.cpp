@@ -58,6 +58,10 @@ TEST(Cli, BadArgumentsExitWith2) {
   EXPECT_EQ(run("simulate --scene peg_in_hole --pose 0,1 --command 0,0,0").code, 2);
   EXPECT_EQ(run("simulate --scene peg_in_hole --pose 0,1,x --command 0,0,0").code, 2);
   EXPECT_EQ(run("simulate --scene peg_in_hole --pose 0,1,nan --command 0,0,0").code, 2);
+  // Beyond what Box2D's floats hold (an angle of 1e200 aborted inside Box2D before it was checked).
+  const CliResult far = run_with_errors("simulate --scene peg_in_hole --pose 0.5,0.05,1e200 --command 0,-1,0");
+  EXPECT_EQ(far.code, 2);
+  EXPECT_NE(far.out.find("--pose: theta must be a finite number within +-100"), std::string::npos) << far.out;
   EXPECT_EQ(run("simulate --scene peg_in_hole --pose 0,1,0 --command 0,0,0 --sigma -1").code, 2);
   EXPECT_EQ(run("simulate --scene peg_in_hole --pose 0,1,0").code, 2);
   EXPECT_EQ(run("simulate --scene no_such --pose 0,1,0 --command 0,0,0").code, 2);

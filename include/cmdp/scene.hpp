@@ -56,6 +56,13 @@ struct Scene {
 // True polygons of the body at `pose` overlap an obstacle (separating-axis test, no skin).
 bool collides(const Scene& scene, const Pose& pose);
 
+// The largest |coordinate| on axis `axis` of a scene's space that cmdp computes with (lengths 1000,
+// angles 100 rad: beyond them Box2D's single precision loses its tolerances). Scenes are held to it,
+// and so are poses given from outside (the command line, Python, a robot's measurements).
+double coordinate_limit(const Scene& scene, int axis);
+// InputError(source, line, ...) naming `what` if a coordinate of `pose` is not finite or beyond the limit.
+void check_pose(const Scene& scene, const Pose& pose, const std::string& source, int line, const std::string& what);
+
 // Parse and validate YAML text. Throws InputError naming `source`, the line and the problem.
 Scene parse_scene(const std::string& text, const std::string& source);
 // A path to a YAML file, or the name of a built-in scene.

@@ -203,11 +203,15 @@ double Box2DSimulator::clearance(const Pose& pose) const {
 
 namespace {
 // Box2D asserts (aborts) on values a float cannot hold: nothing of the kind may reach it. Scenes and
-// command-line poses are checked where they enter; this is the engine's own guard.
+// poses given from outside are checked where they enter (check_pose); this is the engine's own
+// guard, with room to spare (a float holds 3e38; 1e6 keeps products and sums far from it).
+constexpr double kEngineLimit = 1e6;
 void require_finite(const Pose& pose, const Twist& v, double dt) {
-  bool ok = std::isfinite(dt);
-  for (int i = 0; i < 3; ++i) ok = ok && std::isfinite(pose[i]) && std::isfinite(v[i]);
-  if (!ok) throw std::invalid_argument("box2d engine: a pose, twist or dt that is not finite");
+  bool ok = std::isfinite(dt) && std::abs(dt) <= kEngineLimit;
+  for (int i = 0; i < 3; ++i)
+    ok = ok && std::isfinite(pose[i]) && std::isfinite(v[i]) && std::abs(pose[i]) <= kEngineLimit &&
+         std::abs(v[i] * dt) <= kEngineLimit;
+  if (!ok) throw std::invalid_argument("box2d engine: a pose, twist or dt that is not finite or beyond +-1e6");
 }
 }  // namespace
 
