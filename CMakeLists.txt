@@ -98,7 +98,7 @@ target_include_directories(cmdp_core SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
 add_library(cmdp_box2d STATIC src/engines/box2d/box2d_simulator.cpp)
 target_link_libraries(cmdp_box2d PUBLIC cmdp_core PRIVATE box2d::box2d)
 
-add_library(cmdp_io STATIC src/artifact.cpp src/io/hdf5_file.cpp)
+add_library(cmdp_io STATIC src/io/plan_reader.cpp src/io/plan_writer.cpp src/io/chunk_directory.cpp src/io/hdf5_file.cpp)
 target_link_libraries(cmdp_io PUBLIC cmdp_core PRIVATE PkgConfig::HDF5 OpenSSL::Crypto)
 
 # What a robot's control loop links (include/cmdp/runtime.hpp): no pictures.

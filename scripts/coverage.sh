@@ -34,14 +34,14 @@ for t in $targets; do
   objects+=(-object "build-cov/$t")
 done
 llvm-profdata-14 merge -sparse build-cov/profiles/*.profraw -o build-cov/readers.profdata
-files="src/scene.cpp src/artifact.cpp src/io/hdf5_file.cpp src/parameters.cpp apps/parameter_flags.cpp apps/cli.cpp"
+files="src/scene.cpp src/io/plan_reader.cpp src/io/hdf5_file.cpp src/parameters.cpp apps/parameter_flags.cpp apps/cli.cpp"
 # shellcheck disable=SC2086
 llvm-cov-14 report "${objects[@]:1}" -instr-profile=build-cov/readers.profdata -show-branch-summary $files
-# artifact.cpp and hdf5_file.cpp also hold the plan-file writer and the chunk journal, which no
-# fuzz target runs: the reading path, function by function (lines and branches covered).
+# hdf5_file.cpp also holds the writing half of the HDF5 wrapper, which no fuzz target runs: the
+# reading path, function by function (lines and branches covered).
 echo
 echo "The plan-file reading path (lines, branches):"
 llvm-cov-14 report "${objects[@]:1}" -instr-profile=build-cov/readers.profdata -show-functions \
-  src/artifact.cpp src/io/hdf5_file.cpp | c++filt |
+  src/io/plan_reader.cpp src/io/hdf5_file.cpp | c++filt |
   awk 'match($0, /(read_plan_file|read_goals|read_parameters|read_engine|check_solution|unflatten<cmdp::[A-Za-z]+>|File::(open|shape|check_size|read_raw|read_text|get_[a-z]+|has|exists|attribute_names|open_attribute))\(/) &&
        !/operator\(\)/ { printf "  %-32s lines %8s  branches %8s\n", substr($0, RSTART, RLENGTH - 1), $(NF-3), $NF }'

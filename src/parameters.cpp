@@ -59,7 +59,7 @@ Parameter entry(std::string name, std::string flag, std::string help, std::vecto
 }
 
 std::vector<Parameter> make_registry() {
-  // The order is the plan file's and the build tag's (artifact.cpp): new entries go at the end.
+  // The order is the plan file's and the build tag's (io/plan_writer.cpp): new entries go at the end.
   return {
       entry("samples", "--samples", "sampled states (goal states come on top)", {F, C, S}, 1, 1e8, CMDP_FIELD(samples)),
       entry("goal_samples", "--goal-samples", "explicit states per goal region", {F, C, S}, 0, 1e6,
