@@ -385,7 +385,7 @@ std::shared_ptr<PyPlan> make_plan(cmdp::Scene scene, const std::string& method_n
         try {
           resumed = cmdp_app::build_plan_file(path, scene, *engine, p->art.options, run, *plan);
         } catch (const cmdp::BuildInterrupted& e) {
-          interrupted = cmdp_app::interrupted_message(path, e);
+          interrupted = cmdp_app::interrupted_message(path, e) + " (from Python: cmdp.resume('" + path + "'))";
           throw;
         }
       },
@@ -420,7 +420,7 @@ std::shared_ptr<PyPlan> resume_plan(const std::string& path, int threads, const 
         try {
           cmdp_app::build_plan_file(path, art.scene, *engine, art.options, run, *art.plan);
         } catch (const cmdp::BuildInterrupted& e) {
-          interrupted = cmdp_app::interrupted_message(path, e);
+          interrupted = cmdp_app::interrupted_message(path, e) + " (from Python: cmdp.resume('" + path + "'))";
           throw;
         }
       },

@@ -154,7 +154,7 @@ def test_interrupted_builds_keep_their_chunks_and_resume_to_the_same_plan(tmp_pa
             raise KeyboardInterrupt
 
     options = dict(SMALL, chunk_states=32)
-    with pytest.raises(cmdp.Interrupted, match="resume with: cmdp plan --resume"):
+    with pytest.raises(cmdp.Interrupted, match=r"resume with: cmdp plan --resume .* \(from Python: cmdp.resume\("):
         cmdp.plan(scene, "composite", output=str(path), progress=stop_midway, threads=1, **options)
     assert any(label == "sampling" for label, _, _ in seen)
     assert run_cli("info", path, "--json")["complete"] is False
