@@ -4,3 +4,4 @@ target_link_libraries(cmdp_bench PRIVATE cmdp::cmdp benchmark::benchmark benchma
 target_compile_options(cmdp_bench PRIVATE -Wall -Wextra -Wpedantic)
 target_include_directories(cmdp_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(cmdp_bench PRIVATE box2d::box2d)
+add_subdirectory(engines3d)
