@@ -64,6 +64,7 @@ add_library(cmdp_core STATIC
   src/scene.cpp
   src/space/state_space.cpp
   src/space/se2.cpp
+  src/space/se3.cpp
   src/noise.cpp
   src/engine/world.cpp
   src/nn/kdtree.cpp

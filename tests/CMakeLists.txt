@@ -10,6 +10,7 @@ add_executable(cmdp_tests
   test_cli.cpp
   test_kdtree.cpp
   test_space.cpp
+  test_se3_space.cpp
   test_point_robot.cpp
   test_parameters.cpp
   test_value_iteration.cpp
