@@ -99,6 +99,11 @@ target_include_directories(cmdp_core SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
 add_library(cmdp_box2d STATIC src/engines/box2d/box2d_simulator.cpp)
 target_link_libraries(cmdp_box2d PUBLIC cmdp_core PRIVATE box2d::box2d)
 
+# Bullet (double precision) behind the engine interface for SE3, linked privately.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+add_library(cmdp_bullet STATIC src/engines/bullet/bullet_simulator.cpp)
+target_link_libraries(cmdp_bullet PUBLIC cmdp_core PRIVATE PkgConfig::BULLET)
+
 add_library(cmdp_io STATIC src/io/plan_reader.cpp src/io/plan_writer.cpp src/io/chunk_directory.cpp src/io/hdf5_file.cpp)
 target_link_libraries(cmdp_io PUBLIC cmdp_core PRIVATE PkgConfig::HDF5 OpenSSL::Crypto)
 
@@ -119,9 +124,9 @@ add_library(cmdp_viz STATIC
 target_link_libraries(cmdp_viz PUBLIC cmdp_core PRIVATE PkgConfig::CAIRO GIF::GIF)
 
 add_library(cmdp INTERFACE)
-target_link_libraries(cmdp INTERFACE cmdp_core cmdp_box2d cmdp_io cmdp_runtime cmdp_viz)
+target_link_libraries(cmdp INTERFACE cmdp_core cmdp_box2d cmdp_bullet cmdp_io cmdp_runtime cmdp_viz)
 add_library(cmdp::cmdp ALIAS cmdp)
-foreach(t cmdp_core cmdp_box2d cmdp_io cmdp_runtime cmdp_viz)
+foreach(t cmdp_core cmdp_box2d cmdp_bullet cmdp_io cmdp_runtime cmdp_viz)
   add_library(cmdp::${t} ALIAS ${t})
   target_include_directories(${t}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
@@ -205,7 +210,7 @@ endif()
 
 # Install + exported package: find_package(cmdp CONFIG) gives cmdp::cmdp.
 include(CMakePackageConfigHelpers)
-install(TARGETS cmdp cmdp_core cmdp_box2d cmdp_io cmdp_runtime cmdp_viz EXPORT cmdpTargets
+install(TARGETS cmdp cmdp_core cmdp_box2d cmdp_bullet cmdp_io cmdp_runtime cmdp_viz EXPORT cmdpTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS cmdp_cli cmdp_act RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/cmdp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -204,6 +204,8 @@ double Scene::body_radius() const {
   double r = 0.0;
   for (const auto& poly : body)
     for (const auto& v : poly) r = std::max(r, std::hypot(v.x, v.y));
+  for (const auto& solid : body_solids)
+    for (const auto& v : solid) r = std::max(r, std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z));
   return r;
 }
 

@@ -7,6 +7,7 @@ add_executable(cmdp_tests
   test_rng.cpp
   test_scene.cpp
   test_box2d_simulator.cpp
+  test_bullet_simulator.cpp
   test_cli.cpp
   test_kdtree.cpp
   test_space.cpp

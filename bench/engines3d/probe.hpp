@@ -45,6 +45,7 @@ std::vector<ProbeMaker> probes();
 
 std::unique_ptr<Probe> make_bullet_probe(const World3& world);    // 10 solver iterations (Bullet's default)
 std::unique_ptr<Probe> make_bullet50_probe(const World3& world);  // 50
+std::unique_ptr<Probe> make_bullet_hull_probe(const World3& world);  // 50, convex hulls with SAT clipping (cmdp's)
 std::unique_ptr<Probe> make_ode_probe(const World3& world);
 std::unique_ptr<Probe> make_mujoco_probe(const World3& world);
 std::unique_ptr<Probe> make_dart_probe(const World3& world);      // FCL (DART's default detector)

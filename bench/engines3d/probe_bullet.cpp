@@ -9,12 +9,16 @@ namespace {
 
 class BulletProbe final : public Probe {
  public:
-  BulletProbe(const World3& w, int iterations)
+  // hulls: every box as a convex hull with polyhedral features, collided by the separating-axis
+  // test with contact clipping (what cmdp's Bullet engine does); else Bullet's box shapes.
+  BulletProbe(const World3& w, int iterations, bool hulls)
       : dispatcher_(&config_), world_(&dispatcher_, &broadphase_, &solver_, &config_), body_shape_(half(w.body_half)) {
     world_.setGravity(btVector3(0, 0, 0));
     world_.getSolverInfo().m_numIterations = iterations;
+    world_.getDispatchInfo().m_enableSatConvex = hulls;
     for (const StaticBox& s : w.statics) {
-      shapes_.push_back(std::make_unique<btBoxShape>(half(s.half)));
+      if (hulls) shapes_.push_back(hull(s.half));
+      else shapes_.push_back(std::make_unique<btBoxShape>(half(s.half)));
       shapes_.back()->setMargin(kMargin);
       btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shapes_.back().get());
       info.m_startWorldTransform.setOrigin(btVector3(s.centre[0], s.centre[1], s.centre[2]));
@@ -23,9 +27,14 @@ class BulletProbe final : public Probe {
       world_.addRigidBody(statics_.back().get());
     }
     body_shape_.setMargin(kMargin);
+    if (hulls) {
+      body_hull_ = hull(w.body_half);
+      body_hull_->setMargin(kMargin);
+    }
+    btCollisionShape* body_shape = hulls ? static_cast<btCollisionShape*>(body_hull_.get()) : &body_shape_;
     btVector3 inertia;
     body_shape_.calculateLocalInertia(1.0, inertia);
-    btRigidBody::btRigidBodyConstructionInfo info(1.0, nullptr, &body_shape_, inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(1.0, nullptr, body_shape, inertia);
     info.m_friction = w.mu;
     info.m_restitution = 0.0;
     body_ = std::make_unique<btRigidBody>(info);
@@ -68,20 +77,29 @@ class BulletProbe final : public Probe {
  private:
   static constexpr double kMargin = 0.001;
   static btVector3 half(const Vec3& h) { return btVector3(h[0], h[1], h[2]); }
+  static std::unique_ptr<btConvexHullShape> hull(const Vec3& h) {
+    auto s = std::make_unique<btConvexHullShape>();
+    for (int k = 0; k < 8; ++k) s->addPoint(btVector3(k & 1 ? h[0] : -h[0], k & 2 ? h[1] : -h[1], k & 4 ? h[2] : -h[2]), false);
+    s->recalcLocalAabb();
+    s->initializePolyhedralFeatures();
+    return s;
+  }
   btDefaultCollisionConfiguration config_;
   btCollisionDispatcher dispatcher_;
   btDbvtBroadphase broadphase_;
   btSequentialImpulseConstraintSolver solver_;
   btDiscreteDynamicsWorld world_;
   btBoxShape body_shape_;
-  std::vector<std::unique_ptr<btBoxShape>> shapes_;
+  std::vector<std::unique_ptr<btPolyhedralConvexShape>> shapes_;
+  std::unique_ptr<btConvexHullShape> body_hull_;
   std::vector<std::unique_ptr<btRigidBody>> statics_;
   std::unique_ptr<btRigidBody> body_;
 };
 
 }  // namespace
 
-std::unique_ptr<Probe> make_bullet_probe(const World3& world) { return std::make_unique<BulletProbe>(world, 10); }
-std::unique_ptr<Probe> make_bullet50_probe(const World3& world) { return std::make_unique<BulletProbe>(world, 50); }
+std::unique_ptr<Probe> make_bullet_probe(const World3& world) { return std::make_unique<BulletProbe>(world, 10, false); }
+std::unique_ptr<Probe> make_bullet50_probe(const World3& world) { return std::make_unique<BulletProbe>(world, 50, false); }
+std::unique_ptr<Probe> make_bullet_hull_probe(const World3& world) { return std::make_unique<BulletProbe>(world, 50, true); }
 
 }  // namespace engines3d

@@ -8,6 +8,7 @@ std::vector<ProbeMaker> probes() {
 #ifdef CMDP_PROBE_BULLET
   out.push_back({"bullet 3.24", &make_bullet_probe});
   out.push_back({"bullet, 50 iterations", &make_bullet50_probe});
+  out.push_back({"bullet, hulls + SAT", &make_bullet_hull_probe});
 #endif
 #ifdef CMDP_PROBE_ODE
   out.push_back({"ode 0.16", &make_ode_probe});

@@ -15,6 +15,15 @@ struct Vec2 {
 
 using Polygon = std::vector<Vec2>;  // convex, counter-clockwise once validated
 
+struct Vec3 {
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;
+};
+
+// A convex solid of an SE3 scene: the convex hull of its points (boxes and prisms become theirs).
+using Solid = std::vector<Vec3>;
+
 // Limits that keep polygons inside what Box2D 2.4.1 handles without asserting or degenerating.
 constexpr int kMaxPolygonVertices = 8;     // b2_maxPolygonVertices
 constexpr double kMinPolygonEdge = 0.02;   // 2 x b2_polygonRadius: shorter edges are mostly skin

@@ -37,6 +37,9 @@ struct Scene {
   std::string text;    // the YAML text as given, kept for provenance
   std::vector<Polygon> body;       // body frame, origin = grasp pivot, counter-clockwise
   std::vector<Polygon> obstacles;  // world frame, counter-clockwise
+  // SE3 scenes (space se3) have solids instead: the body's in its frame (origin the grasp pivot),
+  // the obstacles' in the world frame.
+  std::vector<Solid> body_solids, obstacle_solids;
   SpacePtr space = std::make_shared<Se2Space>(0.5);  // SE2 with the metric weight w of (x, y, w * theta)
   Region workspace;                // sampling bounds of the state space
   std::vector<Region> goals;
@@ -49,7 +52,7 @@ struct Scene {
 
   // Index of the first goal region containing p, or -1.
   int goal_index(const Pose& p) const;
-  // Largest distance from the pivot to any body vertex.
+  // Largest distance from the pivot to any body vertex (polygon or solid).
   double body_radius() const;
 };
 

@@ -1,0 +1,275 @@
+// Bullet 3.24 (double precision) behind the engine interface, for SE3 (docs/engines-3d.md): the
+// quasi-static velocity-controlled scheme of the SE2 simulator in 3D. Before every substep the
+// body's twist is set to the command (the grasp pivot's velocity and the angular velocity, carried
+// to the centre of mass), Bullet steps, and contact removes what it forbids.
+//
+// Each simulator keeps one Bullet world and resets the body before every call (its transform, its
+// world-frame inertia, its contact pairs, the solver's seed): a call then depends on its arguments
+// only, bit for bit as in a fresh world (measured, docs/engines-3d.md, section 3).
+#include <btBulletDynamicsCommon.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "cmdp/engines/bullet.hpp"
+#include "cmdp/error.hpp"
+#include "cmdp/space/se3.hpp"
+
+namespace cmdp {
+namespace {
+
+using namespace se3;
+
+// The compiled model, shared by an engine's simulators: the body's solids about its centre of mass,
+// the offset of that centre from the pivot, the obstacles.
+struct BulletModel {
+  Scene scene;
+  BulletDef def;
+  Vec3 com;                       // centre of mass in the body frame (from the pivot)
+  std::vector<Solid> body;        // body solids, about the centre of mass
+  double radius = 0.0;            // farthest body point from the pivot
+};
+
+std::shared_ptr<const BulletModel> compile(const Scene& scene, const BulletDef& def) {
+  if (scene.space->name() != "se3") throw std::invalid_argument("the Bullet engine simulates SE3 scenes");
+  if (scene.body_solids.empty()) throw std::invalid_argument("the Bullet engine needs the body's solids");
+  if (!(def.solver_iterations >= 1 && def.solver_iterations <= 1000) || !(def.margin > 0.0 && def.margin <= 0.01))
+    throw std::invalid_argument("Bullet: solver_iterations from 1 to 1000, margin in (0, 0.01]");
+  auto m = std::make_shared<BulletModel>();
+  m->scene = scene;
+  m->def = def;
+  // The centre of mass: each solid's point mean, weighted by its bounding box's volume (uniform
+  // density, exact for boxes and regular prisms).
+  double total = 0.0;
+  for (const Solid& s : scene.body_solids) {
+    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300}, mean;
+    for (const Vec3& v : s) {
+      lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
+      hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
+      mean = {mean.x + v.x / s.size(), mean.y + v.y / s.size(), mean.z + v.z / s.size()};
+    }
+    const double vol = std::max(1e-12, (hi.x - lo.x) * (hi.y - lo.y) * (hi.z - lo.z));
+    m->com = {m->com.x + vol * mean.x, m->com.y + vol * mean.y, m->com.z + vol * mean.z};
+    total += vol;
+  }
+  m->com = {m->com.x / total, m->com.y / total, m->com.z / total};
+  for (const Solid& s : scene.body_solids) {
+    Solid c;
+    for (const Vec3& v : s) c.push_back({v.x - m->com.x, v.y - m->com.y, v.z - m->com.z});
+    m->body.push_back(c);
+  }
+  m->radius = scene.body_radius();
+  return m;
+}
+
+std::unique_ptr<btConvexHullShape> hull(const Solid& s, double margin) {
+  auto h = std::make_unique<btConvexHullShape>();
+  for (const Vec3& v : s) h->addPoint(btVector3(v.x, v.y, v.z), false);
+  h->recalcLocalAabb();
+  h->setMargin(margin);
+  // Faces and edges for the separating-axis test and contact clipping: a face resting on a face
+  // gets its whole contact patch in one call, not one GJK point per call.
+  h->initializePolyhedralFeatures();
+  return h;
+}
+
+btQuaternion bt_quat(const Pose& p) {
+  const Quat q = quat_from_rotvec(&p.q[kRx]);
+  return btQuaternion(q[1], q[2], q[3], q[0]);
+}
+
+// Box2D's rule carried over: Bullet must not see values a double-precision engine cannot hold.
+void require_finite(const Pose& pose, const Twist& v, double dt) {
+  constexpr double kLimit = 1e6;
+  bool ok = std::isfinite(dt) && std::abs(dt) <= kLimit;
+  for (int i = 0; i < 6; ++i)
+    ok = ok && std::isfinite(pose[i]) && std::isfinite(v[i]) && std::abs(pose[i]) <= kLimit && std::abs(v[i] * dt) <= kLimit;
+  if (!ok) throw std::invalid_argument("bullet engine: a pose, twist or dt that is not finite or beyond +-1e6");
+}
+
+class BulletSimulator final : public Simulator {
+ public:
+  explicit BulletSimulator(std::shared_ptr<const BulletModel> model)
+      : m_(std::move(model)), dispatcher_(&config_), world_(&dispatcher_, &broadphase_, &solver_, &config_) {
+    world_.setGravity(btVector3(0, 0, 0));
+    world_.getSolverInfo().m_numIterations = m_->def.solver_iterations;
+    world_.getDispatchInfo().m_enableSatConvex = true;
+    const double mu = m_->scene.physics.friction;
+    for (const Solid& s : m_->scene.obstacle_solids) {
+      obstacle_shapes_.push_back(hull(s, m_->def.margin));
+      btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, obstacle_shapes_.back().get());
+      info.m_friction = 1.0;  // Bullet multiplies the two coefficients: the body's is mu
+      info.m_restitution = 0.0;
+      obstacles_.push_back(std::make_unique<btRigidBody>(info));
+      world_.addRigidBody(obstacles_.back().get());
+    }
+    for (const Solid& s : m_->body) {
+      body_parts_.push_back(hull(s, m_->def.margin));
+      compound_.addChildShape(btTransform::getIdentity(), body_parts_.back().get());
+    }
+    btVector3 inertia;
+    compound_.calculateLocalInertia(1.0, inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(1.0, nullptr, &compound_, inertia);
+    info.m_friction = mu;
+    info.m_restitution = 0.0;
+    info.m_linearDamping = info.m_angularDamping = 0.0;
+    body_ = std::make_unique<btRigidBody>(info);
+    body_->setActivationState(DISABLE_DEACTIVATION);
+    world_.addRigidBody(body_.get());
+  }
+  ~BulletSimulator() override {
+    world_.removeRigidBody(body_.get());
+    for (auto& o : obstacles_) world_.removeRigidBody(o.get());
+  }
+
+  Pose propagate(const Pose& pose, const Twist& command, const Twist& noise, double dt) override {
+    ++stats_.calls;
+    const Twist v = command + noise;
+    require_finite(pose, v, dt);
+    if (m_->def.analytic_free_space && clearance(pose) > sweep(v, dt) + kAnalyticMargin)
+      return m_->scene.space->integrate(pose, v, dt);
+    ++stats_.engine_calls;
+    return engine_step(pose, v, dt);
+  }
+
+  CoerceResult coerce(const Pose& pose, int max_iterations) override {
+    require_finite(pose, Twist{}, m_->scene.physics.dt);
+    CoerceResult r{pose, is_valid(pose), 0};
+    while (!r.ok && r.iterations < max_iterations) {
+      ++stats_.calls;
+      ++stats_.engine_calls;
+      r.pose = engine_step(r.pose, Twist{}, m_->scene.physics.dt);
+      ++r.iterations;
+      r.ok = is_valid(r.pose);
+    }
+    return r;
+  }
+
+  // True shapes overlap no obstacle: their distance (the margins' gap plus both margins) is positive.
+  bool is_valid(const Pose& pose) const override { return clearance(pose) + 2.0 * m_->def.margin > 0.0; }
+
+  // The signed gap between the margin-grown shapes (Bullet's contact surfaces): GJK's distance, and
+  // EPA's penetration depth (negative) where they overlap.
+  double clearance(const Pose& pose) const override {
+    const btTransform com = com_transform(pose);
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < body_parts_.size(); ++i) {
+      for (const auto& o : obstacle_shapes_) {
+        btVoronoiSimplexSolver simplex;
+        btGjkEpaPenetrationDepthSolver epa;
+        btGjkPairDetector gjk(body_parts_[i].get(), o.get(), &simplex, &epa);
+        btGjkPairDetector::ClosestPointInput in;
+        in.m_transformA = com;
+        in.m_transformB = btTransform::getIdentity();
+        btPointCollector out;
+        gjk.getClosestPoints(in, out, nullptr);
+        const double d = out.m_hasResult ? out.m_distance : -2.0 * m_->def.margin;
+        best = std::min(best, d);
+      }
+    }
+    return best;
+  }
+
+ private:
+  static constexpr double kAnalyticMargin = 1e-4;
+
+  // Upper bound on how far any body point moves in a step of twist v for dt.
+  double sweep(const Twist& v, double dt) const {
+    return (std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) +
+            m_->radius * std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5])) * dt;
+  }
+
+  btTransform com_transform(const Pose& pose) const {
+    const btQuaternion q = bt_quat(pose);
+    const btVector3 c = quatRotate(q, btVector3(m_->com.x, m_->com.y, m_->com.z));
+    return btTransform(q, btVector3(pose[kX], pose[kY], pose[kZ]) + c);
+  }
+
+  Pose engine_step(const Pose& pose, const Twist& v, double dt) {
+    const btTransform start = com_transform(pose);
+    world_.removeRigidBody(body_.get());  // forgets the contact pairs of earlier calls
+    body_->setCenterOfMassTransform(start);
+    body_->updateInertiaTensor();
+    body_->setLinearVelocity(btVector3(0, 0, 0));
+    body_->setAngularVelocity(btVector3(0, 0, 0));
+    body_->clearForces();
+    solver_.reset();
+    world_.addRigidBody(body_.get());
+    // At least the scene's substeps, and no substep moving any point by more than 0.01.
+    const int n = std::max(m_->scene.physics.substeps, static_cast<int>(std::ceil(sweep(v, dt) / 0.01 - 1e-9)));
+    const double h = dt / n;
+    const btVector3 vp(v[0], v[1], v[2]), w(v[3], v[4], v[5]);
+    const btVector3 com_local(m_->com.x, m_->com.y, m_->com.z);
+    for (int k = 0; k < n; ++k) {
+      // The pivot's velocity carried to the centre of mass: v_com = v_pivot + w x (R c).
+      const btVector3 c = quatRotate(body_->getWorldTransform().getRotation(), com_local);
+      body_->setLinearVelocity(vp + w.cross(c));
+      body_->setAngularVelocity(w);
+      world_.stepSimulation(h, 0, h);
+    }
+    const btTransform& end = body_->getWorldTransform();
+    const btQuaternion q = end.getRotation();
+    const btVector3 pivot = end.getOrigin() - quatRotate(q, com_local);
+    Pose out;
+    out[kX] = pivot.x();
+    out[kY] = pivot.y();
+    out[kZ] = pivot.z();
+    rotvec_from_quat({q.w(), q.x(), q.y(), q.z()}, &out.q[kRx]);
+    return out;
+  }
+
+  std::shared_ptr<const BulletModel> m_;
+  btDefaultCollisionConfiguration config_;
+  btCollisionDispatcher dispatcher_;
+  btDbvtBroadphase broadphase_;
+  btSequentialImpulseConstraintSolver solver_;
+  btDiscreteDynamicsWorld world_;
+  std::vector<std::unique_ptr<btConvexHullShape>> obstacle_shapes_, body_parts_;
+  std::vector<std::unique_ptr<btRigidBody>> obstacles_;
+  btCompoundShape compound_;
+  std::unique_ptr<btRigidBody> body_;
+};
+
+class BulletEngine final : public Engine {
+ public:
+  explicit BulletEngine(std::shared_ptr<const BulletModel> m) : m_(std::move(m)) {}
+  std::unique_ptr<Simulator> make_simulator() const override { return std::make_unique<BulletSimulator>(m_); }
+  std::unique_ptr<GeometryChecker> make_checker() const override { return std::make_unique<BulletSimulator>(m_); }
+  EngineInfo info() const override {
+    return {"bullet",
+            {{"analytic_free_space", m_->def.analytic_free_space ? 1.0 : 0.0},
+             {"solver_iterations", static_cast<double>(m_->def.solver_iterations)},
+             {"margin", m_->def.margin}}};
+  }
+  bool analytic_free_space() const override { return m_->def.analytic_free_space; }
+
+ private:
+  std::shared_ptr<const BulletModel> m_;
+};
+
+}  // namespace
+
+std::unique_ptr<Engine> make_bullet_engine(const Scene& scene, const BulletDef& def) {
+  return std::make_unique<BulletEngine>(compile(scene, def));
+}
+
+std::unique_ptr<Engine> make_bullet_engine(const Scene& scene, const EngineInfo& info, const std::string& source) {
+  if (info.name != "bullet") throw InputError(source, 0, "the plan was built by engine '" + info.name + "', not bullet");
+  BulletDef def;
+  for (const auto& [name, value] : info.parameters) {
+    if (name == "analytic_free_space" && (value == 0.0 || value == 1.0)) def.analytic_free_space = value == 1.0;
+    else if (name == "solver_iterations" && value >= 1 && value <= 1000 && value == std::floor(value))
+      def.solver_iterations = static_cast<int>(value);
+    else if (name == "margin" && value > 0.0 && value <= 0.01) def.margin = value;
+    else throw InputError(source, 0, "bullet engine parameter '" + name + "' is unknown or out of range");
+  }
+  return make_bullet_engine(scene, def);
+}
+
+}  // namespace cmdp

@@ -1,0 +1,154 @@
+// The SE3 engine (Bullet, engines/bullet.hpp) as the SE2 engine is tested: stick inside the friction
+// cone, slide outside it at Coulomb's speed, no penetration beyond a stated bound, coercion, the
+// analytic free-space step against the engine, bit-identical across calls and threads.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <thread>
+
+#include "cmdp/engines/bullet.hpp"
+#include "cmdp/error.hpp"
+#include "cmdp/space/se3.hpp"
+
+using namespace cmdp;
+using namespace cmdp::se3;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Solid box(double hx, double hy, double hz, Vec3 c = {}) {
+  Solid s;
+  for (int k = 0; k < 8; ++k)
+    s.push_back({c.x + (k & 1 ? hx : -hx), c.y + (k & 2 ? hy : -hy), c.z + (k & 4 ? hz : -hz)});
+  return s;
+}
+
+// A cube of side 0.2 grasped at its top face's centre, above a plane whose top is z = 0.
+Scene plane_scene(double mu = 0.5) {
+  Scene s;
+  s.name = "plane";
+  s.space = std::make_shared<Se3Space>(0.2);
+  s.body_solids = {box(0.1, 0.1, 0.1, {0, 0, -0.1})};
+  s.obstacle_solids = {box(5, 5, 0.5, {0, 0, -0.5})};
+  s.physics = {mu, 0.1, 10};
+  return s;
+}
+
+Pose resting() { return {0, 0, 0.2}; }  // the pivot 0.2 above the plane: the cube touches it
+
+Twist pressing(double phi_deg) {
+  const double phi = phi_deg * kPi / 180;
+  return {std::sin(phi), 0, -std::cos(phi)};
+}
+
+}  // namespace
+
+TEST(BulletSimulator, SticksInsideTheFrictionConeAndSlidesOutsideIt) {
+  const auto engine = make_bullet_engine(plane_scene());
+  const auto sim = engine->make_simulator();
+  for (double phi : {0.0, 10.0, 20.0, 25.0}) {  // inside: atan 0.5 = 26.6 degrees
+    Pose p = resting();
+    for (int k = 0; k < 3; ++k) p = sim->propagate(p, pressing(phi), {}, 0.1);
+    EXPECT_NEAR(p[kX], 0.0, 1e-6) << phi;
+  }
+  for (double phi : {35.0, 45.0, 60.0, 80.0}) {
+    Pose p = resting();
+    p = sim->propagate(p, pressing(phi), {}, 0.1);
+    const Pose q = sim->propagate(p, pressing(phi), {}, 0.1);
+    const double r = phi * kPi / 180, coulomb = std::sin(r) - 0.5 * std::cos(r);
+    EXPECT_NEAR((q[kX] - p[kX]) / 0.1, coulomb, 0.002) << phi;  // measured: within 5e-5 (docs/engines-3d.md)
+    EXPECT_NEAR(q[kY], 0.0, 1e-6);
+  }
+}
+
+TEST(BulletSimulator, PressingDoesNotPenetrateBeyondTheBound) {
+  const auto engine = make_bullet_engine(plane_scene());
+  const auto sim = engine->make_simulator();
+  for (double phi : {0.0, 30.0, 60.0}) {
+    Pose p = resting();
+    for (int k = 0; k < 10; ++k) {
+      p = sim->propagate(p, pressing(phi), {}, 0.1);
+      EXPECT_GT(sim->clearance(p), -0.003) << phi;  // the bound: 0.001 of penetration plus both skins
+    }
+    // The cube stays level: pressing on a face turns nothing.
+    EXPECT_LT(std::sqrt(p[kRx] * p[kRx] + p[kRy] * p[kRy] + p[kRz] * p[kRz]), 0.05) << phi;
+  }
+}
+
+TEST(BulletSimulator, ClearanceAndValidityAgreeWithTheGeometry) {
+  const auto engine = make_bullet_engine(plane_scene());
+  const auto checker = engine->make_checker();
+  EXPECT_NEAR(checker->clearance({0, 0, 0.7}), 0.5 - 0.002, 1e-6);  // 0.5 of gap less both skins
+  EXPECT_TRUE(checker->is_valid({0, 0, 0.7}));
+  EXPECT_NEAR(checker->clearance({0, 0, 0.15}), -0.05 - 0.002, 1e-4);  // 0.05 into the plane
+  EXPECT_FALSE(checker->is_valid({0, 0, 0.15}));
+  // Tilted by 45 degrees about x: the lowest edge is 0.1 sqrt(2) below the centre.
+  const Pose tilted{0, 0, 0.5, kPi / 4, 0, 0};
+  const double centre_z = 0.5 - 0.1 * std::cos(kPi / 4);  // the centre is 0.1 below the pivot, turned
+  EXPECT_NEAR(checker->clearance(tilted), centre_z - 0.1 * std::sqrt(2.0) - 0.002, 1e-5);
+}
+
+TEST(BulletSimulator, CoercionPushesAPenetratingPoseOut) {
+  const auto engine = make_bullet_engine(plane_scene());
+  const auto sim = engine->make_simulator();
+  const CoerceResult r = sim->coerce({0.3, 0.2, 0.18, 0, 0, 0.3}, 50);
+  EXPECT_TRUE(r.ok);
+  EXPECT_GT(r.iterations, 0);
+  EXPECT_TRUE(sim->is_valid(r.pose));
+  EXPECT_NEAR(r.pose[kX], 0.3, 0.02);
+  const CoerceResult already = sim->coerce({0, 0, 1.0}, 50);
+  EXPECT_TRUE(already.ok);
+  EXPECT_EQ(already.iterations, 0);
+}
+
+TEST(BulletSimulator, TheAnalyticFreeStepIsTheEnginesFreeMotion) {
+  const Scene scene = plane_scene();
+  BulletDef engine_only;
+  engine_only.analytic_free_space = false;
+  const auto analytic = make_bullet_engine(scene)->make_simulator();
+  const auto engine = make_bullet_engine(scene, engine_only)->make_simulator();
+  const Pose p{0.1, -0.2, 1.5, 0.2, -0.1, 0.3};
+  for (const Twist& u : {Twist{1, 0, 0}, Twist{0.3, -0.4, 0.5, 0.4, 0.2, -0.3}, Twist{0, 0, 0, 0, 0, 1}}) {
+    const Pose a = analytic->propagate(p, u, {}, 0.1), b = engine->propagate(p, u, {}, 0.1);
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(a[i], b[i], 1e-3) << i;  // the engine's substeps: O(h^2)
+  }
+  EXPECT_EQ(analytic->stats().engine_calls, 0u);
+  EXPECT_EQ(engine->stats().engine_calls, 3u);
+}
+
+TEST(BulletSimulator, CallsAreBitIdenticalAcrossCallsSimulatorsAndThreads) {
+  const auto engine = make_bullet_engine(plane_scene());
+  const auto run = [&](Simulator& sim) {
+    std::vector<double> out;
+    for (double phi : {10.0, 45.0, 70.0}) {
+      Pose p{0.05, 0.0, 0.21, 0.05, 0.02, 0.0};
+      for (int k = 0; k < 4; ++k) {
+        p = sim.propagate(p, pressing(phi), {0.01, -0.02, 0.0, 0.1, 0.0, 0.05}, 0.1);
+        out.insert(out.end(), p.q, p.q + 6);
+      }
+    }
+    return out;
+  };
+  const auto a = engine->make_simulator();
+  const std::vector<double> first = run(*a), again = run(*a);
+  EXPECT_EQ(first, again);
+  std::vector<double> t1, t2;
+  std::thread x([&] { t1 = run(*engine->make_simulator()); }), y([&] { t2 = run(*engine->make_simulator()); });
+  x.join();
+  y.join();
+  EXPECT_EQ(t1, first);
+  EXPECT_EQ(t2, first);
+}
+
+TEST(BulletSimulator, RefusesWhatItCannotSimulate) {
+  Scene se2;
+  EXPECT_THROW(make_bullet_engine(se2), std::invalid_argument);
+  const auto sim = make_bullet_engine(plane_scene())->make_simulator();
+  EXPECT_THROW(sim->propagate({0, 0, std::nan("")}, {1, 0, 0}, {}, 0.1), std::invalid_argument);
+  EXPECT_THROW(make_bullet_engine(plane_scene(), EngineInfo{"box2d", {}}, "f.h5"), InputError);
+  const EngineInfo info = make_bullet_engine(plane_scene())->info();
+  EXPECT_EQ(info.name, "bullet");
+  EXPECT_NO_THROW(make_bullet_engine(plane_scene(), info, "f.h5"));
+}
