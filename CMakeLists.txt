@@ -104,12 +104,16 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 add_library(cmdp_bullet STATIC src/engines/bullet/bullet_simulator.cpp)
 target_link_libraries(cmdp_bullet PUBLIC cmdp_core PRIVATE PkgConfig::BULLET)
 
+# The engine for a scene's space (engines/engines.hpp).
+add_library(cmdp_engines STATIC src/engines/engines.cpp)
+target_link_libraries(cmdp_engines PUBLIC cmdp_box2d cmdp_bullet)
+
 add_library(cmdp_io STATIC src/io/plan_reader.cpp src/io/plan_writer.cpp src/io/chunk_directory.cpp src/io/hdf5_file.cpp)
 target_link_libraries(cmdp_io PUBLIC cmdp_core PRIVATE PkgConfig::HDF5 OpenSSL::Crypto)
 
 # What a robot's control loop links (include/cmdp/runtime.hpp): no pictures.
 add_library(cmdp_runtime STATIC src/runtime.cpp)
-target_link_libraries(cmdp_runtime PUBLIC cmdp_core cmdp_box2d cmdp_io)
+target_link_libraries(cmdp_runtime PUBLIC cmdp_core cmdp_engines cmdp_io)
 
 add_library(cmdp_viz STATIC
   src/viz/canvas.cpp
@@ -124,9 +128,9 @@ add_library(cmdp_viz STATIC
 target_link_libraries(cmdp_viz PUBLIC cmdp_core PRIVATE PkgConfig::CAIRO GIF::GIF)
 
 add_library(cmdp INTERFACE)
-target_link_libraries(cmdp INTERFACE cmdp_core cmdp_box2d cmdp_bullet cmdp_io cmdp_runtime cmdp_viz)
+target_link_libraries(cmdp INTERFACE cmdp_core cmdp_box2d cmdp_bullet cmdp_engines cmdp_io cmdp_runtime cmdp_viz)
 add_library(cmdp::cmdp ALIAS cmdp)
-foreach(t cmdp_core cmdp_box2d cmdp_bullet cmdp_io cmdp_runtime cmdp_viz)
+foreach(t cmdp_core cmdp_box2d cmdp_bullet cmdp_engines cmdp_io cmdp_runtime cmdp_viz)
   add_library(cmdp::${t} ALIAS ${t})
   target_include_directories(${t}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
@@ -210,7 +214,7 @@ endif()
 
 # Install + exported package: find_package(cmdp CONFIG) gives cmdp::cmdp.
 include(CMakePackageConfigHelpers)
-install(TARGETS cmdp cmdp_core cmdp_box2d cmdp_bullet cmdp_io cmdp_runtime cmdp_viz EXPORT cmdpTargets
+install(TARGETS cmdp cmdp_core cmdp_box2d cmdp_bullet cmdp_engines cmdp_io cmdp_runtime cmdp_viz EXPORT cmdpTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS cmdp_cli cmdp_act RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/cmdp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

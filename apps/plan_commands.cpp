@@ -145,7 +145,7 @@ int cmd_plan(PlanArgs a) {
     run.progress = cmdp::Progress::wanted(a.run.quiet);
     if (!a.run.quiet)
       std::printf("resuming %s: %zu of %zu chunks saved\n", a.resume.c_str(), saved_chunks(a.resume), chunk_count(art.plan->mdp.num_states(), art.options.chunk_states));
-    const auto engine = cmdp::make_box2d_engine(art.scene, art.engine, a.resume);
+    const auto engine = cmdp::make_engine(art.scene, art.engine, a.resume);
     const int rc = build_and_write(a.resume, art.scene, *engine, art.options, run, *art.plan, a.run.quiet);
     if (rc != 0) return rc;
     if (!a.run.quiet)
@@ -162,7 +162,7 @@ int cmd_plan(PlanArgs a) {
   std::error_code ec;
   std::filesystem::remove_all(r.output + ".parts", ec);  // chunks of an older, overwritten plan
   const cmdp::Scene scene = planning_scene(r);
-  const auto engine = cmdp::make_box2d_engine(scene, r.engine);
+  const auto engine = cmdp::make_engine(scene, r.engine);
   auto plan = cmdp::sample_plan(scene, *engine, r.plan, r.method, r.settings);
   cmdp::write_partial_plan_file(r.output, scene, engine->info(), r.plan, *plan);
   const int rc = build_and_write(r.output, scene, *engine, r.plan, r.settings, *plan, r.quiet);
@@ -178,13 +178,13 @@ RunReport evaluate_plan(const cmdp::PlanArtifact& art, const EvaluateArgs& a) {
   if (a.trials < 1) throw cmdp::InputError("cmdp", 0, "--trials must be at least 1");
   const cmdp::Plan& plan = *art.plan;
   const cmdp::Scene& scene = art.scene;
-  const auto engine = cmdp::make_box2d_engine(scene, art.engine, a.file);
+  const auto engine = cmdp::make_engine(scene, art.engine, a.file);
   RunReport out = plan_report(scene, *engine, plan.method, art.options, &plan);
   out.threads = art.provenance.threads;
   // The executor believes the plan's scene; the trials run in `world` (the same unless perturbed).
   out.perturbation = parse_perturb(a.perturb);
   const cmdp::Scene world = evaluation_world(scene, out.perturbation);
-  const auto world_engine = out.perturbation ? cmdp::make_box2d_engine(world, art.engine, a.file) : nullptr;
+  const auto world_engine = out.perturbation ? cmdp::make_engine(world, art.engine, a.file) : nullptr;
   out.plan_file = a.file;
   EvalArgs e;
   e.trials = a.trials;

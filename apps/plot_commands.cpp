@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "cmdp/artifact.hpp"
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/mdp/feedback_option.hpp"
@@ -42,7 +42,7 @@ int cmd_plot(const PlotArgs& a) {
   po.height = a.height;
   const std::string name = scene.name + ", " + cmdp::to_string(plan.method) + " (" + std::to_string(plan.mdp.num_states()) + " states)";
 
-  const auto engine = cmdp::make_box2d_engine(scene, art.engine, a.file);
+  const auto engine = cmdp::make_engine(scene, art.engine, a.file);
   const auto simulator = engine->make_simulator();
   cmdp::Simulator& sim = *simulator;
   const auto noise = cmdp::make_noise_model(scene);
@@ -55,7 +55,7 @@ int cmd_plot(const PlotArgs& a) {
   cmdp::TrialResult trial;
   if (a.kind == "value" || a.kind == "rollout" || a.kind == "animation") {
     auto controller = cmdp::make_executor(scene, *engine, plan);
-    const auto world_engine = cmdp::make_box2d_engine(world, art.engine, a.file);
+    const auto world_engine = cmdp::make_engine(world, art.engine, a.file);
     const auto world_sim = world_engine->make_simulator();
     trial = cmdp::rollout(world, *cmdp::make_noise_model(world), *controller, *world_sim, seed, a.trial, &path);
   }

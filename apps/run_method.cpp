@@ -110,7 +110,7 @@ RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
   const std::optional<cmdp::Perturbation> perturbation = parse_perturb(a.perturb);
   const cmdp::Scene world = evaluation_world(scene, perturbation);
 
-  const auto engine = cmdp::make_box2d_engine(scene, a.engine);
+  const auto engine = cmdp::make_engine(scene, a.engine);
   std::unique_ptr<cmdp::Plan> plan;
   std::optional<cmdp::WaypointPlan> waypoint;
   cmdp::ControllerFactory factory;
@@ -130,7 +130,7 @@ RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
   if (!plan) report.waypoint = waypoint;
   report.perturbation = perturbation;
   // The controller believes `scene`; the trials run in `world` (the same scene unless perturbed).
-  const auto world_engine = perturbation ? cmdp::make_box2d_engine(world, a.engine) : nullptr;
+  const auto world_engine = perturbation ? cmdp::make_engine(world, a.engine) : nullptr;
   add_evaluation(report, world, world_engine ? *world_engine : *engine, factory, plan.get(), eval_args(a));
   report.plan_file = a.output;
   if (!a.learning_plot.empty()) {

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "cmdp/artifact.hpp"
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/planner.hpp"
 #include "cmdp/scene.hpp"
@@ -17,7 +17,7 @@ struct RunArgs {
   cmdp::Method method = cmdp::Method::Full;
   cmdp::PlanOptions plan = cmdp::default_options(cmdp::Method::Full);  // resolved for `method`
   cmdp::RunSettings settings;  // threads (0: all cores), progress
-  cmdp::Box2DDef engine;  // engine_only turns its analytic free-space steps off
+  cmdp::EngineOptions engine;  // engine_only turns the analytic free-space steps off
   int trials = 500;
   bool json = false, engine_only = false, quiet = false;
   double waypoint_margin = 0.03, waypoint_arrive = 0.03;

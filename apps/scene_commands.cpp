@@ -8,7 +8,7 @@
 #include <sstream>
 #include <vector>
 
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/noise.hpp"
 #include "cmdp/rng.hpp"
@@ -63,9 +63,9 @@ int cmd_simulate(const SimulateArgs& a) {
     scene.noise.sigma.assign(scene.noise.sigma.size(), a.sigma);
   }
   const auto noise = cmdp::make_noise_model(scene);
-  cmdp::Box2DDef def;
+  cmdp::EngineOptions def;
   def.analytic_free_space = !a.engine_only;
-  const auto engine = cmdp::make_box2d_engine(scene, def);
+  const auto engine = cmdp::make_engine(scene, def);
   const auto simulator = engine->make_simulator();
   cmdp::Simulator& sim = *simulator;
   cmdp::Pose pose{p[0], p[1], p[2]};

@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "cmdp/artifact.hpp"
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/eval/perturbation.hpp"
@@ -286,7 +286,7 @@ struct PyPlan {
 
   const cmdp::Plan& plan() const { return *art.plan; }
   const cmdp::Mdp& mdp() const { return art.plan->mdp; }
-  void make_engine() { engine = cmdp::make_box2d_engine(art.scene, art.engine, file.empty() ? "plan" : file); }
+  void make_engine() { engine = cmdp::make_engine(art.scene, art.engine, file.empty() ? "plan" : file); }
 };
 
 std::shared_ptr<PyPlan> load_plan(const std::string& path) {
@@ -362,9 +362,9 @@ std::shared_ptr<PyPlan> make_plan(cmdp::Scene scene, const std::string& method_n
     cmdp_app::check_plan_target(path);
   }
   cmdp::check_memory(scene, p->art.options, method);
-  cmdp::Box2DDef def;
+  cmdp::EngineOptions def;
   def.analytic_free_space = !engine_only;
-  const auto engine = cmdp::make_box2d_engine(scene, def);
+  const auto engine = cmdp::make_engine(scene, def);
   cmdp::RunSettings run;
   run.threads = cmdp::resolve_threads(threads);
   std::atomic<bool> stop{false};
@@ -409,7 +409,7 @@ std::shared_ptr<PyPlan> resume_plan(const std::string& path, int threads, const 
     art = cmdp::read_plan_file(path);
   }
   if (art.complete) return load_plan(path);
-  const auto engine = cmdp::make_box2d_engine(art.scene, art.engine, path);
+  const auto engine = cmdp::make_engine(art.scene, art.engine, path);
   cmdp::RunSettings run;
   run.threads = cmdp::resolve_threads(threads);
   std::atomic<bool> stop{false};
@@ -465,9 +465,9 @@ std::shared_ptr<PySimulator> make_simulator(const cmdp::Scene& scene, const py::
                                             bool analytic_free_space) {
   const auto p = perturbation_of(perturb);
   cmdp::Scene world = cmdp_app::evaluation_world(scene, p);
-  cmdp::Box2DDef def;
+  cmdp::EngineOptions def;
   def.analytic_free_space = analytic_free_space;
-  auto engine = cmdp::make_box2d_engine(world, def);
+  auto engine = cmdp::make_engine(world, def);
   return std::make_shared<PySimulator>(std::move(world), std::move(engine));
 }
 
@@ -782,7 +782,7 @@ PYBIND11_MODULE(_cmdp, m) {
         const cmdp::Scene& scene = p.art.scene;
         const auto pert = perturbation_of(perturb);
         const cmdp::Scene world = cmdp_app::evaluation_world(scene, pert);
-        const auto world_engine = cmdp::make_box2d_engine(world, p.art.engine, "plan");
+        const auto world_engine = cmdp::make_engine(world, p.art.engine, "plan");
         const auto sim = world_engine->make_simulator();
         const auto noise = cmdp::make_noise_model(world);
         const auto controller = cmdp::make_executor(scene, *p.engine, p.plan());
@@ -803,7 +803,7 @@ PYBIND11_MODULE(_cmdp, m) {
       .def("simulator", [](const PyPlan& p, const py::object& perturb) {
         const auto pert = perturbation_of(perturb);
         cmdp::Scene world = cmdp_app::evaluation_world(p.art.scene, pert);
-        auto engine = cmdp::make_box2d_engine(world, p.art.engine, "plan");
+        auto engine = cmdp::make_engine(world, p.art.engine, "plan");
         return std::make_shared<PySimulator>(std::move(world), std::move(engine));
       }, "perturb"_a = py::none(), "A simulator of the plan's scene with the plan's engine settings (as evaluate runs).")
       .def("report", [](const PyPlan& p) {

@@ -1,6 +1,6 @@
 #include "cmdp/runtime.hpp"
 
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/planner.hpp"
 
@@ -9,7 +9,7 @@ namespace cmdp {
 PlanRuntime::PlanRuntime(const std::string& plan_file) : artifact_(read_plan_file(plan_file)) {
   if (!artifact_.complete)
     throw InputError(plan_file, 0, "this plan is unfinished: run 'cmdp plan --resume " + plan_file + "' first");
-  engine_ = make_box2d_engine(artifact_.scene, artifact_.engine, plan_file);
+  engine_ = make_engine(artifact_.scene, artifact_.engine, plan_file);
   controller_ = make_executor(artifact_.scene, *engine_, *artifact_.plan);
 }
 

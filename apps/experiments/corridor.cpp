@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cmdp/engine/sim_pool.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/eval/noise_free_search.hpp"
 #include "cmdp/parallel.hpp"
@@ -29,9 +30,9 @@ BestPaths noise_free_reference(const cmdp::Scene& scene, const CorridorArgs& a, 
   cmdp::Scene only = scene;
   only.goals = {scene.goals[g]};
   const int threads = cmdp::resolve_threads(r.settings.threads);
-  cmdp::Box2DDef def;
+  cmdp::EngineOptions def;
   def.analytic_free_space = !r.engine_only;
-  const auto engine = cmdp::make_box2d_engine(only, def);
+  const auto engine = cmdp::make_engine(only, def);
   cmdp::SimPool sims(*engine, threads);
   const auto actions = only.space->actions(r.plan.action_resolution);
   cmdp::BeamSearchOptions bo;

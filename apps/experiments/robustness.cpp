@@ -9,7 +9,7 @@
 
 #include "../plan_commands.hpp"
 #include "cmdp/baselines/waypoint.hpp"
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/eval/perturbation.hpp"
@@ -117,7 +117,7 @@ int run_robustness(const RobustnessArgs& a) {
     const cmdp::PlanArtifact& src = plans[ctl.plan];
     const std::string& file = a.files[ctl.plan];
     const cmdp::Scene& belief = src.scene;
-    const auto engine = cmdp::make_box2d_engine(belief, src.engine, file);
+    const auto engine = cmdp::make_engine(belief, src.engine, file);
     cmdp::ControllerFactory factory;
     if (!ctl.waypoint) {
       factory = [&, engine = engine.get()] { return cmdp::make_executor(belief, *engine, *src.plan); };
@@ -127,7 +127,7 @@ int run_robustness(const RobustnessArgs& a) {
     }
     for (const auto& p : points) {
       const cmdp::Scene world = cmdp::perturbed(belief, cmdp::parse_perturbation(point_items(a.perturb, axes, p)));
-      const auto world_engine = cmdp::make_box2d_engine(world, src.engine, file);
+      const auto world_engine = cmdp::make_engine(world, src.engine, file);
       const cmdp::Evaluation e = cmdp::evaluate(world, *world_engine, factory, eo, nullptr);
       const std::string key = ctl.label + (axes.size() > 1 ? ", " + axes[1].name + " " + csv_number(p[1]) : "");
       if (!curves.count(key)) order.push_back(key);

@@ -2,7 +2,7 @@
 #include <cstdio>
 
 #include "cmdp/baselines/waypoint.hpp"
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/parallel.hpp"
 #include "cmdp/scene.hpp"
 #include "experiments.hpp"
@@ -15,7 +15,7 @@ int run_tune_waypoint(const TuneArgs& a) {
   eo.trials = a.trials;
   eo.seed = a.seed;
   eo.threads = cmdp::resolve_threads(a.threads);
-  const auto grid = cmdp::tune_waypoint(scene, *cmdp::make_box2d_engine(scene), eo, {0.0, 0.03, 0.06, 0.1, 0.2},
+  const auto grid = cmdp::tune_waypoint(scene, *cmdp::make_engine(scene), eo, {0.0, 0.03, 0.06, 0.1, 0.2},
                                         {0.03, 0.05, 0.1, 0.2}, {0, 2, 3, 6});
   // "out": how far the waypoint lies from the goal centre along the approach direction.
   std::printf("%-8s %-8s %-7s %-6s %9s %10s\n", "margin", "out", "arrive", "retry", "success%", "mean_steps");
