@@ -19,8 +19,9 @@ namespace cmdp_app {
 using json = nlohmann::ordered_json;
 
 namespace {
-// "A,B,C" -> three finite numbers, or an InputError naming the option.
-std::vector<double> parse_triple(const std::string& text, const std::string& option, const std::string& form) {
+// "A,B,C,..." -> n finite numbers, or an InputError naming the option.
+std::vector<double> parse_numbers(const std::string& text, const std::string& option, std::size_t n,
+                                  const std::string& form) {
   std::vector<double> out;
   std::stringstream ss(text);
   std::string item;
@@ -36,9 +37,20 @@ std::vector<double> parse_triple(const std::string& text, const std::string& opt
       throw cmdp::InputError("cmdp", 0, option + " expects " + form + ", got '" + text + "' ('" + item + "' is not a finite number)");
     out.push_back(v);
   }
-  if (out.size() != 3 || (!text.empty() && text.back() == ','))
-    throw cmdp::InputError("cmdp", 0, option + " expects " + form + " (three numbers), got '" + text + "'");
+  if (out.size() != n || (!text.empty() && text.back() == ','))
+    throw cmdp::InputError("cmdp", 0, option + " expects " + form + " (" + std::to_string(n) + " numbers), got '" + text + "'");
   return out;
+}
+
+// "X,Y,THETA" or "VX,VY,VZ,WX,WY,WZ": the space's names, upper case.
+std::string form_of(const cmdp::StateSpace& space, bool twist) {
+  std::string f;
+  for (int i = 0; i < (twist ? space.twist_dim() : space.dim()); ++i) {
+    std::string n = twist ? space.twist_name(i) : space.axis_name(i);
+    for (char& c : n) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    f += (i ? "," : "") + n;
+  }
+  return f;
 }
 
 }  // namespace
@@ -55,8 +67,9 @@ int cmd_scenes() {
 
 int cmd_simulate(const SimulateArgs& a) {
   cmdp::Scene scene = cmdp::load_scene(a.scene);
-  const auto p = parse_triple(a.pose, "--pose", "X,Y,THETA");
-  const auto c = parse_triple(a.command, "--command", "VX,VY,OMEGA");
+  const cmdp::StateSpace& space = *scene.space;
+  const auto p = parse_numbers(a.pose, "--pose", space.dim(), form_of(space, false));
+  const auto c = parse_numbers(a.command, "--command", space.twist_dim(), form_of(space, true));
   if (a.steps < 0) throw cmdp::InputError("cmdp", 0, "--steps must not be negative");
   if (a.has_sigma) {
     if (!(a.sigma >= 0) || !std::isfinite(a.sigma)) throw cmdp::InputError("cmdp", 0, "--sigma must be a finite number >= 0");
@@ -68,9 +81,11 @@ int cmd_simulate(const SimulateArgs& a) {
   const auto engine = cmdp::make_engine(scene, def);
   const auto simulator = engine->make_simulator();
   cmdp::Simulator& sim = *simulator;
-  cmdp::Pose pose{p[0], p[1], p[2]};
+  cmdp::Pose pose;
+  for (int i = 0; i < space.dim(); ++i) pose[i] = p[i];
   cmdp::check_pose(scene, pose, "cmdp", 0, "--pose");
-  const cmdp::Twist command{c[0], c[1], c[2]};
+  cmdp::Twist command;
+  for (int i = 0; i < space.twist_dim(); ++i) command[i] = c[i];
 
   json steps = json::array();
   auto record = [&](int k, bool engine) {
@@ -107,13 +122,15 @@ int cmd_simulate(const SimulateArgs& a) {
     out["steps"] = steps;
     std::cout << out.dump(2) << "\n";
   } else {
-    std::printf("%4s %10s %10s %10s %6s %8s %10s %6s\n", "step", "x", "y", "theta", "valid", "contact", "clearance",
-                "engine");
-    for (const auto& r : steps)
-      std::printf("%4d %10.5f %10.5f %10.5f %6s %8s %10.5f %6s\n", r["step"].get<int>(), r["x"].get<double>(),
-                  r["y"].get<double>(), r["theta"].get<double>(), r["valid"].get<bool>() ? "yes" : "no",
-                  r["in_contact"].get<bool>() ? "yes" : "no", r["clearance"].get<double>(),
-                  r["engine"].get<bool>() ? "yes" : "no");
+    std::printf("%4s", "step");
+    for (int i = 0; i < space.dim(); ++i) std::printf(" %10s", space.axis_name(i));
+    std::printf(" %6s %8s %10s %6s\n", "valid", "contact", "clearance", "engine");
+    for (const auto& r : steps) {
+      std::printf("%4d", r["step"].get<int>());
+      for (int i = 0; i < space.dim(); ++i) std::printf(" %10.5f", r[space.axis_name(i)].get<double>());
+      std::printf(" %6s %8s %10.5f %6s\n", r["valid"].get<bool>() ? "yes" : "no", r["in_contact"].get<bool>() ? "yes" : "no",
+                  r["clearance"].get<double>(), r["engine"].get<bool>() ? "yes" : "no");
+    }
   }
   return 0;
 }

@@ -6,11 +6,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "cmdp/error.hpp"
 #include "cmdp/noise.hpp"
+#include "cmdp/space/se3.hpp"
 
 namespace cmdp {
 namespace {
@@ -26,10 +28,17 @@ constexpr int kMaxStepBudget = 1000000;
 constexpr std::size_t kMaxPolygons = 10000;
 constexpr std::size_t kMaxSceneBytes = 16u << 20;
 
-double axis_limit(int axis) { return axis == se2::kTheta ? kMaxAngle : kMaxLength; }
+constexpr std::size_t kMaxSolidPoints = 1000;
+
+// Lengths up to kMaxLength; angles: SE2's theta up to kMaxAngle, SE3's rotation-vector components up
+// to pi/2 (where the space is smooth, space/se3.hpp).
+double axis_limit(const StateSpace& space, int axis) {
+  if (space.name() == "se3") return axis >= se3::kRx ? se3::kMaxAngle : kMaxLength;
+  return axis == se2::kTheta ? kMaxAngle : kMaxLength;
+}
 }  // namespace
 
-double coordinate_limit(const Scene&, int axis) { return axis_limit(axis); }
+double coordinate_limit(const Scene& scene, int axis) { return axis_limit(*scene.space, axis); }
 
 void check_pose(const Scene& scene, const Pose& pose, const std::string& source, int line, const std::string& what) {
   for (int i = 0; i < scene.space->dim(); ++i) {
@@ -43,6 +52,35 @@ void check_pose(const Scene& scene, const Pose& pose, const std::string& source,
 }
 
 namespace {
+
+// Why the convex hull of `s` is no solid (fewer than four points not all on one plane, with a
+// thickness of at least 0.01 -- what Bullet's margins leave room for), or nothing.
+std::optional<std::string> solid_problem(const Solid& s) {
+  if (s.size() < 4) return "needs at least four points";
+  const auto sub = [](Vec3 a, Vec3 b) { return Vec3{a.x - b.x, a.y - b.y, a.z - b.z}; };
+  const auto dot = [](Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
+  const auto cross = [](Vec3 a, Vec3 b) { return Vec3{a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; };
+  // The farthest point from the first, the farthest from their line, the farthest from their plane.
+  std::size_t i1 = 0, i2 = 0, i3 = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (dot(sub(s[i], s[0]), sub(s[i], s[0])) > dot(sub(s[i1], s[0]), sub(s[i1], s[0]))) i1 = i;
+  const Vec3 u = sub(s[i1], s[0]);
+  const double len = std::sqrt(dot(u, u));
+  if (len < 0.01) return "is smaller than 0.01 across";
+  double best = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Vec3 c = cross(u, sub(s[i], s[0]));
+    if (dot(c, c) > best) best = dot(c, c), i2 = i;
+  }
+  if (std::sqrt(best) / len < 0.01) return "lies on a line (thinner than 0.01)";
+  const Vec3 nrm = cross(u, sub(s[i2], s[0]));
+  const double nn = std::sqrt(dot(nrm, nrm));
+  best = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) best = std::max(best, std::abs(dot(nrm, sub(s[i], s[0]))) / nn), i3 = i;
+  (void)i3;
+  if (best < 0.01) return "lies in a plane (thinner than 0.01)";
+  return std::nullopt;
+}
 
 // Reads YAML nodes into typed values; every failure names the file, the line and the key path.
 class Reader {
@@ -146,6 +184,66 @@ class Reader {
     return out;
   }
 
+  Vec3 point(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsSequence() || n.size() != 3) fail(n, "'" + path + "' must be a point [x, y, z]");
+    return {number(n[0], path + "[0]"), number(n[1], path + "[1]"), number(n[2], path + "[2]")};
+  }
+
+  // An SE3 solid: {box: {min: [x, y, z], max: [x, y, z]}}, {hull: [[x, y, z], ...]} (the convex hull of
+  // the points) or {prism: {sides: N, radius: r, z: [lo, hi], center: [x, y]}} (a regular N-gon about
+  // the z axis, its first vertex on +x; a cylinder as an N-gon). Every solid becomes its points.
+  Solid solid(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsMap() || n.size() != 1)
+      fail(n, "'" + path + "' must be one of {box: {min, max}}, {hull: [points]}, {prism: {sides, radius, z, center}}");
+    const std::string kind = n.begin()->first.IsScalar() ? n.begin()->first.Scalar() : "";
+    const YAML::Node body = n.begin()->second;
+    const std::string at = path + "." + kind;
+    Solid out;
+    if (kind == "box") {
+      check_keys(body, at, {"min", "max"});
+      const Vec3 lo = point(require(body, "min", at), at + ".min"), hi = point(require(body, "max", at), at + ".max");
+      if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z)) fail(body, "'" + at + "' needs min < max on every axis");
+      for (int k = 0; k < 8; ++k) out.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
+    } else if (kind == "hull") {
+      if (!body.IsSequence()) fail(body, "'" + at + "' must be a list of points [x, y, z]");
+      if (body.size() > kMaxSolidPoints)
+        fail(body, "'" + at + "' has " + std::to_string(body.size()) + " points; at most " + std::to_string(kMaxSolidPoints));
+      for (std::size_t i = 0; i < body.size(); ++i) out.push_back(point(body[i], at + "[" + std::to_string(i) + "]"));
+    } else if (kind == "prism") {
+      check_keys(body, at, {"sides", "radius", "z", "center"});
+      const int sides = integer(require(body, "sides", at), at + ".sides");
+      if (sides < 3 || sides > 64) fail(body["sides"], "'" + at + ".sides' must be from 3 to 64");
+      const double r = number(require(body, "radius", at), at + ".radius");
+      if (!(r > 0)) fail(body["radius"], "'" + at + ".radius' must be positive");
+      const Interval z = interval(require(body, "z", at), at + ".z", kMaxLength);
+      Vec2 c;
+      if (body["center"]) {
+        const YAML::Node cn = body["center"];
+        if (!cn.IsSequence() || cn.size() != 2) fail(cn, "'" + at + ".center' must be a point [x, y]");
+        c = {number(cn[0], at + ".center[0]"), number(cn[1], at + ".center[1]")};
+      }
+      for (int k = 0; k < sides; ++k) {
+        const double a = 2 * M_PI * k / sides;
+        for (double h : {z.lo, z.hi}) out.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a), h});
+      }
+    } else {
+      fail(n, "'" + path + "': unknown solid '" + kind + "' (box, hull, prism)");
+    }
+    if (auto why = solid_problem(out)) fail(n, "solid '" + path + "' " + *why);
+    return out;
+  }
+
+  std::vector<Solid> solids(const YAML::Node& n, const std::string& path, bool allow_empty) const {
+    if (!n.IsSequence()) fail(n, "'" + path + "' must be a list of solids");
+    if (!allow_empty && n.size() == 0) fail(n, "'" + path + "' needs at least one solid");
+    if (n.size() > kMaxPolygons)
+      fail(n, "'" + path + "' has " + std::to_string(n.size()) + " solids; at most " + std::to_string(kMaxPolygons) +
+                  " are supported");
+    std::vector<Solid> out;
+    for (size_t i = 0; i < n.size(); ++i) out.push_back(solid(n[i], path + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+
   // A box over the space's coordinates, each read by its axis name.
   Region region(const StateSpace& space, const YAML::Node& n, const std::string& path, bool named) const {
     std::vector<std::string> keys;
@@ -154,7 +252,7 @@ class Reader {
     check_keys(n, path, keys);
     Region r = space.region("");
     for (int a = 0; a < space.dim(); ++a)
-      r.axis[a] = interval(require(n, space.axis_name(a), path), path + "." + space.axis_name(a), axis_limit(a));
+      r.axis[a] = interval(require(n, space.axis_name(a), path), path + "." + space.axis_name(a), axis_limit(space, a));
     if (named && n["name"]) r.name = text(n["name"], path + ".name");
     return r;
   }
@@ -189,7 +287,10 @@ void check_region(const Reader& rd, const Scene& s, const YAML::Node& node, cons
       rd.fail(node, os.str());
     }
   }
-  if (!region_has_valid_pose(s, r)) rd.fail(node, what + " is entirely in collision with the obstacles");
+  // SE2 only (its polygons' exact test): an SE3 region wholly in collision is found by the sampler,
+  // which says it cannot draw a valid state there.
+  if (s.space->name() == "se2" && !region_has_valid_pose(s, r))
+    rd.fail(node, what + " is entirely in collision with the obstacles");
 }
 
 }  // namespace
@@ -232,29 +333,42 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   if (!root.IsDefined() || root.IsNull()) throw InputError(source, 1, "the scene file is empty (see docs/scene-format.md)");
   if (!root.IsMap()) rd.fail(root, "a scene file must be a YAML mapping (see docs/scene-format.md)");
   rd.check_keys(root, "scene",
-                {"name", "description", "body", "obstacles", "workspace", "goals", "start", "physics", "noise", "robust", "task"});
+                {"name", "description", "space", "body", "obstacles", "workspace", "goals", "start", "physics", "noise", "robust",
+                 "task"});
 
   Scene s;
   s.source = source;
   s.text = text;
   s.name = root["name"] ? rd.text(root["name"], "name") : source;
   if (root["description"]) s.description = rd.text(root["description"], "description");
-  s.body = rd.polygons(rd.require(root, "body", "scene"), "body", false);
-  s.obstacles = rd.polygons(rd.require(root, "obstacles", "scene"), "obstacles", true);
+  // The space: SE2 (polygons in the plane) unless the scene says se3 (solids in 3D).
+  const std::string space = root["space"] ? rd.text(root["space"], "space") : "se2";
+  if (space != "se2" && space != "se3") rd.fail(root["space"], "'space' must be se2 or se3, got '" + space + "'");
+  const bool se3 = space == "se3";
+  if (se3) {
+    s.body_solids = rd.solids(rd.require(root, "body", "scene"), "body", false);
+    s.obstacle_solids = rd.solids(rd.require(root, "obstacles", "scene"), "obstacles", true);
+  } else {
+    s.body = rd.polygons(rd.require(root, "body", "scene"), "body", false);
+    s.obstacles = rd.polygons(rd.require(root, "obstacles", "scene"), "obstacles", true);
+  }
 
   const YAML::Node ws = rd.require(root, "workspace", "scene");
-  rd.check_keys(ws, "workspace", {"x", "y", "theta", "angular_weight"});
+  if (se3) rd.check_keys(ws, "workspace", {"x", "y", "z", "rx", "ry", "rz", "angular_weight"});
+  else rd.check_keys(ws, "workspace", {"x", "y", "theta", "angular_weight"});
   double angular_weight = 0.5;
   if (ws["angular_weight"]) {
     angular_weight = rd.number(ws["angular_weight"], "workspace.angular_weight", -kMaxLength, kMaxLength);
     if (!(angular_weight > 0) || !std::isfinite(angular_weight))
       rd.fail(ws["angular_weight"], "'workspace.angular_weight' must be positive");
   }
-  s.space = std::make_shared<Se2Space>(angular_weight);
+  if (se3) s.space = std::make_shared<Se3Space>(angular_weight);
+  else s.space = std::make_shared<Se2Space>(angular_weight);
+  s.noise.sigma.assign(static_cast<std::size_t>(s.space->twist_dim()), 0.167);  // the paper's, on every component
   s.workspace = s.space->region("workspace");
   for (int a = 0; a < s.space->dim(); ++a) {
     const std::string axis = s.space->axis_name(a);
-    s.workspace.axis[a] = rd.interval(rd.require(ws, axis, "workspace"), "workspace." + axis, axis_limit(a));
+    s.workspace.axis[a] = rd.interval(rd.require(ws, axis, "workspace"), "workspace." + axis, axis_limit(*s.space, a));
   }
 
   const YAML::Node phys = rd.require(root, "physics", "scene");
@@ -275,14 +389,19 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     const std::string& model = s.noise.model;
     if (!is_noise_model(model))
       rd.fail(noise["model"], "unknown noise model '" + model + "' (known: " + noise_model_names() + ")");
-    // One number for every component, or one per component [vx, vy, omega]; standard deviations.
+    // One number for every component, or one per component (SE2: [vx, vy, omega]; SE3: [vx, vy, vz,
+    // wx, wy, wz]); standard deviations.
+    const int n = s.space->twist_dim();
+    std::string components;
+    for (int a = 0; a < n; ++a) components += std::string(a ? ", " : "") + s.space->twist_name(a);
     const auto read_sigma = [&](const YAML::Node& sig, const std::string& key) {
-      std::vector<double> out(3);
+      std::vector<double> out(static_cast<std::size_t>(n));
       if (sig.IsSequence()) {
-        if (sig.size() != 3) rd.fail(sig, "'" + key + "' must be one number or three [vx, vy, omega]");
-        for (int a = 0; a < 3; ++a) out[a] = rd.number(sig[a], key + "[" + std::to_string(a) + "]", -kMaxSigma, kMaxSigma);
+        if (static_cast<int>(sig.size()) != n)
+          rd.fail(sig, "'" + key + "' must be one number or " + std::to_string(n) + " [" + components + "]");
+        for (int a = 0; a < n; ++a) out[a] = rd.number(sig[a], key + "[" + std::to_string(a) + "]", -kMaxSigma, kMaxSigma);
       } else {
-        out.assign(3, rd.number(sig, key, -kMaxSigma, kMaxSigma));
+        out.assign(static_cast<std::size_t>(n), rd.number(sig, key, -kMaxSigma, kMaxSigma));
       }
       for (double v : out)
         if (v < 0) rd.fail(sig, "'" + key + "' must not be negative");
@@ -312,6 +431,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   }
 
   if (const YAML::Node robust = root["robust"]) {
+    if (se3) rd.fail(robust, "'robust' spreads of worlds are for SE2 scenes (an SE3 engine cannot move its fixture yet)");
     rd.check_keys(robust, "robust", world_spread_keys());
     for (const std::string& key : world_spread_keys()) {
       const YAML::Node n = robust[key];

@@ -12,6 +12,7 @@ add_executable(cmdp_tests
   test_kdtree.cpp
   test_space.cpp
   test_se3_space.cpp
+  test_se3_pipeline.cpp
   test_point_robot.cpp
   test_parameters.cpp
   test_value_iteration.cpp
@@ -48,7 +49,7 @@ add_dependencies(cmdp_tests cmdp_cli cmdp_act)
 # share them (tests/shared_plans.hpp): the fixture SharedPlans.* builds them first.
 set(CMDP_SLOW_TESTS "Refinement.*:CompositeMdp.NarrowCorridorPrefersTheAngledSide:\
 CompositeMdp.EndToEndBeatsTheWaypointControllerOnTheSameTrials:CompositeMdp.BlockIntoOpeningBeatsTheWaypointController:\
-RobustPlanning.*")
+RobustPlanning.*:Se3Pipeline.CompositePlans*")
 set(CMDP_SHARED_PLAN_TESTS "NoiseFreeSearch.CorridorPolicyIsNearTheBestNoiseFreePaths:\
 CompositeMdp.NoiseFreeCorridorBluntFirstDoesNotJam")
 set(CMDP_E2E_TESTS "Runtime.*:World.RobustPlans*:Artifact.*:Cli.*:*GoldenDigest*:FullMdp.*:CompositeMdp.*:NoiseFreeSearch.*:*Plots*:*EveryScene*:\

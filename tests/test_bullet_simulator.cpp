@@ -142,6 +142,25 @@ TEST(BulletSimulator, CallsAreBitIdenticalAcrossCallsSimulatorsAndThreads) {
   EXPECT_EQ(t2, first);
 }
 
+TEST(BulletSimulator, ACallDoesNotDependOnTheCallsBeforeIt) {
+  // The plate-with-a-hole scene's many obstacles: the broadphase's pairs, whose order the solver
+  // follows, must not remember earlier calls.
+  Scene s = plane_scene();
+  s.obstacle_solids = {box(1, 2, 0.5, {1.277, 0, -0.5}), box(1, 2, 0.5, {-1.277, 0, -0.5}),
+                       box(0.277, 0.8, 0.5, {0, 1.077, -0.5}), box(0.277, 0.8, 0.5, {0, -1.077, -0.5})};
+  s.body_solids = {box(0.25, 0.25, 0.5, {0, 0, -0.5})};
+  const auto engine = make_bullet_engine(s);
+  const Pose at_edge{0.2, 0.03, 0.02, 0.02, -0.03, 0.01};
+  const Twist u{-0.5, 0.1, -0.8, 0.2, 0.1, 0.0};
+  const auto fresh = engine->make_simulator();
+  const Pose expected = fresh->propagate(at_edge, u, {}, 0.1);
+  const auto busy = engine->make_simulator();
+  for (int k = 0; k < 30; ++k)  // other calls first, in contact at other places
+    busy->propagate({0.3 - 0.02 * k, -0.1 + 0.01 * k, 0.01, 0.01 * k, 0.0, -0.02}, {0.3, -0.2, -0.9, 0, 0.1, 0.2}, {}, 0.1);
+  const Pose got = busy->propagate(at_edge, u, {}, 0.1);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(got[i], expected[i]) << i;
+}
+
 TEST(BulletSimulator, RefusesWhatItCannotSimulate) {
   Scene se2;
   EXPECT_THROW(make_bullet_engine(se2), std::invalid_argument);

@@ -11,6 +11,7 @@
 #include "cmdp/error.hpp"
 #include "cmdp/rng.hpp"
 #include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 
 using namespace cmdp;
 using namespace cmdp::se2;  // kX, kY, kTheta: these tests are about SE2 scenes
@@ -56,20 +57,19 @@ std::vector<fs::path> bad_scenes() {
 }  // namespace
 
 TEST(Scene, BuiltinScenesLoadWithValidStartRegions) {
-  ASSERT_EQ(builtin_scenes().size(), 3u);
+  ASSERT_EQ(builtin_scenes().size(), 4u);
   for (const auto& b : builtin_scenes()) {
     SCOPED_TRACE(b.name);
     const Scene s = load_scene(b.name);
     EXPECT_EQ(s.name, b.name);
     EXPECT_FALSE(s.goals.empty());
-    const auto engine = make_box2d_engine(s);
+    const auto engine = make_engine(s);
     const auto checker = engine->make_checker();
     const GeometryChecker& sim = *checker;
     CounterRng rng(5, Stream::Validation);
     int valid = 0;
     for (int i = 0; i < 400; ++i) {
-      const Pose p{rng.uniform(s.start.axis[kX].lo, s.start.axis[kX].hi), rng.uniform(s.start.axis[kY].lo, s.start.axis[kY].hi),
-                   rng.uniform(s.start.axis[kTheta].lo, s.start.axis[kTheta].hi)};
+      const Pose p = s.space->sample(s.start, rng);
       valid += sim.is_valid(p) ? 1 : 0;
       EXPECT_LT(s.goal_index(p), 0) << "start poses must not already be in a goal";
     }

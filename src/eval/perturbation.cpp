@@ -152,6 +152,9 @@ WorldSpread parse_world_spread(const std::vector<std::string>& items, const std:
 }
 
 Scene perturbed(const Scene& nominal, const Perturbation& p) {
+  if (nominal.space->name() != "se2" && !p.empty())
+    throw InputError("--perturb", 0, "perturbed worlds are for SE2 scenes (" + nominal.name + " is " +
+                                         nominal.space->name() + ")");
   Scene s = nominal;
   const std::string where = nominal.source + " (perturbed)";
   if (p.friction) s.physics.friction = *p.friction;

@@ -3,9 +3,10 @@
 // body's twist is set to the command (the grasp pivot's velocity and the angular velocity, carried
 // to the centre of mass), Bullet steps, and contact removes what it forbids.
 //
-// Each simulator keeps one Bullet world and resets the body before every call (its transform, its
-// world-frame inertia, its contact pairs, the solver's seed): a call then depends on its arguments
-// only, bit for bit as in a fresh world (measured, docs/engines-3d.md, section 3).
+// Each simulator keeps one Bullet world and resets it before every call (the body's transform and
+// world-frame inertia, the broadphase with its proxies' ids and pairs, the solver's seed): a call
+// then depends on its arguments only, bit for bit as in a fresh world, whatever calls came before
+// (tests/test_bullet_simulator.cpp).
 #include <btBulletDynamicsCommon.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
@@ -193,13 +194,18 @@ class BulletSimulator final : public Simulator {
 
   Pose engine_step(const Pose& pose, const Twist& v, double dt) {
     const btTransform start = com_transform(pose);
-    world_.removeRigidBody(body_.get());  // forgets the contact pairs of earlier calls
+    // Forget every earlier call: the broadphase's tree, its proxies' ids (which order the contact
+    // pairs the solver follows) and the pairs are rebuilt from nothing, in the same order each time.
+    world_.removeRigidBody(body_.get());
+    for (auto& o : obstacles_) world_.removeRigidBody(o.get());
+    broadphase_.resetPool(&dispatcher_);
     body_->setCenterOfMassTransform(start);
     body_->updateInertiaTensor();
     body_->setLinearVelocity(btVector3(0, 0, 0));
     body_->setAngularVelocity(btVector3(0, 0, 0));
     body_->clearForces();
     solver_.reset();
+    for (auto& o : obstacles_) world_.addRigidBody(o.get());
     world_.addRigidBody(body_.get());
     // At least the scene's substeps, and no substep moving any point by more than 0.01.
     const int n = std::max(m_->scene.physics.substeps, static_cast<int>(std::ceil(sweep(v, dt) / 0.01 - 1e-9)));

@@ -1,4 +1,4 @@
-# expect: 15 'noise.sigma' must be one number or three
+# expect: 15 'noise.sigma' must be one number or 3 [vx, vy, omega]
 name: bad
 body:
   - [[-0.25, -1.0], [0.25, -1.0], [0.25, 0.0], [-0.25, 0.0]]

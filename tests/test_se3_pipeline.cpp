@@ -1,0 +1,87 @@
+// SE3 through the whole pipeline (issue 14): the scene format's solids, and a composite plan of
+// peg_in_hole_3d on Bullet -- deterministic across threads, written and read back whole.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "cmdp/artifact.hpp"
+#include "cmdp/engines/engines.hpp"
+#include "cmdp/error.hpp"
+#include "cmdp/eval/evaluate.hpp"
+#include "cmdp/planner.hpp"
+#include "cmdp/scene.hpp"
+
+using namespace cmdp;
+
+namespace {
+const char* kSolids = R"(name: solids
+space: se3
+body:
+  - prism: {sides: 16, radius: 0.2, z: [-0.8, 0.0]}
+  - hull: [[0, 0, 0], [0.1, 0, 0], [0, 0.1, 0], [0, 0, 0.1]]
+obstacles:
+  - box: {min: [-2, -2, -1], max: [2, 2, -0.9]}
+workspace: {x: [-1, 1], y: [-1, 1], z: [0, 2], rx: [-0.5, 0.5], ry: [-0.5, 0.5], rz: [-0.5, 0.5]}
+goals:
+  low: {x: [-0.2, 0.2], y: [-0.2, 0.2], z: [0.0, 0.3], rx: [-0.1, 0.1], ry: [-0.1, 0.1], rz: [-0.1, 0.1]}
+start: {x: [-0.5, 0.5], y: [-0.5, 0.5], z: [1.0, 1.5], rx: [-0.2, 0.2], ry: [-0.2, 0.2], rz: [-0.2, 0.2]}
+physics: {friction: 0.5, dt: 0.1}
+noise: {model: gaussian, sigma: [0.1, 0.1, 0.1, 0.05, 0.05, 0.05]}
+)";
+}  // namespace
+
+TEST(Se3Pipeline, SceneFormatReadsSolids) {
+  const Scene s = parse_scene(kSolids, "solids.yaml");
+  EXPECT_EQ(s.space->name(), "se3");
+  ASSERT_EQ(s.body_solids.size(), 2u);
+  EXPECT_EQ(s.body_solids[0].size(), 32u);  // 16 sides, two ends
+  EXPECT_NEAR(s.body_solids[0][0].x, 0.2, 1e-15);
+  EXPECT_EQ(s.obstacle_solids.at(0).size(), 8u);
+  EXPECT_TRUE(s.body.empty());
+  EXPECT_EQ(s.noise.sigma.size(), 6u);
+  EXPECT_DOUBLE_EQ(s.noise.sigma[3], 0.05);
+  EXPECT_NEAR(s.body_radius(), std::hypot(0.2, 0.8), 1e-12);
+  const Scene peg = load_scene("peg_in_hole_3d");
+  EXPECT_EQ(peg.obstacle_solids.size(), 5u);
+  EXPECT_EQ(peg.space->dim(), 6);
+  EXPECT_EQ(make_engine(peg)->info().name, "bullet");
+  EXPECT_THROW(make_engine(peg, make_engine(load_scene("peg_in_hole"))->info(), "p.h5"), InputError);
+}
+
+TEST(Se3Pipeline, CompositePlansAreDeterministicAndStoredWhole) {
+  const Scene scene = load_scene("peg_in_hole_3d");
+  const auto engine = make_engine(scene);
+  PlanOptions o = default_options(Method::Composite);
+  o.samples = 200;
+  o.samples_per_action = 2;
+  o.composite.refine_rounds = 1;
+  o.composite.refine_trials = 50;
+  RunSettings one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const auto a = make_plan(scene, *engine, o, Method::Composite, one);
+  const auto b = make_plan(scene, *engine, o, Method::Composite, two);
+  EXPECT_GT(a->mdp.num_states(), 200u);
+  EXPECT_GT(a->mdp.option_target.size(), 0u);
+  EXPECT_EQ(a->mdp.check(), "");
+  EXPECT_EQ(transitions_digest(a->mdp), transitions_digest(b->mdp));
+  EXPECT_EQ(a->solution.value, b->solution.value);
+  const std::string path = (std::filesystem::temp_directory_path() / "cmdp_se3_plan.h5").string();
+  write_plan_file(path, scene, engine->info(), o, *a, Provenance{});
+  const PlanArtifact back = read_plan_file(path);
+  EXPECT_EQ(back.digest, transitions_digest(a->mdp));
+  EXPECT_EQ(back.scene.space->name(), "se3");
+  EXPECT_EQ(back.plan->mdp.state_dim, 6);
+  EvalOptions eo;
+  eo.trials = 20;
+  const auto factory_a = [&] { return make_executor(scene, *engine, *a); };
+  const auto read_engine = make_engine(back.scene, back.engine, path);
+  const auto factory_back = [&] { return make_executor(back.scene, *read_engine, *back.plan); };
+  eo.threads = 1;
+  const Evaluation ea = evaluate(scene, *engine, factory_a, eo, nullptr);
+  eo.threads = 2;
+  const Evaluation eb = evaluate(back.scene, *read_engine, factory_back, eo, nullptr);
+  EXPECT_EQ(ea.successes, eb.successes);
+  for (int t = 0; t < eo.trials; ++t) EXPECT_EQ(ea.results[t].steps, eb.results[t].steps) << t;
+  std::filesystem::remove(path);
+}
