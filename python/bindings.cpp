@@ -511,6 +511,20 @@ py::list polygons(const std::vector<cmdp::Polygon>& polys) {
   return out;
 }
 
+py::list solids(const std::vector<cmdp::Solid>& list) {
+  py::list out;
+  for (const auto& solid : list) {
+    py::array_t<double> a({static_cast<py::ssize_t>(solid.size()), py::ssize_t{3}});
+    for (std::size_t i = 0; i < solid.size(); ++i) {
+      a.mutable_at(i, 0) = solid[i].x;
+      a.mutable_at(i, 1) = solid[i].y;
+      a.mutable_at(i, 2) = solid[i].z;
+    }
+    out.append(a);
+  }
+  return out;
+}
+
 py::dict noise_dict(const cmdp::NoiseSpec& n) {
   py::dict d("model"_a = n.model, "sigma"_a = n.sigma);
   if (n.model == "student_t") d["nu"] = n.nu;
@@ -572,6 +586,10 @@ PYBIND11_MODULE(_cmdp, m) {
                              "The body's convex polygons in its frame (origin: the grasp pivot), (n, 2) arrays.")
       .def_property_readonly("obstacles", [](const cmdp::Scene& s) { return polygons(s.obstacles); },
                              "The obstacles' convex polygons in the world frame, (n, 2) arrays.")
+      .def_property_readonly("body_solids", [](const cmdp::Scene& s) { return solids(s.body_solids); },
+                             "SE3: the body's convex solids (their points, (n, 3) arrays) in its frame.")
+      .def_property_readonly("obstacle_solids", [](const cmdp::Scene& s) { return solids(s.obstacle_solids); },
+                             "SE3: the obstacles' convex solids (their points, (n, 3) arrays).")
       .def_property_readonly("workspace", [](const cmdp::Scene& s) { return region_dict(*s.space, s.workspace); })
       .def_property_readonly("start", [](const cmdp::Scene& s) { return region_dict(*s.space, s.start); })
       .def_property_readonly("goals", [](const cmdp::Scene& s) {

@@ -161,3 +161,16 @@ def test_a_perturbed_simulator_has_the_changed_world(scene):
     assert moved.scene.goals[0]["lo"][0] == pytest.approx(scene.goals[0]["lo"][0] + 0.05)
     with pytest.raises(ValueError, match="^perturb: error: unknown key 'no_such_key'"):
         cmdp.Simulator(scene, perturb={"no_such_key": 1})
+
+
+def test_an_se3_scene_simulates_six_axes():
+    scene = cmdp.Scene("peg_in_hole_3d")
+    assert scene.space == "se3" and scene.dim == 6 and scene.axes == ["x", "y", "z", "rx", "ry", "rz"]
+    assert scene.body == [] and scene.body_solids[0].shape == (8, 3) and len(scene.obstacle_solids) == 5
+    sim = cmdp.Simulator(scene)
+    above = [0.0, 0.0, 2.0, 0.0, 0.0, 0.1]
+    out = sim.propagate(above, [0, 0, -1, 0, 0, 0])
+    assert out.shape == (6,) and out == pytest.approx([0, 0, 1.9, 0, 0, 0.1], abs=1e-12)
+    assert sim.clearance([0.0, 0.0, 2.0, 0, 0, 0]) == pytest.approx(1.0 - 0.002, abs=1e-3)  # GJK: within 4e-4
+    with pytest.raises(ValueError, match="rx must be a finite number within"):
+        sim.propagate([0, 0, 2, 2.0, 0, 0], [0, 0, -1, 0, 0, 0])

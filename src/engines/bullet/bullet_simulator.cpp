@@ -178,7 +178,9 @@ class BulletSimulator final : public Simulator {
   }
 
  private:
-  static constexpr double kAnalyticMargin = 1e-4;
+  // Bullet's GJK stops within about 4e-4 of the distance (measured: 0.99836 for a gap of 0.998):
+  // the closed-form step keeps 1e-3 from anything it could touch.
+  static constexpr double kAnalyticMargin = 1e-3;
 
   // Upper bound on how far any body point moves in a step of twist v for dt.
   double sweep(const Twist& v, double dt) const {
