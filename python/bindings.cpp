@@ -459,7 +459,24 @@ struct PySimulator {
     py::gil_scoped_release release;
     cmdp::parallel_for(static_cast<std::size_t>(n), t, [&](std::size_t i, int w) { fn(*sims[w], i); }, 64);
   }
+
+  // One value per pose of an (N, dim) array: value(simulator, pose), batched as above.
+  template <class T, class Fn>
+  py::array_t<T> per_pose(py::handle poses, int threads, Fn&& value) const;
 };
+
+template <class T, class Fn>
+py::array_t<T> PySimulator::per_pose(py::handle poses, int threads, Fn&& value) const {
+  const Rows p = pose_rows(scene, poses);
+  py::array_t<T> out(p.n);
+  T* o = out.mutable_data();
+  batch(p.n, threads, [&](cmdp::Simulator& sim, std::size_t i) {
+    cmdp::Pose q;
+    for (int k = 0; k < space().dim(); ++k) q[k] = p.row(i)[k];
+    o[i] = value(sim, q);
+  });
+  return out;
+}
 
 std::shared_ptr<PySimulator> make_simulator(const cmdp::Scene& scene, const py::object& perturb,
                                             bool analytic_free_space) {
@@ -656,28 +673,12 @@ PYBIND11_MODULE(_cmdp, m) {
          "without the GIL, on `threads` threads (0: all cores).")
       .def("is_valid", [](PySimulator& s, py::handle pose) { return s.sim->is_valid(to_pose(s.scene, pose)); }, "pose"_a)
       .def("is_valid_batch", [](PySimulator& s, py::handle poses, int threads) {
-        const Rows p = pose_rows(s.scene, poses);
-        py::array_t<bool> out(p.n);
-        bool* o = out.mutable_data();
-        s.batch(p.n, threads, [&](cmdp::Simulator& sim, std::size_t i) {
-          cmdp::Pose q;
-          for (int k = 0; k < s.space().dim(); ++k) q[k] = p.row(i)[k];
-          o[i] = sim.is_valid(q);
-        });
-        return out;
+        return s.per_pose<bool>(poses, threads, [](cmdp::Simulator& sim, const cmdp::Pose& q) { return sim.is_valid(q); });
       }, "poses"_a, "threads"_a = 1)
       .def("clearance", [](PySimulator& s, py::handle pose) { return s.sim->clearance(to_pose(s.scene, pose)); }, "pose"_a,
            "Signed gap between the engine's contact surfaces: > 0 free, <= 0 touching.")
       .def("clearance_batch", [](PySimulator& s, py::handle poses, int threads) {
-        const Rows p = pose_rows(s.scene, poses);
-        py::array_t<double> out(p.n);
-        double* o = out.mutable_data();
-        s.batch(p.n, threads, [&](cmdp::Simulator& sim, std::size_t i) {
-          cmdp::Pose q;
-          for (int k = 0; k < s.space().dim(); ++k) q[k] = p.row(i)[k];
-          o[i] = sim.clearance(q);
-        });
-        return out;
+        return s.per_pose<double>(poses, threads, [](cmdp::Simulator& sim, const cmdp::Pose& q) { return sim.clearance(q); });
       }, "poses"_a, "threads"_a = 1)
       .def("coerce", [](PySimulator& s, py::handle pose, int max_iterations) {
         if (max_iterations < 0) throw cmdp::InputError("cmdp", 0, "max_iterations must not be negative");

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <string>
 
+#include "cmdp/scene.hpp"
+
 namespace {
 
 struct CliResult {
@@ -34,8 +36,9 @@ CliResult run_with_errors(const std::string& args) { return run(args, "2>&1"); }
 TEST(Cli, ScenesListsOneLineEach) {
   const CliResult r = run("scenes");
   EXPECT_EQ(r.code, 0);
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 3);
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), static_cast<long>(cmdp::builtin_scenes().size()));
   EXPECT_NE(r.out.find("narrow_corridor"), std::string::npos);
+  EXPECT_NE(r.out.find("peg_in_hole_3d"), std::string::npos);
 }
 
 TEST(Cli, SimulateJsonHasEveryStep) {

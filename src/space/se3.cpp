@@ -87,7 +87,9 @@ void Se3Space::displacement(const Pose& from, const Pose& to, double* out) const
   for (int i = 0; i < 7; ++i) out[i] -= ef[i];
 }
 
-Twist Se3Space::feedback(const Pose& from, const Pose& to) const {
+namespace {
+// The twist that takes `from` to `to` in unit time: (to - from) in position, log(R_to R_from^T).
+Twist difference(const Pose& from, const Pose& to) {
   double phi[3];
   relative_rotvec(from, to, phi);
   Twist d;
@@ -95,18 +97,19 @@ Twist Se3Space::feedback(const Pose& from, const Pose& to) const {
     d[i] = to[i] - from[i];
     d[3 + i] = phi[i];
   }
+  return d;
+}
+}  // namespace
+
+Twist Se3Space::feedback(const Pose& from, const Pose& to) const {
+  Twist d = difference(from, to);
   const double n = d.norm();
   if (n < 1e-12) return {};
   for (int i = 0; i < 6; ++i) d[i] /= n;
   return d;
 }
 
-double Se3Space::command_distance(const Pose& a, const Pose& b) const {
-  double phi[3];
-  relative_rotvec(a, b, phi);
-  const double dx = b[kX] - a[kX], dy = b[kY] - a[kY], dz = b[kZ] - a[kZ];
-  return std::sqrt(dx * dx + dy * dy + dz * dz + phi[0] * phi[0] + phi[1] * phi[1] + phi[2] * phi[2]);
-}
+double Se3Space::command_distance(const Pose& a, const Pose& b) const { return difference(a, b).norm(); }
 
 double Se3Space::command_distance(const Region& g, const Pose& p) const {
   const double dx = gap(g.axis[kX], p[kX]), dy = gap(g.axis[kY], p[kY]), dz = gap(g.axis[kZ], p[kZ]);
@@ -125,14 +128,7 @@ double Se3Space::command_distance(const Region& g, const Pose& p) const {
 }
 
 Pose Se3Space::interpolate(const Pose& from, const Pose& to, double t) const {
-  double phi[3];
-  relative_rotvec(from, to, phi);
-  Twist v;
-  for (int i = 0; i < 3; ++i) {
-    v[i] = to[i] - from[i];
-    v[3 + i] = phi[i];
-  }
-  return integrate(from, v, t);
+  return integrate(from, difference(from, to), t);
 }
 
 double Se3Space::sweep_bound(const Pose& from, const Pose& to, double radius) const {
