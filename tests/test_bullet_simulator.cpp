@@ -7,6 +7,7 @@
 #include <memory>
 #include <thread>
 
+#include "cmdp/engines/box2d.hpp"
 #include "cmdp/engines/bullet.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/space/se3.hpp"
@@ -164,6 +165,7 @@ TEST(BulletSimulator, ACallDoesNotDependOnTheCallsBeforeIt) {
 TEST(BulletSimulator, RefusesWhatItCannotSimulate) {
   Scene se2;
   EXPECT_THROW(make_bullet_engine(se2), std::invalid_argument);
+  EXPECT_THROW(make_box2d_engine(plane_scene()), std::invalid_argument);  // nor Box2D an SE3 scene
   const auto sim = make_bullet_engine(plane_scene())->make_simulator();
   EXPECT_THROW(sim->propagate({0, 0, std::nan("")}, {1, 0, 0}, {}, 0.1), std::invalid_argument);
   EXPECT_THROW(make_bullet_engine(plane_scene(), EngineInfo{"box2d", {}}, "f.h5"), InputError);

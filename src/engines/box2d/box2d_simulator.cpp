@@ -55,6 +55,7 @@ b2PolygonShape make_shape(const Polygon& p) {
 double box2d_polygon_skin() { return b2_polygonRadius; }
 
 Box2DEngine::Box2DEngine(const Scene& scene, const Box2DDef& def) : scene_(scene), def_(def) {
+  if (scene.space->name() != "se2") throw std::invalid_argument("the Box2D engine simulates SE2 scenes");
   double mass = 0.0;
   for (const auto& p : scene_.body) {
     body_shapes_.push_back(make_shape(p));
