@@ -1,11 +1,11 @@
-// libFuzzer target: a scene that loads is planned (a tiny full MDP) and evaluated for a few steps,
+// libFuzzer target: a scene that loads (SE2 or SE3) is planned (a tiny full MDP) and evaluated for a few steps,
 // so values that load but break the engine are found. Only an InputError may come out.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/planner.hpp"
@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   cmdp::RunSettings run;
   run.threads = 1;
   try {
-    const auto engine = cmdp::make_box2d_engine(scene);
+    const auto engine = cmdp::make_engine(scene);  // Box2D for SE2 scenes, Bullet for SE3
     const auto plan = cmdp::plan_full(scene, *engine, po, run);
     cmdp::EvalOptions eo;
     eo.trials = 2;
