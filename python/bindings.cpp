@@ -370,7 +370,6 @@ std::shared_ptr<PyPlan> make_plan(cmdp::Scene scene, const std::string& method_n
   std::atomic<bool> stop{false};
   run.stop = &stop;
   std::unique_ptr<cmdp::Plan> plan;
-  std::size_t resumed = 0;
   std::string interrupted;
   run_long(
       [&] {
@@ -383,14 +382,13 @@ std::shared_ptr<PyPlan> make_plan(cmdp::Scene scene, const std::string& method_n
         plan = cmdp::sample_plan(scene, *engine, p->art.options, method, run);
         cmdp::write_partial_plan_file(path, scene, engine->info(), p->art.options, *plan);
         try {
-          resumed = cmdp_app::build_plan_file(path, scene, *engine, p->art.options, run, *plan);
+          cmdp_app::build_plan_file(path, scene, *engine, p->art.options, run, *plan);  // a fresh build: nothing to resume
         } catch (const cmdp::BuildInterrupted& e) {
           interrupted = cmdp_app::interrupted_message(path, e) + " (from Python: cmdp.resume('" + path + "'))";
           throw;
         }
       },
       progress, stop, interrupted);
-  (void)resumed;
   p->art.scene = std::move(scene);
   p->art.engine = engine->info();
   p->art.plan = std::move(plan);

@@ -61,7 +61,7 @@ std::optional<std::string> solid_problem(const Solid& s) {
   const auto dot = [](Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
   const auto cross = [](Vec3 a, Vec3 b) { return Vec3{a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; };
   // The farthest point from the first, the farthest from their line, the farthest from their plane.
-  std::size_t i1 = 0, i2 = 0, i3 = 0;
+  std::size_t i1 = 0, i2 = 0;
   for (std::size_t i = 0; i < s.size(); ++i)
     if (dot(sub(s[i], s[0]), sub(s[i], s[0])) > dot(sub(s[i1], s[0]), sub(s[i1], s[0]))) i1 = i;
   const Vec3 u = sub(s[i1], s[0]);
@@ -76,8 +76,7 @@ std::optional<std::string> solid_problem(const Solid& s) {
   const Vec3 nrm = cross(u, sub(s[i2], s[0]));
   const double nn = std::sqrt(dot(nrm, nrm));
   best = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) best = std::max(best, std::abs(dot(nrm, sub(s[i], s[0]))) / nn), i3 = i;
-  (void)i3;
+  for (const Vec3& v : s) best = std::max(best, std::abs(dot(nrm, sub(v, s[0]))) / nn);
   if (best < 0.01) return "lies in a plane (thinner than 0.01)";
   return std::nullopt;
 }

@@ -49,7 +49,8 @@ def test_arrays_have_their_shapes_and_types_and_are_views(composite):
     assert (t["row_action"] < 0).any(), "a composite plan has options"
     for big in (composite.states, t["next"], t["prob"]):  # no copies, and not writable
         assert not big.flags.owndata and not big.flags.writeable
-    assert np.shares_memory(composite.states, composite.states)
+    first, second = composite.states, composite.states  # two views of the plan's one array (copies would not share)
+    assert first is not second and np.shares_memory(first, second)
     with pytest.raises(ValueError):
         composite.states[0, 0] = 1.0
     pol = composite.policy
