@@ -174,9 +174,27 @@ add_executable(cmdp_act examples/act_from_stdin.cpp)
 target_link_libraries(cmdp_act PRIVATE cmdp_runtime)
 target_compile_options(cmdp_act PRIVATE -Wall -Wextra -Wpedantic)
 
+# Distributed transition builds over MPI (docs/cluster.md): Debian's Open MPI. Only the CLI links
+# it, and it initialises MPI only when an MPI launcher started it.
+find_package(MPI COMPONENTS CXX QUIET)
+option(CMDP_MPI "Spread cmdp plan's transition builds over MPI ranks" ${MPI_CXX_FOUND})
+if(CMDP_MPI)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "CMDP_MPI needs MPI (apt-get install libopenmpi-dev openmpi-bin)")
+  endif()
+  add_library(cmdp_mpi STATIC src/cluster/mpi_cluster.cpp src/cluster/row_codec.cpp)
+  target_link_libraries(cmdp_mpi PUBLIC cmdp_core PRIVATE MPI::MPI_CXX)
+  target_include_directories(cmdp_mpi PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(cmdp_mpi PRIVATE -Wall -Wextra -Wpedantic)
+endif()
+
 add_executable(cmdp_cli apps/cmdp.cpp)
 set_target_properties(cmdp_cli PROPERTIES OUTPUT_NAME cmdp)
 target_link_libraries(cmdp_cli PRIVATE cmdp_app)
+if(CMDP_MPI)
+  target_link_libraries(cmdp_cli PRIVATE cmdp_mpi)
+  target_compile_definitions(cmdp_cli PRIVATE CMDP_WITH_MPI)
+endif()
 target_compile_options(cmdp_cli PRIVATE -Wall -Wextra -Wpedantic)
 
 # The Python module (python/, docs/python.md), when pybind11 and Python's headers are found. Built

@@ -38,7 +38,7 @@ int build_and_write(const std::string& path, const cmdp::Scene& scene, const cmd
   try {
     loaded = build_plan_file(path, scene, engine, opt, run, plan);
   } catch (const cmdp::BuildInterrupted& e) {
-    std::fprintf(stderr, "\n%s\n", interrupted_message(path, e).c_str());
+    if (is_root()) std::fprintf(stderr, "\n%s\n", interrupted_message(path, e).c_str());
     return 130;
   }
   if (!quiet && loaded) std::printf("resumed: %zu chunks came from the interrupted build\n", loaded);
@@ -85,12 +85,31 @@ bool parse_region(const cmdp::StateSpace& space, const std::string& text, cmdp::
 
 }  // namespace
 
+namespace {
+cmdp::Cluster* g_cluster = nullptr;
+int g_local_ranks = 1;
+}  // namespace
+
+void set_cluster(cmdp::Cluster* c, int local_ranks) {
+  g_cluster = c;
+  g_local_ranks = std::max(1, local_ranks);
+}
+cmdp::Cluster* cluster() { return g_cluster; }
+bool is_root() { return !g_cluster || g_cluster->rank() == 0; }
+
 std::size_t build_plan_file(const std::string& path, const cmdp::Scene& scene, const cmdp::Engine& engine,
                             const cmdp::PlanOptions& opt, cmdp::RunSettings run, cmdp::Plan& plan) {
+  run.cluster = g_cluster;
+  if (!is_root()) {  // simulates its share; rank 0 keeps the journal and writes the file
+    run.journal = nullptr;
+    cmdp::finish_plan(scene, engine, opt, plan, run);
+    return 0;
+  }
   cmdp::ChunkDirectory journal(path, cmdp::build_tag(plan, engine.info(), opt));
   run.journal = &journal;
   cmdp::finish_plan(scene, engine, opt, plan, run);
   cmdp::Provenance prov = provenance(run.threads);
+  prov.ranks = g_cluster ? g_cluster->size() : 1;
   prov.resumed_chunks = journal.loaded();
   cmdp::write_plan_file(path, scene, engine.info(), opt, plan, prov);
   journal.remove_all();
@@ -129,7 +148,14 @@ cmdp::PlanArtifact read_complete(const std::string& path) {
 }
 
 
+// Threads per rank: 0 shares the node's cores among the ranks on it.
+int plan_threads(int requested) {
+  if (requested > 0 || !g_cluster) return cmdp::resolve_threads(requested);
+  return std::max(1, cmdp::resolve_threads(0) / g_local_ranks);
+}
+
 int cmd_plan(PlanArgs a) {
+  if (!is_root()) a.run.quiet = true;
   if (!a.resume.empty()) {
     if (!a.run.output.empty() && a.run.output != a.resume)
       throw cmdp::InputError("cmdp", 0, "--resume continues the build in place: leave out -o");
@@ -141,7 +167,7 @@ int cmd_plan(PlanArgs a) {
       return 0;
     }
     cmdp::RunSettings run;
-    run.threads = cmdp::resolve_threads(a.run.settings.threads);
+    run.threads = plan_threads(a.run.settings.threads);
     run.progress = cmdp::Progress::wanted(a.run.quiet);
     if (!a.run.quiet)
       std::printf("resuming %s: %zu of %zu chunks saved\n", a.resume.c_str(), saved_chunks(a.resume), chunk_count(art.plan->mdp.num_states(), art.options.chunk_states));
@@ -157,14 +183,15 @@ int cmd_plan(PlanArgs a) {
   if (!cmdp::builds_transitions(r.method))
     throw cmdp::InputError("cmdp", 0, std::string("cmdp plan makes full or composite plans, got --method ") +
                                           cmdp::to_string(r.method));
+  r.settings.threads = plan_threads(r.settings.threads);
   prepare(r);
   check_plan_target(r.output);
   std::error_code ec;
-  std::filesystem::remove_all(r.output + ".parts", ec);  // chunks of an older, overwritten plan
+  if (is_root()) std::filesystem::remove_all(r.output + ".parts", ec);  // chunks of an older, overwritten plan
   const cmdp::Scene scene = planning_scene(r);
   const auto engine = cmdp::make_engine(scene, r.engine);
   auto plan = cmdp::sample_plan(scene, *engine, r.plan, r.method, r.settings);
-  cmdp::write_partial_plan_file(r.output, scene, engine->info(), r.plan, *plan);
+  if (is_root()) cmdp::write_partial_plan_file(r.output, scene, engine->info(), r.plan, *plan);
   const int rc = build_and_write(r.output, scene, *engine, r.plan, r.settings, *plan, r.quiet);
   if (rc != 0) return rc;
   RunReport report = plan_report(scene, *engine, r.method, r.plan, plan.get());
@@ -254,6 +281,7 @@ int cmd_info(const InfoArgs& a) {
     out["provenance"] = {{"cmdp_version", art.provenance.cmdp_version},
                          {"git_revision", art.provenance.git_revision},
                          {"threads", art.provenance.threads},
+                         {"ranks", art.provenance.ranks},
                          {"resumed_chunks", art.provenance.resumed_chunks},
                          {"sim_calls", p.stats.calls},
                          {"engine_calls", p.stats.engine_calls},

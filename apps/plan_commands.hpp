@@ -57,6 +57,12 @@ json resolve_plan(cmdp::PlanArtifact& plan, const std::string& goal, int threads
 // build. cmdp::BuildInterrupted when *run.stop turns true (the completed chunks are saved).
 std::size_t build_plan_file(const std::string& path, const cmdp::Scene& scene, const cmdp::Engine& engine,
                             const cmdp::PlanOptions& options, cmdp::RunSettings run, cmdp::Plan& plan);
+// The processes of this job when the CLI runs under an MPI launcher (set by main; none: one process).
+// cmdp plan spreads its transition builds over them; only rank 0 writes files and prints.
+void set_cluster(cmdp::Cluster* cluster, int local_ranks);
+cmdp::Cluster* cluster();
+bool is_root();
+
 // "interrupted: K of N chunks ... resume with: cmdp plan --resume PATH"
 std::string interrupted_message(const std::string& path, const cmdp::BuildInterrupted& e);
 

@@ -276,6 +276,7 @@ void finish_plan(const Scene& scene, const Engine& engine, const PlanOptions& op
   build.journal = run.journal;
   build.stop = run.stop;
   build.progress = &bar;
+  build.cluster = run.cluster;
   plan.stats = plan.sampling_stats;
   plan.timing.transitions_compute_s = 0.0;
   if (plan.method == Method::Full) {

@@ -24,7 +24,8 @@ constexpr int kArtifactFormatVersion = 5;
 struct Provenance {
   std::string cmdp_version;
   std::string git_revision;   // at configure time; "unknown" outside a git checkout
-  int threads = 0;            // of the run that finished the plan
+  int threads = 0;            // of the run that finished the plan (per rank)
+  int ranks = 1;              // its MPI ranks (files from before ranks were recorded: 1)
   std::size_t resumed_chunks = 0;  // chunks loaded from an interrupted build
 };
 

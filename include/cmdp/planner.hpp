@@ -83,6 +83,7 @@ struct RunSettings {
   bool progress = false;                    // progress bars on stderr
   RowJournal* journal = nullptr;            // finish_plan: completed chunks are saved to and loaded from it
   const std::atomic<bool>* stop = nullptr;  // finish_plan: throws BuildInterrupted once *stop turns true
+  Cluster* cluster = nullptr;               // finish_plan: the processes sharing its transition builds
 };
 
 // Each method's defaults: the paper's Table I sizes (full and SARSA 25000 states, composite 5000)

@@ -181,6 +181,7 @@ PlanArtifact read_plan_file(const std::string& path) {
   a.provenance.git_revision = f.get_string("/provenance", "git_revision");
   a.provenance.threads = static_cast<int>(f.get_int("/provenance", "threads"));
   a.provenance.resumed_chunks = f.get_uint("/provenance", "resumed_chunks");
+  if (f.has("/provenance", "ranks")) a.provenance.ranks = static_cast<int>(f.get_int("/provenance", "ranks"));
   p.timing.transitions_s = f.get_double("/provenance", "transitions_s");
   p.timing.transitions_compute_s = f.get_double("/provenance", "transitions_compute_s");
   p.timing.refine_s = f.get_double("/provenance", "refine_s");

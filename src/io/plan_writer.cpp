@@ -133,6 +133,7 @@ void write_plan_file(const std::string& path, const Scene& scene, const EngineIn
     f.set_string("/provenance", "cmdp_version", prov.cmdp_version);
     f.set_string("/provenance", "git_revision", prov.git_revision);
     f.set_int("/provenance", "threads", prov.threads);
+    f.set_int("/provenance", "ranks", prov.ranks);
     f.set_uint("/provenance", "resumed_chunks", prov.resumed_chunks);
     f.set_double("/provenance", "transitions_s", plan.timing.transitions_s);
     f.set_double("/provenance", "transitions_compute_s", plan.timing.transitions_compute_s);

@@ -8,30 +8,44 @@
 
 namespace cmdp {
 
-RowBuildResult build_rows(std::size_t S, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill) {
+std::vector<RowChunk> row_chunks(std::size_t S, const RowBuildOptions& opt) {
   const std::size_t size = std::max<std::size_t>(1, opt.chunk_states);
+  const std::size_t first = std::min(opt.first_state, S);
+  std::vector<RowChunk> chunks((S - first + size - 1) / size);
+  for (std::size_t c = 0; c < chunks.size(); ++c) {
+    chunks[c].stage = opt.stage;
+    chunks[c].index = c;
+    chunks[c].begin = first + c * size;
+    chunks[c].end = std::min(S, chunks[c].begin + size);
+  }
+  return chunks;
+}
+
+void add_cost(RowBuildResult& out, const RowChunk& chunk) {
+  out.stats.calls += chunk.stats.calls;
+  out.stats.engine_calls += chunk.stats.engine_calls;
+  out.compute_s += chunk.compute_s;
+}
+
+bool load_saved_chunk(const RowBuildOptions& opt, std::size_t first, RowChunk& chunk, RowBuildResult& out) {
+  if (!opt.journal || !opt.journal->load(chunk)) return false;
+  std::move(chunk.rows.begin(), chunk.rows.end(), out.rows.begin() + (chunk.begin - first));
+  chunk.rows = {};
+  add_cost(out, chunk);
+  ++out.loaded_chunks;
+  if (opt.progress) opt.progress->tick(chunk.end - chunk.begin);
+  return true;
+}
+
+RowBuildResult build_rows(std::size_t S, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill) {
+  if (opt.cluster && opt.cluster->size() > 1) return opt.cluster->build_rows(S, sims, opt, fill);
   const std::size_t first = std::min(opt.first_state, S);
   RowBuildResult out;
   out.rows.resize(S - first);
-  out.chunks = (S - first + size - 1) / size;
-
   std::vector<RowChunk> pending;  // chunks still to simulate, in order
-  for (std::size_t c = 0; c < out.chunks; ++c) {
-    RowChunk chunk;
-    chunk.stage = opt.stage;
-    chunk.index = c;
-    chunk.begin = first + c * size;
-    chunk.end = std::min(S, chunk.begin + size);
-    if (opt.journal && opt.journal->load(chunk)) {
-      std::move(chunk.rows.begin(), chunk.rows.end(), out.rows.begin() + (chunk.begin - first));
-      out.stats.calls += chunk.stats.calls;
-      out.stats.engine_calls += chunk.stats.engine_calls;
-      out.compute_s += chunk.compute_s;
-      ++out.loaded_chunks;
-      if (opt.progress) opt.progress->tick(chunk.end - chunk.begin);
-    } else {
-      pending.push_back(std::move(chunk));
-    }
+  for (RowChunk& chunk : row_chunks(S, opt)) {
+    ++out.chunks;
+    if (!load_saved_chunk(opt, first, chunk, out)) pending.push_back(std::move(chunk));
   }
 
   // Workers take states in order, a few at a time; whoever finishes a chunk's last state saves the
@@ -77,11 +91,7 @@ RowBuildResult build_rows(std::size_t S, SimPool& sims, const RowBuildOptions& o
     ++saved;
   });
   if (opt.stop && opt.stop->load() && saved < out.chunks) throw BuildInterrupted(saved, out.chunks, opt.stage);
-  for (const RowChunk& chunk : pending) {
-    out.stats.calls += chunk.stats.calls;
-    out.stats.engine_calls += chunk.stats.engine_calls;
-    out.compute_s += chunk.compute_s;
-  }
+  for (const RowChunk& chunk : pending) add_cost(out, chunk);
   return out;
 }
 

@@ -44,6 +44,8 @@ class BuildInterrupted : public std::runtime_error {
   std::size_t stage;
 };
 
+class Cluster;
+
 struct RowBuildOptions {
   std::size_t first_state = 0;                 // build the states [first_state, num_states)
   std::size_t stage = 0;                       // names the chunks (see RowChunk)
@@ -52,6 +54,7 @@ struct RowBuildOptions {
   RowJournal* journal = nullptr;               // none: nothing saved, nothing resumed
   const std::atomic<bool>* stop = nullptr;     // checked before each state
   Progress* progress = nullptr;
+  Cluster* cluster = nullptr;                  // several processes share the build (see Cluster)
 };
 
 struct RowBuildResult {
@@ -71,5 +74,26 @@ struct BuildCost {
 // [opt.first_state, num_states).
 using StateRowFiller = std::function<void(std::size_t state, int worker, StateRows& rows)>;
 RowBuildResult build_rows(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill);
+
+// The processes of one job that share every transition build (cluster/mpi_cluster.hpp: MPI's
+// ranks). Each runs the same plan with the same arguments, so each reaches the same build_rows
+// calls; with opt.cluster set and size() > 1 these come here, and every process returns with every
+// state's rows, the same as one process computes. Rank 0 owns the journal and the progress bar.
+class Cluster {
+ public:
+  virtual ~Cluster() = default;
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
+  virtual RowBuildResult build_rows(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt,
+                                    const StateRowFiller& fill) = 0;
+};
+
+// The pieces of build_rows that a Cluster shares: the chunks of [opt.first_state, num_states), and
+// loading one from opt.journal into `out`, whose rows[0] is state `first`'s (false if the journal
+// does not hold it).
+std::vector<RowChunk> row_chunks(std::size_t num_states, const RowBuildOptions& opt);
+bool load_saved_chunk(const RowBuildOptions& opt, std::size_t first, RowChunk& chunk, RowBuildResult& out);
+// Adds a chunk's calls and thread-seconds to `out`.
+void add_cost(RowBuildResult& out, const RowChunk& chunk);
 
 }  // namespace cmdp

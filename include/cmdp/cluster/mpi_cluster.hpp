@@ -1,0 +1,44 @@
+#pragma once
+// The ranks of an MPI job (Open MPI's mpirun, Slurm's srun) as a Cluster: every rank runs the same
+// command, and each transition build's states are dealt out to the ranks in small pieces from a
+// queue that rank 0 keeps (first come, first served); rank 0 simulates too, with its worker threads,
+// while its main thread answers the others. Rank 0 saves each chunk to its journal as soon as its
+// last piece is in, then sends every state's rows to all ranks, which go on with identical data.
+// MPI stays inside this target (cmdp_mpi): nothing else links it.
+#include <memory>
+
+#include "cmdp/mdp/row_builder.hpp"
+
+namespace cmdp {
+
+class MpiCluster final : public Cluster {
+ public:
+  // Joins the job if an MPI launcher started this process (its environment says so: Open MPI's
+  // OMPI_COMM_WORLD_SIZE, PMIx's PMIX_RANK, PMI's PMI_RANK); otherwise returns null and MPI is never
+  // initialised, so a plain `cmdp` run pays nothing for it.
+  static std::unique_ptr<MpiCluster> join(int* argc, char*** argv);
+  ~MpiCluster() override;
+  MpiCluster(const MpiCluster&) = delete;
+  MpiCluster& operator=(const MpiCluster&) = delete;
+
+  int rank() const override { return rank_; }
+  int size() const override { return size_; }
+  // Ranks on this node (Open MPI's OMPI_COMM_WORLD_LOCAL_SIZE; 1 if unknown): threads = 0 shares
+  // the node's cores among them.
+  int local_size() const { return local_size_; }
+  RowBuildResult build_rows(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt,
+                            const StateRowFiller& fill) override;
+  // Ends this rank with exit code `rc` and returns it: 0 finalises MPI; anything else aborts the
+  // job (MPI_Abort), since a rank that failed cannot take part in the collective steps ahead and
+  // the others would wait for it.
+  int finish(int rc);
+
+ private:
+  MpiCluster(int rank, int size, int local_size) : rank_(rank), size_(size), local_size_(local_size) {}
+  RowBuildResult lead(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill);
+  RowBuildResult follow(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill);
+  int rank_, size_, local_size_;
+  bool finished_ = false;
+};
+
+}  // namespace cmdp

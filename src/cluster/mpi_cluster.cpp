@@ -1,0 +1,421 @@
+#include "cmdp/cluster/mpi_cluster.hpp"
+
+#include <mpi.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "cluster/row_codec.hpp"
+#include "cmdp/parallel.hpp"
+
+namespace cmdp {
+namespace {
+
+// Messages. A worker asks for states (kAsk: its thread count, then the rows of the piece it
+// finished, if any); rank 0 answers with a piece (kPiece: begin, end; begin == end when none is
+// left) and, once every chunk is in, tells each worker the size of the broadcast that follows
+// (kDone). A worker that was asked to stop says so (kStopped) instead of asking.
+constexpr int kAsk = 1, kPiece = 2, kDone = 3, kStopped = 4;
+constexpr std::size_t kWorkerGrain = 8;  // states per piece per thread of the asking rank
+constexpr std::size_t kLocalGrain = 2;   // states rank 0's own threads take at a time
+constexpr std::size_t kBcastBlock = std::size_t{1} << 30;  // MPI counts are ints
+
+bool env_set(const char* name) { return std::getenv(name) != nullptr; }
+
+void check(int rc, const char* what) {
+  if (rc != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
+}
+
+// Polls instead of blocking in MPI (whose waits spin on a core that a worker thread needs): a
+// message that comes at once is seen at once, a long wait costs a wake-up every half millisecond.
+class Backoff {
+ public:
+  void wait() {
+    std::this_thread::sleep_for(std::chrono::microseconds(us_));
+    us_ = std::min(us_ * 2, 500);
+  }
+  void reset() { us_ = 20; }
+
+ private:
+  int us_ = 20;
+};
+
+// Waits for a message with `tag` from `source`; false if *stop turned true first.
+bool await(int source, int tag, const std::atomic<bool>* stop, MPI_Status& status) {
+  Backoff backoff;
+  for (;;) {
+    int flag = 0;
+    check(MPI_Iprobe(source, tag, MPI_COMM_WORLD, &flag, &status), "MPI_Iprobe");
+    if (flag) return true;
+    if (stop && stop->load()) return false;
+    backoff.wait();
+  }
+}
+
+std::vector<char> receive(const MPI_Status& status) {
+  int n = 0;
+  check(MPI_Get_count(&status, MPI_BYTE, &n), "MPI_Get_count");
+  std::vector<char> bytes(static_cast<std::size_t>(n));
+  check(MPI_Recv(bytes.data(), n, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+        "MPI_Recv");
+  return bytes;
+}
+
+void send(const std::vector<char>& bytes, int dest, int tag) {
+  check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, dest, tag, MPI_COMM_WORLD), "MPI_Send");
+}
+
+void broadcast(std::vector<char>& bytes) {
+  for (std::size_t off = 0; off < bytes.size(); off += kBcastBlock)
+    check(MPI_Bcast(bytes.data() + off, static_cast<int>(std::min(kBcastBlock, bytes.size() - off)), MPI_BYTE, 0,
+                    MPI_COMM_WORLD),
+          "MPI_Bcast");
+}
+
+struct PieceCost {
+  SimStats stats;
+  double seconds = 0.0;
+};
+
+// Computes states [begin, end) with the rank's threads into rows[s - first].
+PieceCost compute(std::size_t begin, std::size_t end, std::size_t first, SimPool& sims, int threads,
+                  const StateRowFiller& fill, std::vector<StateRows>& rows, const std::atomic<bool>* stop) {
+  std::vector<PieceCost> per(end - begin);
+  parallel_for(
+      end - begin, threads,
+      [&](std::size_t i, int worker) {
+        if (stop && stop->load()) return;
+        const SimStats before = sims[worker].stats();
+        const auto t0 = std::chrono::steady_clock::now();
+        fill(begin + i, worker, rows[begin + i - first]);
+        per[i].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        per[i].stats.calls = sims[worker].stats().calls - before.calls;
+        per[i].stats.engine_calls = sims[worker].stats().engine_calls - before.engine_calls;
+      },
+      1);
+  PieceCost total;
+  for (const PieceCost& c : per) {
+    total.stats.calls += c.stats.calls;
+    total.stats.engine_calls += c.stats.engine_calls;
+    total.seconds += c.seconds;
+  }
+  return total;
+}
+
+// Rank 0's view of one build: the chunks still to simulate, dealt out in state order.
+class Ledger {
+ public:
+  Ledger(std::vector<RowChunk> pending, std::size_t first, const RowBuildOptions& opt, std::vector<StateRows>& rows,
+         std::size_t saved)
+      : pending_(std::move(pending)), remaining_(pending_.size()), first_(first), opt_(opt), rows_(rows), saved_(saved) {
+    for (std::size_t k = 0; k < pending_.size(); ++k) remaining_[k] = pending_[k].end - pending_[k].begin;
+    if (!pending_.empty()) next_ = pending_[0].begin;
+  }
+
+  struct Piece {
+    std::size_t chunk = 0, begin = 0, end = 0;
+    bool empty() const { return begin == end; }
+  };
+
+  // Up to n states of one chunk, the next in order (empty when all are dealt out).
+  Piece take(std::size_t n) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    while (cursor_ < pending_.size() && next_ == pending_[cursor_].end)
+      if (++cursor_ < pending_.size()) next_ = pending_[cursor_].begin;
+    if (cursor_ == pending_.size()) return {};
+    Piece p{cursor_, next_, std::min(next_ + n, pending_[cursor_].end)};
+    next_ = p.end;
+    return p;
+  }
+
+  // Records a piece's rows as computed (they are in rows_ already); saves its chunk once complete.
+  void complete(const Piece& p, const PieceCost& cost) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    RowChunk& chunk = pending_[p.chunk];
+    chunk.stats.calls += cost.stats.calls;
+    chunk.stats.engine_calls += cost.stats.engine_calls;
+    chunk.compute_s += cost.seconds;
+    remaining_[p.chunk] -= p.end - p.begin;
+    done_states_ += p.end - p.begin;
+    if (remaining_[p.chunk] != 0) return;
+    if (opt_.journal) {
+      chunk.rows.assign(rows_.begin() + (chunk.begin - first_), rows_.begin() + (chunk.end - first_));
+      opt_.journal->save(chunk);
+      chunk.rows = {};
+    }
+    ++saved_;
+  }
+
+  // Which chunk holds state s (pieces never straddle chunks).
+  std::size_t chunk_of(std::size_t s) const {
+    const auto it = std::upper_bound(pending_.begin(), pending_.end(), s,
+                                     [](std::size_t v, const RowChunk& c) { return v < c.begin; });
+    return static_cast<std::size_t>(it - pending_.begin()) - 1;
+  }
+
+  bool all_done() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::size_t total = 0;
+    for (const RowChunk& c : pending_) total += c.end - c.begin;
+    return done_states_ == total;
+  }
+  std::size_t saved() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return saved_;
+  }
+  const std::vector<RowChunk>& chunks() const { return pending_; }
+
+ private:
+  std::vector<RowChunk> pending_;
+  std::vector<std::size_t> remaining_;
+  std::size_t first_;
+  const RowBuildOptions& opt_;
+  std::vector<StateRows>& rows_;
+  std::size_t saved_;
+  std::size_t cursor_ = 0, next_ = 0, done_states_ = 0;
+  std::mutex mutex_;
+};
+
+}  // namespace
+
+std::unique_ptr<MpiCluster> MpiCluster::join(int* argc, char*** argv) {
+  if (!env_set("OMPI_COMM_WORLD_SIZE") && !env_set("PMIX_RANK") && !env_set("PMI_RANK")) return nullptr;
+  int provided = 0;
+  check(MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
+  if (provided < MPI_THREAD_FUNNELED) {
+    MPI_Finalize();
+    throw std::runtime_error("MPI: this MPI library cannot be used beside threads (MPI_THREAD_FUNNELED)");
+  }
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  int local = 1;
+  if (const char* v = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE")) local = std::max(1, std::atoi(v));
+  return std::unique_ptr<MpiCluster>(new MpiCluster(rank, size, local));
+}
+
+MpiCluster::~MpiCluster() {
+  if (!finished_) finish(0);
+}
+
+int MpiCluster::finish(int rc) {
+  if (finished_) return rc;
+  finished_ = true;
+  if (rc == 0 || size_ == 1) {
+    MPI_Finalize();
+    return rc;
+  }
+  std::fflush(stdout);
+  std::fflush(stderr);
+  if (rank_ != 0 && rc == 130) {
+    // Interrupted: rank 0 heard of it (kStopped) and ends the job once it has said what is saved;
+    // leaving first would make the launcher kill rank 0 before it does.
+    std::this_thread::sleep_for(std::chrono::seconds(10));
+    std::_Exit(rc);
+  }
+  MPI_Abort(MPI_COMM_WORLD, rc);
+  return rc;
+}
+
+RowBuildResult MpiCluster::build_rows(std::size_t S, SimPool& sims, const RowBuildOptions& opt,
+                                      const StateRowFiller& fill) {
+  return rank_ == 0 ? lead(S, sims, opt, fill) : follow(S, sims, opt, fill);
+}
+
+RowBuildResult MpiCluster::lead(std::size_t S, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill) {
+  const std::size_t first = std::min(opt.first_state, S);
+  RowBuildResult out;
+  out.rows.resize(S - first);
+  std::vector<RowChunk> pending;
+  std::vector<RowChunk> loaded;
+  for (RowChunk& chunk : row_chunks(S, opt)) {
+    ++out.chunks;
+    if (load_saved_chunk(opt, first, chunk, out)) loaded.push_back(std::move(chunk));
+    else pending.push_back(std::move(chunk));
+  }
+  Ledger ledger(std::move(pending), first, opt, out.rows, out.loaded_chunks);
+
+  // Rank 0's own threads.
+  std::atomic<bool> halt{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  const int threads = std::max(1, std::min(opt.threads, sims.size()));
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) {
+    pool.emplace_back([&, t] {
+      try {
+        for (;;) {
+          const Ledger::Piece p = ledger.take(kLocalGrain);
+          if (p.empty()) return;
+          PieceCost cost;
+          for (std::size_t s = p.begin; s < p.end; ++s) {
+            if (halt.load() || (opt.stop && opt.stop->load())) return;
+            const SimStats before = sims[t].stats();
+            const auto t0 = std::chrono::steady_clock::now();
+            fill(s, t, out.rows[s - first]);
+            cost.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            cost.stats.calls += sims[t].stats().calls - before.calls;
+            cost.stats.engine_calls += sims[t].stats().engine_calls - before.engine_calls;
+            if (opt.progress) opt.progress->tick();
+          }
+          ledger.complete(p, cost);
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        halt.store(true);
+      }
+    });
+  }
+  const auto join = [&] {
+    for (std::thread& th : pool) th.join();
+    pool.clear();
+  };
+
+  // The main thread answers the workers until every state is in (or a stop).
+  std::vector<bool> released(static_cast<std::size_t>(size_), false);  // told that no piece is left
+  bool stopped = false;
+  const auto answer = [&](int worker, std::size_t grain) {
+    const Ledger::Piece p = ledger.take(grain);
+    cluster::ByteWriter w;
+    w.put<std::uint64_t>(p.begin);
+    w.put<std::uint64_t>(p.end);
+    send(w.bytes, worker, kPiece);
+    if (p.empty()) released[static_cast<std::size_t>(worker)] = true;
+  };
+  const auto handle = [&](const MPI_Status& status) {
+    const std::vector<char> bytes = receive(status);
+    if (status.MPI_TAG == kStopped) {
+      stopped = true;
+      return;
+    }
+    cluster::ByteReader r(bytes.data(), bytes.size());
+    const auto worker_threads = r.get<std::uint32_t>();
+    if (r.get<std::uint8_t>()) {  // the rows of its last piece
+      Ledger::Piece p;
+      p.begin = r.get<std::uint64_t>();
+      p.end = r.get<std::uint64_t>();
+      PieceCost cost;
+      cost.stats.calls = r.get<std::uint64_t>();
+      cost.stats.engine_calls = r.get<std::uint64_t>();
+      cost.seconds = r.get<double>();
+      if (p.begin < first || p.end > S || p.begin >= p.end) throw std::runtime_error("cluster message: a piece out of range");
+      for (std::size_t s = p.begin; s < p.end; ++s) cluster::get_rows(r, out.rows[s - first]);
+      p.chunk = ledger.chunk_of(p.begin);
+      ledger.complete(p, cost);
+      if (opt.progress) opt.progress->tick(p.end - p.begin);
+    }
+    answer(status.MPI_SOURCE, kWorkerGrain * std::max<std::uint32_t>(1, worker_threads));
+  };
+  Backoff backoff;
+  try {
+    while (!ledger.all_done() && !stopped && !halt.load() && !(opt.stop && opt.stop->load())) {
+      int flag = 0;
+      MPI_Status status;
+      check(MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status), "MPI_Iprobe");
+      if (!flag) {
+        backoff.wait();
+        continue;
+      }
+      backoff.reset();
+      handle(status);
+    }
+  } catch (...) {
+    halt.store(true);
+    join();
+    throw;
+  }
+  if (stopped || halt.load() || (opt.stop && opt.stop->load())) {
+    halt.store(true);
+    join();
+    if (error) std::rethrow_exception(error);
+    throw BuildInterrupted(ledger.saved(), out.chunks, opt.stage);
+  }
+  join();
+  if (error) std::rethrow_exception(error);
+
+  // Every worker hears that nothing is left (some may not have asked yet), then gets every row.
+  for (int w = 1; w < size_; ++w) {
+    while (!released[static_cast<std::size_t>(w)]) {
+      MPI_Status status;
+      await(w, MPI_ANY_TAG, opt.stop, status);
+      if (opt.stop && opt.stop->load()) throw BuildInterrupted(ledger.saved(), out.chunks, opt.stage);
+      handle(status);
+      if (stopped) throw BuildInterrupted(ledger.saved(), out.chunks, opt.stage);
+    }
+  }
+  for (const RowChunk& chunk : ledger.chunks()) add_cost(out, chunk);
+  cluster::ByteWriter all;
+  all.put<std::uint64_t>(out.chunks);
+  all.put<std::uint64_t>(out.loaded_chunks);
+  all.put<std::uint64_t>(out.stats.calls);
+  all.put<std::uint64_t>(out.stats.engine_calls);
+  all.put<double>(out.compute_s);
+  for (const StateRows& rows : out.rows) cluster::put_rows(all, rows);
+  cluster::ByteWriter size;
+  size.put<std::uint64_t>(all.bytes.size());
+  for (int w = 1; w < size_; ++w) send(size.bytes, w, kDone);
+  broadcast(all.bytes);
+  return out;
+}
+
+RowBuildResult MpiCluster::follow(std::size_t S, SimPool& sims, const RowBuildOptions& opt,
+                                  const StateRowFiller& fill) {
+  const std::size_t first = std::min(opt.first_state, S);
+  RowBuildResult out;
+  out.rows.resize(S - first);
+  const auto stop_here = [&] {  // tell rank 0, which ends the job (see finish)
+    send({}, 0, kStopped);
+    throw BuildInterrupted(0, 0, opt.stage);
+  };
+  cluster::ByteWriter ask;
+  ask.put<std::uint32_t>(static_cast<std::uint32_t>(std::max(1, opt.threads)));
+  ask.put<std::uint8_t>(0);
+  for (;;) {
+    if (opt.stop && opt.stop->load()) stop_here();
+    send(ask.bytes, 0, kAsk);
+    MPI_Status status;
+    if (!await(0, kPiece, opt.stop, status)) stop_here();
+    const std::vector<char> bytes = receive(status);
+    cluster::ByteReader r(bytes.data(), bytes.size());
+    const auto begin = r.get<std::uint64_t>(), end = r.get<std::uint64_t>();
+    if (begin == end) break;
+    if (begin < first || end > S || begin > end) throw std::runtime_error("cluster message: a piece out of range");
+    const PieceCost cost = compute(begin, end, first, sims, std::max(1, opt.threads), fill, out.rows, opt.stop);
+    if (opt.stop && opt.stop->load()) stop_here();
+    ask = {};
+    ask.put<std::uint32_t>(static_cast<std::uint32_t>(std::max(1, opt.threads)));
+    ask.put<std::uint8_t>(1);
+    ask.put<std::uint64_t>(begin);
+    ask.put<std::uint64_t>(end);
+    ask.put<std::uint64_t>(cost.stats.calls);
+    ask.put<std::uint64_t>(cost.stats.engine_calls);
+    ask.put<double>(cost.seconds);
+    for (std::size_t s = begin; s < end; ++s) {
+      cluster::put_rows(ask, out.rows[s - first]);
+      out.rows[s - first] = {};
+    }
+  }
+  MPI_Status status;
+  if (!await(0, kDone, opt.stop, status)) stop_here();
+  const std::vector<char> size_bytes = receive(status);
+  cluster::ByteReader size(size_bytes.data(), size_bytes.size());
+  std::vector<char> all(static_cast<std::size_t>(size.get<std::uint64_t>()));
+  broadcast(all);
+  cluster::ByteReader r(all.data(), all.size());
+  out.chunks = r.get<std::uint64_t>();
+  out.loaded_chunks = r.get<std::uint64_t>();
+  out.stats.calls = r.get<std::uint64_t>();
+  out.stats.engine_calls = r.get<std::uint64_t>();
+  out.compute_s = r.get<double>();
+  for (StateRows& rows : out.rows) cluster::get_rows(r, rows);
+  if (!r.done()) throw std::runtime_error("cluster message: longer than its contents");
+  return out;
+}
+
+}  // namespace cmdp
