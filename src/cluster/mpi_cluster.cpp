@@ -206,17 +206,33 @@ MpiCluster::~MpiCluster() {
 int MpiCluster::finish(int rc) {
   if (finished_) return rc;
   finished_ = true;
+  std::fflush(stdout);
+  std::fflush(stderr);
   if (rc == 0 || size_ == 1) {
     MPI_Finalize();
     return rc;
   }
-  std::fflush(stdout);
-  std::fflush(stderr);
   if (rank_ != 0 && rc == 130) {
     // Interrupted: rank 0 heard of it (kStopped) and ends the job once it has said what is saved;
     // leaving first would make the launcher kill rank 0 before it does.
     std::this_thread::sleep_for(std::chrono::seconds(10));
     std::_Exit(rc);
+  }
+  // Bad input fails every rank alike: if all of them get here soon, they end together and quietly.
+  // Otherwise some rank is still at work (waiting for this one, say): end the job.
+  MPI_Request request;
+  if (rc == 2 && MPI_Ibarrier(MPI_COMM_WORLD, &request) == MPI_SUCCESS) {
+    Backoff backoff;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    int done = 0;
+    while (!done && std::chrono::steady_clock::now() < deadline) {
+      MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+      if (!done) backoff.wait();
+    }
+    if (done) {
+      MPI_Finalize();
+      return rc;
+    }
   }
   MPI_Abort(MPI_COMM_WORLD, rc);
   return rc;
