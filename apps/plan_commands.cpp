@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cmdp/artifact.hpp"
+#include "cmdp/cluster.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/interrupt.hpp"
 #include "cmdp/parallel.hpp"
@@ -288,6 +289,9 @@ int cmd_info(const InfoArgs& a) {
                          {"timing", {{"sampling_s", p.timing.sampling_s},
                                      {"transitions_s", p.timing.transitions_s},
                                      {"transitions_compute_s", p.timing.transitions_compute_s},
+                                     {"rows_s", p.timing.rows_s},
+                                     {"rollouts_s", p.timing.rollouts_s},
+                                     {"refine_s", p.timing.refine_s},
                                      {"solve_s", p.timing.solve_s},
                                      {"plan_s", p.timing.plan_s}}}};
     out["transitions_digest"] = art.digest;

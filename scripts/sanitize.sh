@@ -13,7 +13,7 @@ jobs=$(nproc)
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer (build-asan)"
 CXX=clang++-14 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
-  -DCMDP_FUZZ=ON -DCMDP_SANITIZE=address,undefined -DCMDP_BUILD_BENCHMARKS=OFF -DCMDP_BUILD_PYTHON=OFF >/dev/null
+  -DCMDP_FUZZ=ON -DCMDP_SANITIZE=address,undefined -DCMDP_BUILD_BENCHMARKS=OFF -DCMDP_BUILD_PYTHON=OFF -DCMDP_MPI=OFF >/dev/null
 cmake --build build-asan -j"$jobs"
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan.supp:print_suppressions=0
@@ -28,7 +28,7 @@ build-asan/cmdp run --scene narrow_corridor --method full --samples 300 --trials
 
 echo "== ThreadSanitizer (build-tsan)"
 CXX=clang++-14 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
-  -DCMDP_SANITIZE=thread -DCMDP_BUILD_BENCHMARKS=OFF -DCMDP_BUILD_PYTHON=OFF >/dev/null
+  -DCMDP_SANITIZE=thread -DCMDP_BUILD_BENCHMARKS=OFF -DCMDP_BUILD_PYTHON=OFF -DCMDP_MPI=OFF >/dev/null
 cmake --build build-tsan -j"$jobs" --target cmdp_tests
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
 build-tsan/tests/cmdp_tests --gtest_brief=1 --gtest_filter='*IdenticalForOneAndTwoThreads*:*ForOneAndTwoThreads*:*AnyThreadCount*:GoldenDigest.OneThreadMatchesTheGoldenComposite:Sampler.*:ContactSampler.*:Artifact.InterruptedAndResumedBuildHasTheSameDigest:BulletSimulator.CallsAreBitIdenticalAcrossCallsSimulatorsAndThreads'

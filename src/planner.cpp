@@ -190,7 +190,9 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
                      RowBuildOptions& build, SimPool& sims, const NoiseModel& noise) {
   const CompositeTransitionOptions to = composite_transition_options(scene, opt);
   const CompositeParams& cp = opt.composite;
+  auto t_rows = std::chrono::steady_clock::now();
   RowBuildResult built = build_composite_rows(scene, noise, plan.mdp, *plan.tree, to, sims, build);
+  plan.timing.rows_s += seconds_since(t_rows);
   if (build.progress) build.progress->finish();
   sum_cost(plan, built);
   std::vector<StateRows> rows = std::move(built.rows);
@@ -207,12 +209,14 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     ro.contact_depth = to.flight.contact_depth;
     ro.seed = opt.seed;
     ro.round = static_cast<std::size_t>(round);
-    const SimStats before = sims.total();
-    const std::vector<Pose> added =
+    ro.cluster = run.cluster;
+    const auto t_rollouts = std::chrono::steady_clock::now();
+    const RefinementRound found =
         refinement_poses(scene, noise, [&] { return make_executor(scene, engine, plan); }, *plan.tree, sims, ro);
-    const SimStats after = sims.total();  // the rollouts' calls (deterministic, so a resume counts them alike)
-    plan.stats.calls += after.calls - before.calls;
-    plan.stats.engine_calls += after.engine_calls - before.engine_calls;
+    plan.timing.rollouts_s += seconds_since(t_rollouts);
+    const std::vector<Pose>& added = found.added;
+    plan.stats.calls += found.stats.calls;  // deterministic, so a resume counts them alike
+    plan.stats.engine_calls += found.stats.engine_calls;
     plan.refined.push_back(added.size());
     if (added.empty()) break;
     const std::size_t old_states = plan.mdp.num_states();
@@ -224,7 +228,9 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     build.stage = static_cast<std::size_t>(round);
     Progress bar("refinement " + std::to_string(round), added.size(), run.progress);
     build.progress = &bar;
+    t_rows = std::chrono::steady_clock::now();
     built = build_composite_rows(scene, noise, plan.mdp, *plan.tree, to, sims, build);
+    plan.timing.rows_s += seconds_since(t_rows);
     bar.finish();
     sum_cost(plan, built);
     parallel_for(old_states, build.threads, [&](std::size_t s, int) {
@@ -239,7 +245,8 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
       PersistenceOptions po;
       po.seed = opt.seed;
       po.round = static_cast<std::size_t>(round);
-      const SimStats before = sims.total();
+      po.cluster = run.cluster;
+      const auto t_rollouts = std::chrono::steady_clock::now();
       const PersistenceRound found = find_traps(
           scene, noise,
           [&] {
@@ -247,9 +254,9 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
                                                        *plan.tree, plan.executor);
           },
           sims, po);
-      const SimStats after = sims.total();
-      plan.stats.calls += after.calls - before.calls;
-      plan.stats.engine_calls += after.engine_calls - before.engine_calls;
+      plan.timing.rollouts_s += seconds_since(t_rollouts);
+      plan.stats.calls += found.stats.calls;
+      plan.stats.engine_calls += found.stats.engine_calls;
       plan.persistence_failures.push_back(static_cast<std::uint64_t>(found.failures));
       plan.persistence_trapped.push_back(found.trapped.size());
       if (found.trapped.empty()) break;
@@ -270,6 +277,8 @@ void finish_plan(const Scene& scene, const Engine& engine, const PlanOptions& op
   if (!plan.tree) plan.tree = std::make_unique<KdTree>(plan.mdp.states, scene.space);
   Progress bar("transitions", plan.mdp.num_states(), run.progress);
   plan.timing.refine_s = 0.0;
+  plan.timing.rows_s = 0.0;
+  plan.timing.rollouts_s = 0.0;
   RowBuildOptions build;
   build.chunk_states = opt.chunk_states;
   build.threads = threads;
@@ -280,7 +289,9 @@ void finish_plan(const Scene& scene, const Engine& engine, const PlanOptions& op
   plan.stats = plan.sampling_stats;
   plan.timing.transitions_compute_s = 0.0;
   if (plan.method == Method::Full) {
+    const auto t_rows = std::chrono::steady_clock::now();
     sum_cost(plan, build_full_transitions(scene, *noise, plan.mdp, *plan.tree, transition_options(opt), sims, build));
+    plan.timing.rows_s = seconds_since(t_rows);
   } else {
     build_composite(scene, engine, opt, run, plan, build, sims, *noise);
   }

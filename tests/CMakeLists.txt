@@ -78,6 +78,14 @@ add_test(NAME PlanFile.InterruptedBuildsResume
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/interrupt_resume.sh $<TARGET_FILE:cmdp_cli>)
 set_tests_properties(PlanFile.InterruptedBuildsResume PROPERTIES RUN_SERIAL TRUE LABELS slow)
 
+# Distributed builds under mpirun (two ranks on this machine) against one process.
+if(CMDP_MPI)
+  find_program(CMDP_MPIRUN NAMES mpirun mpiexec REQUIRED)
+  add_test(NAME Cluster.TwoRanksMatchOneProcess
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/mpi_build.sh $<TARGET_FILE:cmdp_cli> ${CMDP_MPIRUN})
+  set_tests_properties(Cluster.TwoRanksMatchOneProcess PROPERTIES RUN_SERIAL TRUE LABELS slow)
+endif()
+
 # The Python module's tests (tests/python, pytest), against the CLI beside it.
 if(TARGET cmdp_python)
   add_test(NAME Python.Module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)

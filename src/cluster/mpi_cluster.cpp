@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -236,6 +237,37 @@ int MpiCluster::finish(int rc) {
   }
   MPI_Abort(MPI_COMM_WORLD, rc);
   return rc;
+}
+
+std::vector<std::vector<double>> MpiCluster::share_items(std::size_t n, int threads, const ItemFn& fn) {
+  std::vector<std::size_t> mine;
+  for (std::size_t i = static_cast<std::size_t>(rank_); i < n; i += static_cast<std::size_t>(size_)) mine.push_back(i);
+  std::vector<std::vector<double>> out(n);
+  parallel_for(mine.size(), std::max(1, threads), [&](std::size_t k, int worker) { fn(mine[k], worker, out[mine[k]]); }, 1);
+  cluster::ByteWriter w;
+  for (std::size_t i : mine) w.put_array(out[i]);
+  if (w.bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::runtime_error("MPI: a rank's share of items exceeds 2 GiB");
+  const int bytes = static_cast<int>(w.bytes.size());
+  std::vector<int> sizes(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
+  check(MPI_Allgather(&bytes, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD), "MPI_Allgather");
+  std::size_t total = 0;
+  for (int r = 0; r < size_; ++r) {
+    offsets[static_cast<std::size_t>(r)] = static_cast<int>(total);
+    total += static_cast<std::size_t>(sizes[static_cast<std::size_t>(r)]);
+  }
+  if (total > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::runtime_error("MPI: the items' results exceed 2 GiB");
+  std::vector<char> all(total);
+  check(MPI_Allgatherv(w.bytes.data(), bytes, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE,
+                       MPI_COMM_WORLD),
+        "MPI_Allgatherv");
+  for (int r = 0; r < size_; ++r) {
+    cluster::ByteReader reader(all.data() + offsets[static_cast<std::size_t>(r)], static_cast<std::size_t>(sizes[static_cast<std::size_t>(r)]));
+    for (std::size_t i = static_cast<std::size_t>(r); i < n; i += static_cast<std::size_t>(size_)) reader.get_array(out[i]);
+    if (!reader.done()) throw std::runtime_error("cluster message: longer than its contents");
+  }
+  return out;
 }
 
 RowBuildResult MpiCluster::build_rows(std::size_t S, SimPool& sims, const RowBuildOptions& opt,

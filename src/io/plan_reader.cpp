@@ -185,6 +185,8 @@ PlanArtifact read_plan_file(const std::string& path) {
   p.timing.transitions_s = f.get_double("/provenance", "transitions_s");
   p.timing.transitions_compute_s = f.get_double("/provenance", "transitions_compute_s");
   p.timing.refine_s = f.get_double("/provenance", "refine_s");
+  if (f.has("/provenance", "rows_s")) p.timing.rows_s = f.get_double("/provenance", "rows_s");
+  if (f.has("/provenance", "rollouts_s")) p.timing.rollouts_s = f.get_double("/provenance", "rollouts_s");
   f.read("/refined", p.refined);
   if (f.exists("/persistence/failures")) {
     f.read("/persistence/failures", p.persistence_failures);

@@ -137,6 +137,8 @@ void write_plan_file(const std::string& path, const Scene& scene, const EngineIn
     f.set_uint("/provenance", "resumed_chunks", prov.resumed_chunks);
     f.set_double("/provenance", "transitions_s", plan.timing.transitions_s);
     f.set_double("/provenance", "transitions_compute_s", plan.timing.transitions_compute_s);
+    f.set_double("/provenance", "rows_s", plan.timing.rows_s);
+    f.set_double("/provenance", "rollouts_s", plan.timing.rollouts_s);
     f.set_double("/provenance", "solve_s", plan.timing.solve_s);
     f.set_double("/provenance", "plan_s", plan.timing.plan_s);
     f.set_uint("/provenance", "sim_calls", plan.stats.calls);

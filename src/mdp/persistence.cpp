@@ -13,18 +13,32 @@ PersistenceRound find_traps(const Scene& scene, const NoiseModel& noise, const E
   const std::size_t trials = static_cast<std::size_t>(std::max(0, opt.trials));
   std::vector<std::unique_ptr<CompositeExecutor>> executors;
   for (int w = 0; w < sims.size(); ++w) executors.push_back(make_executor());
-  std::vector<std::vector<std::int64_t>> decided(trials);  // per trial, its decisions in order
+  // Per trial: its simulator calls, whether it failed, then its decisions in order.
+  const std::vector<std::vector<double>> found =
+      share_items(opt.cluster, trials, sims.size(), [&](std::size_t i, int worker, std::vector<double>& out) {
+        const SimStats before = sims[worker].stats();
+        std::vector<std::int64_t> d;
+        executors[worker]->log_decisions(&d);
+        const bool ok = rollout(scene, noise, *executors[worker], sims[worker], opt.seed, (opt.round << 32) | i,
+                                nullptr, Stream::Persistence, /*robust=*/true)
+                            .success;
+        executors[worker]->log_decisions(nullptr);
+        out.push_back(static_cast<double>(sims[worker].stats().calls - before.calls));
+        out.push_back(static_cast<double>(sims[worker].stats().engine_calls - before.engine_calls));
+        out.push_back(ok ? 0.0 : 1.0);
+        for (std::int64_t r : d) out.push_back(static_cast<double>(r));  // rows are far below 2^53
+      });
+  PersistenceRound out;
+  std::vector<std::vector<std::int64_t>> decided(trials);
   std::vector<char> failed(trials, 0);
-  parallel_for(trials, sims.size(), [&](std::size_t i, int worker) {
-    executors[worker]->log_decisions(&decided[i]);
-    failed[i] = !rollout(scene, noise, *executors[worker], sims[worker], opt.seed, (opt.round << 32) | i, nullptr,
-                         Stream::Persistence, /*robust=*/true)
-                     .success;
-    executors[worker]->log_decisions(nullptr);
-  }, 4);
+  for (std::size_t i = 0; i < trials; ++i) {
+    out.stats.calls += static_cast<std::uint64_t>(found[i][0]);
+    out.stats.engine_calls += static_cast<std::uint64_t>(found[i][1]);
+    failed[i] = found[i][2] != 0.0;
+    for (std::size_t j = 3; j < found[i].size(); ++j) decided[i].push_back(static_cast<std::int64_t>(found[i][j]));
+  }
   // Counted in trial order: the same for any thread count.
   std::map<std::int64_t, TrappedRow> rows;
-  PersistenceRound out;
   for (std::size_t i = 0; i < trials; ++i) {
     std::vector<std::int64_t> used = decided[i];
     std::sort(used.begin(), used.end());

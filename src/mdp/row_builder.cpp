@@ -4,6 +4,7 @@
 #include <chrono>
 #include <mutex>
 
+#include "cmdp/cluster.hpp"
 #include "cmdp/parallel.hpp"
 
 namespace cmdp {
@@ -92,6 +93,13 @@ RowBuildResult build_rows(std::size_t S, SimPool& sims, const RowBuildOptions& o
   });
   if (opt.stop && opt.stop->load() && saved < out.chunks) throw BuildInterrupted(saved, out.chunks, opt.stage);
   for (const RowChunk& chunk : pending) add_cost(out, chunk);
+  return out;
+}
+
+std::vector<std::vector<double>> share_items(Cluster* cluster, std::size_t n, int threads, const ItemFn& fn) {
+  if (cluster && cluster->size() > 1) return cluster->share_items(n, threads, fn);
+  std::vector<std::vector<double>> out(n);
+  parallel_for(n, std::max(1, threads), [&](std::size_t i, int worker) { fn(i, worker, out[i]); }, 4);
   return out;
 }
 

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Distributed builds (docs/cluster.md): under `mpirun -np 2` a plan has the transitions_digest, the
-# values and the evaluation of the single-process build with the same seed (full and composite on
-# SE2, composite on SE3, with one and two threads per rank); a worker rank killed mid-build leaves
-# rank 0's saved chunks and a resume hint, and resuming with two ranks or with one process gives
-# the same digest again.
+# simulator calls and the evaluation of the single-process build with the same seed (full,
+# composite and robust composite on SE2, composite on SE3; one and two threads per rank); a worker
+# rank killed mid-build leaves rank 0's saved chunks and a resume hint, and resuming with two ranks
+# or with one process gives the same digest again.
 set -euo pipefail
 cmdp=$1
 mpirun=${2:-mpirun}
@@ -44,6 +44,8 @@ same_plan() {  # $1 = name, rest = plan arguments
 
 same_plan full --scene peg_in_hole --method full --samples 2000 --sims 4 --seed 5
 same_plan composite --scene peg_in_hole --method composite --samples 800 --sims 4 --seed 5 --refine 1 --refine-trials 40
+same_plan robust --scene peg_in_hole --method composite --samples 500 --sims 4 --seed 5 --refine 1 --refine-trials 20 \
+  --robust shift_x=-0.05,0.05 --robust friction=0.1,2.5
 same_plan se3 --scene peg_in_hole_3d --method composite --samples 60 --sims 2 --option-samples 2 --refine 1 \
   --refine-trials 10 --seed 3
 

@@ -7,7 +7,7 @@
 // MPI stays inside this target (cmdp_mpi): nothing else links it.
 #include <memory>
 
-#include "cmdp/mdp/row_builder.hpp"
+#include "cmdp/cluster.hpp"
 
 namespace cmdp {
 
@@ -28,6 +28,8 @@ class MpiCluster final : public Cluster {
   int local_size() const { return local_size_; }
   RowBuildResult build_rows(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt,
                             const StateRowFiller& fill) override;
+  // Each rank computes its items, then all results go to every rank (MPI_Allgatherv).
+  std::vector<std::vector<double>> share_items(std::size_t n, int threads, const ItemFn& fn) override;
   // Ends this rank with exit code `rc` and returns it: 0 finalises MPI; anything else aborts the
   // job (MPI_Abort), since a rank that failed cannot take part in the collective steps ahead and
   // the others would wait for it.

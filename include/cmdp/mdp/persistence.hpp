@@ -13,6 +13,7 @@
 #include <memory>
 #include <vector>
 
+#include "cmdp/cluster.hpp"
 #include "cmdp/engine/sim_pool.hpp"
 #include "cmdp/mdp/mdp.hpp"
 #include "cmdp/noise.hpp"
@@ -26,6 +27,7 @@ struct PersistenceOptions {
   std::size_t tail = 20;     // a failed trial's last decisions searched for repeats
   std::uint64_t seed = 0;
   std::size_t round = 1;     // keys the rollouts' randomness (Stream::Persistence)
+  Cluster* cluster = nullptr;  // spreads the rollouts over its processes (cmdp/cluster.hpp)
 };
 
 struct TrappedRow {
@@ -37,6 +39,7 @@ struct TrappedRow {
 struct PersistenceRound {
   int failures = 0;                 // of the round's trials
   std::vector<TrappedRow> trapped;  // by row, ascending
+  SimStats stats;                   // simulator calls of the rollouts, on every process
 };
 
 using ExecutorFactory = std::function<std::unique_ptr<CompositeExecutor>()>;

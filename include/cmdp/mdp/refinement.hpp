@@ -15,6 +15,7 @@
 #include "cmdp/noise.hpp"
 #include "cmdp/policy/controller.hpp"
 #include "cmdp/scene.hpp"
+#include "cmdp/cluster.hpp"
 #include "cmdp/engine/sim_pool.hpp"
 
 namespace cmdp {
@@ -25,11 +26,18 @@ struct RefinementOptions {
   double contact_depth = 0.13;  // only poses with clearance at most this (the cloud's band)
   std::uint64_t seed = 0;
   std::size_t round = 1;        // keys the rollouts' randomness (Stream::Refinement)
+  Cluster* cluster = nullptr;   // spreads the rollouts over its processes (cmdp/cluster.hpp)
+};
+
+struct RefinementRound {
+  std::vector<Pose> added;  // the poses to add
+  SimStats stats;           // simulator calls of the rollouts, on every process
 };
 
 // The poses to add, in trial and step order; each at least `radius` from every state and from the
-// poses before it. Goal poses are left out. Identical for any number of workers in `sims`.
-std::vector<Pose> refinement_poses(const Scene& scene, const NoiseModel& noise, const ControllerFactory& make_controller,
-                                   const KdTree& tree, SimPool& sims, const RefinementOptions& opt);
+// poses before it. Goal poses are left out. Identical for any number of workers in `sims`, and of
+// processes in opt.cluster.
+RefinementRound refinement_poses(const Scene& scene, const NoiseModel& noise, const ControllerFactory& make_controller,
+                                 const KdTree& tree, SimPool& sims, const RefinementOptions& opt);
 
 }  // namespace cmdp

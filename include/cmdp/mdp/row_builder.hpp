@@ -44,7 +44,7 @@ class BuildInterrupted : public std::runtime_error {
   std::size_t stage;
 };
 
-class Cluster;
+class Cluster;  // cmdp/cluster.hpp
 
 struct RowBuildOptions {
   std::size_t first_state = 0;                 // build the states [first_state, num_states)
@@ -74,19 +74,6 @@ struct BuildCost {
 // [opt.first_state, num_states).
 using StateRowFiller = std::function<void(std::size_t state, int worker, StateRows& rows)>;
 RowBuildResult build_rows(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill);
-
-// The processes of one job that share every transition build (cluster/mpi_cluster.hpp: MPI's
-// ranks). Each runs the same plan with the same arguments, so each reaches the same build_rows
-// calls; with opt.cluster set and size() > 1 these come here, and every process returns with every
-// state's rows, the same as one process computes. Rank 0 owns the journal and the progress bar.
-class Cluster {
- public:
-  virtual ~Cluster() = default;
-  virtual int rank() const = 0;
-  virtual int size() const = 0;
-  virtual RowBuildResult build_rows(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt,
-                                    const StateRowFiller& fill) = 0;
-};
 
 // The pieces of build_rows that a Cluster shares: the chunks of [opt.first_state, num_states), and
 // loading one from opt.journal into `out`, whose rows[0] is state `first`'s (false if the journal

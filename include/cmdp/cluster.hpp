@@ -1,0 +1,34 @@
+#pragma once
+// The processes of one job (cluster/mpi_cluster.hpp: MPI's ranks). Each runs the same plan with the
+// same arguments, so each reaches the same shared steps in the same order: the transition builds
+// (build_rows with RowBuildOptions::cluster) and the policy rollouts of refinement (share_items).
+// In both every process returns with what one process would compute; the work is split among
+// them. Rank 0 owns the journal, the progress bars and the output.
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "cmdp/mdp/row_builder.hpp"
+
+namespace cmdp {
+
+// Item i's result: numbers (counts stay exact below 2^53).
+using ItemFn = std::function<void(std::size_t item, int worker, std::vector<double>& out)>;
+
+class Cluster {
+ public:
+  virtual ~Cluster() = default;
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
+  // build_rows with opt.cluster set and size() > 1 comes here.
+  virtual RowBuildResult build_rows(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt,
+                                    const StateRowFiller& fill) = 0;
+  // Items [0, n) with item i computed on rank i % size() by fn(i, worker, out) (workers
+  // [0, threads)); returns every item's result on every rank, in item order.
+  virtual std::vector<std::vector<double>> share_items(std::size_t n, int threads, const ItemFn& fn) = 0;
+};
+
+// share_items on `cluster`, or in this process alone (null, or one rank).
+std::vector<std::vector<double>> share_items(Cluster* cluster, std::size_t n, int threads, const ItemFn& fn);
+
+}  // namespace cmdp
