@@ -177,6 +177,7 @@ int cmd_plan(PlanArgs a) {
     if (rc != 0) return rc;
     if (!a.run.quiet)
       print_plan(plan_report(art.scene, *engine, art.plan->method, art.options, art.plan.get()), a.resume);
+    if (g_cluster && !a.run.quiet) std::printf("cluster: %s\n", g_cluster->report().c_str());
     return 0;
   }
   RunArgs& r = a.run;
@@ -191,6 +192,7 @@ int cmd_plan(PlanArgs a) {
   if (is_root()) std::filesystem::remove_all(r.output + ".parts", ec);  // chunks of an older, overwritten plan
   const cmdp::Scene scene = planning_scene(r);
   const auto engine = cmdp::make_engine(scene, r.engine);
+  r.settings.cluster = g_cluster;  // the ranks share the candidates too
   auto plan = cmdp::sample_plan(scene, *engine, r.plan, r.method, r.settings);
   if (is_root()) cmdp::write_partial_plan_file(r.output, scene, engine->info(), r.plan, *plan);
   const int rc = build_and_write(r.output, scene, *engine, r.plan, r.settings, *plan, r.quiet);
@@ -199,6 +201,7 @@ int cmd_plan(PlanArgs a) {
   report.threads = r.settings.threads;
   if (r.json) std::cout << to_json(report).dump(2) << "\n";
   else if (!r.quiet) print_plan(report, r.output);
+  if (g_cluster && !r.quiet && !r.json) std::printf("cluster: %s\n", g_cluster->report().c_str());
   return 0;
 }
 

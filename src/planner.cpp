@@ -27,8 +27,9 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-SamplerOptions sampler_options(const PlanOptions& opt, int threads) {
+SamplerOptions sampler_options(const PlanOptions& opt, int threads, Cluster* cluster) {
   SamplerOptions so;
+  so.cluster = cluster;
   so.samples = opt.samples;
   so.goal_samples = opt.goal_samples;
   so.seed = opt.seed;
@@ -55,7 +56,7 @@ void set_actions(const Scene& scene, const PlanOptions& opt, Mdp& mdp) {
 void sample_uniform_states(const Scene& scene, const PlanOptions& opt, const RunSettings& run, int threads, SimPool& sims,
                            Plan& plan) {
   Progress bar("sampling", opt.samples, run.progress);
-  SampledStates sampled = sample_uniform(scene, sampler_options(opt, threads), sims, &bar);
+  SampledStates sampled = sample_uniform(scene, sampler_options(opt, threads, run.cluster), sims, &bar);
   bar.finish();
   plan.mdp.states = std::move(sampled.states);
   plan.mdp.goal = std::move(sampled.goal);
@@ -156,7 +157,7 @@ std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, cons
     co.test = cp.test;
     co.decimate_radius = cp.decimate_radius > 0 ? cp.decimate_radius : default_decimation_radius(opt.samples);
     co.decimate_neighbours = cp.decimate_neighbours;
-    co.base = sampler_options(opt, threads);
+    co.base = sampler_options(opt, threads, run.cluster);
     Progress bar("sampling", opt.samples, run.progress);
     ContactSamples cs = sample_contact_likely(scene, co, sims, &bar);
     bar.finish();
@@ -169,7 +170,8 @@ std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, cons
     set_actions(scene, opt, plan->mdp);
   }
   plan->timing.sampling_s = seconds_since(t0);
-  plan->sampling_stats = sims.total();
+  // Each process simulated its share of the candidates.
+  plan->sampling_stats = run.cluster && run.cluster->size() > 1 ? run.cluster->sum(sims.total()) : sims.total();
   plan->stats = plan->sampling_stats;
   return plan;
 }

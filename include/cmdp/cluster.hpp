@@ -6,6 +6,7 @@
 // them. Rank 0 owns the journal, the progress bars and the output.
 #include <cstddef>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "cmdp/mdp/row_builder.hpp"
@@ -26,6 +27,10 @@ class Cluster {
   // Items [0, n) with item i computed on rank i % size() by fn(i, worker, out) (workers
   // [0, threads)); returns every item's result on every rank, in item order.
   virtual std::vector<std::vector<double>> share_items(std::size_t n, int threads, const ItemFn& fn) = 0;
+  // The sum over the processes (for counts that each made of its share).
+  virtual SimStats sum(const SimStats& mine) = 0;
+  // What flowed so far, for people (e.g. "2 ranks, 313 pieces, 18.2 MB of rows in, ...").
+  virtual std::string report() const = 0;
 };
 
 // share_items on `cluster`, or in this process alone (null, or one rank).

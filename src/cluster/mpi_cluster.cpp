@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <limits>
@@ -258,6 +259,7 @@ std::vector<std::vector<double>> MpiCluster::share_items(std::size_t n, int thre
   }
   if (total > static_cast<std::size_t>(std::numeric_limits<int>::max()))
     throw std::runtime_error("MPI: the items' results exceed 2 GiB");
+  item_bytes_ += total;
   std::vector<char> all(total);
   check(MPI_Allgatherv(w.bytes.data(), bytes, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE,
                        MPI_COMM_WORLD),
@@ -268,6 +270,22 @@ std::vector<std::vector<double>> MpiCluster::share_items(std::size_t n, int thre
     if (!reader.done()) throw std::runtime_error("cluster message: longer than its contents");
   }
   return out;
+}
+
+std::string MpiCluster::report() const {
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "%d ranks; %llu pieces of states from the other ranks (%.1f MB of rows), %llu builds broadcast "
+                "(%.1f MB), %.1f MB of rollouts and candidates gathered",
+                size_, static_cast<unsigned long long>(pieces_), piece_bytes_ / 1e6,
+                static_cast<unsigned long long>(builds_), broadcast_bytes_ / 1e6, item_bytes_ / 1e6);
+  return text;
+}
+
+SimStats MpiCluster::sum(const SimStats& mine) {
+  std::uint64_t in[2] = {mine.calls, mine.engine_calls}, out[2] = {0, 0};
+  check(MPI_Allreduce(in, out, 2, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
+  return {out[0], out[1]};
 }
 
 RowBuildResult MpiCluster::build_rows(std::size_t S, SimPool& sims, const RowBuildOptions& opt,
@@ -354,6 +372,8 @@ RowBuildResult MpiCluster::lead(std::size_t S, SimPool& sims, const RowBuildOpti
       cost.seconds = r.get<double>();
       if (p.begin < first || p.end > S || p.begin >= p.end) throw std::runtime_error("cluster message: a piece out of range");
       for (std::size_t s = p.begin; s < p.end; ++s) cluster::get_rows(r, out.rows[s - first]);
+      ++pieces_;
+      piece_bytes_ += bytes.size();
       p.chunk = ledger.chunk_of(p.begin);
       ledger.complete(p, cost);
       if (opt.progress) opt.progress->tick(p.end - p.begin);
@@ -409,6 +429,8 @@ RowBuildResult MpiCluster::lead(std::size_t S, SimPool& sims, const RowBuildOpti
   size.put<std::uint64_t>(all.bytes.size());
   for (int w = 1; w < size_; ++w) send(size.bytes, w, kDone);
   broadcast(all.bytes);
+  ++builds_;
+  broadcast_bytes_ += all.bytes.size();
   return out;
 }
 

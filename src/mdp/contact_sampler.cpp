@@ -70,29 +70,21 @@ ContactSamples sample_contact_likely(const Scene& scene, const ContactSamplerOpt
   const double sigma = make_noise_model(scene)->scale();
   const double scale = 1.0 + opt.depth * sigma;
   const double dt = scene.physics.dt;
-  // kind[c]: 1 coerced, 2 probe; written by index so counting is deterministic.
-  std::vector<std::pair<std::uint64_t, char>> kinds;
-  std::mutex kinds_mutex;
-  const Acceptor accept = [&](std::uint64_t c, int worker) -> std::optional<Pose> {
+  constexpr int kCoerced = 1, kProbe = 2;  // the verdicts' labels
+  const Acceptor accept = [&](std::uint64_t c, int worker) -> Verdict {
     const Pose p = random_pose(*scene.space, scene.workspace, opt.base.seed, kWorkspaceStream, c);
     Simulator& sim = sims[worker];
     // A robust plan's contacts are where the fixture may be: each candidate in its own world.
     CounterRng world_rng(opt.base.seed, Stream::Sampling, kWorldStream, c);
     const WorldScope in(sim, draw_world(scene, scene.robust, world_rng));
-    auto tag = [&](char kind) {
-      std::lock_guard<std::mutex> lock(kinds_mutex);
-      kinds.emplace_back(c, kind);
-    };
     if (!sim.is_valid(p)) {
       const CoerceResult r = sim.coerce(p, opt.base.coerce_iterations);
       if (!r.ok || !scene.workspace.contains(r.pose)) return std::nullopt;
-      tag(1);
-      return r.pose;
+      return Verdict(r.pose, kCoerced);
     }
     if (opt.test == ContactTest::Clearance) {
       if (sim.clearance(p) > opt.probe_steps * scale * dt) return std::nullopt;
-      tag(2);
-      return p;
+      return Verdict(p, kProbe);
     }
     CounterRng rng(opt.base.seed, Stream::Sampling, kProbeStream, c);
     for (int j = 0; j < opt.probe_actions; ++j) {
@@ -100,10 +92,7 @@ ContactSamples sample_contact_likely(const Scene& scene, const ContactSamplerOpt
       Pose q = p;
       for (int k = 0; k < opt.probe_steps; ++k) {
         q = sim.propagate(q, a, Twist{}, dt);
-        if (sim.in_contact(q)) {
-          tag(2);
-          return p;
-        }
+        if (sim.in_contact(q)) return Verdict(p, kProbe);
       }
     }
     return std::nullopt;
@@ -121,14 +110,11 @@ ContactSamples sample_contact_likely(const Scene& scene, const ContactSamplerOpt
     grid.insert(p);
     return true;
   };
+  std::vector<std::uint64_t> kinds(3, 0);  // decimated candidates count as accepted
   out.sampled.states = collect_samples(opt.samples, 2000 * opt.samples + 10000, opt.base.threads, accept, progress,
-                                       &out.sampled.candidates, keep);
-  // Count the kinds of the accepted candidates (those below the last candidate used); decimated
-  // ones count as accepted.
-  for (const auto& [c, kind] : kinds) {
-    if (c >= out.sampled.candidates) continue;
-    (kind == 1 ? out.accepted_coerced : out.accepted_probe)++;
-  }
+                                       &out.sampled.candidates, keep, opt.base.cluster, &kinds);
+  out.accepted_coerced = kinds[kCoerced];
+  out.accepted_probe = kinds[kProbe];
   for (const Pose& p : out.sampled.states) out.sampled.goal.push_back(scene.goal_index(p));
   add_goal_states(scene, opt.base, sims, out.sampled);
   return out;

@@ -20,13 +20,38 @@ Pose random_pose(const StateSpace& space, const Region& r, std::uint64_t seed, s
   return space.sample(r, rng);
 }
 
+namespace {
+// One batch's verdicts, computed here or spread over the cluster's processes.
+void judge(std::uint64_t begin, std::uint64_t n, int threads, const Acceptor& accept, Cluster* cluster,
+           std::vector<Verdict>& out) {
+  out.assign(n, std::nullopt);
+  if (!cluster || cluster->size() < 2) {
+    parallel_for(n, threads, [&](std::size_t i, int worker) { out[i] = accept(begin + i, worker); });
+    return;
+  }
+  const auto found = share_items(cluster, n, threads, [&](std::size_t i, int worker, std::vector<double>& v) {
+    const Verdict verdict = accept(begin + i, worker);
+    if (!verdict.pose) return;
+    v.push_back(verdict.label);
+    for (int k = 0; k < kMaxCoords; ++k) v.push_back((*verdict.pose)[k]);
+  });
+  for (std::size_t i = 0; i < n; ++i) {
+    if (found[i].empty()) continue;
+    Pose p;
+    for (int k = 0; k < kMaxCoords; ++k) p[k] = found[i][1 + static_cast<std::size_t>(k)];
+    out[i] = Verdict(p, static_cast<int>(found[i][0]));
+  }
+}
+}  // namespace
+
 std::vector<Pose> collect_samples(std::size_t count, std::uint64_t max_candidates, int threads, const Acceptor& accept,
-                                  Progress* progress, std::uint64_t* candidates_used, const Keeper& keep) {
+                                  Progress* progress, std::uint64_t* candidates_used, const Keeper& keep,
+                                  Cluster* cluster, std::vector<std::uint64_t>* label_counts) {
   std::vector<Pose> out;
   out.reserve(count);
   const std::uint64_t batch = std::max<std::uint64_t>(1024, count / 4);
   std::uint64_t begin = 0;
-  std::vector<std::optional<Pose>> results;
+  std::vector<Verdict> results;
   while (out.size() < count) {
     if (begin >= max_candidates)
       throw InputError("sampling", 0,
@@ -35,11 +60,16 @@ std::vector<Pose> collect_samples(std::size_t count, std::uint64_t max_candidate
                            " candidates; ask for fewer samples (or, for the composite MDP, a smaller decimation "
                            "radius or k, or a larger depth)");
     const std::uint64_t n = std::min(batch, max_candidates - begin);
-    results.assign(n, std::nullopt);
-    parallel_for(n, threads, [&](std::size_t i, int worker) { results[i] = accept(begin + i, worker); });
+    judge(begin, n, threads, accept, cluster, results);
     for (std::uint64_t i = 0; i < n && out.size() < count; ++i) {
-      if (!results[i] || (keep && !keep(*results[i]))) continue;
-      out.push_back(*results[i]);
+      if (!results[i].pose) continue;
+      if (label_counts) {
+        const auto l = static_cast<std::size_t>(std::max(0, results[i].label));
+        if (label_counts->size() <= l) label_counts->resize(l + 1, 0);
+        ++(*label_counts)[l];
+      }
+      if (keep && !keep(*results[i].pose)) continue;
+      out.push_back(*results[i].pose);
       if (progress) progress->tick();
       if (out.size() == count && candidates_used) *candidates_used = begin + i + 1;
     }
@@ -52,14 +82,14 @@ std::vector<Pose> collect_samples(std::size_t count, std::uint64_t max_candidate
 void add_goal_states(const Scene& scene, const SamplerOptions& opt, SimPool& sims, SampledStates& out) {
   for (std::size_t g = 0; g < scene.goals.size(); ++g) {
     const Region& region = scene.goals[g];
-    const Acceptor accept = [&](std::uint64_t c, int worker) -> std::optional<Pose> {
+    const Acceptor accept = [&](std::uint64_t c, int worker) -> Verdict {
       const Pose p = random_pose(*scene.space, region, opt.seed, kGoalStreamBase + g, c);
       const CoerceResult r = sims[worker].coerce(p, opt.coerce_iterations);
       if (r.ok && region.contains(r.pose)) return r.pose;
       return std::nullopt;
     };
     const auto states = collect_samples(opt.goal_samples, 1000 * opt.goal_samples + 10000, opt.threads, accept,
-                                        nullptr, nullptr);
+                                        nullptr, nullptr, nullptr, opt.cluster);
     for (const Pose& p : states) {
       out.states.push_back(p);
       out.goal.push_back(static_cast<std::int32_t>(g));
@@ -69,7 +99,7 @@ void add_goal_states(const Scene& scene, const SamplerOptions& opt, SimPool& sim
 
 SampledStates sample_uniform(const Scene& scene, const SamplerOptions& opt, SimPool& sims, Progress* progress) {
   SampledStates out;
-  const Acceptor accept = [&](std::uint64_t c, int worker) -> std::optional<Pose> {
+  const Acceptor accept = [&](std::uint64_t c, int worker) -> Verdict {
     const Pose p = random_pose(*scene.space, scene.workspace, opt.seed, kWorkspaceStream, c);
     Simulator& sim = sims[worker];
     if (sim.is_valid(p)) return p;
@@ -77,7 +107,8 @@ SampledStates sample_uniform(const Scene& scene, const SamplerOptions& opt, SimP
     if (r.ok && scene.workspace.contains(r.pose)) return r.pose;  // now in contact: the samples that matter
     return std::nullopt;
   };
-  out.states = collect_samples(opt.samples, 1000 * opt.samples + 10000, opt.threads, accept, progress, &out.candidates);
+  out.states = collect_samples(opt.samples, 1000 * opt.samples + 10000, opt.threads, accept, progress, &out.candidates,
+                               nullptr, opt.cluster);
   out.goal.resize(out.states.size());
   for (std::size_t i = 0; i < out.states.size(); ++i) out.goal[i] = scene.goal_index(out.states[i]);
   add_goal_states(scene, opt, sims, out);

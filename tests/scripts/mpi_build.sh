@@ -18,8 +18,9 @@ evaluation() {
   "$cmdp" evaluate "$1" --trials 40 --json | /usr/bin/python3 -c '
 import json, sys
 r = json.load(sys.stdin)
-print(json.dumps({k: r[k] for k in ("evaluation", "solve", "sim_calls", "engine_calls", "num_states", "num_options",
-                                    "num_transitions")}, sort_keys=True))'
+out = {k: r[k] for k in ("evaluation", "solve", "sim_calls", "engine_calls", "num_states", "num_options", "num_transitions")}
+out["composite"] = {k: v for k, v in r.get("composite", {}).items() if k != "refine_s"}  # sampling counts
+print(json.dumps(out, sort_keys=True))'
 }
 fail() { echo "$*" >&2; exit 1; }
 

@@ -30,6 +30,8 @@ class MpiCluster final : public Cluster {
                             const StateRowFiller& fill) override;
   // Each rank computes its items, then all results go to every rank (MPI_Allgatherv).
   std::vector<std::vector<double>> share_items(std::size_t n, int threads, const ItemFn& fn) override;
+  SimStats sum(const SimStats& mine) override;
+  std::string report() const override;
   // Ends this rank with exit code `rc` and returns it: 0 finalises MPI; anything else aborts the
   // job (MPI_Abort), since a rank that failed cannot take part in the collective steps ahead and
   // the others would wait for it.
@@ -40,6 +42,9 @@ class MpiCluster final : public Cluster {
   RowBuildResult lead(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill);
   RowBuildResult follow(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill);
   int rank_, size_, local_size_;
+  // Rank 0's counts: pieces dealt to the other ranks and the bytes of their rows, the bytes
+  // broadcast after builds, builds, and the bytes of shared items gathered (this rank's view).
+  std::uint64_t pieces_ = 0, piece_bytes_ = 0, broadcast_bytes_ = 0, builds_ = 0, item_bytes_ = 0;
   bool finished_ = false;
 };
 

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "cmdp/cluster.hpp"
 #include "cmdp/pose.hpp"
 #include "cmdp/progress.hpp"
 #include "cmdp/scene.hpp"
@@ -26,18 +27,31 @@ struct SamplerOptions {
   int coerce_iterations = 5;
   std::uint64_t seed = 0;
   int threads = 1;
+  Cluster* cluster = nullptr;        // spreads each batch of candidates over its processes
 };
 
-// Candidate c (0, 1, 2, ...) -> accepted pose or nothing; called in parallel, one worker per thread.
-using Acceptor = std::function<std::optional<Pose>(std::uint64_t candidate, int worker)>;
+// A candidate's verdict: accepted (with a label for the caller's counts, such as how it was
+// accepted) or not.
+struct Verdict {
+  Verdict(std::nullopt_t) {}
+  Verdict(const Pose& p, int l = 0) : pose(p), label(l) {}
+  std::optional<Pose> pose;
+  int label = 0;
+};
+
+// Candidate c (0, 1, 2, ...) -> its verdict; called in parallel, one worker per thread.
+using Acceptor = std::function<Verdict(std::uint64_t candidate, int worker)>;
 
 // Sequential filter over accepted candidates, in candidate order (e.g. decimation as we go).
 using Keeper = std::function<bool(const Pose&)>;
 
 // The first `count` accepted (and kept) candidates in candidate order: the same for any thread
-// count. Throws InputError if fewer than `count` are found in `max_candidates`.
+// count, and any number of processes in `cluster` (each batch of candidates is spread over them).
+// label_counts[l]: candidates with label l accepted before the last one used, kept or not. Throws
+// InputError if fewer than `count` are found in `max_candidates`.
 std::vector<Pose> collect_samples(std::size_t count, std::uint64_t max_candidates, int threads, const Acceptor& accept,
-                                  Progress* progress, std::uint64_t* candidates_used, const Keeper& keep = nullptr);
+                                  Progress* progress, std::uint64_t* candidates_used, const Keeper& keep = nullptr,
+                                  Cluster* cluster = nullptr, std::vector<std::uint64_t>* label_counts = nullptr);
 
 // A uniform pose in a region, from candidate c of `stream_id` (independent per id).
 Pose random_pose(const StateSpace& space, const Region& r, std::uint64_t seed, std::uint64_t stream_id,
