@@ -9,6 +9,7 @@
 #include <iterator>
 
 #include "cmdp/baselines/sarsa.hpp"
+#include "cmdp/cluster.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/mdp/actions.hpp"
 #include "cmdp/mdp/persistence.hpp"
@@ -235,9 +236,9 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     plan.timing.rows_s += seconds_since(t_rows);
     bar.finish();
     sum_cost(plan, built);
-    parallel_for(old_states, build.threads, [&](std::size_t s, int) {
-      reassign_outcomes(plan.mdp, *plan.tree, to, scene.physics.dt, s, rows[s]);
-    }, 64);
+    share_rows(run.cluster, rows, old_states, build.threads, [&](std::size_t s, int, StateRows& r) {
+      reassign_outcomes(plan.mdp, *plan.tree, to, scene.physics.dt, s, r);
+    });
     std::move(built.rows.begin(), built.rows.end(), std::back_inserter(rows));
   }
   if (!scene.robust.empty()) {

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "cluster/row_codec.hpp"
+#include "cmdp/interrupt.hpp"
 #include "cmdp/parallel.hpp"
 
 namespace cmdp {
@@ -37,24 +38,44 @@ void check(int rc, const char* what) {
 // message that comes at once is seen at once, a long wait costs a wake-up every half millisecond.
 class Backoff {
  public:
+  explicit Backoff(int max_us = 500) : max_us_(max_us) {}
   void wait() {
     std::this_thread::sleep_for(std::chrono::microseconds(us_));
-    us_ = std::min(us_ * 2, 500);
+    us_ = std::min(us_ * 2, max_us_);
   }
   void reset() { us_ = 20; }
 
  private:
-  int us_ = 20;
+  int us_ = 20, max_us_;
 };
 
-// Waits for a message with `tag` from `source`; false if *stop turned true first.
-bool await(int source, int tag, const std::atomic<bool>* stop, MPI_Status& status) {
+// A stop request (SIGINT, SIGTERM: the launcher's way of ending a job whose rank died) seen while
+// waiting for another rank; the caller says what was saved.
+struct Stopped {};
+
+// Waits for a nonblocking operation without blocking inside MPI: a peer that died mid-transfer
+// would hold a blocking call for ever, and the launcher kills a stuck rank a second after its
+// SIGTERM, before it could say what is saved.
+void complete(MPI_Request& request) {
+  Backoff backoff(50);  // tight: collectives progress only while tested
+  for (;;) {
+    int done = 0;
+    check(MPI_Test(&request, &done, MPI_STATUS_IGNORE), "MPI_Test");
+    if (done) return;
+    if (stop_requested().load()) throw Stopped{};
+    backoff.wait();
+  }
+}
+
+// Waits for a message with `tag` from `source`.
+MPI_Status await(int source, int tag) {
   Backoff backoff;
   for (;;) {
     int flag = 0;
+    MPI_Status status;
     check(MPI_Iprobe(source, tag, MPI_COMM_WORLD, &flag, &status), "MPI_Iprobe");
-    if (flag) return true;
-    if (stop && stop->load()) return false;
+    if (flag) return status;
+    if (stop_requested().load()) throw Stopped{};
     backoff.wait();
   }
 }
@@ -63,20 +84,27 @@ std::vector<char> receive(const MPI_Status& status) {
   int n = 0;
   check(MPI_Get_count(&status, MPI_BYTE, &n), "MPI_Get_count");
   std::vector<char> bytes(static_cast<std::size_t>(n));
-  check(MPI_Recv(bytes.data(), n, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
-        "MPI_Recv");
+  MPI_Request request;
+  check(MPI_Irecv(bytes.data(), n, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, &request), "MPI_Irecv");
+  complete(request);
   return bytes;
 }
 
 void send(const std::vector<char>& bytes, int dest, int tag) {
-  check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, dest, tag, MPI_COMM_WORLD), "MPI_Send");
+  MPI_Request request;
+  check(MPI_Isend(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, dest, tag, MPI_COMM_WORLD, &request),
+        "MPI_Isend");
+  complete(request);
 }
 
 void broadcast(std::vector<char>& bytes) {
-  for (std::size_t off = 0; off < bytes.size(); off += kBcastBlock)
-    check(MPI_Bcast(bytes.data() + off, static_cast<int>(std::min(kBcastBlock, bytes.size() - off)), MPI_BYTE, 0,
-                    MPI_COMM_WORLD),
-          "MPI_Bcast");
+  for (std::size_t off = 0; off < bytes.size(); off += kBcastBlock) {
+    MPI_Request request;
+    check(MPI_Ibcast(bytes.data() + off, static_cast<int>(std::min(kBcastBlock, bytes.size() - off)), MPI_BYTE, 0,
+                     MPI_COMM_WORLD, &request),
+          "MPI_Ibcast");
+    complete(request);
+  }
 }
 
 struct PieceCost {
@@ -240,57 +268,126 @@ int MpiCluster::finish(int rc) {
   return rc;
 }
 
+// Every rank's bytes to every rank: all[offsets[r], offsets[r] + sizes[r]) is rank r's.
+struct MpiCluster::Gathered {
+  std::vector<char> all;
+  std::vector<int> sizes, offsets;
+};
+
+MpiCluster::Gathered MpiCluster::gather_all(const std::vector<char>& mine) {
+  if (mine.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::runtime_error("MPI: a rank's share exceeds 2 GiB");
+  const int bytes = static_cast<int>(mine.size());
+  Gathered g;
+  g.sizes.resize(static_cast<std::size_t>(size_));
+  g.offsets.resize(static_cast<std::size_t>(size_));
+  MPI_Request request;
+  check(MPI_Iallgather(&bytes, 1, MPI_INT, g.sizes.data(), 1, MPI_INT, MPI_COMM_WORLD, &request), "MPI_Iallgather");
+  complete(request);
+  std::size_t total = 0;
+  for (int r = 0; r < size_; ++r) {
+    g.offsets[static_cast<std::size_t>(r)] = static_cast<int>(total);
+    total += static_cast<std::size_t>(g.sizes[static_cast<std::size_t>(r)]);
+    if (total > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+      throw std::runtime_error("MPI: the ranks' shares exceed 2 GiB");
+  }
+  gathered_bytes_ += total;
+  g.all.resize(total);
+  check(MPI_Iallgatherv(mine.data(), bytes, MPI_BYTE, g.all.data(), g.sizes.data(), g.offsets.data(), MPI_BYTE,
+                        MPI_COMM_WORLD, &request),
+        "MPI_Iallgatherv");
+  complete(request);
+  return g;
+}
+
 std::vector<std::vector<double>> MpiCluster::share_items(std::size_t n, int threads, const ItemFn& fn) {
+  try {
+    return gather_items(n, threads, fn);
+  } catch (const Stopped&) {
+    interrupted();
+  }
+}
+
+void MpiCluster::share_rows(std::vector<StateRows>& rows, std::size_t n, int threads, const RowsFn& fn) {
+  try {
+    gather_rows(rows, n, threads, fn);
+  } catch (const Stopped&) {
+    interrupted();
+  }
+}
+
+std::vector<std::vector<double>> MpiCluster::gather_items(std::size_t n, int threads, const ItemFn& fn) {
+  const std::size_t K = static_cast<std::size_t>(size_), me = static_cast<std::size_t>(rank_);
   std::vector<std::size_t> mine;
-  for (std::size_t i = static_cast<std::size_t>(rank_); i < n; i += static_cast<std::size_t>(size_)) mine.push_back(i);
+  for (std::size_t i = me; i < n; i += K) mine.push_back(i);
   std::vector<std::vector<double>> out(n);
   parallel_for(mine.size(), std::max(1, threads), [&](std::size_t k, int worker) { fn(mine[k], worker, out[mine[k]]); }, 1);
   cluster::ByteWriter w;
   for (std::size_t i : mine) w.put_array(out[i]);
-  if (w.bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-    throw std::runtime_error("MPI: a rank's share of items exceeds 2 GiB");
-  const int bytes = static_cast<int>(w.bytes.size());
-  std::vector<int> sizes(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
-  check(MPI_Allgather(&bytes, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD), "MPI_Allgather");
-  std::size_t total = 0;
-  for (int r = 0; r < size_; ++r) {
-    offsets[static_cast<std::size_t>(r)] = static_cast<int>(total);
-    total += static_cast<std::size_t>(sizes[static_cast<std::size_t>(r)]);
-  }
-  if (total > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-    throw std::runtime_error("MPI: the items' results exceed 2 GiB");
-  item_bytes_ += total;
-  std::vector<char> all(total);
-  check(MPI_Allgatherv(w.bytes.data(), bytes, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE,
-                       MPI_COMM_WORLD),
-        "MPI_Allgatherv");
-  for (int r = 0; r < size_; ++r) {
-    cluster::ByteReader reader(all.data() + offsets[static_cast<std::size_t>(r)], static_cast<std::size_t>(sizes[static_cast<std::size_t>(r)]));
-    for (std::size_t i = static_cast<std::size_t>(r); i < n; i += static_cast<std::size_t>(size_)) reader.get_array(out[i]);
+  const Gathered g = gather_all(w.bytes);
+  for (std::size_t r = 0; r < K; ++r) {
+    cluster::ByteReader reader(g.all.data() + g.offsets[r], static_cast<std::size_t>(g.sizes[r]));
+    for (std::size_t i = r; i < n; i += K) reader.get_array(out[i]);
     if (!reader.done()) throw std::runtime_error("cluster message: longer than its contents");
   }
   return out;
+}
+
+void MpiCluster::gather_rows(std::vector<StateRows>& rows, std::size_t n, int threads, const RowsFn& fn) {
+  const std::size_t K = static_cast<std::size_t>(size_), me = static_cast<std::size_t>(rank_);
+  std::vector<std::size_t> mine;
+  for (std::size_t i = me; i < n; i += K) mine.push_back(i);
+  parallel_for(mine.size(), std::max(1, threads), [&](std::size_t k, int worker) { fn(mine[k], worker, rows[mine[k]]); }, 16);
+  cluster::ByteWriter w;
+  for (std::size_t i : mine) cluster::put_rows(w, rows[i]);
+  const Gathered g = gather_all(w.bytes);
+  for (std::size_t r = 0; r < K; ++r) {
+    if (r == me) continue;
+    cluster::ByteReader reader(g.all.data() + g.offsets[r], static_cast<std::size_t>(g.sizes[r]));
+    for (std::size_t i = r; i < n; i += K) cluster::get_rows(reader, rows[i]);
+    if (!reader.done()) throw std::runtime_error("cluster message: longer than its contents");
+  }
 }
 
 std::string MpiCluster::report() const {
   char text[256];
   std::snprintf(text, sizeof text,
                 "%d ranks; %llu pieces of states from the other ranks (%.1f MB of rows), %llu builds broadcast "
-                "(%.1f MB), %.1f MB of rollouts and candidates gathered",
+                "(%.1f MB), %.1f MB of candidates, rollouts and reassigned rows gathered",
                 size_, static_cast<unsigned long long>(pieces_), piece_bytes_ / 1e6,
-                static_cast<unsigned long long>(builds_), broadcast_bytes_ / 1e6, item_bytes_ / 1e6);
+                static_cast<unsigned long long>(builds_), broadcast_bytes_ / 1e6, gathered_bytes_ / 1e6);
   return text;
 }
 
 SimStats MpiCluster::sum(const SimStats& mine) {
   std::uint64_t in[2] = {mine.calls, mine.engine_calls}, out[2] = {0, 0};
-  check(MPI_Allreduce(in, out, 2, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
+  MPI_Request request;
+  check(MPI_Iallreduce(in, out, 2, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD, &request), "MPI_Iallreduce");
+  try {
+    complete(request);
+  } catch (const Stopped&) {
+    interrupted();
+  }
   return {out[0], out[1]};
 }
 
 RowBuildResult MpiCluster::build_rows(std::size_t S, SimPool& sims, const RowBuildOptions& opt,
                                       const StateRowFiller& fill) {
-  return rank_ == 0 ? lead(S, sims, opt, fill) : follow(S, sims, opt, fill);
+  try {
+    return rank_ == 0 ? lead(S, sims, opt, fill) : follow(S, sims, opt, fill);
+  } catch (const Stopped&) {
+    interrupted();
+  }
+}
+
+void MpiCluster::interrupted() {
+  if (rank_ != 0) {
+    // Tell rank 0, which says what is saved and ends the job (see finish). Zero bytes go eagerly.
+    MPI_Send(nullptr, 0, MPI_BYTE, 0, kStopped, MPI_COMM_WORLD);
+    throw BuildInterrupted(0, 0, 0);
+  }
+  if (!started_) throw std::runtime_error("interrupted before the transition build began: nothing is saved");
+  throw BuildInterrupted(saved_, chunks_, stage_);
 }
 
 RowBuildResult MpiCluster::lead(std::size_t S, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill) {
@@ -305,6 +402,10 @@ RowBuildResult MpiCluster::lead(std::size_t S, SimPool& sims, const RowBuildOpti
     else pending.push_back(std::move(chunk));
   }
   Ledger ledger(std::move(pending), first, opt, out.rows, out.loaded_chunks);
+  started_ = true;  // what interrupted() reports
+  saved_ = out.loaded_chunks;
+  chunks_ = out.chunks;
+  stage_ = opt.stage;
 
   // Rank 0's own threads.
   std::atomic<bool> halt{false};
@@ -396,25 +497,20 @@ RowBuildResult MpiCluster::lead(std::size_t S, SimPool& sims, const RowBuildOpti
   } catch (...) {
     halt.store(true);
     join();
+    saved_ = ledger.saved();
     throw;
   }
-  if (stopped || halt.load() || (opt.stop && opt.stop->load())) {
-    halt.store(true);
-    join();
-    if (error) std::rethrow_exception(error);
-    throw BuildInterrupted(ledger.saved(), out.chunks, opt.stage);
-  }
+  halt.store(true);  // no-op unless stopping
   join();
+  saved_ = ledger.saved();
   if (error) std::rethrow_exception(error);
+  if (stopped || (opt.stop && opt.stop->load())) throw Stopped{};
 
   // Every worker hears that nothing is left (some may not have asked yet), then gets every row.
   for (int w = 1; w < size_; ++w) {
     while (!released[static_cast<std::size_t>(w)]) {
-      MPI_Status status;
-      await(w, MPI_ANY_TAG, opt.stop, status);
-      if (opt.stop && opt.stop->load()) throw BuildInterrupted(ledger.saved(), out.chunks, opt.stage);
-      handle(status);
-      if (stopped) throw BuildInterrupted(ledger.saved(), out.chunks, opt.stage);
+      handle(await(w, MPI_ANY_TAG));
+      if (stopped) throw Stopped{};
     }
   }
   for (const RowChunk& chunk : ledger.chunks()) add_cost(out, chunk);
@@ -439,19 +535,14 @@ RowBuildResult MpiCluster::follow(std::size_t S, SimPool& sims, const RowBuildOp
   const std::size_t first = std::min(opt.first_state, S);
   RowBuildResult out;
   out.rows.resize(S - first);
-  const auto stop_here = [&] {  // tell rank 0, which ends the job (see finish)
-    send({}, 0, kStopped);
-    throw BuildInterrupted(0, 0, opt.stage);
-  };
+  const auto stop_here = [] { throw Stopped{}; };
   cluster::ByteWriter ask;
   ask.put<std::uint32_t>(static_cast<std::uint32_t>(std::max(1, opt.threads)));
   ask.put<std::uint8_t>(0);
   for (;;) {
     if (opt.stop && opt.stop->load()) stop_here();
     send(ask.bytes, 0, kAsk);
-    MPI_Status status;
-    if (!await(0, kPiece, opt.stop, status)) stop_here();
-    const std::vector<char> bytes = receive(status);
+    const std::vector<char> bytes = receive(await(0, kPiece));
     cluster::ByteReader r(bytes.data(), bytes.size());
     const auto begin = r.get<std::uint64_t>(), end = r.get<std::uint64_t>();
     if (begin == end) break;
@@ -471,9 +562,7 @@ RowBuildResult MpiCluster::follow(std::size_t S, SimPool& sims, const RowBuildOp
       out.rows[s - first] = {};
     }
   }
-  MPI_Status status;
-  if (!await(0, kDone, opt.stop, status)) stop_here();
-  const std::vector<char> size_bytes = receive(status);
+  const std::vector<char> size_bytes = receive(await(0, kDone));
   cluster::ByteReader size(size_bytes.data(), size_bytes.size());
   std::vector<char> all(static_cast<std::size_t>(size.get<std::uint64_t>()));
   broadcast(all);

@@ -103,4 +103,9 @@ std::vector<std::vector<double>> share_items(Cluster* cluster, std::size_t n, in
   return out;
 }
 
+void share_rows(Cluster* cluster, std::vector<StateRows>& rows, std::size_t n, int threads, const RowsFn& fn) {
+  if (cluster && cluster->size() > 1) return cluster->share_rows(rows, n, threads, fn);
+  parallel_for(n, std::max(1, threads), [&](std::size_t i, int worker) { fn(i, worker, rows[i]); }, 64);
+}
+
 }  // namespace cmdp

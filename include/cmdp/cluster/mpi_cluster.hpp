@@ -30,6 +30,7 @@ class MpiCluster final : public Cluster {
                             const StateRowFiller& fill) override;
   // Each rank computes its items, then all results go to every rank (MPI_Allgatherv).
   std::vector<std::vector<double>> share_items(std::size_t n, int threads, const ItemFn& fn) override;
+  void share_rows(std::vector<StateRows>& rows, std::size_t n, int threads, const RowsFn& fn) override;
   SimStats sum(const SimStats& mine) override;
   std::string report() const override;
   // Ends this rank with exit code `rc` and returns it: 0 finalises MPI; anything else aborts the
@@ -42,9 +43,18 @@ class MpiCluster final : public Cluster {
   RowBuildResult lead(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill);
   RowBuildResult follow(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill);
   int rank_, size_, local_size_;
+  std::vector<std::vector<double>> gather_items(std::size_t n, int threads, const ItemFn& fn);
+  void gather_rows(std::vector<StateRows>& rows, std::size_t n, int threads, const RowsFn& fn);
+  // Throws what a stop request seen while waiting for other ranks means here: on rank 0, the
+  // BuildInterrupted of the latest build (its saved chunks); elsewhere, after telling rank 0.
+  [[noreturn]] void interrupted();
+  bool started_ = false;
+  std::size_t saved_ = 0, chunks_ = 0, stage_ = 0;
+  struct Gathered;  // every rank's bytes
+  Gathered gather_all(const std::vector<char>& mine);
   // Rank 0's counts: pieces dealt to the other ranks and the bytes of their rows, the bytes
-  // broadcast after builds, builds, and the bytes of shared items gathered (this rank's view).
-  std::uint64_t pieces_ = 0, piece_bytes_ = 0, broadcast_bytes_ = 0, builds_ = 0, item_bytes_ = 0;
+  // broadcast after builds, builds, and the bytes gathered by share_items and share_rows.
+  std::uint64_t pieces_ = 0, piece_bytes_ = 0, broadcast_bytes_ = 0, builds_ = 0, gathered_bytes_ = 0;
   bool finished_ = false;
 };
 
