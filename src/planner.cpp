@@ -236,9 +236,11 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     plan.timing.rows_s += seconds_since(t_rows);
     bar.finish();
     sum_cost(plan, built);
+    t_rows = std::chrono::steady_clock::now();
     share_rows(run.cluster, rows, old_states, build.threads, [&](std::size_t s, int, StateRows& r) {
       reassign_outcomes(plan.mdp, *plan.tree, to, scene.physics.dt, s, r);
     });
+    plan.timing.rows_s += seconds_since(t_rows);
     std::move(built.rows.begin(), built.rows.end(), std::back_inserter(rows));
   }
   if (!scene.robust.empty()) {

@@ -95,7 +95,7 @@ struct PlanTiming {
   double transitions_s = 0.0;  // includes building the KD-tree
   double transitions_compute_s = 0.0;  // thread-seconds of the rows, over every session of a resumed build
   double refine_s = 0.0;       // of transitions_s, the refinement rounds (rollouts, new rows, reassignment, solves)
-  double rows_s = 0.0;         // of transitions_s, building rows (build_rows: what the ranks of a cluster share)
+  double rows_s = 0.0;         // of transitions_s, building rows and reassigning them after refinement (shared by a cluster's ranks)
   double rollouts_s = 0.0;     // of transitions_s, the policy rollouts of refinement and persistence rounds
   double solve_s = 0.0;
   double plan_s = 0.0;

@@ -19,11 +19,13 @@
 namespace cmdp {
 namespace {
 
-// Messages. A worker asks for states (kAsk: its thread count, then the rows of the piece it
-// finished, if any); rank 0 answers with a piece (kPiece: begin, end; begin == end when none is
-// left) and, once every chunk is in, tells each worker the size of the broadcast that follows
-// (kDone). A worker that was asked to stop says so (kStopped) instead of asking.
-constexpr int kAsk = 1, kPiece = 2, kDone = 3, kStopped = 4;
+// Messages. A worker asks for states (kAsk: its thread count); rank 0 answers each ask with a
+// piece (kPiece: begin, end; begin == end when none is left). The worker asks for its next piece
+// before it computes the one it holds, so that the answer comes while it works, and sends the rows
+// of each piece (kResult) without waiting for rank 0 to take them. Once every chunk is in, rank 0
+// tells each worker the size of the broadcast that follows (kDone). A worker that was asked to stop
+// says so (kStopped).
+constexpr int kAsk = 1, kPiece = 2, kDone = 3, kStopped = 4, kResult = 5;
 constexpr std::size_t kWorkerGrain = 8;  // states per piece per thread of the asking rank
 constexpr std::size_t kLocalGrain = 2;   // states rank 0's own threads take at a time
 constexpr std::size_t kBcastBlock = std::size_t{1} << 30;  // MPI counts are ints
@@ -462,8 +464,11 @@ RowBuildResult MpiCluster::lead(std::size_t S, SimPool& sims, const RowBuildOpti
       return;
     }
     cluster::ByteReader r(bytes.data(), bytes.size());
-    const auto worker_threads = r.get<std::uint32_t>();
-    if (r.get<std::uint8_t>()) {  // the rows of its last piece
+    if (status.MPI_TAG == kAsk) {
+      answer(status.MPI_SOURCE, kWorkerGrain * std::max<std::uint32_t>(1, r.get<std::uint32_t>()));
+      return;
+    }
+    if (status.MPI_TAG == kResult) {  // the rows of a piece
       Ledger::Piece p;
       p.begin = r.get<std::uint64_t>();
       p.end = r.get<std::uint64_t>();
@@ -478,8 +483,9 @@ RowBuildResult MpiCluster::lead(std::size_t S, SimPool& sims, const RowBuildOpti
       p.chunk = ledger.chunk_of(p.begin);
       ledger.complete(p, cost);
       if (opt.progress) opt.progress->tick(p.end - p.begin);
+      return;
     }
-    answer(status.MPI_SOURCE, kWorkerGrain * std::max<std::uint32_t>(1, worker_threads));
+    throw std::runtime_error("cluster message: an unknown tag");
   };
   Backoff backoff;
   try {
@@ -538,30 +544,36 @@ RowBuildResult MpiCluster::follow(std::size_t S, SimPool& sims, const RowBuildOp
   const auto stop_here = [] { throw Stopped{}; };
   cluster::ByteWriter ask;
   ask.put<std::uint32_t>(static_cast<std::uint32_t>(std::max(1, opt.threads)));
-  ask.put<std::uint8_t>(0);
+  // The rows of the piece last sent, kept until rank 0 has taken them.
+  cluster::ByteWriter result;
+  MPI_Request sending = MPI_REQUEST_NULL;
+  send(ask.bytes, 0, kAsk);
   for (;;) {
     if (opt.stop && opt.stop->load()) stop_here();
-    send(ask.bytes, 0, kAsk);
     const std::vector<char> bytes = receive(await(0, kPiece));
     cluster::ByteReader r(bytes.data(), bytes.size());
     const auto begin = r.get<std::uint64_t>(), end = r.get<std::uint64_t>();
-    if (begin == end) break;
+    if (begin == end) break;  // that answered the last ask: none is outstanding
     if (begin < first || end > S || begin > end) throw std::runtime_error("cluster message: a piece out of range");
+    send(ask.bytes, 0, kAsk);  // the next piece, answered while this one is computed
     const PieceCost cost = compute(begin, end, first, sims, std::max(1, opt.threads), fill, out.rows, opt.stop);
     if (opt.stop && opt.stop->load()) stop_here();
-    ask = {};
-    ask.put<std::uint32_t>(static_cast<std::uint32_t>(std::max(1, opt.threads)));
-    ask.put<std::uint8_t>(1);
-    ask.put<std::uint64_t>(begin);
-    ask.put<std::uint64_t>(end);
-    ask.put<std::uint64_t>(cost.stats.calls);
-    ask.put<std::uint64_t>(cost.stats.engine_calls);
-    ask.put<double>(cost.seconds);
+    complete(sending);
+    result = {};
+    result.put<std::uint64_t>(begin);
+    result.put<std::uint64_t>(end);
+    result.put<std::uint64_t>(cost.stats.calls);
+    result.put<std::uint64_t>(cost.stats.engine_calls);
+    result.put<double>(cost.seconds);
     for (std::size_t s = begin; s < end; ++s) {
-      cluster::put_rows(ask, out.rows[s - first]);
+      cluster::put_rows(result, out.rows[s - first]);
       out.rows[s - first] = {};
     }
+    check(MPI_Isend(result.bytes.data(), static_cast<int>(result.bytes.size()), MPI_BYTE, 0, kResult, MPI_COMM_WORLD,
+                    &sending),
+          "MPI_Isend");
   }
+  complete(sending);
   const std::vector<char> size_bytes = receive(await(0, kDone));
   cluster::ByteReader size(size_bytes.data(), size_bytes.size());
   std::vector<char> all(static_cast<std::size_t>(size.get<std::uint64_t>()));
