@@ -26,7 +26,8 @@ namespace {
 // tells each worker the size of the broadcast that follows (kDone). A worker that was asked to stop
 // says so (kStopped).
 constexpr int kAsk = 1, kPiece = 2, kDone = 3, kStopped = 4, kResult = 5;
-constexpr std::size_t kWorkerGrain = 8;  // states per piece per thread of the asking rank
+constexpr std::size_t kWorkerGrain = 8;  // states per piece per thread of the asking rank, at most
+constexpr std::size_t kPiecesPerRank = 4;  // and small enough that a build makes this many per rank
 constexpr std::size_t kLocalGrain = 2;   // states rank 0's own threads take at a time
 constexpr std::size_t kBcastBlock = std::size_t{1} << 30;  // MPI counts are ints
 
@@ -449,6 +450,11 @@ RowBuildResult MpiCluster::lead(std::size_t S, SimPool& sims, const RowBuildOpti
   // The main thread answers the workers until every state is in (or a stop).
   std::vector<bool> released(static_cast<std::size_t>(size_), false);  // told that no piece is left
   bool stopped = false;
+  std::size_t pending_states = 0;
+  for (const RowChunk& c : ledger.chunks()) pending_states += c.end - c.begin;
+  // Many ranks and few states (a refinement round's): pieces shrink so that every rank gets some.
+  const std::size_t fair_grain =
+      std::max<std::size_t>(1, pending_states / (kPiecesPerRank * static_cast<std::size_t>(size_)));
   const auto answer = [&](int worker, std::size_t grain) {
     const Ledger::Piece p = ledger.take(grain);
     cluster::ByteWriter w;
@@ -465,7 +471,7 @@ RowBuildResult MpiCluster::lead(std::size_t S, SimPool& sims, const RowBuildOpti
     }
     cluster::ByteReader r(bytes.data(), bytes.size());
     if (status.MPI_TAG == kAsk) {
-      answer(status.MPI_SOURCE, kWorkerGrain * std::max<std::uint32_t>(1, r.get<std::uint32_t>()));
+      answer(status.MPI_SOURCE, std::min(kWorkerGrain * std::max<std::uint32_t>(1, r.get<std::uint32_t>()), fair_grain));
       return;
     }
     if (status.MPI_TAG == kResult) {  // the rows of a piece
