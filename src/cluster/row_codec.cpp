@@ -1,27 +1,28 @@
 #include "cluster/row_codec.hpp"
 
 namespace cmdp::cluster {
+namespace {
+// Every array of a state's rows, in message order (one list for writing and reading).
+template <class Rows, class Fn>
+void each_array(Rows& rows, Fn&& fn) {
+  fn(rows.action);
+  fn(rows.count);
+  fn(rows.next);
+  fn(rows.prob);
+  fn(rows.tau);
+  fn(rows.option_targets);
+  fn(rows.raw);
+}
+}  // namespace
 
 void put_rows(ByteWriter& w, const StateRows& rows) {
-  w.put_array(rows.action);
-  w.put_array(rows.count);
-  w.put_array(rows.next);
-  w.put_array(rows.prob);
-  w.put_array(rows.tau);
-  w.put_array(rows.option_targets);
+  each_array(rows, [&](const auto& a) { w.put_array(a); });
   w.put(rows.dropped);
-  w.put_array(rows.raw);
 }
 
 void get_rows(ByteReader& r, StateRows& rows) {
-  r.get_array(rows.action);
-  r.get_array(rows.count);
-  r.get_array(rows.next);
-  r.get_array(rows.prob);
-  r.get_array(rows.tau);
-  r.get_array(rows.option_targets);
+  each_array(rows, [&](auto& a) { r.get_array(a); });
   rows.dropped = r.get<std::uint32_t>();
-  r.get_array(rows.raw);
 }
 
 }  // namespace cmdp::cluster
