@@ -113,7 +113,25 @@ void broadcast(std::vector<char>& bytes) {
 struct PieceCost {
   SimStats stats;
   double seconds = 0.0;
+  PieceCost& operator+=(const PieceCost& o) {
+    stats.calls += o.stats.calls;
+    stats.engine_calls += o.stats.engine_calls;
+    seconds += o.seconds;
+    return *this;
+  }
 };
+
+// State s's rows with simulator `worker`, and what they cost it.
+PieceCost fill_one(const StateRowFiller& fill, SimPool& sims, std::size_t s, int worker, StateRows& rows) {
+  const SimStats before = sims[worker].stats();
+  const auto t0 = std::chrono::steady_clock::now();
+  fill(s, worker, rows);
+  PieceCost c;
+  c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  c.stats.calls = sims[worker].stats().calls - before.calls;
+  c.stats.engine_calls = sims[worker].stats().engine_calls - before.engine_calls;
+  return c;
+}
 
 // Computes states [begin, end) with the rank's threads into rows[s - first].
 PieceCost compute(std::size_t begin, std::size_t end, std::size_t first, SimPool& sims, int threads,
@@ -123,20 +141,11 @@ PieceCost compute(std::size_t begin, std::size_t end, std::size_t first, SimPool
       end - begin, threads,
       [&](std::size_t i, int worker) {
         if (stop && stop->load()) return;
-        const SimStats before = sims[worker].stats();
-        const auto t0 = std::chrono::steady_clock::now();
-        fill(begin + i, worker, rows[begin + i - first]);
-        per[i].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        per[i].stats.calls = sims[worker].stats().calls - before.calls;
-        per[i].stats.engine_calls = sims[worker].stats().engine_calls - before.engine_calls;
+        per[i] = fill_one(fill, sims, begin + i, worker, rows[begin + i - first]);
       },
       1);
   PieceCost total;
-  for (const PieceCost& c : per) {
-    total.stats.calls += c.stats.calls;
-    total.stats.engine_calls += c.stats.engine_calls;
-    total.seconds += c.seconds;
-  }
+  for (const PieceCost& c : per) total += c;  // in state order, whatever the schedule
   return total;
 }
 
@@ -146,7 +155,10 @@ class Ledger {
   Ledger(std::vector<RowChunk> pending, std::size_t first, const RowBuildOptions& opt, std::vector<StateRows>& rows,
          std::size_t saved)
       : pending_(std::move(pending)), remaining_(pending_.size()), first_(first), opt_(opt), rows_(rows), saved_(saved) {
-    for (std::size_t k = 0; k < pending_.size(); ++k) remaining_[k] = pending_[k].end - pending_[k].begin;
+    for (std::size_t k = 0; k < pending_.size(); ++k) {
+      remaining_[k] = pending_[k].end - pending_[k].begin;
+      total_states_ += remaining_[k];
+    }
     if (!pending_.empty()) next_ = pending_[0].begin;
   }
 
@@ -193,10 +205,9 @@ class Ledger {
 
   bool all_done() {
     std::lock_guard<std::mutex> lock(mutex_);
-    std::size_t total = 0;
-    for (const RowChunk& c : pending_) total += c.end - c.begin;
-    return done_states_ == total;
+    return done_states_ == total_states_;
   }
+  std::size_t total_states() const { return total_states_; }
   std::size_t saved() {
     std::lock_guard<std::mutex> lock(mutex_);
     return saved_;
@@ -210,7 +221,7 @@ class Ledger {
   const RowBuildOptions& opt_;
   std::vector<StateRows>& rows_;
   std::size_t saved_;
-  std::size_t cursor_ = 0, next_ = 0, done_states_ = 0;
+  std::size_t cursor_ = 0, next_ = 0, done_states_ = 0, total_states_ = 0;
   std::mutex mutex_;
 };
 
@@ -398,11 +409,9 @@ RowBuildResult MpiCluster::lead(std::size_t S, SimPool& sims, const RowBuildOpti
   RowBuildResult out;
   out.rows.resize(S - first);
   std::vector<RowChunk> pending;
-  std::vector<RowChunk> loaded;
   for (RowChunk& chunk : row_chunks(S, opt)) {
     ++out.chunks;
-    if (load_saved_chunk(opt, first, chunk, out)) loaded.push_back(std::move(chunk));
-    else pending.push_back(std::move(chunk));
+    if (!load_saved_chunk(opt, first, chunk, out)) pending.push_back(std::move(chunk));
   }
   Ledger ledger(std::move(pending), first, opt, out.rows, out.loaded_chunks);
   started_ = true;  // what interrupted() reports
@@ -425,12 +434,7 @@ RowBuildResult MpiCluster::lead(std::size_t S, SimPool& sims, const RowBuildOpti
           PieceCost cost;
           for (std::size_t s = p.begin; s < p.end; ++s) {
             if (halt.load() || (opt.stop && opt.stop->load())) return;
-            const SimStats before = sims[t].stats();
-            const auto t0 = std::chrono::steady_clock::now();
-            fill(s, t, out.rows[s - first]);
-            cost.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            cost.stats.calls += sims[t].stats().calls - before.calls;
-            cost.stats.engine_calls += sims[t].stats().engine_calls - before.engine_calls;
+            cost += fill_one(fill, sims, s, t, out.rows[s - first]);
             if (opt.progress) opt.progress->tick();
           }
           ledger.complete(p, cost);
@@ -450,11 +454,9 @@ RowBuildResult MpiCluster::lead(std::size_t S, SimPool& sims, const RowBuildOpti
   // The main thread answers the workers until every state is in (or a stop).
   std::vector<bool> released(static_cast<std::size_t>(size_), false);  // told that no piece is left
   bool stopped = false;
-  std::size_t pending_states = 0;
-  for (const RowChunk& c : ledger.chunks()) pending_states += c.end - c.begin;
   // Many ranks and few states (a refinement round's): pieces shrink so that every rank gets some.
   const std::size_t fair_grain =
-      std::max<std::size_t>(1, pending_states / (kPiecesPerRank * static_cast<std::size_t>(size_)));
+      std::max<std::size_t>(1, ledger.total_states() / (kPiecesPerRank * static_cast<std::size_t>(size_)));
   const auto answer = [&](int worker, std::size_t grain) {
     const Ledger::Piece p = ledger.take(grain);
     cluster::ByteWriter w;
@@ -547,7 +549,6 @@ RowBuildResult MpiCluster::follow(std::size_t S, SimPool& sims, const RowBuildOp
   const std::size_t first = std::min(opt.first_state, S);
   RowBuildResult out;
   out.rows.resize(S - first);
-  const auto stop_here = [] { throw Stopped{}; };
   cluster::ByteWriter ask;
   ask.put<std::uint32_t>(static_cast<std::uint32_t>(std::max(1, opt.threads)));
   // The rows of the piece last sent, kept until rank 0 has taken them.
@@ -555,7 +556,7 @@ RowBuildResult MpiCluster::follow(std::size_t S, SimPool& sims, const RowBuildOp
   MPI_Request sending = MPI_REQUEST_NULL;
   send(ask.bytes, 0, kAsk);
   for (;;) {
-    if (opt.stop && opt.stop->load()) stop_here();
+    if (opt.stop && opt.stop->load()) throw Stopped{};
     const std::vector<char> bytes = receive(await(0, kPiece));
     cluster::ByteReader r(bytes.data(), bytes.size());
     const auto begin = r.get<std::uint64_t>(), end = r.get<std::uint64_t>();
@@ -563,7 +564,7 @@ RowBuildResult MpiCluster::follow(std::size_t S, SimPool& sims, const RowBuildOp
     if (begin < first || end > S || begin > end) throw std::runtime_error("cluster message: a piece out of range");
     send(ask.bytes, 0, kAsk);  // the next piece, answered while this one is computed
     const PieceCost cost = compute(begin, end, first, sims, std::max(1, opt.threads), fill, out.rows, opt.stop);
-    if (opt.stop && opt.stop->load()) stop_here();
+    if (opt.stop && opt.stop->load()) throw Stopped{};
     complete(sending);
     result = {};
     result.put<std::uint64_t>(begin);
