@@ -11,18 +11,22 @@ void each_array(Rows& rows, Fn&& fn) {
   fn(rows.prob);
   fn(rows.tau);
   fn(rows.option_targets);
-  fn(rows.raw);
 }
 }  // namespace
 
-void put_rows(ByteWriter& w, const StateRows& rows) {
+void put_rows(ByteWriter& w, const StateRows& rows, Raw raw) {
   each_array(rows, [&](const auto& a) { w.put_array(a); });
   w.put(rows.dropped);
+  if (raw == Raw::kWith) w.put_array(rows.raw);
 }
 
-void get_rows(ByteReader& r, StateRows& rows) {
+void get_rows(ByteReader& r, StateRows& rows, Raw raw) {
   each_array(rows, [&](auto& a) { r.get_array(a); });
   rows.dropped = r.get<std::uint32_t>();
+  if (raw == Raw::kWith)
+    r.get_array(rows.raw);
+  else
+    rows.raw = {};
 }
 
 }  // namespace cmdp::cluster

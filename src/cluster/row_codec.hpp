@@ -57,7 +57,11 @@ class ByteReader {
   const char* end_;
 };
 
-void put_rows(ByteWriter& w, const StateRows& rows);
-void get_rows(ByteReader& r, StateRows& rows);
+// A state's stored outcome poses (StateRows::raw, most of a composite state's bytes) serve only
+// its reassignment after a refinement round, which one rank does (state s: rank s % K), so they
+// travel to rank 0 (for the journal) and from it to that rank alone. kWithout reads them as none.
+enum class Raw { kWith, kWithout };
+void put_rows(ByteWriter& w, const StateRows& rows, Raw raw);
+void get_rows(ByteReader& r, StateRows& rows, Raw raw);
 
 }  // namespace cmdp::cluster

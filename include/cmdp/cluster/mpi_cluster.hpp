@@ -1,9 +1,11 @@
 #pragma once
 // The ranks of an MPI job (Open MPI's mpirun, Slurm's srun) as a Cluster: every rank runs the same
-// command, and each transition build's states are dealt out to the ranks in small pieces from a
-// queue that rank 0 keeps (first come, first served); rank 0 simulates too, with its worker threads,
-// while its main thread answers the others. Rank 0 saves each chunk to its journal as soon as its
-// last piece is in, then sends every state's rows to all ranks, which go on with identical data.
+// command, and each transition build's states, like each batch of sampling candidates and of
+// rollouts, are dealt out to the ranks in pieces from a queue that rank 0 keeps (first come, first
+// served); rank 0 computes too, with its worker threads, while its main thread answers the others.
+// Rank 0 saves each chunk to its journal as soon as its last piece is in, then sends every result
+// to all ranks, which go on with identical data (a state's stored outcomes only to the rank that
+// reassigns them).
 // MPI stays inside this target (cmdp_mpi): nothing else links it.
 #include <memory>
 
@@ -28,7 +30,6 @@ class MpiCluster final : public Cluster {
   int local_size() const { return local_size_; }
   RowBuildResult build_rows(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt,
                             const StateRowFiller& fill) override;
-  // Each rank computes its items, then all results go to every rank (MPI_Allgatherv).
   std::vector<std::vector<double>> share_items(std::size_t n, int threads, const ItemFn& fn) override;
   void share_rows(std::vector<StateRows>& rows, std::size_t n, int threads, const RowsFn& fn) override;
   SimStats sum(const SimStats& mine) override;
@@ -43,7 +44,9 @@ class MpiCluster final : public Cluster {
   RowBuildResult lead(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill);
   RowBuildResult follow(std::size_t num_states, SimPool& sims, const RowBuildOptions& opt, const StateRowFiller& fill);
   int rank_, size_, local_size_;
-  std::vector<std::vector<double>> gather_items(std::size_t n, int threads, const ItemFn& fn);
+  std::vector<std::vector<double>> deal_items(std::size_t n, int threads, const ItemFn& fn);
+  // Fixed shares (state s on rank s % K): a reassignment's cost is even, and its stored outcomes
+  // are on that rank (scatter_raw).
   void gather_rows(std::vector<StateRows>& rows, std::size_t n, int threads, const RowsFn& fn);
   // Throws what a stop request seen while waiting for other ranks means here: on rank 0, the
   // BuildInterrupted of the latest build (its saved chunks); elsewhere, after telling rank 0.
@@ -52,9 +55,13 @@ class MpiCluster final : public Cluster {
   std::size_t saved_ = 0, chunks_ = 0, stage_ = 0;
   struct Gathered;  // every rank's bytes
   Gathered gather_all(const std::vector<char>& mine);
+  // After a build of rows[0] = state `first`'s: rank 0 sends each rank the stored outcomes of
+  // the states it owns (s % K) and keeps only its own.
+  void scatter_raw(std::vector<StateRows>& rows, std::size_t first);
   // Rank 0's counts: pieces dealt to the other ranks and the bytes of their rows, the bytes
-  // broadcast after builds, builds, and the bytes gathered by share_items and share_rows.
-  std::uint64_t pieces_ = 0, piece_bytes_ = 0, broadcast_bytes_ = 0, builds_ = 0, gathered_bytes_ = 0;
+  // broadcast after builds, builds, the stored outcomes sent to their owners, and the bytes of
+  // share_items (in and out) and share_rows.
+  std::uint64_t pieces_ = 0, piece_bytes_ = 0, broadcast_bytes_ = 0, builds_ = 0, raw_bytes_ = 0, gathered_bytes_ = 0;
   bool finished_ = false;
 };
 
