@@ -43,7 +43,7 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 
 # Built-in scenes are compiled into the library so that `--scene NAME` works from any directory.
-set(CMDP_SCENES peg_in_hole narrow_corridor block_opening peg_in_hole_3d)
+set(CMDP_SCENES peg_in_hole narrow_corridor block_opening peg_in_hole_3d round_peg_3d)
 set(CMDP_SCENE_ENTRIES "")
 foreach(scene IN LISTS CMDP_SCENES)
   set(scene_file ${PROJECT_SOURCE_DIR}/scenes/${scene}.yaml)
@@ -118,6 +118,7 @@ target_link_libraries(cmdp_runtime PUBLIC cmdp_core cmdp_engines cmdp_io)
 add_library(cmdp_viz STATIC
   src/viz/canvas.cpp
   src/viz/value_plot.cpp
+  src/viz/views3d.cpp
   src/viz/rollout_plot.cpp
   src/viz/options_plot.cpp
   src/viz/animation.cpp

@@ -23,6 +23,7 @@ add_executable(cmdp_tests
   test_perturbation.cpp
   test_noise.cpp
   test_plots.cpp
+  test_views3d.cpp
   test_artifact.cpp
   test_refinement.cpp
   test_noise_free_search.cpp

@@ -57,7 +57,7 @@ std::vector<fs::path> bad_scenes() {
 }  // namespace
 
 TEST(Scene, BuiltinScenesLoadWithValidStartRegions) {
-  ASSERT_EQ(builtin_scenes().size(), 4u);
+  ASSERT_EQ(builtin_scenes().size(), 5u);
   for (const auto& b : builtin_scenes()) {
     SCOPED_TRACE(b.name);
     const Scene s = load_scene(b.name);

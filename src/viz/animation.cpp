@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 
 #include "cmdp/error.hpp"
 #include "cmdp/viz/plots.hpp"
 #include "viz/canvas.hpp"
+#include "viz/views3d.hpp"
 
 namespace cmdp {
 namespace {
@@ -77,26 +79,50 @@ void animate_rollout(const std::string& file, const Scene& scene, const std::vec
   check(EGifPutExtensionBlock(gif, 3, loop));
   check(EGifPutExtensionTrailer(gif));
 
-  const Region ext = viz::scene_extent(scene);
-  const viz::Axes a = viz::equal_aspect(70, 45, opt.width - 20.0, opt.height - 55.0, ext.axis[se2::kX], ext.axis[se2::kY]);
+  // Frame k: the body at step k over the trace so far (SE3: in the three views of viz/views3d.hpp).
+  std::function<void(cairo_t*, std::size_t)> draw;
+  const auto body_at = [&](cairo_t* cr, std::size_t k, const auto& view) {
+    cairo_set_source_rgb(cr, 0.8, 0.0, 0.6);
+    cairo_set_line_width(cr, 2.0);
+    viz::draw_trace(cr, view, std::vector<Pose>(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(k + 1)));
+    cairo_set_source_rgb(cr, 1.0, 0.6, 0.0);
+    cairo_set_line_width(cr, 1.5);
+    viz::draw_body(cr, view, scene, path[k], true);
+    cairo_set_source_rgb(cr, 0.2, 0.0, 0.2);
+    viz::draw_body(cr, view, scene, path[k], false);
+  };
+  if (scene.space->name() == "se3") {
+    const viz::Sheet sheet = viz::sheet_views(scene, 70, 70, opt.width - 20.0, opt.height - 55.0);
+    draw = [&, sheet](cairo_t* cr, std::size_t k) {
+      for (const viz::View& view : sheet.views) {
+        cairo_save(cr);
+        viz::clip_to(cr, view.a);
+        viz::draw_fixture(cr, view, scene);
+        viz::draw_regions(cr, view, scene);
+        body_at(cr, k, view);
+        cairo_restore(cr);
+        viz::frame(cr, view);
+      }
+    };
+  } else {
+    const Region ext = viz::scene_extent(scene);
+    const viz::Axes a =
+        viz::equal_aspect(70, 45, opt.width - 20.0, opt.height - 55.0, ext.axis[se2::kX], ext.axis[se2::kY]);
+    draw = [&, a](cairo_t* cr, std::size_t k) {
+      cairo_save(cr);
+      viz::clip_to(cr, a);
+      viz::draw_obstacles(cr, a, scene);
+      viz::draw_regions(cr, a, scene);
+      body_at(cr, k, a);
+      cairo_restore(cr);
+      viz::frame(cr, a, "x (scene units)", "y (scene units)");
+    };
+  }
   std::vector<GifByteType> row(static_cast<std::size_t>(opt.width));
   for (std::size_t k = 0; k < path.size(); ++k) {
     viz::Canvas c(opt.width, opt.height);
     cairo_t* cr = c.cr();
-    cairo_save(cr);
-    viz::clip_to(cr, a);
-    viz::draw_obstacles(cr, a, scene);
-    viz::draw_regions(cr, a, scene);
-    cairo_set_source_rgb(cr, 0.8, 0.0, 0.6);
-    cairo_set_line_width(cr, 2.0);
-    viz::draw_trace(cr, a, std::vector<Pose>(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(k + 1)));
-    cairo_set_source_rgb(cr, 1.0, 0.6, 0.0);
-    cairo_set_line_width(cr, 1.5);
-    viz::draw_body(cr, a, scene, path[k], true);
-    cairo_set_source_rgb(cr, 0.2, 0.0, 0.2);
-    viz::draw_body(cr, a, scene, path[k], false);
-    cairo_restore(cr);
-    viz::frame(cr, a, "x (scene units)", "y (scene units)");
+    draw(cr, k);
     viz::title(c, opt.title + "  (step " + std::to_string(k) + " of " + std::to_string(path.size() - 1) + ")");
     cairo_surface_flush(c.surface());
 

@@ -76,7 +76,8 @@ Axes equal_aspect(double left, double top, double right, double bottom, const In
 
 Region scene_extent(const Scene& scene) {
   if (scene.space->name() != "se2")
-    throw InputError(scene.source, 0, "pictures are drawn for SE2 scenes; " + scene.name + " is " + scene.space->name());
+    throw InputError(scene.source, 0,
+                     "pictures are drawn for SE2 and SE3 scenes; " + scene.name + " is " + scene.space->name());
   Region r = scene.workspace;
   r.axis[se2::kY].lo -= scene.body_radius();
   return r;

@@ -4,7 +4,9 @@
 #include <stdexcept>
 
 #include "cmdp/viz/plots.hpp"
+#include "cmdp/error.hpp"
 #include "viz/canvas.hpp"
+#include "viz/views3d.hpp"
 
 namespace cmdp {
 
@@ -27,8 +29,73 @@ Projection parse_projection(const std::string& name) {
   throw std::invalid_argument("projection must be xy or xtheta, got '" + name + "'");
 }
 
+namespace {
+// States drawn low values first, so that the high ones stay visible.
+std::vector<std::size_t> by_value(const Mdp& mdp, const std::vector<double>& value, double& vmax) {
+  const auto value_of = [&](std::size_t s) { return mdp.is_goal(s) ? 1.0 : value[s]; };
+  vmax = 0.0;
+  for (std::size_t s = 0; s < mdp.num_states(); ++s) vmax = std::max(vmax, value_of(s));
+  if (vmax <= 0) vmax = 1.0;
+  std::vector<std::size_t> order(mdp.num_states());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) { return value_of(p) < value_of(q); });
+  return order;
+}
+
+double dot_radius(const Mdp& mdp) { return std::clamp(60.0 / std::sqrt(static_cast<double>(mdp.num_states()) + 1.0), 1.2, 3.0); }
+
+// SE3: the states' pivot positions in the three views of viz/views3d.hpp.
+PlotFrame plot_value_views(const std::string& file, const Scene& scene, const Mdp& mdp, const std::vector<double>& value,
+                           const std::vector<Pose>& path, const PlotOptions& opt) {
+  viz::Canvas c(file, opt.width, opt.height);
+  cairo_t* cr = c.cr();
+  const viz::Sheet sheet = viz::sheet_views(scene, 70, 70, opt.width - 20.0, opt.height - 55.0);
+  double vmax = 1.0;
+  const std::vector<std::size_t> order = by_value(mdp, value, vmax);
+  const double radius = 0.8 * dot_radius(mdp);
+  for (const viz::View& view : sheet.views) {
+    cairo_save(cr);
+    viz::clip_to(cr, view.a);
+    viz::draw_fixture(cr, view, scene);
+    for (std::size_t s : order) {
+      double r, g, b;
+      viridis((mdp.is_goal(s) ? 1.0 : value[s]) / vmax, r, g, b);
+      cairo_set_source_rgb(cr, r, g, b);
+      viz::draw_point(cr, view, mdp.states[s], radius);
+    }
+    viz::draw_regions(cr, view, scene);
+    if (!path.empty()) {
+      cairo_set_source_rgba(cr, 0.9, 0.2, 0.6, 0.55);
+      cairo_set_line_width(cr, 1.0);
+      viz::draw_body(cr, view, scene, path.back(), false);
+      cairo_set_source_rgb(cr, 0.9, 0.2, 0.6);
+      cairo_set_line_width(cr, 2.0);
+      viz::draw_trace(cr, view, path);
+    }
+    cairo_restore(cr);
+    viz::frame(cr, view);
+  }
+  viz::title(c, opt.title);
+  const double bx = sheet.legend_x + 10, top = sheet.legend_y + 10;
+  viz::colour_bar(cr, bx, top, top + 150, vmax, "value");
+  viz::legend(cr, bx + 90, top + 10,
+              {{0.85, 0.1, 0.1, false, "goal"}, {0.1, 0.3, 0.9, true, "start"}, {0.9, 0.2, 0.6, false, "path"}});
+  cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+  cairo_set_font_size(cr, 10);
+  viz::text(cr, bx, top + 180, "dots: sampled states (pivot position), low values first");
+  viz::text(cr, bx, top + 194, "grey: the fixture; outline: the body at the path's end");
+  c.finish();
+  return sheet.views.front().a.frame();
+}
+}  // namespace
+
 PlotFrame plot_value(const std::string& file, const Scene& scene, const Mdp& mdp, const std::vector<double>& value,
                 const std::vector<Pose>& path, const PlotOptions& opt, Projection projection) {
+  if (scene.space->name() == "se3") {
+    if (projection != Projection::XY)
+      throw InputError(file, 0, "the x-theta projection is for SE2 scenes; an SE3 plan's values are drawn in three views");
+    return plot_value_views(file, scene, mdp, value, path, opt);
+  }
   viz::Canvas c(file, opt.width, opt.height);
   cairo_t* cr = c.cr();
   const bool xy = projection == Projection::XY;
@@ -48,14 +115,10 @@ PlotFrame plot_value(const std::string& file, const Scene& scene, const Mdp& mdp
   viz::clip_to(cr, a);
   if (xy) viz::draw_obstacles(cr, a, scene);
   const auto value_of = [&](std::size_t s) { return mdp.is_goal(s) ? 1.0 : value[s]; };
-  double vmax = 0.0;
-  for (std::size_t s = 0; s < mdp.num_states(); ++s) vmax = std::max(vmax, value_of(s));
-  if (vmax <= 0) vmax = 1.0;
-  std::vector<std::size_t> order(mdp.num_states());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) { return value_of(p) < value_of(q); });
-  const double radius = std::clamp(60.0 / std::sqrt(static_cast<double>(mdp.num_states()) + 1.0), 1.2, 3.0);
-  for (std::size_t s : order) {  // low values first, so the high ones stay visible
+  double vmax = 1.0;
+  const std::vector<std::size_t> order = by_value(mdp, value, vmax);
+  const double radius = dot_radius(mdp);
+  for (std::size_t s : order) {
     double r, g, b;
     viridis(value_of(s) / vmax, r, g, b);
     cairo_set_source_rgb(cr, r, g, b);
