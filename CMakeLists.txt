@@ -62,6 +62,7 @@ add_library(cmdp_core STATIC
   src/method.cpp
   src/parameters.cpp
   src/scene.cpp
+  src/mesh.cpp
   src/space/state_space.cpp
   src/space/se2.cpp
   src/space/se3.cpp

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates the pictures in docs/img/ (see docs/pictures.md) from fresh plans of every built-in
-# scene. Needs a build (bash scripts/setup.sh); takes about three minutes on 2 cores.
+# scene. Needs a build (bash scripts/setup.sh); takes about six minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmdp=build/cmdp
@@ -30,5 +30,13 @@ for axis in shift_x=-0.1,-0.075,-0.05,-0.025,0,0.025,0.05,0.075,0.1 sigma=0.1,0.
   "$cmdp" robustness "$work/nominal.h5" "$work/robust.h5" --sweep "$axis" -o "$work/robustness_$name" >/dev/null
   cp "$work/robustness_$name.png" "$img/robustness_peg_in_hole_${name/shift_x/shift}.png"
 done
+# SE3 (docs/se3.md): three orthographic views of a 500-sample composite plan of each 3D scene.
+for scene in peg_in_hole_3d round_peg_3d; do
+  "$cmdp" plan --scene "$scene" --method composite --samples 500 --sims 4 --quiet -o "$work/$scene.h5"
+  for kind in value rollout options; do
+    "$cmdp" plot "$work/$scene.h5" --kind "$kind" --width 900 --height 820 -o "$img/${scene}_composite_$kind.png"
+  done
+done
+"$cmdp" plot "$work/round_peg_3d.h5" --kind animation --width 700 --height 640 -o "$img/round_peg_3d_composite_rollout.gif"
 "$cmdp" plot-sweep docs/data/sweep_peg_in_hole.csv --width 800 --height 560 -o "$img/fig5_peg_in_hole.png"
 ls -l "$img"

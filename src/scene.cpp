@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cmdp/error.hpp"
+#include "cmdp/mesh.hpp"
 #include "cmdp/noise.hpp"
 #include "cmdp/space/se3.hpp"
 
@@ -239,8 +240,52 @@ class Reader {
       fail(n, "'" + path + "' has " + std::to_string(n.size()) + " solids; at most " + std::to_string(kMaxPolygons) +
                   " are supported");
     std::vector<Solid> out;
-    for (size_t i = 0; i < n.size(); ++i) out.push_back(solid(n[i], path + "[" + std::to_string(i) + "]"));
+    for (size_t i = 0; i < n.size(); ++i) {
+      const std::string at = path + "[" + std::to_string(i) + "]";
+      if (n[i].IsMap() && n[i].size() == 1 && n[i]["mesh"]) {
+        for (Solid& piece : mesh(n[i]["mesh"], at + ".mesh")) out.push_back(std::move(piece));
+        if (out.size() > kMaxPolygons) fail(n[i], "'" + path + "' has more than " + std::to_string(kMaxPolygons) + " solids");
+      } else {
+        out.push_back(solid(n[i], at));
+      }
+    }
     return out;
+  }
+
+  // {mesh: {file: F, scale: k, offset: [x, y, z]}}: the convex pieces of an STL or OBJ file
+  // (cmdp/mesh.hpp), F relative to the scene file's folder; each point scaled, then offset.
+  std::vector<Solid> mesh(const YAML::Node& n, const std::string& at) const {
+    check_keys(n, at, {"file", "scale", "offset"});
+    const std::string file = text(require(n, "file", at), at + ".file");
+    MeshOptions mo;
+    if (n["scale"]) {
+      mo.scale = number(n["scale"], at + ".scale");
+      if (!(mo.scale > 0)) fail(n["scale"], "'" + at + ".scale' must be positive");
+    }
+    if (n["offset"]) mo.offset = point(n["offset"], at + ".offset");
+    mo.max_piece_vertices = kMaxSolidPoints;
+    mo.max_pieces = kMaxPolygons;
+    std::filesystem::path where(file);
+    if (where.is_relative()) where = std::filesystem::path(source_).parent_path() / where;
+    const std::string path = where.lexically_normal().string();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec) || !std::ifstream(path))
+      fail(n["file"], "'" + at + ".file': cannot open the mesh file " + path);
+    std::vector<Solid> pieces;
+    try {
+      pieces = read_mesh(path, mo);
+    } catch (const InputError& e) {  // said at the scene's line, with the mesh file's own place
+      fail(n, "'" + at + "': " + e.file() + (e.line() > 0 ? ":" + std::to_string(e.line()) : "") + ": " + e.reason());
+    }
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      for (const Vec3& v : pieces[k])
+        if (std::abs(v.x) > kMaxLength || std::abs(v.y) > kMaxLength || std::abs(v.z) > kMaxLength)
+          fail(n, "'" + at + "': piece " + std::to_string(k + 1) + " of " + path + " reaches beyond +-" +
+                      std::to_string(static_cast<int>(kMaxLength)) + " once scaled and offset");
+      if (auto why = solid_problem(pieces[k]))
+        fail(n, "'" + at + "': piece " + std::to_string(k + 1) + " of " + path + " " + *why);
+    }
+    return pieces;
   }
 
   // A box over the space's coordinates, each read by its axis name.
@@ -318,6 +363,47 @@ bool collides(const Scene& scene, const Pose& pose) {
   return false;
 }
 
+namespace {
+bool uses_mesh(const YAML::Node& list) {
+  if (!list.IsSequence()) return false;
+  for (const YAML::Node& n : list)
+    if (n.IsMap() && n["mesh"]) return true;
+  return false;
+}
+
+YAML::Node hulls(const std::vector<Solid>& solids) {
+  YAML::Node list(YAML::NodeType::Sequence);
+  for (const Solid& s : solids) {
+    YAML::Node points(YAML::NodeType::Sequence);
+    for (const Vec3& v : s) {
+      YAML::Node p(YAML::NodeType::Sequence);
+      p.push_back(v.x);
+      p.push_back(v.y);
+      p.push_back(v.z);
+      p.SetStyle(YAML::EmitterStyle::Flow);
+      points.push_back(p);
+    }
+    YAML::Node h(YAML::NodeType::Map);
+    h["hull"] = points;
+    list.push_back(h);
+  }
+  return list;
+}
+
+// The scene's text with every list that names a mesh file written out as the hulls of its solids,
+// so that a plan file holds its scene whole (and reads the same solids, bit for bit) where the mesh
+// files are not.
+std::string with_meshes_read(const YAML::Node& root, const Scene& s, const std::string& source) {
+  YAML::Node copy = YAML::Clone(root);
+  if (uses_mesh(root["body"])) copy["body"] = hulls(s.body_solids);
+  if (uses_mesh(root["obstacles"])) copy["obstacles"] = hulls(s.obstacle_solids);
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << copy;
+  return "# " + source + ", its mesh files read into hulls (cmdp)\n" + std::string(out.c_str()) + "\n";
+}
+}  // namespace
+
 Scene parse_scene(const std::string& text, const std::string& source) {
   if (text.size() > kMaxSceneBytes)
     throw InputError(source, 0, "the scene file is " + std::to_string(text.size() >> 20) + " MB; at most " +
@@ -347,6 +433,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   if (se3) {
     s.body_solids = rd.solids(rd.require(root, "body", "scene"), "body", false);
     s.obstacle_solids = rd.solids(rd.require(root, "obstacles", "scene"), "obstacles", true);
+    if (uses_mesh(root["body"]) || uses_mesh(root["obstacles"])) s.text = with_meshes_read(root, s, source);
   } else {
     s.body = rd.polygons(rd.require(root, "body", "scene"), "body", false);
     s.obstacles = rd.polygons(rd.require(root, "obstacles", "scene"), "obstacles", true);

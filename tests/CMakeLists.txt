@@ -24,6 +24,7 @@ add_executable(cmdp_tests
   test_noise.cpp
   test_plots.cpp
   test_views3d.cpp
+  test_mesh.cpp
   test_artifact.cpp
   test_refinement.cpp
   test_noise_free_search.cpp
