@@ -5,6 +5,9 @@
 #include <cmath>
 
 #include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
+#include "cmdp/scene.hpp"
+#include "cmdp/space/se3.hpp"
 #include "cmdp/error.hpp"
 #include "test_support.hpp"
 
@@ -118,5 +121,38 @@ TEST(Perturbation, TheControllerKeepsItsBeliefInAChangedWorld) {
     const Scene world = perturbed(scene, parse_perturbation({item}));
     const Evaluation e = evaluate(world, *make_box2d_engine(world), factory, opt, nullptr);
     EXPECT_LT(e.success_rate, nominal.ci_lo) << item << ": " << e.successes << " vs " << nominal.successes;
+  }
+}
+
+// SE3: the fixture's solids and the goal move together in x and y, the body scales about its pivot,
+// friction and noise change as in SE2, and the shifted plate reaches the engine (a peg standing in
+// the hole is in collision once the hole has moved); a turn is refused.
+TEST(Perturbation, Se3FixtureShiftsWithItsGoal) {
+  const Scene nominal = load_scene("peg_in_hole_3d");
+  Perturbation p = parse_perturbation({"shift=0.3,-0.1", "friction=1.5", "sigma=0.3", "body_scale=1.1"}, "--perturb");
+  const Scene s = perturbed(nominal, p);
+  ASSERT_EQ(s.obstacle_solids.size(), nominal.obstacle_solids.size());
+  for (std::size_t k = 0; k < s.obstacle_solids.size(); ++k)
+    for (std::size_t i = 0; i < s.obstacle_solids[k].size(); ++i) {
+      EXPECT_DOUBLE_EQ(s.obstacle_solids[k][i].x, nominal.obstacle_solids[k][i].x + 0.3);
+      EXPECT_DOUBLE_EQ(s.obstacle_solids[k][i].y, nominal.obstacle_solids[k][i].y - 0.1);
+      EXPECT_EQ(s.obstacle_solids[k][i].z, nominal.obstacle_solids[k][i].z);
+    }
+  EXPECT_DOUBLE_EQ(s.goals[0].axis[se3::kX].mid(), nominal.goals[0].axis[se3::kX].mid() + 0.3);
+  EXPECT_DOUBLE_EQ(s.goals[0].axis[se3::kY].mid(), nominal.goals[0].axis[se3::kY].mid() - 0.1);
+  EXPECT_EQ(s.goals[0].axis[se3::kRz].lo, nominal.goals[0].axis[se3::kRz].lo);
+  EXPECT_DOUBLE_EQ(s.body_solids[0][0].z, 1.1 * nominal.body_solids[0][0].z);
+  EXPECT_EQ(s.physics.friction, 1.5);
+  EXPECT_EQ(s.noise.sigma, std::vector<double>(6, 0.3));
+
+  Pose in_hole;  // the peg upright, its tip half way down the nominal hole
+  in_hole[se3::kZ] = 0.5;
+  EXPECT_TRUE(make_engine(nominal)->make_checker()->is_valid(in_hole));
+  EXPECT_FALSE(make_engine(perturbed(nominal, parse_perturbation({"shift=0.3,0"}, "--perturb")))->make_checker()->is_valid(in_hole));
+  try {
+    perturbed(nominal, parse_perturbation({"rotate=0.1"}, "--perturb"));
+    FAIL() << "a turn of an SE3 fixture was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rotate is for SE2 scenes"), std::string::npos) << e.what();
   }
 }

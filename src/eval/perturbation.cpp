@@ -8,6 +8,7 @@
 #include "cmdp/error.hpp"
 #include "cmdp/noise.hpp"
 #include "cmdp/space/se2.hpp"
+#include "cmdp/space/se3.hpp"
 
 namespace cmdp {
 namespace {
@@ -152,9 +153,14 @@ WorldSpread parse_world_spread(const std::vector<std::string>& items, const std:
 }
 
 Scene perturbed(const Scene& nominal, const Perturbation& p) {
-  if (nominal.space->name() != "se2" && !p.empty())
-    throw InputError("--perturb", 0, "perturbed worlds are for SE2 scenes (" + nominal.name + " is " +
+  const bool se3 = nominal.space->name() == "se3";
+  if (nominal.space->name() != "se2" && !se3 && !p.empty())
+    throw InputError("--perturb", 0, "perturbed worlds are for SE2 and SE3 scenes (" + nominal.name + " is " +
                                          nominal.space->name() + ")");
+  // A turn of the fixture about the vertical through the goal would have to turn the goal's
+  // orientation box too, which in SE3's rotation-vector coordinates is no box.
+  if (se3 && p.rotate != 0.0)
+    throw InputError("--perturb", 0, "rotate is for SE2 scenes; an SE3 fixture can be shifted (shift=DX,DY)");
   Scene s = nominal;
   const std::string where = nominal.source + " (perturbed)";
   if (p.friction) s.physics.friction = *p.friction;
@@ -182,7 +188,14 @@ Scene perturbed(const Scene& nominal, const Perturbation& p) {
     throw InputError("--perturb", 0, "contact_sigma belongs to the contact_gaussian noise model, not " + s.noise.model);
   if (s.noise.model == "contact_gaussian" && s.noise.contact_sigma.size() != n)
     throw InputError("--perturb", 0, "noise=contact_gaussian needs contact_sigma=S");
-  if (p.rotate != 0.0 || p.shift.x != 0.0 || p.shift.y != 0.0) {
+  if (se3 && (p.shift.x != 0.0 || p.shift.y != 0.0)) {  // the fixture's solids and the goals, in x and y
+    for (Solid& solid : s.obstacle_solids)
+      for (Vec3& v : solid) v = {v.x + p.shift.x, v.y + p.shift.y, v.z};
+    for (Region& g : s.goals) {
+      g.axis[se3::kX] = {g.axis[se3::kX].lo + p.shift.x, g.axis[se3::kX].hi + p.shift.x};
+      g.axis[se3::kY] = {g.axis[se3::kY].lo + p.shift.y, g.axis[se3::kY].hi + p.shift.y};
+    }
+  } else if (p.rotate != 0.0 || p.shift.x != 0.0 || p.shift.y != 0.0) {
     if (s.goals.empty()) throw InputError(where, 0, "the scene has no goal region to move with the fixture");
     const Pose c0 = s.goals[0].center();
     const Vec2 about{c0[se2::kX], c0[se2::kY]};
@@ -199,6 +212,8 @@ Scene perturbed(const Scene& nominal, const Perturbation& p) {
     }
   }
   if (p.body_scale != 1.0) {
+    for (Solid& solid : s.body_solids)  // about the pivot, as the polygons
+      for (Vec3& v : solid) v = {v.x * p.body_scale, v.y * p.body_scale, v.z * p.body_scale};
     for (Polygon& poly : s.body) {
       for (Vec2& v : poly) v = {v.x * p.body_scale, v.y * p.body_scale};
       if (const auto problem = polygon_problem(poly))
