@@ -216,7 +216,7 @@ if(CMDP_BUILD_PYTHON)
 endif()
 
 if(CMDP_FUZZ)
-  foreach(target fuzz_scene fuzz_scene_plan fuzz_plan_file fuzz_cli)
+  foreach(target fuzz_scene fuzz_scene_plan fuzz_plan_file fuzz_cli fuzz_mesh)
     add_executable(${target} fuzz/${target}.cpp)
     target_link_libraries(${target} PRIVATE cmdp::cmdp)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -232,9 +232,18 @@ std::size_t root(std::vector<std::size_t>& parent, std::size_t i) {
 
 std::vector<Solid> read_mesh(const std::string& path, const MeshOptions& opt) {
   const std::string name = lower(path);
+  if (!ends_with(name, ".stl") && !ends_with(name, ".obj"))
+    throw InputError(path, 0, "mesh files are .stl (ASCII or binary) or .obj");
+  return parse_mesh(read_bytes(path), path, opt);
+}
+
+std::vector<Solid> parse_mesh(const std::string& bytes, const std::string& path, const MeshOptions& opt) {
+  if (bytes.size() > kMaxMeshBytes)
+    throw InputError(path, 0, "the mesh file is " + std::to_string(bytes.size() >> 20) + " MB; at most " +
+                                  std::to_string(kMaxMeshBytes >> 20) + " MB");
+  const std::string name = lower(path);
   const bool stl = ends_with(name, ".stl"), obj = ends_with(name, ".obj");
   if (!stl && !obj) throw InputError(path, 0, "mesh files are .stl (ASCII or binary) or .obj");
-  const std::string bytes = read_bytes(path);
   const Soup soup = stl ? read_stl(path, bytes) : read_obj(path, bytes);
   if (soup.triangles.empty()) throw InputError(path, 0, "the mesh has no triangles");
   const auto where = [&](std::size_t t) {  // a triangle, for messages
@@ -270,6 +279,12 @@ std::vector<Solid> read_mesh(const std::string& path, const MeshOptions& opt) {
       throw InputError(path, soup.line[faces[k].front()],
                        piece + " has " + std::to_string(verts.size()) + " vertices; at most " +
                            std::to_string(opt.max_piece_vertices) + " (simplify the mesh)");
+    // A closed surface over V vertices has about 2V triangles: far more are repeats, and would
+    // make the test below slow.
+    if (faces[k].size() > 8 * std::max<std::size_t>(verts.size(), 4))
+      throw InputError(path, soup.line[faces[k].front()],
+                       piece + " has " + std::to_string(faces[k].size()) + " triangles over " +
+                           std::to_string(verts.size()) + " vertices: not a clean mesh (repeated triangles?)");
     // Convex: no vertex in front of any face's plane while another is behind it.
     Vec3 lo = soup.vertices[verts[0]], hi = lo;
     for (std::size_t v : verts) {

@@ -22,5 +22,7 @@ struct MeshOptions {
 
 // The convex pieces of the mesh in `path` (.stl or .obj, by extension, case-insensitive).
 std::vector<Solid> read_mesh(const std::string& path, const MeshOptions& options = {});
+// The same from the file's bytes; `name` gives the format (its extension) and names it in errors.
+std::vector<Solid> parse_mesh(const std::string& bytes, const std::string& name, const MeshOptions& options = {});
 
 }  // namespace cmdp
