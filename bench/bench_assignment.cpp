@@ -1,10 +1,14 @@
 // Nearest-neighbour costs of the composite build: outcome assignment (k = 1 and k = 3) and
-// GETREACHABLE over a real 5000-state contact cloud of peg_in_hole. Run: build/bench/cmdp_bench
+// GETREACHABLE over a real 5000-state contact cloud of peg_in_hole; refinement's spacing of new
+// poses. Run: build/bench/cmdp_bench
 #include <benchmark/benchmark.h>
 
 #include "cmdp/mdp/actions.hpp"
 #include "cmdp/mdp/contact_sampler.hpp"
 #include "cmdp/mdp/reachable.hpp"
+#include "cmdp/mdp/refinement.hpp"
+#include "cmdp/rng.hpp"
+#include "cmdp/space/se3.hpp"
 #include "cmdp/mdp/transitions.hpp"
 #include "cmdp/noise.hpp"
 #include "cmdp/nn/kdtree.hpp"
@@ -81,3 +85,47 @@ void BM_ReachableStates(benchmark::State& state) {
 BENCHMARK(BM_AssignOutcomeNearest);
 BENCHMARK(BM_AssignOutcomeK3);
 BENCHMARK(BM_ReachableStates);
+
+// Refinement's last step (mdp/refinement.hpp kept_apart): of about 4700 poses a round's rollouts
+// found near peg_in_hole_3d's hole, those 0.02 apart, as the grid finds them and as the scan of
+// every kept pose that it replaced did (the same answer; the plan's refinement rounds saw 4631
+// and 4737 poses, 4515 and 3470 kept).
+std::vector<Pose> poses_near_the_hole() {
+  CounterRng rng(11, Stream::Validation);
+  std::vector<Pose> poses;
+  for (int i = 0; i < 4700; ++i) {
+    Pose p;
+    p[0] = rng.uniform(-0.3, 0.3);
+    p[1] = rng.uniform(-0.3, 0.3);
+    p[2] = rng.uniform(0.0, 1.2);
+    for (int k = 3; k < 6; ++k) p[k] = rng.uniform(-0.1, 0.1);
+    poses.push_back(p);
+  }
+  return poses;
+}
+
+void BM_KeptApartGrid(benchmark::State& state) {
+  const Se3Space space(1.0);
+  const std::vector<Pose> poses = poses_near_the_hole();
+  for (auto _ : state) benchmark::DoNotOptimize(kept_apart(space, poses, 0.02));
+}
+BENCHMARK(BM_KeptApartGrid)->Unit(benchmark::kMillisecond);
+
+void BM_KeptApartScan(benchmark::State& state) {
+  const Se3Space space(1.0);
+  const std::vector<Pose> poses = poses_near_the_hole();
+  for (auto _ : state) {
+    std::vector<Pose> kept;
+    for (const Pose& p : poses) {
+      bool covered = false;
+      for (const Pose& q : kept)
+        if (space.distance(p, q) <= 0.02) {
+          covered = true;
+          break;
+        }
+      if (!covered) kept.push_back(p);
+    }
+    benchmark::DoNotOptimize(kept);
+  }
+}
+BENCHMARK(BM_KeptApartScan)->Unit(benchmark::kMillisecond);

@@ -4,6 +4,9 @@
 #include "cmdp/engines/box2d.hpp"
 
 #include "cmdp/eval/evaluate.hpp"
+#include "cmdp/mdp/refinement.hpp"
+#include "cmdp/rng.hpp"
+#include "cmdp/space/se3.hpp"
 #include "cmdp/planner.hpp"
 #include "test_support.hpp"
 
@@ -62,4 +65,41 @@ TEST(Refinement, LiftsAWeakCloudOnPegInHole) {
   EXPECT_GE(r.success_rate, 0.98);
   EXPECT_GT(r.successes, b.successes) << b.success_rate << " -> " << r.success_rate;
   EXPECT_LT(r.mean_steps, b.mean_steps);
+}
+
+// kept_apart against the scan it replaces (every kept pose tried in order), on clustered poses in
+// SE2 and SE3, with poses exactly one radius apart along x (the grid's cell edges), and radius 0.
+TEST(KeptApart, KeepsWhatAScanOfTheKeptPosesKeeps) {
+  const auto scan = [](const StateSpace& space, const std::vector<Pose>& poses, double radius) {
+    std::vector<Pose> kept;
+    for (const Pose& p : poses) {
+      bool covered = false;
+      for (const Pose& q : kept) covered = covered || space.distance(p, q) <= radius;
+      if (!covered) kept.push_back(p);
+    }
+    return kept;
+  };
+  const Se2Space se2(0.5);
+  const Se3Space se3(1.0);
+  for (const StateSpace* space : {static_cast<const StateSpace*>(&se2), static_cast<const StateSpace*>(&se3)})
+    for (double radius : {0.0, 0.02, 0.05, 0.3}) {
+      CounterRng rng(7, Stream::Validation);
+      std::vector<Pose> poses;
+      for (int i = 0; i < 3000; ++i) {
+        Pose p;
+        for (int k = 0; k < space->dim(); ++k) p[k] = 0.3 * (rng.uniform() - 0.5);  // dense: many within radius
+        poses.push_back(p);
+      }
+      for (int i = -20; i <= 20; ++i) {  // on the cells' edges
+        Pose p;
+        p[0] = i * radius;
+        poses.push_back(p);
+      }
+      poses.push_back(poses.front());  // a repeat is covered even at radius 0
+      const std::vector<Pose> want = scan(*space, poses, radius), got = kept_apart(*space, poses, radius);
+      ASSERT_EQ(got.size(), want.size()) << space->name() << " radius " << radius;
+      for (std::size_t i = 0; i < got.size(); ++i)
+        for (int k = 0; k < space->dim(); ++k) ASSERT_EQ(got[i][k], want[i][k]);
+      EXPECT_LT(got.size(), poses.size());
+    }
 }

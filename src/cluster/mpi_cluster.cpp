@@ -534,7 +534,7 @@ std::vector<std::vector<double>> MpiCluster::deal_items(std::size_t n, int threa
   work.drop = [&](std::size_t i) { out[i] = {}; };
   // Guided: pieces shrink as the queue empties, so that items of unequal cost (rollouts) end together.
   const std::size_t K = static_cast<std::size_t>(size_);
-  work.grain = [K](std::size_t left, std::size_t asker) { return std::max(asker, left / (2 * K)); };
+  work.grain = [K](std::size_t left, std::size_t asker) { return std::max(asker, left / (4 * K)); };
   std::vector<char> all;
   if (rank_ == 0) {
     std::vector<RowChunk> batch;

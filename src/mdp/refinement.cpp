@@ -1,6 +1,9 @@
 #include "cmdp/mdp/refinement.hpp"
 
+#include <cmath>
+#include <cstdint>
 #include <memory>
+#include <unordered_map>
 
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/parallel.hpp"
@@ -35,29 +38,47 @@ RefinementRound refinement_poses(const Scene& scene, const NoiseModel& noise, co
           for (int k = 0; k < dim; ++k) out.push_back(p[k]);
       });
   RefinementRound round;
-  std::vector<std::vector<Pose>> unseen(trials);
+  std::vector<Pose> unseen;  // in trial and step order
   for (std::size_t i = 0; i < trials; ++i) {
     round.stats.calls += static_cast<std::uint64_t>(found[i][0]);
     round.stats.engine_calls += static_cast<std::uint64_t>(found[i][1]);
     for (std::size_t j = 2; j + static_cast<std::size_t>(dim) <= found[i].size(); j += static_cast<std::size_t>(dim)) {
       Pose p;
       for (int k = 0; k < dim; ++k) p[k] = found[i][j + static_cast<std::size_t>(k)];
-      unseen[i].push_back(p);
+      unseen.push_back(p);
     }
   }
   // Then, in order, keep those farther than radius from the ones kept before them.
-  std::vector<Pose>& added = round.added;
-  for (const auto& poses : unseen)
-    for (const Pose& p : poses) {
-      bool covered = false;
-      for (const Pose& q : added)
-        if (scene.space->distance(p, q) <= opt.radius) {
-          covered = true;
-          break;
-        }
-      if (!covered) added.push_back(p);
-    }
+  round.added = kept_apart(*scene.space, unseen, opt.radius);
   return round;
+}
+
+std::vector<Pose> kept_apart(const StateSpace& space, const std::vector<Pose>& poses, double radius) {
+  // Every space's metric is at least |dx| and |dy| (SE2's and SE3's poses begin with x, y), so a
+  // kept pose within radius of p lies in p's cell of a grid over (x, y) or in one of the eight
+  // around it; the cells are a little wider than radius so that rounding cannot put it two away.
+  const double cell = std::max(radius, 1e-9) * (1.0 + 1e-6);
+  const auto key = [](std::int64_t i, std::int64_t j) { return (static_cast<std::uint64_t>(i) << 32) ^ static_cast<std::uint32_t>(j); };
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> grid;
+  std::vector<Pose> kept;
+  for (const Pose& p : poses) {
+    const auto i = static_cast<std::int64_t>(std::floor(p[0] / cell)), j = static_cast<std::int64_t>(std::floor(p[1] / cell));
+    bool covered = false;
+    for (std::int64_t di = -1; di <= 1 && !covered; ++di)
+      for (std::int64_t dj = -1; dj <= 1 && !covered; ++dj) {
+        const auto it = grid.find(key(i + di, j + dj));
+        if (it == grid.end()) continue;
+        for (std::size_t q : it->second)
+          if (space.distance(p, kept[q]) <= radius) {
+            covered = true;
+            break;
+          }
+      }
+    if (covered) continue;
+    grid[key(i, j)].push_back(kept.size());
+    kept.push_back(p);
+  }
+  return kept;
 }
 
 }  // namespace cmdp

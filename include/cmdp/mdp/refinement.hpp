@@ -40,4 +40,7 @@ struct RefinementRound {
 RefinementRound refinement_poses(const Scene& scene, const NoiseModel& noise, const ControllerFactory& make_controller,
                                  const KdTree& tree, SimPool& sims, const RefinementOptions& opt);
 
+// Of `poses`, in order, those farther than `radius` from every one kept before them.
+std::vector<Pose> kept_apart(const StateSpace& space, const std::vector<Pose>& poses, double radius);
+
 }  // namespace cmdp
