@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the pictures in docs/img/ (see docs/pictures.md) from fresh plans of every built-in
-# scene. Needs a build (bash scripts/setup.sh); takes about six minutes on 2 cores.
+# scene. Needs a build (bash scripts/setup.sh); takes about fifteen minutes on 2 cores (the round peg's
+# plan alone about eight).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmdp=build/cmdp
