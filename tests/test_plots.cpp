@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "cmdp/engines/box2d.hpp"
+#include "png_image.hpp"
 
 #include <array>
 #include <fstream>
@@ -23,20 +24,7 @@ namespace {
 
 std::string temp(const std::string& name) { return testing::TempDir() + "/plots_" + name; }
 
-struct Png {
-  cairo_surface_t* img;
-  explicit Png(const std::string& path) : img(cairo_image_surface_create_from_png(path.c_str())) {}
-  ~Png() { cairo_surface_destroy(img); }
-  bool ok() const { return cairo_surface_status(img) == CAIRO_STATUS_SUCCESS; }
-  int width() const { return cairo_image_surface_get_width(img); }
-  int height() const { return cairo_image_surface_get_height(img); }
-  std::array<int, 3> at(double x, double y) const {
-    cairo_surface_flush(img);
-    const int px = static_cast<int>(x), py = static_cast<int>(y);
-    const unsigned char* d = cairo_image_surface_get_data(img) + py * cairo_image_surface_get_stride(img) + 4 * px;
-    return {d[2], d[1], d[0]};  // BGRA in memory on little-endian
-  }
-};
+using cmdp_test::Png;
 
 std::string read(const std::string& path) {
   std::ifstream in(path);

@@ -3,6 +3,8 @@
 // scene has it, and every kind of picture renders at the requested size.
 #include "viz/views3d.hpp"
 
+#include "png_image.hpp"
+
 #include <cairo.h>
 #include <gif_lib.h>
 #include <gtest/gtest.h>
@@ -48,19 +50,7 @@ bool inside(const Polygon& p, double x, double y) {  // counter-clockwise convex
   return p.size() >= 3;
 }
 
-struct Png {
-  cairo_surface_t* img;
-  explicit Png(const std::string& path) : img(cairo_image_surface_create_from_png(path.c_str())) {}
-  ~Png() { cairo_surface_destroy(img); }
-  bool ok() const { return cairo_surface_status(img) == CAIRO_STATUS_SUCCESS; }
-  int width() const { return cairo_image_surface_get_width(img); }
-  int height() const { return cairo_image_surface_get_height(img); }
-  int red(double x, double y) const {
-    const unsigned char* d = cairo_image_surface_get_data(img) +
-                             static_cast<int>(y) * cairo_image_surface_get_stride(img) + 4 * static_cast<int>(x);
-    return d[2];
-  }
-};
+using cmdp_test::Png;
 
 }  // namespace
 
@@ -114,12 +104,12 @@ TEST_P(Se3Scene, TheSectionShowsTheHole) {
   const PlotFrame f = plot_rollout(file, scene, {}, opt);
   const Png png(file);
   ASSERT_TRUE(png.ok());
-  EXPECT_NEAR(png.red(f.px(1.0), f.py(-0.5)), 140, 3) << "the plate beside the hole";
-  EXPECT_NEAR(png.red(f.px(-1.0), f.py(-0.5)), 140, 3) << "the plate beside the hole";
-  EXPECT_NEAR(png.red(f.px(0.0), f.py(-1.1)), 140, 3) << "the floor of the hole";
-  EXPECT_EQ(png.red(f.px(0.0), f.py(-0.5)), 255) << "inside the hole";
-  EXPECT_EQ(png.red(f.px(0.22), f.py(-0.5)), 255) << "inside the hole, near its wall";
-  EXPECT_EQ(png.red(f.px(1.0), f.py(1.5)), 255) << "above the plate";
+  EXPECT_NEAR(png.at(f.px(1.0), f.py(-0.5))[0], 140, 3) << "the plate beside the hole";
+  EXPECT_NEAR(png.at(f.px(-1.0), f.py(-0.5))[0], 140, 3) << "the plate beside the hole";
+  EXPECT_NEAR(png.at(f.px(0.0), f.py(-1.1))[0], 140, 3) << "the floor of the hole";
+  EXPECT_EQ(png.at(f.px(0.0), f.py(-0.5))[0], 255) << "inside the hole";
+  EXPECT_EQ(png.at(f.px(0.22), f.py(-0.5))[0], 255) << "inside the hole, near its wall";
+  EXPECT_EQ(png.at(f.px(1.0), f.py(1.5))[0], 255) << "above the plate";
 }
 
 TEST_P(Se3Scene, EveryKindRendersAtTheRequestedSize) {

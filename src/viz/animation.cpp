@@ -94,15 +94,10 @@ void animate_rollout(const std::string& file, const Scene& scene, const std::vec
   if (scene.space->name() == "se3") {
     const viz::Sheet sheet = viz::sheet_views(scene, 70, 70, opt.width - 20.0, opt.height - 55.0);
     draw = [&, sheet](cairo_t* cr, std::size_t k) {
-      for (const viz::View& view : sheet.views) {
-        cairo_save(cr);
-        viz::clip_to(cr, view.a);
-        viz::draw_fixture(cr, view, scene);
+      viz::draw_views(cr, sheet, scene, [&](const viz::View& view) {
         viz::draw_regions(cr, view, scene);
         body_at(cr, k, view);
-        cairo_restore(cr);
-        viz::frame(cr, view);
-      }
+      });
     };
   } else {
     const Region ext = viz::scene_extent(scene);

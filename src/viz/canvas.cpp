@@ -164,23 +164,26 @@ void draw_obstacles(cairo_t* cr, const Axes& a, const Scene& scene) {
   }
 }
 
-void draw_regions(cairo_t* cr, const Axes& a, const Scene& scene) {
-  const auto rect = [&](const Region& r) {
-    const Interval &x = r.axis[se2::kX], &y = r.axis[se2::kY];
-    cairo_rectangle(cr, a.px(x.lo), a.py(y.hi), a.px(x.hi) - a.px(x.lo), a.py(y.lo) - a.py(y.hi));
-  };
+void draw_region_boxes(cairo_t* cr, const Scene& scene, const std::function<void(const Region&)>& box) {
   cairo_set_line_width(cr, 2.0);
   cairo_set_source_rgb(cr, 0.85, 0.1, 0.1);
   for (const auto& g : scene.goals) {
-    rect(g);
+    box(g);
     cairo_stroke(cr);
   }
   const double dash[] = {6.0, 4.0};
   cairo_set_dash(cr, dash, 2, 0);
   cairo_set_source_rgb(cr, 0.1, 0.3, 0.9);
-  rect(scene.start);
+  box(scene.start);
   cairo_stroke(cr);
   cairo_set_dash(cr, nullptr, 0, 0);
+}
+
+void draw_regions(cairo_t* cr, const Axes& a, const Scene& scene) {
+  draw_region_boxes(cr, scene, [&](const Region& r) {
+    const Interval &x = r.axis[se2::kX], &y = r.axis[se2::kY];
+    cairo_rectangle(cr, a.px(x.lo), a.py(y.hi), a.px(x.hi) - a.px(x.lo), a.py(y.lo) - a.py(y.hi));
+  });
 }
 
 void draw_body(cairo_t* cr, const Axes& a, const Scene& scene, const Pose& pose, bool filled) {

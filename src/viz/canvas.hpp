@@ -4,6 +4,7 @@
 // legend. Each kind of plot is its own file on top of this.
 #include <cairo.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -67,7 +68,9 @@ void clip_to(cairo_t* cr, const Axes& a);
 
 void polygon_path(cairo_t* cr, const Axes& a, const Polygon& p);
 void draw_obstacles(cairo_t* cr, const Axes& a, const Scene& scene);
-// Goal regions red and solid, the start region blue and dashed (x-y projections).
+// Goal regions red and solid, the start region blue and dashed, each outlined by box(region).
+void draw_region_boxes(cairo_t* cr, const Scene& scene, const std::function<void(const Region&)>& box);
+// The same in x-y.
 void draw_regions(cairo_t* cr, const Axes& a, const Scene& scene);
 void draw_body(cairo_t* cr, const Axes& a, const Scene& scene, const Pose& pose, bool filled);
 void draw_trace(cairo_t* cr, const Axes& a, const std::vector<Pose>& path);

@@ -48,10 +48,7 @@ PlotFrame plot_options_views(const std::string& file, const Scene& scene, const 
   viz::Canvas c(file, opt.width, opt.height);
   cairo_t* cr = c.cr();
   const viz::Sheet sheet = viz::sheet_views(scene, 70, 70, opt.width - 20.0, opt.height - 55.0);
-  for (const viz::View& view : sheet.views) {
-    cairo_save(cr);
-    viz::clip_to(cr, view.a);
-    viz::draw_fixture(cr, view, scene);
+  viz::draw_views(cr, sheet, scene, [&](const viz::View& view) {
     cairo_set_source_rgba(cr, 0.3, 0.3, 0.3, 0.35);
     for (const Pose& s : mdp.states) viz::draw_point(cr, view, s, 1.0);
     cairo_set_line_width(cr, 0.7);
@@ -76,9 +73,7 @@ PlotFrame plot_options_views(const std::string& file, const Scene& scene, const 
       cairo_set_source_rgb(cr, 0.85, 0.1, 0.1);
       viz::draw_point(cr, view, cone->target, 4);
     }
-    cairo_restore(cr);
-    viz::frame(cr, view);
-  }
+  });
   viz::title(c, opt.title);
   viz::legend(cr, sheet.legend_x, sheet.legend_y, kLegend);
   cairo_set_source_rgb(cr, 0, 0, 0);

@@ -24,10 +24,7 @@ PlotFrame plot_rollout_views(const std::string& file, const Scene& scene, const 
   const viz::Sheet sheet = viz::sheet_views(scene, 70, 70, opt.width - 20.0, opt.height - 55.0);
   const std::size_t n = path.size();
   const std::size_t every = std::max<std::size_t>(1, n / 12);
-  for (const viz::View& view : sheet.views) {
-    cairo_save(cr);
-    viz::clip_to(cr, view.a);
-    viz::draw_fixture(cr, view, scene);
+  viz::draw_views(cr, sheet, scene, [&](const viz::View& view) {
     viz::draw_regions(cr, view, scene);
     cairo_set_line_width(cr, 1.2);
     for (std::size_t i = 0; i < n; i += every) {
@@ -42,9 +39,7 @@ PlotFrame plot_rollout_views(const std::string& file, const Scene& scene, const 
       viz::draw_trace(cr, view, path);
       viz::draw_point(cr, view, path.front(), 4);
     }
-    cairo_restore(cr);
-    viz::frame(cr, view);
-  }
+  });
   viz::title(c, opt.title);
   viz::legend(cr, sheet.legend_x, sheet.legend_y, kLegend);
   cairo_set_source_rgb(cr, 0, 0, 0);

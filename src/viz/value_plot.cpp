@@ -53,10 +53,7 @@ PlotFrame plot_value_views(const std::string& file, const Scene& scene, const Md
   double vmax = 1.0;
   const std::vector<std::size_t> order = by_value(mdp, value, vmax);
   const double radius = 0.8 * dot_radius(mdp);
-  for (const viz::View& view : sheet.views) {
-    cairo_save(cr);
-    viz::clip_to(cr, view.a);
-    viz::draw_fixture(cr, view, scene);
+  viz::draw_views(cr, sheet, scene, [&](const viz::View& view) {
     for (std::size_t s : order) {
       double r, g, b;
       viridis((mdp.is_goal(s) ? 1.0 : value[s]) / vmax, r, g, b);
@@ -72,9 +69,7 @@ PlotFrame plot_value_views(const std::string& file, const Scene& scene, const Md
       cairo_set_line_width(cr, 2.0);
       viz::draw_trace(cr, view, path);
     }
-    cairo_restore(cr);
-    viz::frame(cr, view);
-  }
+  });
   viz::title(c, opt.title);
   const double bx = sheet.legend_x + 10, top = sheet.legend_y + 10;
   viz::colour_bar(cr, bx, top, top + 150, vmax, "value");

@@ -137,23 +137,22 @@ void draw_fixture(cairo_t* cr, const View& view, const Scene& scene) {
 }
 
 void draw_regions(cairo_t* cr, const View& view, const Scene& scene) {
-  const auto rect = [&](const Region& r) {
+  draw_region_boxes(cr, scene, [&](const Region& r) {
     const Interval &a = r.axis[view.u], &b = r.axis[view.v];
     cairo_rectangle(cr, view.a.px(a.lo), view.a.py(b.hi), view.a.px(a.hi) - view.a.px(a.lo),
                     view.a.py(b.lo) - view.a.py(b.hi));
-  };
-  cairo_set_line_width(cr, 2.0);
-  cairo_set_source_rgb(cr, 0.85, 0.1, 0.1);
-  for (const auto& g : scene.goals) {
-    rect(g);
-    cairo_stroke(cr);
+  });
+}
+
+void draw_views(cairo_t* cr, const Sheet& sheet, const Scene& scene, const std::function<void(const View&)>& draw) {
+  for (const View& view : sheet.views) {
+    cairo_save(cr);
+    clip_to(cr, view.a);
+    draw_fixture(cr, view, scene);
+    draw(view);
+    cairo_restore(cr);
+    frame(cr, view);
   }
-  const double dash[] = {6.0, 4.0};
-  cairo_set_dash(cr, dash, 2, 0);
-  cairo_set_source_rgb(cr, 0.1, 0.3, 0.9);
-  rect(scene.start);
-  cairo_stroke(cr);
-  cairo_set_dash(cr, nullptr, 0, 0);
 }
 
 Polygon silhouette(const Solid& solid, const Pose& pose, int u, int v) {

@@ -8,6 +8,7 @@
 // (the outline of its projection) at each pose.
 #include <cairo.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,8 @@ void draw_trace(cairo_t* cr, const View& view, const std::vector<Pose>& path);
 void draw_point(cairo_t* cr, const View& view, const Pose& pose, double radius);
 // The view's frame, ticks, axis labels and its name above it.
 void frame(cairo_t* cr, const View& view);
+// Every view of the sheet: the fixture, then draw(view), clipped to the view's box; then its frame.
+void draw_views(cairo_t* cr, const Sheet& sheet, const Scene& scene, const std::function<void(const View&)>& draw);
 
 // The convex hull of points (counter-clockwise, collinear points dropped), Andrew's monotone chain.
 Polygon convex_hull(std::vector<Vec2> points);
