@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "cmdp/error.hpp"
@@ -47,15 +48,27 @@ bool ends_with(const std::string& s, const std::string& e) {
   return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
 }
 
+void check_size(const std::string& path, std::size_t bytes) {
+  if (bytes > kMaxMeshBytes)
+    throw InputError(path, 0, "the mesh file is " + std::to_string(bytes >> 20) + " MB; at most " +
+                                  std::to_string(kMaxMeshBytes >> 20) + " MB");
+}
+
+enum class Format { Stl, Obj };
+Format format_of(const std::string& path) {
+  const std::string name = lower(path);
+  if (ends_with(name, ".stl")) return Format::Stl;
+  if (ends_with(name, ".obj")) return Format::Obj;
+  throw InputError(path, 0, "mesh files are .stl (ASCII or binary) or .obj");
+}
+
 std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open this mesh file");
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
   if (size < 0) throw InputError(path, 0, "cannot read this mesh file");
-  if (static_cast<std::size_t>(size) > kMaxMeshBytes)
-    throw InputError(path, 0, "the mesh file is " + std::to_string(size >> 20) + " MB; at most " +
-                                  std::to_string(kMaxMeshBytes >> 20) + " MB");
+  check_size(path, static_cast<std::size_t>(size));
   std::string bytes(static_cast<std::size_t>(size), '\0');
   in.seekg(0);
   in.read(bytes.data(), size);
@@ -207,9 +220,6 @@ Soup read_obj(const std::string& path, const std::string& bytes) {
   return soup;
 }
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-Vec3 cross(const Vec3& a, const Vec3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 
 std::string point_text(const Vec3& p) {
   char b[96];
@@ -228,23 +238,50 @@ std::size_t root(std::vector<std::size_t>& parent, std::size_t i) {
   return i;
 }
 
+// A face of a piece (its triangles, over its vertices) with the piece's vertices on both sides of
+// its plane, beyond 1e-5 of the piece's size: the piece is not convex.
+struct Bulge {
+  std::size_t triangle, vertex;  // the face, and the vertex farthest in front of it
+  double front, back;            // how far in front, and how far behind
+};
+std::optional<Bulge> bulging_face(const Soup& soup, const std::vector<std::size_t>& verts,
+                                  const std::vector<std::size_t>& triangles) {
+  Vec3 lo = soup.vertices[verts[0]], hi = lo;
+  for (std::size_t v : verts) {
+    const Vec3& p = soup.vertices[v];
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  const double size = std::sqrt(dot(sub(hi, lo), sub(hi, lo)));
+  const double eps = 1e-5 * size;
+  for (std::size_t t : triangles) {
+    const auto& tri = soup.triangles[t];
+    const Vec3& a = soup.vertices[tri[0]];
+    Vec3 n = cross(sub(soup.vertices[tri[1]], a), sub(soup.vertices[tri[2]], a));
+    const double len = std::sqrt(dot(n, n));
+    if (!(len > 1e-12 * size * size)) continue;  // a sliver: no plane to test against
+    n = {n.x / len, n.y / len, n.z / len};
+    Bulge b{t, verts[0], 0.0, 0.0};
+    for (std::size_t v : verts) {
+      const double d = dot(n, sub(soup.vertices[v], a));
+      if (d > b.front) b.front = d, b.vertex = v;
+      b.back = std::max(b.back, -d);
+    }
+    if (b.front > eps && b.back > eps) return b;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::vector<Solid> read_mesh(const std::string& path, const MeshOptions& opt) {
-  const std::string name = lower(path);
-  if (!ends_with(name, ".stl") && !ends_with(name, ".obj"))
-    throw InputError(path, 0, "mesh files are .stl (ASCII or binary) or .obj");
+  format_of(path);  // before reading what is no mesh
   return parse_mesh(read_bytes(path), path, opt);
 }
 
 std::vector<Solid> parse_mesh(const std::string& bytes, const std::string& path, const MeshOptions& opt) {
-  if (bytes.size() > kMaxMeshBytes)
-    throw InputError(path, 0, "the mesh file is " + std::to_string(bytes.size() >> 20) + " MB; at most " +
-                                  std::to_string(kMaxMeshBytes >> 20) + " MB");
-  const std::string name = lower(path);
-  const bool stl = ends_with(name, ".stl"), obj = ends_with(name, ".obj");
-  if (!stl && !obj) throw InputError(path, 0, "mesh files are .stl (ASCII or binary) or .obj");
-  const Soup soup = stl ? read_stl(path, bytes) : read_obj(path, bytes);
+  check_size(path, bytes.size());
+  const Soup soup = format_of(path) == Format::Stl ? read_stl(path, bytes) : read_obj(path, bytes);
   if (soup.triangles.empty()) throw InputError(path, 0, "the mesh has no triangles");
   const auto where = [&](std::size_t t) {  // a triangle, for messages
     return soup.line[t] > 0 ? "the face at line " + std::to_string(soup.line[t]) : "triangle " + std::to_string(t);
@@ -285,36 +322,13 @@ std::vector<Solid> parse_mesh(const std::string& bytes, const std::string& path,
       throw InputError(path, soup.line[faces[k].front()],
                        piece + " has " + std::to_string(faces[k].size()) + " triangles over " +
                            std::to_string(verts.size()) + " vertices: not a clean mesh (repeated triangles?)");
-    // Convex: no vertex in front of any face's plane while another is behind it.
-    Vec3 lo = soup.vertices[verts[0]], hi = lo;
-    for (std::size_t v : verts) {
-      const Vec3& p = soup.vertices[v];
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
-    const double size = std::sqrt(dot(sub(hi, lo), sub(hi, lo)));
-    const double eps = 1e-5 * size;
-    for (std::size_t t : faces[k]) {
-      const auto& tri = soup.triangles[t];
-      const Vec3& a = soup.vertices[tri[0]];
-      Vec3 n = cross(sub(soup.vertices[tri[1]], a), sub(soup.vertices[tri[2]], a));
-      const double len = std::sqrt(dot(n, n));
-      if (!(len > 1e-12 * size * size)) continue;  // a sliver: no plane to test against
-      n = {n.x / len, n.y / len, n.z / len};
-      double front = 0.0, back = 0.0;
-      std::size_t front_v = verts[0];
-      for (std::size_t v : verts) {
-        const double d = dot(n, sub(soup.vertices[v], a));
-        if (d > front) front = d, front_v = v;
-        back = std::min(back, d);
-      }
-      if (front > eps && back < -eps)
-        throw InputError(path, soup.line[t],
-                         piece + " is not convex: it has vertices on both sides of the plane of " + where(t) +
-                             " (vertex " + point_text(soup.vertices[front_v]) + " is " + length_text(front) +
-                             " in front of it, another vertex " + length_text(-back) + " behind); split the part into convex pieces (in the CAD tool, or with V-HACD) and put "
-                             "them in one file");
-    }
+    if (const auto bulge = bulging_face(soup, verts, faces[k]))
+      throw InputError(path, soup.line[bulge->triangle],
+                       piece + " is not convex: it has vertices on both sides of the plane of " +
+                           where(bulge->triangle) + " (vertex " + point_text(soup.vertices[bulge->vertex]) + " is " +
+                           length_text(bulge->front) + " in front of it, another vertex " + length_text(bulge->back) +
+                           " behind); split the part into convex pieces (in the CAD tool, or with V-HACD) and put "
+                           "them in one file");
     Solid solid;
     for (std::size_t v : verts) {
       const Vec3& p = soup.vertices[v];

@@ -58,9 +58,6 @@ namespace {
 // thickness of at least 0.01 -- what Bullet's margins leave room for), or nothing.
 std::optional<std::string> solid_problem(const Solid& s) {
   if (s.size() < 4) return "needs at least four points";
-  const auto sub = [](Vec3 a, Vec3 b) { return Vec3{a.x - b.x, a.y - b.y, a.z - b.z}; };
-  const auto dot = [](Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; };
-  const auto cross = [](Vec3 a, Vec3 b) { return Vec3{a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; };
   // The farthest point from the first, the farthest from their line, the farthest from their plane.
   std::size_t i1 = 0, i2 = 0;
   for (std::size_t i = 0; i < s.size(); ++i)
@@ -268,9 +265,8 @@ class Reader {
     std::filesystem::path where(file);
     if (where.is_relative()) where = std::filesystem::path(source_).parent_path() / where;
     const std::string path = where.lexically_normal().string();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec) || !std::ifstream(path))
-      fail(n["file"], "'" + at + ".file': cannot open the mesh file " + path);
+    std::error_code ec;  // no devices or pipes (a scene names any path)
+    if (!std::filesystem::is_regular_file(path, ec)) fail(n["file"], "'" + at + ".file': cannot open the mesh file " + path);
     std::vector<Solid> pieces;
     try {
       pieces = read_mesh(path, mo);

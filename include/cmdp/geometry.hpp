@@ -21,6 +21,10 @@ struct Vec3 {
   double z = 0.0;
 };
 
+inline Vec3 sub(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 cross(const Vec3& a, const Vec3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+
 // A convex solid of an SE3 scene: the convex hull of its points (boxes and prisms become theirs).
 using Solid = std::vector<Vec3>;
 

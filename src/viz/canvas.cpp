@@ -61,7 +61,10 @@ void Canvas::finish() {
 }
 
 Axes equal_aspect(double left, double top, double right, double bottom, const Interval& x, const Interval& y) {
-  const double scale = std::min((right - left) / x.width(), (bottom - top) / y.width());
+  return scaled_axes(left, top, std::min((right - left) / x.width(), (bottom - top) / y.width()), x, y);
+}
+
+Axes scaled_axes(double left, double top, double scale, const Interval& x, const Interval& y) {
   Axes a;
   a.left = left;
   a.top = top;

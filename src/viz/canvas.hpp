@@ -50,6 +50,8 @@ struct Axes {
 };
 // Axes of equal scale in x and y filling at most the box, anchored at its top left.
 Axes equal_aspect(double left, double top, double right, double bottom, const Interval& x, const Interval& y);
+// Axes showing x across and y up at `scale` pixels per data unit, their top left at (left, top).
+Axes scaled_axes(double left, double top, double scale, const Interval& x, const Interval& y);
 // The part of the plane a scene's pictures show: the workspace, extended down by the body's reach.
 Region scene_extent(const Scene& scene);
 

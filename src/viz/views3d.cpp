@@ -78,16 +78,7 @@ Sheet sheet_views(const Scene& scene, double left, double top, double right, dou
   const double gap_x = 80, gap_y = 75;  // room for the tick labels and the next view's title
   const double scale = std::min((right - left - gap_x) / (x.width() + y.width()), (bottom - top - gap_y) / (z.width() + y.width()));
   const auto axes = [&](double l, double t, const Interval& across, const Interval& up) {
-    Axes a;
-    a.left = l;
-    a.top = t;
-    a.right = l + across.width() * scale;
-    a.bottom = t + up.width() * scale;
-    a.x0 = across.lo;
-    a.x1 = across.hi;
-    a.y0 = up.lo;
-    a.y1 = up.hi;
-    return a;
+    return scaled_axes(l, t, scale, across, up);
   };
   Sheet sheet;
   const double gx = goal.axis[se3::kX].mid(), gy = goal.axis[se3::kY].mid();

@@ -40,7 +40,8 @@ struct RefinementRound {
 RefinementRound refinement_poses(const Scene& scene, const NoiseModel& noise, const ControllerFactory& make_controller,
                                  const KdTree& tree, SimPool& sims, const RefinementOptions& opt);
 
-// Of `poses`, in order, those farther than `radius` from every one kept before them.
+// Of `poses`, in order, those farther than `radius` from every one kept before them. For spaces
+// whose metric is at least |dx| and |dy| of the first two coordinates (SE2, SE3).
 std::vector<Pose> kept_apart(const StateSpace& space, const std::vector<Pose>& poses, double radius);
 
 }  // namespace cmdp
