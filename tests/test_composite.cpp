@@ -14,6 +14,7 @@
 #include "cmdp/mdp/contact_sampler.hpp"
 #include "cmdp/mdp/feedback_option.hpp"
 #include "cmdp/mdp/reachable.hpp"
+#include "cmdp/space/se3.hpp"
 #include "cmdp/planner.hpp"
 #include "shared_plans.hpp"
 #include "test_support.hpp"
@@ -148,6 +149,32 @@ TEST(OutcomeAssignment, NearestStatesWithInverseDistanceMasses) {
   assign_outcome(tree, states[2], 3, to, mass);  // on a state: it takes nearly all
   EXPECT_EQ(to[0], 2u);
   EXPECT_GT(mass[0], 0.95f);
+}
+
+// SE3 embeds a pose in seven coordinates: k nearest states by the space's own distance, the
+// orientation counted (a pose tilted 0.2 goes to the tilted states, not the upright ones beside it).
+TEST(OutcomeAssignment, Se3UsesTheWholePose) {
+  const auto space = std::make_shared<Se3Space>(1.0);
+  std::vector<Pose> states;
+  for (int i = 0; i < 40; ++i) {
+    const double t = 0.01 * i;
+    states.push_back(Pose{0.002 * (i % 7), 0.0, 1.0, (i % 2) ? 0.2 + t * 0.1 : t * 0.1, 0.0, 0.0});
+  }
+  const KdTree tree(states, space);
+  const Pose tilted{0.005, 0.0, 1.0, 0.21, 0.0, 0.0};
+  std::vector<std::uint32_t> to;
+  std::vector<float> mass;
+  assign_outcome(tree, tilted, 3, to, mass);
+  std::vector<std::uint32_t> by_scan(states.size());
+  for (std::uint32_t i = 0; i < by_scan.size(); ++i) by_scan[i] = i;
+  std::sort(by_scan.begin(), by_scan.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return space->distance(states[a], tilted) < space->distance(states[b], tilted);
+  });
+  ASSERT_EQ(to.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(to[i], by_scan[i]) << i;
+    EXPECT_GT(states[to[i]][3], 0.19) << i;
+  }
 }
 
 TEST(ContactSampler, StatesAreNearContactAndDecimated) {

@@ -39,7 +39,7 @@ double assign_outcome(const KdTree& tree, const Pose& pose, int k, std::vector<s
   }
   std::uint32_t index[kMaxAssignK];
   double dist[kMaxAssignK];
-  double point[3];
+  double point[kMaxCoords];  // the space's embedding: 3 for SE2, 7 for SE3
   tree.embed(pose, point);
   const std::size_t n = tree.knn(point, static_cast<std::size_t>(std::min(k, kMaxAssignK)), index, dist);
   double total = 0.0;
