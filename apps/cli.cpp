@@ -73,7 +73,7 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   simulate->add_option("--seed", sim.seed, "noise seed")->capture_default_str()->check(CLI::NonNegativeNumber);
   sigma_opt = simulate->add_option("--sigma", sim.sigma, "override the scene's noise sigma (all axes)");
   simulate->add_flag("--json", sim.json, "print one JSON object");
-  simulate->add_flag("--engine-only", sim.engine_only, "run every step through Box2D (no analytic free-space path)");
+  simulate->add_flag("--engine-only", sim.engine_only, "run every step through the physics engine (no analytic free-space path)");
 
   auto* run_cmd = app.add_subcommand("run", "plan (where the method plans) and evaluate in one process");
   add_common(run_cmd, run, run_flags, {Method::Full, Method::Composite, Method::Sarsa, Method::Waypoint});
@@ -84,7 +84,7 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   run_cmd->add_option("--plot", run.plot, "write the value function and one executed path (.png or .svg)");
   run_cmd->add_option("--rollout-plot", run.rollout_plot, "write the scene with the body along one executed path");
   run_cmd->add_option("--plot-learning", run.learning_plot, "sarsa: write the learning curve (.png or .svg)");
-  run_cmd->add_flag("--engine-only", run.engine_only, "every step through Box2D (no analytic free-space path)");
+  run_cmd->add_flag("--engine-only", run.engine_only, "every step through the physics engine (no analytic free-space path)");
   run_cmd->add_option("--perturb", run.perturb, kPerturbHelp)
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
@@ -107,7 +107,7 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   plan_cmd->add_flag("--json", plan_args.run.json, "print the plan report as JSON");
-  plan_cmd->add_flag("--engine-only", plan_args.run.engine_only, "every step through Box2D (no analytic free-space path)");
+  plan_cmd->add_flag("--engine-only", plan_args.run.engine_only, "every step through the physics engine (no analytic free-space path)");
   add_planning(plan_cmd, plan_flags, mdps);
   plan_cmd->add_option("-o,--output", plan_args.run.output, "plan file to write (.h5)");
   plan_cmd->add_option("--resume", plan_args.resume, "continue the interrupted build in this plan file");

@@ -332,8 +332,9 @@ int cmd_info(const InfoArgs& a) {
   }
   std::printf("%zu options, %zu rows, %zu transitions; value iteration %s after %d iterations\n", m.option_target.size(),
               m.num_rows(), m.num_outcomes(), cmdp::to_string(p.solution.status), p.solution.iterations);
-  std::printf("planned in %.1f s with %d threads (%.2fM simulator calls, %.2fM in Box2D), cmdp %s, revision %s\n",
+  std::printf("planned in %.1f s with %d threads (%.2fM simulator calls, %.2fM in %s), cmdp %s, revision %s\n",
               p.timing.plan_s, art.provenance.threads, p.stats.calls / 1e6, p.stats.engine_calls / 1e6,
+              art.engine.name.c_str(),
               art.provenance.cmdp_version.c_str(), art.provenance.git_revision.c_str());
   std::printf("transitions: %.1f thread-seconds in all (every session of the build)\n", p.timing.transitions_compute_s);
   if (art.provenance.resumed_chunks)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 
@@ -134,6 +135,97 @@ Polygon place(const Polygon& local, const Pose& pose) {
 
 double sat_separation(const Polygon& a, const Polygon& b) {
   return std::max(max_edge_separation(a, b), max_edge_separation(b, a));
+}
+
+namespace {
+
+Vec3 negated(const Vec3& a) { return {-a.x, -a.y, -a.z}; }
+
+const Vec3& farthest(const Solid& s, const Vec3& d) {
+  std::size_t best = 0;
+  double far = dot(s[0], d);
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    const double v = dot(s[i], d);
+    if (v > far) far = v, best = i;
+  }
+  return s[best];
+}
+
+// The GJK simplex: points of the Minkowski difference a - b, the newest last. Each step keeps the
+// feature nearest the origin and sets the next search direction towards it.
+struct Simplex {
+  Vec3 p[4];
+  int n = 0;
+  void set(std::initializer_list<Vec3> pts) {
+    n = 0;
+    for (const Vec3& q : pts) p[n++] = q;
+  }
+};
+
+void edge_step(Simplex& s, Vec3& d) {  // s = [b, a]
+  const Vec3 a = s.p[1], b = s.p[0], ab = sub(b, a), ao = negated(a);
+  if (dot(ab, ao) > 0) d = cross(cross(ab, ao), ab);
+  else s.set({a}), d = ao;
+}
+
+void triangle_step(Simplex& s, Vec3& d) {  // s = [c, b, a]
+  const Vec3 a = s.p[2], b = s.p[1], c = s.p[0];
+  const Vec3 ab = sub(b, a), ac = sub(c, a), ao = negated(a), abc = cross(ab, ac);
+  if (dot(cross(abc, ac), ao) > 0) {  // beyond edge ac
+    if (dot(ac, ao) > 0) s.set({c, a}), d = cross(cross(ac, ao), ac);
+    else s.set({b, a}), edge_step(s, d);
+  } else if (dot(cross(ab, abc), ao) > 0) {  // beyond edge ab
+    s.set({b, a});
+    edge_step(s, d);
+  } else if (dot(abc, ao) > 0) {
+    d = abc;
+  } else {
+    s.set({b, c, a});
+    d = negated(abc);
+  }
+}
+
+// s = [d, c, b, a]: true when the tetrahedron holds the origin; else the face it is beyond.
+bool tetrahedron_step(Simplex& s, Vec3& d) {
+  const Vec3 a = s.p[3], b = s.p[2], c = s.p[1], e = s.p[0], ao = negated(a);
+  const Vec3 faces[3][3] = {{c, b, e}, {e, c, b}, {b, e, c}};  // (p, q, opposite): the faces through a
+  for (const auto& f : faces) {
+    Vec3 n = cross(sub(f[0], a), sub(f[1], a));
+    if (dot(n, sub(f[2], a)) > 0) n = negated(n);  // outward
+    if (dot(n, ao) > 0) {
+      s.set({f[0], f[1], a});
+      triangle_step(s, d);
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool solids_overlap(const Solid& a, const Solid& b) {
+  if (a.empty() || b.empty()) return false;
+  const auto support = [&](const Vec3& d) { return sub(farthest(a, d), farthest(b, negated(d))); };
+  double scale = 0.0;  // for the tolerance of "no progress"
+  for (const Solid* s : {&a, &b})
+    for (const Vec3& p : *s) scale = std::max(scale, std::abs(p.x) + std::abs(p.y) + std::abs(p.z));
+  const double eps = 1e-12 * std::max(scale, 1.0);
+  Vec3 d = sub(a[0], b[0]);
+  if (dot(d, d) == 0.0) d = {1.0, 0.0, 0.0};
+  Simplex s;
+  s.set({support(d)});
+  d = negated(s.p[0]);
+  for (int iteration = 0; iteration < 128; ++iteration) {
+    const double len = std::sqrt(dot(d, d));
+    if (len <= eps) return true;  // the origin is on the simplex: touching at most by rounding
+    const Vec3 p = support(d);
+    if (dot(p, d) <= eps * len) return false;  // d separates
+    s.p[s.n++] = p;
+    if (s.n == 2) edge_step(s, d);
+    else if (s.n == 3) triangle_step(s, d);
+    else if (tetrahedron_step(s, d)) return true;
+  }
+  return false;  // cycling between support points: the origin on the boundary, touching
 }
 
 }  // namespace cmdp

@@ -303,17 +303,21 @@ class Reader {
 
 bool inside(const Interval& inner, const Interval& outer) { return outer.lo <= inner.lo && inner.hi <= outer.hi; }
 
-// A region whose every pose on a grid collides holds no valid pose worth planning for.
+// A region whose every pose on a grid collides holds no valid pose worth planning for. The grid
+// has 15 values per axis in SE2, 5 in SE3's six (15625 poses); its centre is tried first.
 bool region_has_valid_pose(const Scene& scene, const Region& r) {
-  constexpr int kGrid = 15;
-  const Interval &x = r.axis[se2::kX], &y = r.axis[se2::kY], &t = r.axis[se2::kTheta];
-  for (int i = 0; i < kGrid; ++i)
-    for (int j = 0; j < kGrid; ++j)
-      for (int k = 0; k < kGrid; ++k) {
-        const Pose p{x.lo + x.width() * i / (kGrid - 1), y.lo + y.width() * j / (kGrid - 1),
-                     t.lo + t.width() * k / (kGrid - 1)};
-        if (!collides(scene, p)) return true;
-      }
+  const int dim = scene.space->dim(), grid = dim <= 3 ? 15 : 5;
+  Pose centre;
+  for (int a = 0; a < dim; ++a) centre[a] = 0.5 * (r.axis[a].lo + r.axis[a].hi);
+  if (!collides(scene, centre)) return true;
+  long total = 1;
+  for (int a = 0; a < dim; ++a) total *= grid;
+  for (long n = 0; n < total; ++n) {
+    Pose p;
+    for (long a = 0, rest = n; a < dim; ++a, rest /= grid)
+      p[static_cast<int>(a)] = r.axis[a].lo + r.axis[a].width() * static_cast<double>(rest % grid) / (grid - 1);
+    if (!collides(scene, p)) return true;
+  }
   return false;
 }
 
@@ -327,9 +331,7 @@ void check_region(const Reader& rd, const Scene& s, const YAML::Node& node, cons
       rd.fail(node, os.str());
     }
   }
-  // SE2 only (its polygons' exact test): an SE3 region wholly in collision is found by the sampler,
-  // which says it cannot draw a valid state there.
-  if (s.space->name() == "se2" && !region_has_valid_pose(s, r))
+  if (!region_has_valid_pose(s, r))
     rd.fail(node, what + " is entirely in collision with the obstacles");
 }
 
@@ -350,7 +352,39 @@ double Scene::body_radius() const {
   return r;
 }
 
+namespace {
+struct Box3 {
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  void add(const Vec3& p) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  bool meets(const Box3& o) const {
+    return lo.x <= o.hi.x && o.lo.x <= hi.x && lo.y <= o.hi.y && o.lo.y <= hi.y && lo.z <= o.hi.z && o.lo.z <= hi.z;
+  }
+};
+
+bool solids_collide(const Scene& scene, const Pose& pose) {
+  Solid placed;
+  for (const Solid& local : scene.body_solids) {
+    placed.clear();
+    Box3 box;
+    for (const Vec3& v : local) {
+      placed.push_back(se3::place(v, pose));
+      box.add(placed.back());
+    }
+    for (const Solid& obstacle : scene.obstacle_solids) {
+      Box3 other;
+      for (const Vec3& v : obstacle) other.add(v);
+      if (box.meets(other) && solids_overlap(placed, obstacle)) return true;
+    }
+  }
+  return false;
+}
+}  // namespace
+
 bool collides(const Scene& scene, const Pose& pose) {
+  if (!scene.body_solids.empty()) return solids_collide(scene, pose);
   for (const auto& local : scene.body) {
     const Polygon placed = place(local, pose);
     for (const auto& obstacle : scene.obstacles)

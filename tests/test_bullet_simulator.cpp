@@ -10,6 +10,8 @@
 #include "cmdp/engines/box2d.hpp"
 #include "cmdp/engines/bullet.hpp"
 #include "cmdp/error.hpp"
+#include "cmdp/rng.hpp"
+#include "cmdp/scene.hpp"
 #include "cmdp/space/se3.hpp"
 
 using namespace cmdp;
@@ -172,4 +174,34 @@ TEST(BulletSimulator, RefusesWhatItCannotSimulate) {
   const EngineInfo info = make_bullet_engine(plane_scene())->info();
   EXPECT_EQ(info.name, "bullet");
   EXPECT_NO_THROW(make_bullet_engine(plane_scene(), info, "f.h5"));
+}
+
+// The scene's own collision test (GJK on the solids, no skin) against Bullet's clearance on the
+// built-in SE3 scenes, at poses around the hole's mouth: they agree wherever the engine's answer is
+// clear of its skins (0.001 per shape) and its penetration tolerance.
+TEST(BulletSimulator, SceneCollisionTestAgreesWithTheEngine) {
+  for (const char* name : {"peg_in_hole_3d", "round_peg_3d"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = load_scene(name);
+    const auto engine = make_bullet_engine(scene);
+    const auto checker = engine->make_checker();
+    Region around;
+    around.dim = 6;
+    around.axis[kX] = {-0.15, 0.15};
+    around.axis[kY] = {-0.15, 0.15};
+    around.axis[kZ] = {0.7, 1.3};
+    for (int a = kRx; a <= kRz; ++a) around.axis[a] = {-0.3, 0.3};
+    CounterRng rng(11, Stream::Validation);
+    int free = 0, colliding = 0;
+    for (int i = 0; i < 3000; ++i) {
+      const Pose p = scene.space->sample(around, rng);
+      const double c = checker->clearance(p);
+      if (std::abs(c) < 0.005) continue;
+      EXPECT_EQ(collides(scene, p), c < 0) << c << " at " << p[0] << " " << p[1] << " " << p[2] << " " << p[3] << " "
+                                           << p[4] << " " << p[5];
+      (c < 0 ? colliding : free)++;
+    }
+    EXPECT_GT(free, 300);
+    EXPECT_GT(colliding, 300);
+  }
 }

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 using namespace cmdp;
 
 namespace {
@@ -50,4 +53,61 @@ TEST(Geometry, PlaceRotatesAboutTheOrigin) {
   EXPECT_NEAR(p[0].y, 4, 1e-12);
   EXPECT_NEAR(p[1].x, 1, 1e-12);
   EXPECT_NEAR(p[1].y, 3, 1e-12);
+}
+
+namespace {
+Solid cuboid(Vec3 lo, Vec3 hi) {
+  Solid s;
+  for (int k = 0; k < 8; ++k) s.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
+  return s;
+}
+}  // namespace
+
+// Axis-aligned boxes overlap exactly when their intervals do on every axis: GJK must agree at every
+// offset on a grid that crosses each face, edge and corner (touching offsets left out).
+TEST(Geometry, SolidsOverlapAsAxisAlignedBoxesDo) {
+  const Solid a = cuboid({-0.5, -0.3, -0.2}, {0.5, 0.3, 0.2});
+  int overlapping = 0, apart = 0;
+  for (double x = -1.3; x <= 1.3; x += 0.1)
+    for (double y = -0.9; y <= 0.9; y += 0.1)
+      for (double z = -0.7; z <= 0.7; z += 0.1) {
+        const Vec3 h{0.25, 0.2, 0.15};
+        const Vec3 lo{x - h.x, y - h.y, z - h.z}, hi{x + h.x, y + h.y, z + h.z};
+        const auto gap = [](double l, double u, double L, double U) { return std::max(l - U, L - u); };
+        const double g = std::max({gap(lo.x, hi.x, -0.5, 0.5), gap(lo.y, hi.y, -0.3, 0.3), gap(lo.z, hi.z, -0.2, 0.2)});
+        if (std::abs(g) < 1e-6) continue;
+        const bool expected = g < 0;
+        EXPECT_EQ(solids_overlap(a, cuboid(lo, hi)), expected) << x << " " << y << " " << z;
+        EXPECT_EQ(solids_overlap(cuboid(lo, hi), a), expected) << x << " " << y << " " << z;
+        (expected ? overlapping : apart)++;
+      }
+  EXPECT_GT(overlapping, 800);
+  EXPECT_GT(apart, 1000);
+}
+
+TEST(Geometry, SolidsOverlapForPointsTetrahedraAndContainment) {
+  const Solid cube = cuboid({0, 0, 0}, {1, 1, 1});
+  EXPECT_TRUE(solids_overlap(cube, {{0.5, 0.5, 0.5}}));   // a point inside
+  EXPECT_FALSE(solids_overlap(cube, {{1.5, 0.5, 0.5}}));  // and outside
+  EXPECT_TRUE(solids_overlap(cube, cuboid({0.4, 0.4, 0.4}, {0.6, 0.6, 0.6})));  // contained
+  EXPECT_TRUE(solids_overlap(cuboid({-5, -5, -5}, {5, 5, 5}), cube));           // containing
+  // A tetrahedron whose corner dips 0.01 through the cube's top face, then lifted 0.02 above it.
+  const Solid tip = {{0.5, 0.5, 0.99}, {0.0, 0.0, 2.0}, {1.5, 0.0, 2.0}, {0.5, 1.5, 2.0}};
+  EXPECT_TRUE(solids_overlap(cube, tip));
+  Solid lifted = tip;
+  for (Vec3& p : lifted) p.z += 0.02;
+  EXPECT_FALSE(solids_overlap(cube, lifted));
+  // Edge against edge: two long bars crossing at right angles, 0.01 apart and then 0.01 into each other.
+  const Solid bar = cuboid({-2, -0.05, -0.05}, {2, 0.05, 0.05});
+  const auto crossing = [](double dz) {
+    Solid s;
+    for (const Vec3& p : cuboid({-0.05, -2, -0.05}, {0.05, 2, 0.05})) {
+      const double r = std::sqrt(0.5);  // turned 45 degrees about y: an edge meets the bar's top edge
+      s.push_back({r * (p.x + p.z), p.y, r * (p.z - p.x) + 0.05 + 0.05 * std::sqrt(2.0) + dz});
+    }
+    return s;
+  };
+  EXPECT_FALSE(solids_overlap(bar, crossing(0.01)));
+  EXPECT_TRUE(solids_overlap(bar, crossing(-0.01)));
+  EXPECT_FALSE(solids_overlap(cube, {}));
 }

@@ -1,5 +1,6 @@
 #pragma once
-// Planar convex polygons: validation before Box2D sees them, placement, and overlap depth.
+// Planar convex polygons: validation before Box2D sees them, placement, and overlap depth; and
+// whether two convex solids (SE3) overlap.
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,5 +51,10 @@ void place_into(const Polygon& local, const Pose& pose, Polygon& out);
 // (separating-axis theorem). Negative = overlap, and then -value is the exact penetration depth;
 // positive = separated, and then it is a lower bound of the distance.
 double sat_separation(const Polygon& a, const Polygon& b);
+
+// Whether the convex hulls of two point sets overlap: GJK (Gilbert, Johnson, Keerthi 1988) on their
+// Minkowski difference, answering as soon as a separating direction or an enclosing tetrahedron is
+// found. Hulls that only touch count as apart (either answer is within rounding of the other).
+bool solids_overlap(const Solid& a, const Solid& b);
 
 }  // namespace cmdp

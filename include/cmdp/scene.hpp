@@ -56,7 +56,8 @@ struct Scene {
   double body_radius() const;
 };
 
-// True polygons of the body at `pose` overlap an obstacle (separating-axis test, no skin).
+// The body's true shapes at `pose` overlap an obstacle, no skin: polygons by the separating-axis
+// test (SE2), solids by GJK (SE3).
 bool collides(const Scene& scene, const Pose& pose);
 
 // The largest |coordinate| on axis `axis` of a scene's space that cmdp computes with (lengths 1000,

@@ -41,6 +41,15 @@ void relative_rotvec(const Pose& from, const Pose& to, double out[3]) {
   rotvec_from_quat(quat_multiply(orientation(to), quat_conjugate(orientation(from))), out);
 }
 
+Vec3 place(const Vec3& p, const Pose& pose) {
+  const Quat q = orientation(pose);
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  // t = 2 (q_v x p); p' = p + w t + q_v x t
+  const double tx = 2 * (y * p.z - z * p.y), ty = 2 * (z * p.x - x * p.z), tz = 2 * (x * p.y - y * p.x);
+  return {p.x + w * tx + (y * tz - z * ty) + pose[kX], p.y + w * ty + (z * tx - x * tz) + pose[kY],
+          p.z + w * tz + (x * ty - y * tx) + pose[kZ]};
+}
+
 }  // namespace se3
 
 namespace {

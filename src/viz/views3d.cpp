@@ -13,16 +13,6 @@ double coord(const Vec3& p, int axis) { return axis == 0 ? p.x : axis == 1 ? p.y
 
 double cross(const Vec2& o, const Vec2& a, const Vec2& b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
 
-// A body-frame point at an SE3 pose: R(q) p + t.
-Vec3 placed(const Vec3& p, const Pose& pose) {
-  const se3::Quat q = se3::quat_from_rotvec(&pose.q[se3::kRx]);
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  // t = 2 (q_v x p); p' = p + w t + q_v x t
-  const double tx = 2 * (y * p.z - z * p.y), ty = 2 * (z * p.x - x * p.z), tz = 2 * (x * p.y - y * p.x);
-  return {p.x + w * tx + (y * tz - z * ty) + pose[se3::kX], p.y + w * ty + (z * tx - x * tz) + pose[se3::kY],
-          p.z + w * tz + (x * ty - y * tx) + pose[se3::kZ]};
-}
-
 void path_of(cairo_t* cr, const View& view, const Polygon& p) {
   if (p.empty()) return;
   cairo_move_to(cr, view.a.px(p[0].x), view.a.py(p[0].y));
@@ -149,7 +139,7 @@ void draw_views(cairo_t* cr, const Sheet& sheet, const Scene& scene, const std::
 Polygon silhouette(const Solid& solid, const Pose& pose, int u, int v) {
   std::vector<Vec2> pts;
   for (const Vec3& p : solid) {
-    const Vec3 w = placed(p, pose);
+    const Vec3 w = se3::place(p, pose);
     pts.push_back({coord(w, u), coord(w, v)});
   }
   return convex_hull(std::move(pts));

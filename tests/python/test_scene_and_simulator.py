@@ -167,6 +167,8 @@ def test_an_se3_scene_simulates_six_axes():
     scene = cmdp.Scene("peg_in_hole_3d")
     assert scene.space == "se3" and scene.dim == 6 and scene.axes == ["x", "y", "z", "rx", "ry", "rz"]
     assert scene.body == [] and scene.body_solids[0].shape == (8, 3) and len(scene.obstacle_solids) == 5
+    assert not scene.collides([0.0, 0.0, 2.0, 0, 0, 0]) and not scene.collides([0.0, 0.0, 0.5, 0, 0, 0])  # in the hole
+    assert scene.collides([1.0, 0.0, 0.5, 0, 0, 0]) and scene.collides([0.0, 0.0, 0.5, 0.3, 0, 0])  # plate; tilted
     sim = cmdp.Simulator(scene)
     above = [0.0, 0.0, 2.0, 0.0, 0.0, 0.1]
     out = sim.propagate(above, [0, 0, -1, 0, 0, 0])

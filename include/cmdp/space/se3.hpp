@@ -24,6 +24,7 @@
 // [-1, 1]^3 (98 + 26 = 124 at k = 2).
 #include <array>
 
+#include "cmdp/geometry.hpp"
 #include "cmdp/space/state_space.hpp"
 
 namespace cmdp {
@@ -41,6 +42,8 @@ Quat quat_multiply(const Quat& a, const Quat& b);
 Quat quat_conjugate(const Quat& q);
 // The rotation vector of R_to R_from^T: the world-frame rotation that takes `from` to `to`.
 void relative_rotvec(const Pose& from, const Pose& to, double out[3]);
+// A body-frame point at a pose: R(pose) p + position(pose).
+Vec3 place(const Vec3& p, const Pose& pose);
 }  // namespace se3
 
 class Se3Space final : public StateSpace {
