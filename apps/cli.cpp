@@ -54,6 +54,7 @@ void resolve_run(RunArgs& r, ParameterFlags& flags, const std::string& method, c
   flags.collect();
   r.method = method_from(method, allowed);
   r.plan = flags.resolve(r.method);
+  r.flags = flags;
 }
 
 
@@ -225,7 +226,8 @@ int Cli::execute() {
   if (app.got_subcommand("scenes")) return cmd_scenes();
   if (app.got_subcommand("simulate")) return cmd_simulate(sim);
   if (app.got_subcommand("run")) {
-    const RunReport report = run_method(planning_scene(run), run);
+    const cmdp::Scene scene = planning_scene(run);  // resolves run.plan with the scene's plan block
+    const RunReport report = run_method(scene, run);
     if (run.json) std::cout << to_json(report).dump(2) << "\n";
     else print_summary(report);
     return 0;

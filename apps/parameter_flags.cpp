@@ -37,8 +37,8 @@ void ParameterFlags::collect() {
   }
 }
 
-cmdp::PlanOptions ParameterFlags::resolve(cmdp::Method method, bool strict) const {
-  cmdp::PlanOptions o = cmdp::default_options(method);
+cmdp::PlanOptions ParameterFlags::resolve(cmdp::Method method, bool strict, const cmdp::Scene* scene) const {
+  cmdp::PlanOptions o = scene ? cmdp::default_options(method, *scene) : cmdp::default_options(method);
   for (const auto& [name, text] : given_) {
     const cmdp::Parameter* p = cmdp::find_parameter(name);
     if (!p) throw std::logic_error("no parameter " + name);

@@ -26,7 +26,8 @@ class ParameterFlags {
   void set(const std::string& name, const std::string& text) { given_[name] = text; }
   // The method's defaults with the given values applied, each checked; an InputError naming the
   // flag when a value is refused, or (strict) when the flag does not shape this method's plans.
-  cmdp::PlanOptions resolve(cmdp::Method method, bool strict = true) const;
+  // The scene's plan block (if given) comes between the defaults and the flags.
+  cmdp::PlanOptions resolve(cmdp::Method method, bool strict = true, const cmdp::Scene* scene = nullptr) const;
 
  private:
   std::map<std::string, std::string> text_;   // bound to the CLI options (stable addresses)

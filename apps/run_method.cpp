@@ -66,8 +66,9 @@ std::optional<cmdp::Perturbation> parse_perturb(const std::vector<std::string>& 
   return p;
 }
 
-cmdp::Scene planning_scene(const RunArgs& a) {
+cmdp::Scene planning_scene(RunArgs& a) {
   cmdp::Scene scene = cmdp::load_scene(a.scene);
+  a.plan = a.flags.resolve(a.method, true, &scene);
   if (a.robust.empty()) return scene;
   if (!cmdp::builds_transitions(a.method))
     throw cmdp::InputError("--robust", 0, "plans over a spread of worlds: use it with full or composite");

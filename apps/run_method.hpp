@@ -8,6 +8,7 @@
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/planner.hpp"
 #include "cmdp/scene.hpp"
+#include "parameter_flags.hpp"
 #include "report.hpp"
 
 namespace cmdp_app {
@@ -16,6 +17,7 @@ struct RunArgs {
   std::string scene = "peg_in_hole";
   cmdp::Method method = cmdp::Method::Full;
   cmdp::PlanOptions plan = cmdp::default_options(cmdp::Method::Full);  // resolved for `method`
+  ParameterFlags flags;        // the planning flags given (resolved again with the scene's plan block)
   cmdp::RunSettings settings;  // threads (0: all cores), progress
   cmdp::EngineOptions engine;  // engine_only turns the analytic free-space steps off
   int trials = 500;
@@ -30,9 +32,10 @@ struct RunArgs {
   std::vector<std::string> robust;   // KEY=LO,HI: plan over a spread of worlds (replaces the scene's robust block)
 };
 
-// The scene `args` plans in: loaded, with --robust's spread in place of the scene's own. InputError
-// for a bad item, or --robust with a method that builds no transitions.
-cmdp::Scene planning_scene(const RunArgs& args);
+// The scene `args` plans in: loaded, with --robust's spread in place of the scene's own; args.plan
+// resolved again with the scene's plan block under the flags. InputError for a bad item, or --robust
+// with a method that builds no transitions.
+cmdp::Scene planning_scene(RunArgs& args);
 
 // Resolves the run-time settings of `args` (threads, progress, engine) and checks trials.
 void prepare(RunArgs& args);

@@ -300,10 +300,10 @@ std::shared_ptr<PyPlan> load_plan(const std::string& path) {
   return p;
 }
 
-// A plan of `method` for `scene` with registry parameters from `kwargs`; written (resumably)
-// to `output` when given.
-cmdp::PlanOptions plan_options(cmdp::Method method, const py::kwargs& kwargs) {
-  cmdp::PlanOptions o = cmdp::default_options(method);
+// A plan of `method` for `scene`: the defaults, the scene's plan block, then registry parameters
+// from `kwargs`; written (resumably) to `output` when given.
+cmdp::PlanOptions plan_options(cmdp::Method method, const cmdp::Scene& scene, const py::kwargs& kwargs) {
+  cmdp::PlanOptions o = cmdp::default_options(method, scene);
   for (const auto& [k, v] : kwargs) {
     const std::string name = py::str(k);
     const cmdp::Parameter* p = cmdp::find_parameter(name);
@@ -354,7 +354,7 @@ std::shared_ptr<PyPlan> make_plan(cmdp::Scene scene, const std::string& method_n
     scene.robust = cmdp::parse_world_spread(spread, "robust");
   }
   auto p = std::make_shared<PyPlan>();
-  p->art.options = plan_options(method, kwargs);
+  p->art.options = plan_options(method, scene, kwargs);
   const std::string path = output.is_none() ? std::string() : py::str(output).cast<std::string>();
   if (!path.empty()) {
     if (!cmdp::builds_transitions(method))

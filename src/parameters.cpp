@@ -238,6 +238,16 @@ std::string to_text(const ParamValue& v) {
   return std::get<std::string>(v);
 }
 
+PlanOptions default_options(Method method, const Scene& scene) {
+  PlanOptions o = default_options(method);
+  for (const Scene::PlanDefault& d : scene.plan_defaults) {
+    if (d.method != method) continue;
+    const Parameter& p = *find_parameter(d.name);  // checked when the scene was read
+    set_parameter(o, p, parse_parameter(p, d.text));
+  }
+  return o;
+}
+
 std::string default_text(const Parameter& p, const std::vector<Method>& methods) {
   // Group the methods by their default value, in the order given.
   std::vector<std::pair<std::string, std::string>> groups;  // (value, methods)

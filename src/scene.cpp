@@ -13,6 +13,7 @@
 #include "cmdp/error.hpp"
 #include "cmdp/mesh.hpp"
 #include "cmdp/noise.hpp"
+#include "cmdp/parameters.hpp"
 #include "cmdp/space/se3.hpp"
 
 namespace cmdp {
@@ -335,6 +336,33 @@ void check_region(const Reader& rd, const Scene& s, const YAML::Node& node, cons
     rd.fail(node, what + " is entirely in collision with the obstacles");
 }
 
+// `plan: {composite: {samples: 500, ...}, full: {...}}`: each value checked as its flag's would be.
+void read_plan_defaults(const Reader& rd, const YAML::Node& plan, Scene& s) {
+  std::vector<std::string> methods;
+  for (Method m : {Method::Full, Method::Composite, Method::Sarsa, Method::Waypoint}) methods.push_back(to_string(m));
+  rd.check_keys(plan, "plan", methods);
+  for (auto it = plan.begin(); it != plan.end(); ++it) {
+    const Method method = *parse_method(it->first.Scalar());
+    const std::string at = "plan." + it->first.Scalar();
+    std::vector<std::string> names;
+    for (const Parameter& p : parameters())
+      if (p.applies_to(method)) names.push_back(p.name);
+    rd.check_keys(it->second, at, names);
+    PlanOptions check = default_options(method);
+    for (auto kv = it->second.begin(); kv != it->second.end(); ++kv) {
+      const std::string name = kv->first.Scalar(), path = at + "." + name;
+      if (!kv->second.IsScalar()) rd.fail(kv->second, "'" + path + "' must be a single value");
+      const Parameter& p = *find_parameter(name);
+      try {
+        set_parameter(check, p, parse_parameter(p, kv->second.Scalar()));
+      } catch (const std::invalid_argument& e) {
+        rd.fail(kv->second, "'" + path + "' " + e.what());
+      }
+      s.plan_defaults.push_back({method, name, kv->second.Scalar()});
+    }
+  }
+}
+
 }  // namespace
 
 int Scene::goal_index(const Pose& p) const {
@@ -449,7 +477,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   if (!root.IsMap()) rd.fail(root, "a scene file must be a YAML mapping (see docs/scene-format.md)");
   rd.check_keys(root, "scene",
                 {"name", "description", "space", "body", "obstacles", "workspace", "goals", "start", "physics", "noise", "robust",
-                 "task"});
+                 "task", "plan"});
 
   Scene s;
   s.source = source;
@@ -570,6 +598,8 @@ Scene parse_scene(const std::string& text, const std::string& source) {
         rd.fail(task["step_budget"], "'task.step_budget' must be between 1 and " + std::to_string(kMaxStepBudget));
     }
   }
+
+  if (const YAML::Node plan = root["plan"]) read_plan_defaults(rd, plan, s);
 
   const YAML::Node goals = rd.require(root, "goals", "scene");
   rd.require_map(goals, "goals");

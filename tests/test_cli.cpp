@@ -331,3 +331,36 @@ TEST(Cli, PlanOverASpreadOfWorlds) {
   refused("run --method waypoint --trials 2 --robust friction=0.1,2.5", "use it with full or composite");
   refused("plan --resume " + p + " --robust friction=0.1,2.5", "leave out --robust");
 }
+
+// A scene's plan block sets its plans' defaults; a flag overrides it; the plan file records the result.
+TEST(Cli, ASceneFilesPlanBlockSetsDefaultsUnderTheFlags) {
+  std::string text;
+  {
+    FILE* f = std::fopen((std::string(CMDP_SOURCE_DIR) + "/scenes/peg_in_hole.yaml").c_str(), "r");
+    ASSERT_NE(f, nullptr);
+    char buf[4096];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+    std::fclose(f);
+  }
+  text += "plan: {composite: {samples: 300, samples_per_action: 2, refine_rounds: 0}}\n";
+  const std::string scene = ::testing::TempDir() + "/cmdp_cli_plan_block.yaml";
+  const std::string p = ::testing::TempDir() + "/cmdp_cli_plan_block.h5";
+  {
+    FILE* f = std::fopen(scene.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+  }
+  const CliResult r = run("plan --scene " + scene + " --method composite --sims 3 --quiet --json -o " + p);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["parameters"]["samples"], 300);             // the scene's
+  EXPECT_EQ(j["parameters"]["samples_per_action"], 3);    // the flag over the scene's 2
+  EXPECT_EQ(j["parameters"]["refine_rounds"], 0);         // the scene's
+  EXPECT_EQ(j["parameters"]["option_samples"], 8);        // the library's
+  const auto info = nlohmann::json::parse(run("info " + p + " --json").out);
+  EXPECT_EQ(info["parameters"], j["parameters"]);
+  const auto full = nlohmann::json::parse(run("run --scene " + scene + " --method full --samples 400 --sims 2 --trials 2 --quiet --json").out);
+  EXPECT_EQ(full["parameters"]["samples"], 400);  // the block is the composite's only
+}

@@ -8,6 +8,7 @@
 #include "cmdp/artifact.hpp"
 #include "cmdp/engines/box2d.hpp"
 #include "cmdp/parameters.hpp"
+#include "cmdp/scene.hpp"
 
 using namespace cmdp;
 
@@ -43,6 +44,29 @@ TEST(Parameters, MethodDefaultsLiveInTheLibrary) {
   const Parameter& samples = *find_parameter("samples");
   EXPECT_EQ(default_text(samples, {Method::Full, Method::Composite, Method::Sarsa}), "25000 (full, sarsa), 5000 (composite)");
   EXPECT_EQ(default_text(*find_parameter("depth"), {Method::Composite}), "2");
+}
+
+// A scene's plan block sits between the method's defaults and what the caller gives: only its own
+// method's entries apply, and the command line overrides them.
+TEST(Parameters, ASceneCarriesItsOwnPlanDefaults) {
+  const Scene scene = parse_scene(
+      "name: p\nbody: [[[-0.25, -1.0], [0.25, -1.0], [0.25, 0.0], [-0.25, 0.0]]]\n"
+      "obstacles: [[[-2.6, -1.2], [-0.28, -1.2], [-0.28, 0.0], [-2.6, 0.0]]]\n"
+      "workspace: {x: [-2, 2], y: [-0.1, 3], theta: [-0.8, 0.8]}\n"
+      "goals: {up: {x: [-0.1, 0.1], y: [1.5, 2.0], theta: [-0.2, 0.2]}}\n"
+      "start: {x: [-0.5, 0.5], y: [2.2, 2.6], theta: [-0.1, 0.1]}\n"
+      "physics: {friction: 0.5, dt: 0.1, substeps: 10}\n"
+      "plan: {composite: {samples: 700, refine_rounds: 4, tau: measured}, full: {samples: 9000}}\n",
+      "p.yaml");
+  const PlanOptions c = default_options(Method::Composite, scene);
+  EXPECT_EQ(c.samples, 700u);
+  EXPECT_EQ(c.composite.refine_rounds, 4);
+  EXPECT_EQ(c.composite.tau, TauMode::Measured);
+  EXPECT_EQ(c.samples_per_action, default_options(Method::Composite).samples_per_action);  // not in the block
+  EXPECT_EQ(default_options(Method::Full, scene).samples, 9000u);
+  EXPECT_EQ(default_options(Method::Sarsa, scene).samples, default_options(Method::Sarsa).samples);
+  const Scene built_in = load_scene("peg_in_hole");  // SE2 scenes keep the library's defaults (golden digests)
+  EXPECT_TRUE(built_in.plan_defaults.empty());
 }
 
 TEST(Parameters, ValuesAreCheckedWhereTheyEnter) {

@@ -56,7 +56,7 @@ BestPaths noise_free_reference(const cmdp::Scene& scene, const CorridorArgs& a, 
 int run_corridor(const CorridorArgs& a) {
   const cmdp::Scene scene = cmdp::load_scene(a.base.run.scene);
   if (scene.goals.size() < 2) throw cmdp::InputError(scene.source, 0, "the corridor study needs two goal regions");
-  const RunArgs run = a.base.for_method(cmdp::Method::Composite);
+  const RunArgs run = a.base.for_method(cmdp::Method::Composite, scene);
   json out;
   out["scene"] = scene.name;
   std::printf("| sigma | policy | success %% | angled first %% | mean steps |\n|---|---|---|---|---|\n");

@@ -16,7 +16,7 @@ struct ExperimentArgs {
   RunArgs run;
   ParameterFlags flags;
   // A run of `method`: the method's defaults, the flags given that shape it, these run settings.
-  RunArgs for_method(cmdp::Method method) const;
+  RunArgs for_method(cmdp::Method method, const cmdp::Scene& scene) const;
 };
 
 struct TableArgs {

@@ -23,7 +23,7 @@ int run_scaling(const ScalingArgs& a) {
     const cmdp::Interval& height = base.workspace.axis[cmdp::se2::kY];  // the SE2 scenes' free space is above
     scene.workspace.axis[cmdp::se2::kY].hi = height.lo + f * height.width();
     for (Method method : {Method::Full, Method::Composite}) {
-      RunArgs r = a.base.for_method(method);
+      RunArgs r = a.base.for_method(method, scene);
       r.plan.samples =
           method == Method::Full ? static_cast<std::size_t>(std::llround(f * a.full_samples)) : a.composite_samples;
       std::fprintf(stderr, "scaling: x%g, %s ...\n", f, cmdp::to_string(method));

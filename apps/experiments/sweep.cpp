@@ -19,7 +19,7 @@ int run_sweep(const SweepArgs& a) {
   std::string csv = "method,samples,depth,success_rate,mean_steps,plan_s,num_states,feedback_searches\n";
   const std::string path = a.out.empty() ? "sweep_" + scene.name + ".csv" : a.out;
   auto add = [&](Method method, std::size_t n, double depth) {
-    RunArgs r = a.base.for_method(method);
+    RunArgs r = a.base.for_method(method, scene);
     r.plan.samples = n;
     r.plan.composite.depth = depth;
     const bool composite = method == Method::Composite;

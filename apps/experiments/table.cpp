@@ -11,10 +11,10 @@
 
 namespace cmdp_app {
 
-RunArgs ExperimentArgs::for_method(cmdp::Method method) const {
+RunArgs ExperimentArgs::for_method(cmdp::Method method, const cmdp::Scene& scene) const {
   RunArgs r = run;
   r.method = method;
-  r.plan = flags.resolve(method, false);
+  r.plan = flags.resolve(method, false, &scene);
   return r;
 }
 
@@ -49,7 +49,7 @@ int run_table(const TableArgs& a) {
                    "|---|---|---|---|---|\n";
   std::string csv = "method,samples,plan_s,success_rate,ci_lo,ci_hi,mean_steps,num_states,sim_calls,engine_calls\n";
   for (const Row& row : rows) {
-    RunArgs r = a.base.for_method(row.method);
+    RunArgs r = a.base.for_method(row.method, scene);
     r.engine_only = row.engine_only;
     if (row.samples) r.plan.samples = row.samples;
     if (row.as_paper && row.method == Method::Composite) {

@@ -45,6 +45,8 @@ void set_parameter(PlanOptions& options, const Parameter& p, const ParamValue& v
 ParamValue parse_parameter(const Parameter& p, const std::string& text);
 // Canonical text: integers as such, reals with 17 significant digits, flags true/false.
 std::string to_text(const ParamValue& value);
+// default_options(method) with the scene's plan block applied (Scene::plan_defaults).
+PlanOptions default_options(Method method, const Scene& scene);
 // "25000 (full, sarsa), 5000 (composite)" or "0.5": the defaults of default_options() among `methods`.
 std::string default_text(const Parameter& p, const std::vector<Method>& methods);
 

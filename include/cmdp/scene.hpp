@@ -7,6 +7,7 @@
 
 #include "cmdp/engine/world.hpp"
 #include "cmdp/geometry.hpp"
+#include "cmdp/method.hpp"
 #include "cmdp/pose.hpp"
 #include "cmdp/space/region.hpp"
 #include "cmdp/space/se2.hpp"
@@ -49,6 +50,14 @@ struct Scene {
   WorldSpread robust;  // the worlds a robust plan is built over (none: the scene as declared)
   double gamma = 0.98;
   int step_budget = 100;
+  // The scene's own defaults for its plans (its `plan` block, checked against the parameter
+  // registry at load): a parameter's name and value as text, per method. Flags and Python
+  // arguments override them (default_options(method, scene), cmdp/parameters.hpp).
+  struct PlanDefault {
+    Method method;
+    std::string name, text;
+  };
+  std::vector<PlanDefault> plan_defaults;
 
   // Index of the first goal region containing p, or -1.
   int goal_index(const Pose& p) const;
