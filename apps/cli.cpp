@@ -151,6 +151,9 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   table_cmd->add_option("-o,--out", table.out, "prefix of the .md, .json and .csv files (default: table_SCENE)");
   table_cmd->add_flag("--skip-engine-only", table.skip_engine_only, "leave out the full MDP run without the free-space path");
   table_cmd->add_flag("--skip-sarsa", table.skip_sarsa, "leave out SARSA");
+  table_cmd->add_option("--full-samples", table.full_samples,
+                        "the full MDP rows' states (default: the paper's 25000), e.g. to match the composite plan's time")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}));
   table_cmd->add_option("--plots", table.plots, "directory for each method's value and rollout pictures");
 
   sweep.base.run.quiet = true;

@@ -25,6 +25,7 @@ struct TableArgs {
   std::string plots;  // directory for each method's value and rollout pictures
   bool skip_engine_only = false;
   bool skip_sarsa = false;
+  std::size_t full_samples = 0;  // the full MDP rows' states (0: the paper's 25000)
 };
 int run_table(const TableArgs& args);
 

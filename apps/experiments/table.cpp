@@ -51,7 +51,12 @@ int run_table(const TableArgs& a) {
   for (const Row& row : rows) {
     RunArgs r = a.base.for_method(row.method, scene);
     r.engine_only = row.engine_only;
-    if (row.samples) r.plan.samples = row.samples;
+    // The paper's sizes, unless the scene's plan block (or --full-samples) gives the method its own.
+    const bool scene_sized = std::any_of(scene.plan_defaults.begin(), scene.plan_defaults.end(), [&](const auto& d) {
+      return d.method == row.method && d.name == "samples";
+    });
+    if (row.method == Method::Full && a.full_samples) r.plan.samples = a.full_samples;
+    else if (row.samples && !scene_sized) r.plan.samples = row.samples;
     if (row.as_paper && row.method == Method::Composite) {
       r.plan.composite.refine_rounds = 0;
       r.plan.composite.assign_k = 1;
@@ -76,11 +81,11 @@ int run_table(const TableArgs& a) {
     const cmdp::Evaluation& e = rep.evaluation->result;
     char line[512];
     std::snprintf(line, sizeof line, "| %s | %s | %.1f | %.1f (%.1f-%.1f) | %s |\n", row.label.c_str(),
-                  row.samples ? std::to_string(row.samples).c_str() : "-", rep.plan_s(), 100 * e.success_rate,
+                  row.samples ? std::to_string(r.plan.samples).c_str() : "-", rep.plan_s(), 100 * e.success_rate,
                   100 * e.ci_lo, 100 * e.ci_hi, e.successes ? csv_number(e.mean_steps).c_str() : "-");
     md += line;
     const cmdp::SimStats stats = rep.plan ? rep.plan->stats : cmdp::SimStats{};
-    csv += "\"" + row.label + "\"," + std::to_string(row.samples) + "," + csv_number(rep.plan_s()) + "," +
+    csv += "\"" + row.label + "\"," + std::to_string(row.samples ? r.plan.samples : 0) + "," + csv_number(rep.plan_s()) + "," +
            csv_number(e.success_rate) + "," + csv_number(e.ci_lo) + "," + csv_number(e.ci_hi) + "," +
            csv_number(e.mean_steps) + "," + std::to_string(rep.states()) + "," + std::to_string(stats.calls) + "," +
            std::to_string(stats.engine_calls) + "\n";
