@@ -73,6 +73,7 @@ cmdp::Scene planning_scene(RunArgs& a) {
   if (!cmdp::builds_transitions(a.method))
     throw cmdp::InputError("--robust", 0, "plans over a spread of worlds: use it with full or composite");
   scene.robust = cmdp::parse_world_spread(a.robust);
+  cmdp::check_spread(scene, scene.robust, "--robust");
   return scene;
 }
 

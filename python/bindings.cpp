@@ -352,6 +352,7 @@ std::shared_ptr<PyPlan> make_plan(cmdp::Scene scene, const std::string& method_n
     if (!cmdp::builds_transitions(method))
       throw cmdp::InputError("cmdp.plan", 0, "robust plans over a spread of worlds: use it with full or composite");
     scene.robust = cmdp::parse_world_spread(spread, "robust");
+    cmdp::check_spread(scene, scene.robust, "robust");
   }
   auto p = std::make_shared<PyPlan>();
   p->art.options = plan_options(method, scene, kwargs);

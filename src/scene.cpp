@@ -575,7 +575,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   }
 
   if (const YAML::Node robust = root["robust"]) {
-    if (se3) rd.fail(robust, "'robust' spreads of worlds are for SE2 scenes (an SE3 engine cannot move its fixture yet)");
+    if (se3 && robust.IsMap() && robust["rotate"]) rd.fail(robust["rotate"], std::string("'robust.rotate': ") + kSe3NoTurn);
     rd.check_keys(robust, "robust", world_spread_keys());
     for (const std::string& key : world_spread_keys()) {
       const YAML::Node n = robust[key];

@@ -9,7 +9,9 @@
 
 #include "cmdp/engines/box2d.hpp"
 #include "cmdp/engines/bullet.hpp"
+#include "cmdp/engine/world.hpp"
 #include "cmdp/error.hpp"
+#include "cmdp/eval/perturbation.hpp"
 #include "cmdp/rng.hpp"
 #include "cmdp/scene.hpp"
 #include "cmdp/space/se3.hpp"
@@ -204,4 +206,54 @@ TEST(BulletSimulator, SceneCollisionTestAgreesWithTheEngine) {
     EXPECT_GT(free, 300);
     EXPECT_GT(colliding, 300);
   }
+}
+
+// A robust plan's world on Bullet: the fixture shifted by (dx, dy) is the scene whose solids were
+// moved there (to rounding: the body is moved back instead), and another friction is the scene with
+// that friction, bit for bit.
+TEST(BulletSimulator, AWorldIsTheSceneMovedOrWithItsFriction) {
+  const Scene scene = load_scene("peg_in_hole_3d");
+  Perturbation moved_by;
+  moved_by.shift = {0.03, -0.02};
+  const Scene moved = perturbed(scene, moved_by);
+  Scene sticky = scene;
+  sticky.physics.friction = 1.3;
+  const auto sim = make_bullet_engine(scene)->make_simulator();
+  const auto moved_sim = make_bullet_engine(moved)->make_simulator();
+  const auto sticky_sim = make_bullet_engine(sticky)->make_simulator();
+  World shifted;
+  shifted.fixture = Pose{0.03, -0.02, 0, 0, 0, 0};
+  World rough;
+  rough.friction = 1.3;
+  // Pressing down and sideways with the tip on the hole's edge, and free above it.
+  for (const Pose& p : {Pose{0.06, 0.01, 1.0, 0.1, 0.05, 0.02}, Pose{-0.04, 0.03, 0.99, -0.2, 0.0, 0.0},
+                        Pose{0.2, 0.2, 1.8, 0, 0, 0}}) {
+    const Twist u{0.5, -0.3, -0.8, 0.1, 0.0, 0.2};
+    Pose in_world, in_moved, in_rough, in_sticky;
+    {
+      const WorldScope w(*sim, shifted);
+      in_world = sim->propagate(p, u, Twist{}, 0.1);
+      EXPECT_NEAR(sim->clearance(p), moved_sim->clearance(p), 1e-6);
+    }
+    in_moved = moved_sim->propagate(p, u, Twist{}, 0.1);
+    // The solver's 50 iterations are not translation-invariant to rounding: at a pivoting contact
+    // the two differ by up to 0.004 (of a 0.1 step); the nominal world's step is farther off.
+    const Pose nominal = sim->propagate(p, u, Twist{}, 0.1);
+    double apart = 0.0, off = 0.0;
+    for (int i = 0; i < 6; ++i) {
+      apart = std::max(apart, std::abs(in_world[i] - in_moved[i]));
+      off = std::max(off, std::abs(nominal[i] - in_moved[i]));
+    }
+    EXPECT_LT(apart, 0.01);
+    if (p[2] < 1.5) EXPECT_GT(off, 2 * apart);  // in contact the shift matters
+    {
+      const WorldScope w(*sim, rough);
+      in_rough = sim->propagate(p, u, Twist{}, 0.1);
+    }
+    in_sticky = sticky_sim->propagate(p, u, Twist{}, 0.1);
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(in_rough[i], in_sticky[i]) << i;
+  }
+  World turned;
+  turned.fixture = Pose{0, 0, 0, 0, 0, 0.1};
+  EXPECT_THROW(sim->set_world(turned), std::invalid_argument);
 }

@@ -6,8 +6,10 @@
 
 #include "cmdp/artifact.hpp"
 #include "cmdp/engines/engines.hpp"
+#include "cmdp/engine/world.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/eval/evaluate.hpp"
+#include "cmdp/eval/perturbation.hpp"
 #include "cmdp/planner.hpp"
 #include "cmdp/scene.hpp"
 
@@ -84,4 +86,28 @@ TEST(Se3Pipeline, CompositePlansAreDeterministicAndStoredWhole) {
   EXPECT_EQ(ea.successes, eb.successes);
   for (int t = 0; t < eo.trials; ++t) EXPECT_EQ(ea.results[t].steps, eb.results[t].steps) << t;
   std::filesystem::remove(path);
+}
+
+// A robust SE3 plan (issue 19's spreads on Bullet: the fixture shifted in x and y, friction, sigma):
+// its outcomes' worlds drawn deterministically across threads, and not the nominal plan's. (The
+// full MDP: the same world draws as the composite's rows, without the persistence rounds' rollouts,
+// which at a test's size take minutes in SE3.)
+TEST(Se3Pipeline, RobustPlansDrawTheirWorldsDeterministically) {
+  Scene scene = load_scene("peg_in_hole_3d");
+  const auto engine = make_engine(scene);
+  PlanOptions o = default_options(Method::Full);
+  o.samples = 1500;
+  o.samples_per_action = 2;
+  RunSettings one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const auto nominal = make_plan(scene, *engine, o, Method::Full, one);
+  scene.robust = parse_world_spread({"shift_x=-0.03,0.03", "shift_y=-0.03,0.03", "friction=0.2,1.0", "sigma=0.1,0.3"});
+  const auto a = make_plan(scene, *engine, o, Method::Full, one);
+  const auto b = make_plan(scene, *engine, o, Method::Full, two);
+  EXPECT_EQ(a->mdp.check(), "");
+  EXPECT_EQ(transitions_digest(a->mdp), transitions_digest(b->mdp));
+  EXPECT_NE(transitions_digest(a->mdp), transitions_digest(nominal->mdp));
+  scene.robust = parse_world_spread({"rotate=-0.1,0.1"});
+  EXPECT_THROW(check_spread(scene, scene.robust, "--robust"), InputError);
 }

@@ -7,7 +7,9 @@
 
 #include "cmdp/engine/simulator.hpp"
 #include "cmdp/scene.hpp"
+#include "cmdp/error.hpp"
 #include "cmdp/space/se2.hpp"
+#include "cmdp/space/se3.hpp"
 
 namespace cmdp {
 
@@ -82,7 +84,16 @@ World draw_world(const Scene& scene, const WorldSpread& spread, CounterRng& rng)
   if (spread.empty()) return w;
   const auto draw = [&](const std::optional<Interval>& r) { return r ? rng.uniform(r->lo, r->hi) : 0.0; };
   const double dx = draw(spread.shift_x), dy = draw(spread.shift_y), angle = draw(spread.rotate);
-  if (spread.shift_x || spread.shift_y || spread.rotate) {
+  const bool se3 = scene.space->name() == "se3";
+  if (se3 && spread.rotate) throw std::invalid_argument("draw_world: an SE3 fixture is shifted, not turned");
+  if (se3) {
+    if (spread.shift_x || spread.shift_y) {
+      Pose f;  // a shift only (check_spread refuses a turn in SE3)
+      f[se3::kX] = dx;
+      f[se3::kY] = dy;
+      w.fixture = f;
+    }
+  } else if (spread.shift_x || spread.shift_y || spread.rotate) {
     // Turned about the first goal's centre c, then shifted: q -> R (q - c) + c + d.
     const Pose c = scene.goals.front().center();
     const double cs = std::cos(angle), sn = std::sin(angle);
@@ -99,6 +110,11 @@ World draw_world(const Scene& scene, const WorldSpread& spread, CounterRng& rng)
     w.noise_scale = draw(spread.sigma) / sigma;
   }
   return w;
+}
+
+void check_spread(const Scene& scene, const WorldSpread& spread, const std::string& source) {
+  if (scene.space->name() == "se3" && spread.rotate)
+    throw InputError(source, 0, kSe3NoTurn);
 }
 
 World draw_world_at(const Scene& scene, const WorldSpread& spread, Simulator& sim, const Pose& pose, CounterRng& rng) {

@@ -52,6 +52,12 @@ const std::optional<Interval>& spread_range(const WorldSpread& spread, const std
 // lo < hi, shifts within +-1000, rotation within +-pi, friction from 0 to 100, sigma above 0 to 100.
 std::optional<std::string> world_range_problem(const std::string& key, const Interval& range);
 
+// SE3 fixtures are shifted, not turned (a turn about the vertical would have to turn the goal's
+// orientation box, which in rotation-vector coordinates is no box).
+inline constexpr const char* kSe3NoTurn = "an SE3 scene's fixture can be shifted (shift_x, shift_y), not turned (rotate)";
+// InputError(source, 0, ...) if `scene` cannot be planned over `spread` (SE3: rotate).
+void check_spread(const Scene& scene, const WorldSpread& spread, const std::string& source);
+
 // One world drawn from the spread (a uniform draw per range set, in the order above).
 World draw_world(const Scene& scene, const WorldSpread& spread, CounterRng& rng);
 // A world the outcome starting at `pose` can be in: drawn until `pose` is valid in it (the state

@@ -136,7 +136,7 @@ class BulletSimulator final : public Simulator {
     if (m_->def.analytic_free_space && clearance(pose) > sweep(v, dt) + kAnalyticMargin)
       return m_->scene.space->integrate(pose, v, dt);
     ++stats_.engine_calls;
-    return engine_step(pose, v, dt);
+    return from_scene(engine_step(to_scene(pose), v, dt));
   }
 
   CoerceResult coerce(const Pose& pose, int max_iterations) override {
@@ -145,11 +145,25 @@ class BulletSimulator final : public Simulator {
     while (!r.ok && r.iterations < max_iterations) {
       ++stats_.calls;
       ++stats_.engine_calls;
-      r.pose = engine_step(r.pose, Twist{}, m_->scene.physics.dt);
+      r.pose = from_scene(engine_step(to_scene(r.pose), Twist{}, m_->scene.physics.dt));
       ++r.iterations;
       r.ok = is_valid(r.pose);
     }
     return r;
+  }
+
+  // A robust plan's world: the fixture shifted in x and y (the body, relative to it, moved back),
+  // and the friction (Bullet multiplies the body's coefficient by the obstacles' 1.0). A turn of
+  // the fixture is refused where the world is declared (engine/world.hpp).
+  void set_world(const World& world) override {
+    if (world.fixture) {
+      const Pose& f = *world.fixture;
+      if (f[kZ] != 0.0 || f[kRx] != 0.0 || f[kRy] != 0.0 || f[kRz] != 0.0)
+        throw std::invalid_argument("the Bullet engine moves its fixture in x and y only");
+    }
+    shift_x_ = world.fixture ? (*world.fixture)[kX] : 0.0;
+    shift_y_ = world.fixture ? (*world.fixture)[kY] : 0.0;
+    body_->setFriction(world.friction >= 0.0 ? world.friction : m_->scene.physics.friction);
   }
 
   // True shapes overlap no obstacle: their distance (the margins' gap plus both margins) is positive.
@@ -158,7 +172,7 @@ class BulletSimulator final : public Simulator {
   // The signed gap between the margin-grown shapes (Bullet's contact surfaces): GJK's distance, and
   // EPA's penetration depth (negative) where they overlap.
   double clearance(const Pose& pose) const override {
-    const btTransform com = com_transform(pose);
+    const btTransform com = com_transform(to_scene(pose));
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < body_parts_.size(); ++i) {
       for (const auto& o : obstacle_shapes_) {
@@ -186,6 +200,19 @@ class BulletSimulator final : public Simulator {
   double sweep(const Twist& v, double dt) const {
     return (std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) +
             m_->radius * std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5])) * dt;
+  }
+
+  // Poses relative to the fixture (the scene's frame) and back: a shift of the fixture is the body's
+  // opposite shift.
+  Pose to_scene(Pose p) const {
+    p[kX] -= shift_x_;
+    p[kY] -= shift_y_;
+    return p;
+  }
+  Pose from_scene(Pose p) const {
+    p[kX] += shift_x_;
+    p[kY] += shift_y_;
+    return p;
   }
 
   btTransform com_transform(const Pose& pose) const {
@@ -242,6 +269,7 @@ class BulletSimulator final : public Simulator {
   std::vector<std::unique_ptr<btRigidBody>> obstacles_;
   btCompoundShape compound_;
   std::unique_ptr<btRigidBody> body_;
+  double shift_x_ = 0.0, shift_y_ = 0.0;  // the fixture's, in this world
 };
 
 class BulletEngine final : public Engine {

@@ -1,4 +1,4 @@
-# expect: 14 'robust' spreads of worlds are for SE2 scenes
+# expect: 14 'robust.rotate': an SE3 scene's fixture can be shifted (shift_x, shift_y), not turned (rotate)
 name: bad3d
 space: se3
 body:
@@ -11,4 +11,4 @@ goals:
 start: {x: [-0.5, 0.5], y: [-0.5, 0.5], z: [1.0, 1.5], rx: [-0.2, 0.2], ry: [-0.2, 0.2], rz: [-0.2, 0.2]}
 physics: {friction: 0.5, dt: 0.1, substeps: 5}
 noise: {model: gaussian, sigma: 0.167}
-robust: {friction: [0.1, 1.0]}
+robust: {friction: [0.1, 1.0], rotate: [-0.1, 0.1]}
