@@ -31,13 +31,14 @@ for axis in shift_x=-0.1,-0.075,-0.05,-0.025,0,0.025,0.05,0.075,0.1 sigma=0.1,0.
   "$cmdp" robustness "$work/nominal.h5" "$work/robust.h5" --sweep "$axis" -o "$work/robustness_$name" >/dev/null
   cp "$work/robustness_$name.png" "$img/robustness_peg_in_hole_${name/shift_x/shift}.png"
 done
-# SE3 (docs/se3.md): three orthographic views of a 500-sample composite plan of each 3D scene.
+# SE3 (docs/se3.md): three orthographic views of each 3D scene's composite plan (its plan block's sizes).
 for scene in peg_in_hole_3d round_peg_3d; do
-  "$cmdp" plan --scene "$scene" --method composite --samples 500 --sims 4 --quiet -o "$work/$scene.h5"
+  "$cmdp" plan --scene "$scene" --method composite --quiet -o "$work/$scene.h5"
   for kind in value rollout options; do
     "$cmdp" plot "$work/$scene.h5" --kind "$kind" --width 900 --height 820 -o "$img/${scene}_composite_$kind.png"
   done
 done
 "$cmdp" plot "$work/round_peg_3d.h5" --kind animation --width 700 --height 640 -o "$img/round_peg_3d_composite_rollout.gif"
 "$cmdp" plot-sweep docs/data/sweep_peg_in_hole.csv --width 800 --height 560 -o "$img/fig5_peg_in_hole.png"
+"$cmdp" plot-sweep docs/data/sweep_peg_in_hole_3d.csv --width 800 --height 560 -o "$img/fig5_peg_in_hole_3d.png"
 ls -l "$img"

@@ -305,7 +305,10 @@ class Reader {
 bool inside(const Interval& inner, const Interval& outer) { return outer.lo <= inner.lo && inner.hi <= outer.hi; }
 
 // A region whose every pose on a grid collides holds no valid pose worth planning for. The grid
-// has 15 values per axis in SE2, 5 in SE3's six (15625 poses); its centre is tried first.
+// has 15 values per axis in SE2, 5 in SE3's six (15625 poses); its centre is tried first. SE3's GJK
+// tests are bounded (2e7 vertex visits, about 0.1 s; the grid then strided): a region found in
+// collision that far is given the benefit of the doubt, and the sampler reports it if it cannot draw
+// a valid state there.
 bool region_has_valid_pose(const Scene& scene, const Region& r) {
   const int dim = scene.space->dim(), grid = dim <= 3 ? 15 : 5;
   Pose centre;
@@ -313,7 +316,13 @@ bool region_has_valid_pose(const Scene& scene, const Region& r) {
   if (!collides(scene, centre)) return true;
   long total = 1;
   for (int a = 0; a < dim; ++a) total *= grid;
-  for (long n = 0; n < total; ++n) {
+  std::size_t body_points = 0, obstacle_points = 0;  // a pose's GJK tests visit about these
+  for (const Solid& b : scene.body_solids) body_points += b.size();
+  for (const Solid& o : scene.obstacle_solids) obstacle_points += o.size();
+  const double per_pose = static_cast<double>(body_points * scene.obstacle_solids.size() +
+                                              obstacle_points * scene.body_solids.size());
+  const long stride = per_pose > 0 ? std::max(1L, static_cast<long>(std::ceil(total * per_pose / 2e7))) : 1;
+  for (long n = 0; n < total; n += stride) {
     Pose p;
     for (long a = 0, rest = n; a < dim; ++a, rest /= grid)
       p[static_cast<int>(a)] = r.axis[a].lo + r.axis[a].width() * static_cast<double>(rest % grid) / (grid - 1);
