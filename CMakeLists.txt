@@ -82,6 +82,7 @@ add_library(cmdp_core STATIC
   src/mdp/refinement.cpp
   src/mdp/persistence.cpp
   src/policy/composite_executor.cpp
+  src/policy/localizing_executor.cpp
   src/policy/mdp_policy.cpp
   src/baselines/waypoint.cpp
   src/baselines/sarsa.cpp

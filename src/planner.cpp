@@ -18,6 +18,7 @@
 #include "cmdp/mdp/transitions.hpp"
 #include "cmdp/noise.hpp"
 #include "cmdp/parallel.hpp"
+#include "cmdp/policy/localizing_executor.hpp"
 #include "cmdp/policy/mdp_policy.hpp"
 #include "cmdp/progress.hpp"
 #include "cmdp/engine/sim_pool.hpp"
@@ -215,7 +216,8 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     ro.cluster = run.cluster;
     const auto t_rollouts = std::chrono::steady_clock::now();
     const RefinementRound found =
-        refinement_poses(scene, noise, [&] { return make_executor(scene, engine, plan); }, *plan.tree, sims, ro);
+        refinement_poses(scene, noise, [&] { return make_executor(scene, engine, plan, /*localize=*/false); }, *plan.tree,
+                         sims, ro);
     plan.timing.rollouts_s += seconds_since(t_rollouts);
     const std::vector<Pose>& added = found.added;
     plan.stats.calls += found.stats.calls;  // deterministic, so a resume counts them alike
@@ -396,12 +398,17 @@ std::vector<double> state_values(const Plan& plan) {
   return v;
 }
 
-std::unique_ptr<Controller> make_executor(const Scene& scene, const Engine& engine, const Plan& plan) {
-  if (plan.method == Method::Sarsa) return std::make_unique<SarsaPolicy>(plan.sarsa.q, *plan.tree, plan.mdp.actions);
-  if (plan.method == Method::Composite)
-    return std::make_unique<CompositeExecutor>(scene, engine.make_checker(), plan.mdp, plan.solution, *plan.tree,
-                                               plan.executor);
-  return std::make_unique<MdpPolicy>(plan.mdp, plan.solution, *plan.tree);
+std::unique_ptr<Controller> make_executor(const Scene& scene, const Engine& engine, const Plan& plan, bool localize) {
+  std::unique_ptr<Controller> c;
+  if (plan.method == Method::Sarsa)
+    c = std::make_unique<SarsaPolicy>(plan.sarsa.q, *plan.tree, plan.mdp.actions);
+  else if (plan.method == Method::Composite)
+    c = std::make_unique<CompositeExecutor>(scene, engine.make_checker(), plan.mdp, plan.solution, *plan.tree,
+                                            plan.executor);
+  else
+    c = std::make_unique<MdpPolicy>(plan.mdp, plan.solution, *plan.tree);
+  if (!localize || scene.localize.empty()) return c;
+  return std::make_unique<LocalizingExecutor>(scene, engine, std::move(c));
 }
 
 }  // namespace cmdp

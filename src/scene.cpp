@@ -485,7 +485,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   if (!root.IsDefined() || root.IsNull()) throw InputError(source, 1, "the scene file is empty (see docs/scene-format.md)");
   if (!root.IsMap()) rd.fail(root, "a scene file must be a YAML mapping (see docs/scene-format.md)");
   rd.check_keys(root, "scene",
-                {"name", "description", "space", "body", "obstacles", "workspace", "goals", "start", "physics", "noise", "robust",
+                {"name", "description", "space", "body", "obstacles", "workspace", "goals", "start", "physics", "noise", "robust", "localize",
                  "task", "plan"});
 
   Scene s;
@@ -595,6 +595,21 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     }
   }
 
+  if (const YAML::Node localize = root["localize"]) {
+    if (se3 && localize.IsMap() && localize["rotate"])
+      rd.fail(localize["rotate"], std::string("'localize.rotate': ") + kSe3NoTurn);
+    rd.check_keys(localize, "localize", localization_keys());
+    for (const std::string& key : localization_keys()) {
+      const YAML::Node n = localize[key];
+      if (!n || key == "step") continue;
+      const Interval range = rd.interval(n, "localize." + key, kMaxLength);
+      if (const auto why = world_range_problem(key, range)) rd.fail(n, "'localize." + key + "' " + *why);
+      spread_range(s.localize.fixture, key) = range;
+    }
+    if (localize["step"]) s.localize.step = rd.number(localize["step"], "localize.step", 1e-9, 1000);
+    if (s.localize.empty()) rd.fail(localize, "'localize' needs a range to search: shift_x, shift_y or rotate");
+  }
+
   if (const YAML::Node task = root["task"]) {
     rd.check_keys(task, "task", {"gamma", "step_budget"});
     if (task["gamma"]) {
@@ -628,6 +643,13 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   s.start = rd.region(*s.space, start, "start", true);
   if (s.start.name.empty()) s.start.name = "start";
   check_region(rd, s, start, s.start, "start region '" + s.start.name + "'");
+  if (!s.localize.empty()) {  // the grid's size, once the goal it turns about is known
+    try {
+      (void)localization_grid(s, s.localize, source);
+    } catch (const InputError& e) {
+      rd.fail(root["localize"], std::string("'localize': ") + e.reason());
+    }
+  }
   return s;
 }
 

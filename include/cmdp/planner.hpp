@@ -167,8 +167,10 @@ std::unique_ptr<Plan> make_plan(const Scene& scene, const Engine& engine, const 
 std::vector<double> state_values(const Plan& plan);
 
 // The controller that executes a plan: the nearest-state policy (full), the composite executor,
-// or SARSA's greedy policy.
-// `engine` gives the composite executor its geometry checker.
-std::unique_ptr<Controller> make_executor(const Scene& scene, const Engine& engine, const Plan& plan);
+// or SARSA's greedy policy; inside the localizing executor if the scene has a localize block.
+// `engine` gives the composite executor its geometry checker and the localizing one its simulator.
+// Planning's own rollouts (refinement) pass localize = false: in them the fixture is where the scene says.
+std::unique_ptr<Controller> make_executor(const Scene& scene, const Engine& engine, const Plan& plan,
+                                          bool localize = true);
 
 }  // namespace cmdp

@@ -21,6 +21,7 @@ enum class Stream : std::uint64_t {
   Worlds = 9,        // robust planning: the world of a primitive action's outcome
   OptionWorlds = 10,  // ... and of an option's flight
   Persistence = 11,   // ... and the rollouts that look for its traps (mdp/persistence.hpp)
+  Localization = 12,  // the localizing executor's simulated outcomes (policy/localizing_executor.hpp)
 };
 
 class CounterRng {

@@ -48,6 +48,7 @@ struct Scene {
   PhysicsSpec physics;
   NoiseSpec noise;
   WorldSpread robust;  // the worlds a robust plan is built over (none: the scene as declared)
+  Localization localize;  // where the fixture may be, found by touch as the plan runs (none: where declared)
   double gamma = 0.98;
   int step_budget = 100;
   // The scene's own defaults for its plans (its `plan` block, checked against the parameter

@@ -79,30 +79,33 @@ std::string WorldSpread::text() const {
   return out;
 }
 
+World fixture_world(const Scene& scene, double dx, double dy, double angle) {
+  World w;
+  Pose f;
+  if (scene.space->name() == "se3") {
+    if (angle != 0.0) throw std::invalid_argument("fixture_world: an SE3 fixture is shifted, not turned");
+    f[se3::kX] = dx;  // a shift only (check_spread refuses a turn in SE3)
+    f[se3::kY] = dy;
+  } else {
+    // Turned about the first goal's centre c, then shifted: q -> R (q - c) + c + d.
+    const Pose c = scene.goals.front().center();
+    const double cs = std::cos(angle), sn = std::sin(angle);
+    f[se2::kX] = c[se2::kX] + dx - (cs * c[se2::kX] - sn * c[se2::kY]);
+    f[se2::kY] = c[se2::kY] + dy - (sn * c[se2::kX] + cs * c[se2::kY]);
+    f[se2::kTheta] = angle;
+  }
+  w.fixture = f;
+  return w;
+}
+
 World draw_world(const Scene& scene, const WorldSpread& spread, CounterRng& rng) {
   World w;
   if (spread.empty()) return w;
   const auto draw = [&](const std::optional<Interval>& r) { return r ? rng.uniform(r->lo, r->hi) : 0.0; };
   const double dx = draw(spread.shift_x), dy = draw(spread.shift_y), angle = draw(spread.rotate);
-  const bool se3 = scene.space->name() == "se3";
-  if (se3 && spread.rotate) throw std::invalid_argument("draw_world: an SE3 fixture is shifted, not turned");
-  if (se3) {
-    if (spread.shift_x || spread.shift_y) {
-      Pose f;  // a shift only (check_spread refuses a turn in SE3)
-      f[se3::kX] = dx;
-      f[se3::kY] = dy;
-      w.fixture = f;
-    }
-  } else if (spread.shift_x || spread.shift_y || spread.rotate) {
-    // Turned about the first goal's centre c, then shifted: q -> R (q - c) + c + d.
-    const Pose c = scene.goals.front().center();
-    const double cs = std::cos(angle), sn = std::sin(angle);
-    Pose f;
-    f[se2::kX] = c[se2::kX] + dx - (cs * c[se2::kX] - sn * c[se2::kY]);
-    f[se2::kY] = c[se2::kY] + dy - (sn * c[se2::kX] + cs * c[se2::kY]);
-    f[se2::kTheta] = angle;
-    w.fixture = f;
-  }
+  if (scene.space->name() == "se3" && spread.rotate)
+    throw std::invalid_argument("draw_world: an SE3 fixture is shifted, not turned");
+  if (spread.shift_x || spread.shift_y || spread.rotate) w = fixture_world(scene, dx, dy, angle);
   if (spread.friction) w.friction = draw(spread.friction);
   if (spread.sigma) {
     double sigma = 0.0;  // the model's sigma: its largest component
@@ -110,6 +113,91 @@ World draw_world(const Scene& scene, const WorldSpread& spread, CounterRng& rng)
     w.noise_scale = draw(spread.sigma) / sigma;
   }
   return w;
+}
+
+Pose to_fixture_frame(const Scene& scene, const World& world, const Pose& pose) {
+  if (!world.fixture) return pose;
+  const Pose& f = *world.fixture;
+  Pose q = pose;
+  if (scene.space->name() == "se3") {
+    q[se3::kX] -= f[se3::kX];
+    q[se3::kY] -= f[se3::kY];
+    return q;
+  }
+  // p in the world is R^T (p - f) in the scene's frame, its angle less the fixture's.
+  const double c = std::cos(f[se2::kTheta]), s = std::sin(f[se2::kTheta]);
+  const double dx = pose[se2::kX] - f[se2::kX], dy = pose[se2::kY] - f[se2::kY];
+  q[se2::kX] = c * dx + s * dy;
+  q[se2::kY] = -s * dx + c * dy;
+  q[se2::kTheta] = pose[se2::kTheta] - f[se2::kTheta];
+  return q;
+}
+
+Twist from_fixture_frame(const Scene& scene, const World& world, const Twist& command) {
+  if (!world.fixture || scene.space->name() == "se3") return command;  // SE3 fixtures are shifted only
+  const double a = (*world.fixture)[se2::kTheta];
+  if (a == 0.0) return command;
+  const double c = std::cos(a), s = std::sin(a);
+  Twist v = command;
+  v[0] = c * command[0] - s * command[1];  // SE2 twists are (vx, vy, omega) in the world's axes
+  v[1] = s * command[0] + c * command[1];
+  return v;
+}
+
+const std::vector<std::string>& localization_keys() {
+  static const std::vector<std::string> keys = {"shift_x", "shift_y", "rotate", "step"};
+  return keys;
+}
+
+const std::string& localization_key_list() {
+  static const std::string list = [] {
+    std::string s;
+    for (const std::string& k : localization_keys()) s += (s.empty() ? "" : ", ") + k;
+    return s;
+  }();
+  return list;
+}
+
+std::string Localization::text() const {
+  std::string out = fixture.text();
+  if (step > 0.0) {
+    char b[48];
+    std::snprintf(b, sizeof b, "%sstep=%.17g", out.empty() ? "" : ";", step);
+    out += b;
+  }
+  return out;
+}
+
+std::vector<FixtureCandidate> localization_grid(const Scene& scene, const Localization& loc, const std::string& source) {
+  std::vector<FixtureCandidate> out;
+  if (loc.empty()) return out;
+  if (loc.fixture.friction || loc.fixture.sigma)
+    throw InputError(source, 0, "localization finds the fixture (shift_x, shift_y, rotate), not friction or sigma");
+  if (scene.space->name() == "se3" && loc.fixture.rotate) throw InputError(source, 0, kSe3NoTurn);
+  double widest = 0.0;
+  for (const auto& [key, r] : loc.fixture.ranges()) widest = std::max(widest, r.hi - r.lo);
+  const double step = loc.step > 0.0 ? loc.step : widest / 20.0;
+  // Each axis: its values from lo to hi in equal spaces no wider than the step; a missing one: 0.
+  const auto axis = [&](const std::optional<Interval>& r) {
+    if (!r) return std::vector<double>{0.0};
+    const double n = std::ceil((r->hi - r->lo) / step - 1e-9);
+    if (!(n < double(kMaxFixtureCandidates))) return std::vector<double>(kMaxFixtureCandidates + 1, 0.0);
+    std::vector<double> v;
+    for (int i = 0; i <= int(n); ++i) v.push_back(n > 0 ? r->lo + (r->hi - r->lo) * i / n : r->lo);
+    return v;
+  };
+  const auto xs = axis(loc.fixture.shift_x), ys = axis(loc.fixture.shift_y), as = axis(loc.fixture.rotate);
+  const double total = double(xs.size()) * double(ys.size()) * double(as.size());
+  if (total > double(kMaxFixtureCandidates)) {
+    char b[200];
+    std::snprintf(b, sizeof b, "the localization grid would hold %.0f candidate fixtures (at most %zu): give a larger step",
+                  total, kMaxFixtureCandidates);
+    throw InputError(source, 0, b);
+  }
+  for (double dx : xs)
+    for (double dy : ys)
+      for (double a : as) out.push_back({dx, dy, a, fixture_world(scene, dx, dy, a)});
+  return out;
 }
 
 void check_spread(const Scene& scene, const WorldSpread& spread, const std::string& source) {

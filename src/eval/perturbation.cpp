@@ -152,6 +152,29 @@ WorldSpread parse_world_spread(const std::vector<std::string>& items, const std:
   return spread;
 }
 
+Localization parse_localization(const std::vector<std::string>& items, const std::string& source) {
+  Localization loc;
+  std::vector<std::string> ranges;
+  bool step_given = false;
+  for (const std::string& item : items) {
+    const std::size_t eq = item.find('=');
+    const std::string key = item.substr(0, eq);
+    const auto& keys = localization_keys();
+    if (eq == std::string::npos || std::find(keys.begin(), keys.end(), key) == keys.end())
+      throw InputError(source, 0, "expects KEY=LO,HI with KEY one of shift_x, shift_y, rotate, or step=S, got '" + item + "'");
+    if (key != "step") {
+      ranges.push_back(item);
+      continue;
+    }
+    if (step_given) throw InputError(source, 0, "step is given twice");
+    step_given = true;
+    loc.step = one_number(source, key, item.substr(eq + 1), 1e-9, 1000);
+  }
+  loc.fixture = parse_world_spread(ranges, source);
+  if (loc.empty()) throw InputError(source, 0, "needs a range to search: shift_x, shift_y or rotate");
+  return loc;
+}
+
 Scene perturbed(const Scene& nominal, const Perturbation& p) {
   const bool se3 = nominal.space->name() == "se3";
   if (nominal.space->name() != "se2" && !se3 && !p.empty())

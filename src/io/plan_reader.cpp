@@ -116,18 +116,29 @@ PlanArtifact read_plan_file(const std::string& path) {
   } catch (const InputError& e) {
     f.fail(std::string("the stored scene does not parse: ") + e.what());
   }
-  if (f.has("/scene", "robust")) {
+  // Spreads stored as "KEY=LO,HI;KEY=LO,HI" (WorldSpread::text, Localization::text).
+  const auto stored_items = [&](const char* name) {
     std::vector<std::string> items;
-    const std::string text = f.get_string("/scene", "robust");
+    const std::string text = f.get_string("/scene", name);
     for (std::size_t at = 0; at <= text.size();) {
       const std::size_t semi = std::min(text.find(';', at), text.size());
       items.push_back(text.substr(at, semi - at));
       at = semi + 1;
     }
+    return items;
+  };
+  if (f.has("/scene", "robust")) {
     try {
-      a.scene.robust = parse_world_spread(items, "/scene robust");
+      a.scene.robust = parse_world_spread(stored_items("robust"), "/scene robust");
     } catch (const InputError& e) {
       f.fail(std::string("the stored world spread does not parse: ") + e.what());
+    }
+  }
+  if (f.has("/scene", "localize")) {
+    try {
+      a.scene.localize = parse_localization(stored_items("localize"), "/scene localize");
+    } catch (const InputError& e) {
+      f.fail(std::string("the stored localization does not parse: ") + e.what());
     }
   }
   a.scene.goals = read_goals(f, *a.scene.space);

@@ -58,6 +58,7 @@ void write_common(h5::File& f, const Scene& scene, const EngineInfo& engine, con
   f.set_string("/scene", "name", scene.name);
   // The spread planned over, --robust's included (the stored text may lack it).
   if (!scene.robust.empty()) f.set_string("/scene", "robust", scene.robust.text());
+  if (!scene.localize.empty()) f.set_string("/scene", "localize", scene.localize.text());  // --localize's too
   write_parameters(f, options);
   write_engine(f, engine);
   write_goals(f, scene);

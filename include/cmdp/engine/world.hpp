@@ -4,6 +4,7 @@
 // pose as the planner believes it; what changes is where the fixture really is, its friction and
 // the noise's size. Each outcome (one transition sample, one option flight, one refinement rollout)
 // draws its world once, from its own counter, and keeps it throughout.
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <utility>
@@ -64,6 +65,42 @@ World draw_world(const Scene& scene, const WorldSpread& spread, CounterRng& rng)
 // rules those out), at most kWorldDraws times; then the scene's own. Nominal if the spread is empty.
 constexpr int kWorldDraws = 64;
 World draw_world_at(const Scene& scene, const WorldSpread& spread, Simulator& sim, const Pose& pose, CounterRng& rng);
+
+// The fixture placed by a shift (dx, dy) and a turn `angle` about the first goal's centre (SE2; SE3:
+// the shift only), as draw_world places it.
+World fixture_world(const Scene& scene, double dx, double dy, double angle);
+// A pose measured in the world expressed in the scene's frame when the fixture is where `world` puts
+// it (the pose the plan, which believes the scene, should act on), and a command in the scene's
+// frame as the world's (the inverse's twist part: SE2 turns its linear part).
+Pose to_fixture_frame(const Scene& scene, const World& world, const Pose& pose);
+Twist from_fixture_frame(const Scene& scene, const World& world, const Twist& command);
+
+// Where the fixture may be, to be found by touch while the plan runs (issue 19, the localizing
+// executor, policy/localizing_executor.hpp): candidate fixtures on a grid over the ranges (shift_x,
+// shift_y, and for SE2 rotate), `step` apart (shift units; radians for rotate), 0: the widest
+// range / 20, i.e. 21 candidates along it.
+struct Localization {
+  WorldSpread fixture;  // shift_x, shift_y, rotate only
+  double step = 0.0;
+
+  bool empty() const { return fixture.empty(); }
+  // "KEY=LO,HI;...;step=S" with every digit (step only if given), what parse_localization reads split at ';'.
+  std::string text() const;
+};
+// The keys a localization block has ("shift_x, shift_y, rotate, step").
+const std::vector<std::string>& localization_keys();
+const std::string& localization_key_list();
+// A bound on the grid, so that a step meant for another range cannot stall every executed step.
+constexpr std::size_t kMaxFixtureCandidates = 1000;
+struct FixtureCandidate {
+  double dx = 0.0, dy = 0.0, angle = 0.0;  // the offset from the scene's fixture
+  World world;                             // fixture_world of it
+};
+// The grid, row-major in (shift_x, shift_y, rotate), each axis from lo to hi inclusive in equal
+// spaces no wider than the step. InputError(source, 0, ...) if it would exceed kMaxFixtureCandidates
+// or the scene cannot move its fixture that way (SE3: rotate).
+std::vector<FixtureCandidate> localization_grid(const Scene& scene, const Localization& localization,
+                                                const std::string& source);
 
 // Runs a simulator in a world for the scope's lifetime (outcomes are sequential per simulator).
 class WorldScope {

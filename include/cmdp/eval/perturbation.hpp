@@ -44,6 +44,11 @@ Perturbation parse_perturbation(const std::vector<std::string>& items, const std
 // for an unknown or repeated key, anything but two numbers, or a range world_range_problem refuses.
 WorldSpread parse_world_spread(const std::vector<std::string>& items, const std::string& source = "--robust");
 
+// Where the fixture may be (engine/world.hpp's Localization) from KEY=LO,HI items over shift_x,
+// shift_y, rotate and an optional "step=S"; InputError naming `source` as parse_world_spread, and for
+// a step that is not a number from 1e-9 to 1000 or no range at all.
+Localization parse_localization(const std::vector<std::string>& items, const std::string& source = "--localize");
+
 // `nominal` changed by `p`. The goal regions move with the fixture: under a rotation each box's
 // centre turns about the pivot and its theta range turns with it, its extents kept (exact for the
 // centre; for a box not symmetric under the turn, an approximation of the turned box).
