@@ -12,6 +12,10 @@ constexpr const char* kRobustHelp =
     "plan over a spread of worlds, KEY=LO,HI, repeatable, in place of the scene's robust block: "
     "shift_x, shift_y (the fixture), rotate (RAD, about the first goal's centre), friction, sigma";
 
+constexpr const char* kLocalizeHelp =
+    "find the fixture by touch as the plan runs, KEY=LO,HI over shift_x, shift_y, rotate (RAD), and step=S "
+    "(the candidates' spacing; default: the widest range / 20), repeatable, in place of the scene's localize block";
+
 constexpr const char* kPerturbHelp =
     "evaluate in a changed world, KEY=VALUE, repeatable: friction=F, shift=DX,DY (obstacles and goals), "
     "rotate=RAD (about the first goal's centre), body_scale=K, sigma=S[,S,S], noise=MODEL (with nu=N, "
@@ -90,6 +94,7 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run_cmd->add_option("--robust", run.robust, kRobustHelp)->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  run_cmd->add_option("--localize", run.localize, kLocalizeHelp)->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run_cmd->add_option("--waypoint-margin", run.waypoint_margin, "waypoint: clearance of the pre-insertion waypoint")
       ->capture_default_str();
   run_cmd->add_option("--waypoint-arrive", run.waypoint_arrive, "waypoint: distance at which it is reached")
@@ -105,6 +110,9 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   plan_cmd->add_option("--threads", plan_args.run.settings.threads, "worker threads (0: all cores)")->capture_default_str();
   plan_cmd->add_flag("--quiet", plan_args.run.quiet, "no progress bars or summary");
   plan_cmd->add_option("--robust", plan_args.run.robust, kRobustHelp)
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  plan_cmd->add_option("--localize", plan_args.run.localize, kLocalizeHelp)
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   plan_cmd->add_flag("--json", plan_args.run.json, "print the plan report as JSON");
@@ -123,6 +131,10 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   evaluate_cmd->add_flag("--quiet", evaluate_args.quiet, "no progress bars");
   evaluate_cmd->add_option("--plot", evaluate_args.plot, "write the value function and one executed path (.png or .svg)");
   evaluate_cmd->add_option("--perturb", evaluate_args.perturb, kPerturbHelp)
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  evaluate_cmd->add_option("--localize", evaluate_args.localize,
+                           "in place of the plan's localization: KEY=LO,HI and step=S as plan's --localize, or none")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 

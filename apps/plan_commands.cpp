@@ -162,6 +162,8 @@ int cmd_plan(PlanArgs a) {
       throw cmdp::InputError("cmdp", 0, "--resume continues the build in place: leave out -o");
     if (!a.run.robust.empty())
       throw cmdp::InputError("cmdp", 0, "--resume continues with the spread the plan file records: leave out --robust");
+    if (!a.run.localize.empty())
+      throw cmdp::InputError("cmdp", 0, "--resume continues with the localization the plan file records: leave out --localize");
     cmdp::PlanArtifact art = cmdp::read_plan_file(a.resume);
     if (art.complete) {
       std::printf("%s is complete: nothing to resume\n", a.resume.c_str());
@@ -208,7 +210,9 @@ int cmd_plan(PlanArgs a) {
 RunReport evaluate_plan(const cmdp::PlanArtifact& art, const EvaluateArgs& a) {
   if (a.trials < 1) throw cmdp::InputError("cmdp", 0, "--trials must be at least 1");
   const cmdp::Plan& plan = *art.plan;
-  const cmdp::Scene& scene = art.scene;
+  cmdp::Scene believed = art.scene;  // what the executor believes, with --localize's ranges if given
+  if (!a.localize.empty()) set_localization(believed, a.localize);
+  const cmdp::Scene& scene = believed;
   const auto engine = cmdp::make_engine(scene, art.engine, a.file);
   RunReport out = plan_report(scene, *engine, plan.method, art.options, &plan);
   out.threads = art.provenance.threads;
@@ -255,6 +259,8 @@ int cmd_info(const InfoArgs& a) {
   const cmdp::NoiseSpec& noise = art.scene.noise;
   out["noise"] = {{"model", noise.model}, {"sigma", noise.sigma}};
   if (!art.scene.robust.empty()) out["robust"] = to_json(art.scene.robust);
+  if (!art.scene.localize.empty())
+    out["localize"] = to_json(art.scene.localize, cmdp::localization_grid(art.scene, art.scene.localize, a.file).size());
   if (!p.persistence_failures.empty())
     out["persistence"] = {{"failed_rollouts", p.persistence_failures}, {"scaled_rows", p.persistence_trapped}};
   if (noise.model == "student_t") out["noise"]["nu"] = noise.nu;
@@ -322,6 +328,7 @@ int cmd_info(const InfoArgs& a) {
     std::printf("goal %s: %s\n", g.name.c_str(), region_text(*art.scene.space, g).c_str());
   std::printf("noise %s\n", out["noise"].dump().c_str());
   if (!art.scene.robust.empty()) std::printf("robust %s\n", out["robust"].dump().c_str());
+  if (out.contains("localize")) std::printf("localize %s\n", out["localize"].dump().c_str());
   if (out.contains("persistence")) std::printf("persistence rounds %s\n", out["persistence"].dump().c_str());
   std::printf("%zu states (%zu in the goal), %zu primitive actions, %d outcomes per action\n", m.num_states(),
               m.num_goal_states(), m.actions.size(), o.samples_per_action);

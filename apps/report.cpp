@@ -48,6 +48,10 @@ RunReport plan_report(const cmdp::Scene& scene, const cmdp::Engine& engine, cmdp
   r.options = options;
   r.engine_only = !engine.analytic_free_space();
   if (plan) r.robust = scene.robust;
+  if (plan && !scene.localize.empty()) {
+    r.localize = scene.localize;
+    r.localize_candidates = cmdp::localization_grid(scene, scene.localize, scene.source).size();
+  }
   for (const auto& g : scene.goals) r.goal_names.push_back(g.name);
   if (plan) r.plan = summarize(*plan);
   return r;
@@ -59,7 +63,24 @@ json to_json(const cmdp::WorldSpread& spread) {
   return out;
 }
 
+json to_json(const cmdp::Localization& loc, std::size_t candidates) {
+  json out = to_json(loc.fixture);
+  out["step"] = loc.grid_step();
+  out["candidates"] = candidates;
+  return out;
+}
+
 void print_robust(const RunReport& r) {
+  if (!r.localize.empty()) {
+    std::string ranges;
+    for (const auto& [key, iv] : r.localize.fixture.ranges()) {
+      char b[96];
+      std::snprintf(b, sizeof b, "%s%s %g to %g", ranges.empty() ? "" : ", ", key.c_str(), iv.lo, iv.hi);
+      ranges += b;
+    }
+    std::printf("localize: the executor finds the fixture by touch among %zu candidates over %s\n",
+                r.localize_candidates, ranges.c_str());
+  }
   if (!r.robust.empty()) {
     std::string spread;
     for (const auto& [key, iv] : r.robust.ranges()) {
@@ -128,6 +149,7 @@ json to_json(const RunReport& r) {
                                          {"scaled_rows", p.persistence_trapped}};
   }
   if (!r.robust.empty()) out["robust"] = to_json(r.robust);
+  if (!r.localize.empty()) out["localize"] = to_json(r.localize, r.localize_candidates);
   out["timing"] = {{"sampling_s", p.timing.sampling_s},
                    {"transitions_s", p.timing.transitions_s},
                    {"solve_s", p.timing.solve_s},

@@ -54,6 +54,8 @@ struct RunReport {
   std::optional<cmdp::WaypointPlan> waypoint;  // the waypoint controller's
   std::optional<cmdp::Perturbation> perturbation;  // the evaluation's world, if changed
   cmdp::WorldSpread robust;                       // the worlds the plan was built over (none: the scene's)
+  cmdp::Localization localize;                    // where its executor looks for the fixture (none: it does not)
+  std::size_t localize_candidates = 0;            // the grid's size
   std::optional<EvaluationReport> evaluation;
   std::string plot, rollout_plot, learning_plot, plan_file;
 
@@ -68,6 +70,8 @@ RunReport plan_report(const cmdp::Scene& scene, const cmdp::Engine& engine, cmdp
 json to_json(const RunReport& report);
 // {"shift_x": [lo, hi], ...} for what the spread sets.
 json to_json(const cmdp::WorldSpread& spread);
+// {"shift_x": [lo, hi], ..., "step": S, "candidates": N} (the step as the grid uses it).
+json to_json(const cmdp::Localization& localization, std::size_t candidates);
 // The lines saying what a robust plan was built over and what its persistence rounds found (none
 // for other plans).
 void print_robust(const RunReport& report);

@@ -66,9 +66,23 @@ std::optional<cmdp::Perturbation> parse_perturb(const std::vector<std::string>& 
   return p;
 }
 
+void set_localization(cmdp::Scene& scene, const std::vector<std::string>& items) {
+  if (items.size() == 1 && items[0] == "none") {
+    scene.localize = {};
+    return;
+  }
+  scene.localize = cmdp::parse_localization(items);
+  (void)cmdp::localization_grid(scene, scene.localize, "--localize");  // its size, and SE3's rule
+}
+
 cmdp::Scene planning_scene(RunArgs& a) {
   cmdp::Scene scene = cmdp::load_scene(a.scene);
   a.plan = a.flags.resolve(a.method, true, &scene);
+  if (!a.localize.empty()) {
+    if (!cmdp::plans(a.method))
+      throw cmdp::InputError("--localize", 0, "finds the fixture for a plan's executor: use it with full, composite or sarsa");
+    set_localization(scene, a.localize);
+  }
   if (a.robust.empty()) return scene;
   if (!cmdp::builds_transitions(a.method))
     throw cmdp::InputError("--robust", 0, "plans over a spread of worlds: use it with full or composite");

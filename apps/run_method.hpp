@@ -30,12 +30,16 @@ struct RunArgs {
   std::string learning_plot;  // PNG/SVG of SARSA's learning curve
   std::vector<std::string> perturb;  // KEY=VALUE: evaluate in a changed world (cmdp/eval/perturbation.hpp)
   std::vector<std::string> robust;   // KEY=LO,HI: plan over a spread of worlds (replaces the scene's robust block)
+  std::vector<std::string> localize;  // KEY=LO,HI, step=S: find the fixture by touch (replaces the scene's localize block)
 };
 
-// The scene `args` plans in: loaded, with --robust's spread in place of the scene's own; args.plan
-// resolved again with the scene's plan block under the flags. InputError for a bad item, or --robust
-// with a method that builds no transitions.
+// The scene `args` plans in: loaded, with --robust's spread and --localize's ranges in place of the
+// scene's own; args.plan resolved again with the scene's plan block under the flags. InputError for a
+// bad item, --robust with a method that builds no transitions, or --localize with one that makes no plan.
 cmdp::Scene planning_scene(RunArgs& args);
+
+// scene.localize from --localize's items ("none": no localization); InputError for a bad item or grid.
+void set_localization(cmdp::Scene& scene, const std::vector<std::string>& items);
 
 // Resolves the run-time settings of `args` (threads, progress, engine) and checks trials.
 void prepare(RunArgs& args);

@@ -343,10 +343,18 @@ cmdp::Method method_of(const std::string& name) {
   return *m;
 }
 
+// scene.localize from a localize= dict ({'shift_x': (lo, hi), 'step': s}), or none for {} (errors name "localize").
+void set_localization(cmdp::Scene& scene, const py::object& localize) {
+  const std::vector<std::string> items = items_of(localize, "localize");
+  scene.localize = items.empty() ? cmdp::Localization{} : cmdp::parse_localization(items, "localize");
+  if (!items.empty()) (void)cmdp::localization_grid(scene, scene.localize, "localize");
+}
+
 std::shared_ptr<PyPlan> make_plan(cmdp::Scene scene, const std::string& method_name, const py::object& output,
-                                  int threads, const py::object& progress, const py::object& robust, bool engine_only,
-                                  const py::kwargs& kwargs) {
+                                  int threads, const py::object& progress, const py::object& robust,
+                                  const py::object& localize, bool engine_only, const py::kwargs& kwargs) {
   const cmdp::Method method = method_of(method_name);
+  if (!localize.is_none()) set_localization(scene, localize);
   const std::vector<std::string> spread = items_of(robust, "robust");
   if (!spread.empty()) {
     if (!cmdp::builds_transitions(method))
@@ -779,7 +787,8 @@ PYBIND11_MODULE(_cmdp, m) {
       }, "goal"_a, "threads"_a = 0,
          "Solves the stored transitions for another goal (a goal region of the scene by name, or "
          "'x0,x1,y0,y1,theta0,theta1'), in place; returns what cmdp resolve --json reports.")
-      .def("evaluate", [](const PyPlan& p, int trials, const py::object& seed, int threads, const py::object& perturb) {
+      .def("evaluate", [](const PyPlan& p, int trials, const py::object& seed, int threads, const py::object& perturb,
+                          const py::object& localize) {
         cmdp_app::EvaluateArgs a;
         a.file = p.file;
         a.trials = trials;
@@ -788,16 +797,24 @@ PYBIND11_MODULE(_cmdp, m) {
         a.threads = threads;
         a.quiet = true;
         a.perturb = items_of(perturb, "perturb");
+        if (!localize.is_none()) {
+          a.localize = items_of(localize, "localize");
+          if (a.localize.empty()) a.localize = {"none"};
+        }
         cmdp_app::RunReport r;
         {
           py::gil_scoped_release release;
           r = cmdp_app::evaluate_plan(p.art, a);
         }
         return json_to_python(cmdp_app::to_json(r));
-      }, "trials"_a = 500, "seed"_a = py::none(), "threads"_a = 0, "perturb"_a = py::none(),
-         "Rolls the plan out in the simulator: the dictionary `cmdp evaluate --json` prints.")
-      .def("rollout", [](const PyPlan& p, std::uint64_t trial, const py::object& seed, const py::object& perturb) {
-        const cmdp::Scene& scene = p.art.scene;
+      }, "trials"_a = 500, "seed"_a = py::none(), "threads"_a = 0, "perturb"_a = py::none(), "localize"_a = py::none(),
+         "Rolls the plan out in the simulator: the dictionary `cmdp evaluate --json` prints. localize= in place of "
+         "the plan's localization ({'shift_x': (lo, hi), 'step': s}; {}: none).")
+      .def("rollout", [](const PyPlan& p, std::uint64_t trial, const py::object& seed, const py::object& perturb,
+                         const py::object& localize) {
+        cmdp::Scene believed = p.art.scene;
+        if (!localize.is_none()) set_localization(believed, localize);
+        const cmdp::Scene& scene = believed;
         const auto pert = perturbation_of(perturb);
         const cmdp::Scene world = cmdp_app::evaluation_world(scene, pert);
         const auto world_engine = cmdp::make_engine(world, p.art.engine, "plan");
@@ -816,8 +833,9 @@ PYBIND11_MODULE(_cmdp, m) {
         for (std::size_t i = 0; i < path.size(); ++i)
           for (int k = 0; k < d; ++k) a.mutable_at(i, k) = path[i][k];
         return py::dict("path"_a = a, "success"_a = r.success, "steps"_a = r.steps, "goal"_a = r.goal);
-      }, "trial"_a = 0, "seed"_a = py::none(), "perturb"_a = py::none(),
-         "Evaluation trial `trial` as cmdp evaluate runs it: its poses from the start, success, steps, goal.")
+      }, "trial"_a = 0, "seed"_a = py::none(), "perturb"_a = py::none(), "localize"_a = py::none(),
+         "Evaluation trial `trial` as cmdp evaluate runs it: its poses from the start, success, steps, goal "
+         "(localize= as evaluate's).")
       .def("simulator", [](const PyPlan& p, const py::object& perturb) {
         const auto pert = perturbation_of(perturb);
         cmdp::Scene world = cmdp_app::evaluation_world(p.art.scene, pert);
@@ -836,12 +854,13 @@ PYBIND11_MODULE(_cmdp, m) {
       });
 
   m.def("plan", &make_plan, "scene"_a, "method"_a = "composite", py::kw_only(), "output"_a = py::none(),
-        "threads"_a = 0, "progress"_a = py::none(), "robust"_a = py::none(), "engine_only"_a = false,
+        "threads"_a = 0, "progress"_a = py::none(), "robust"_a = py::none(), "localize"_a = py::none(),
+        "engine_only"_a = false,
         "Plans `scene` with `method` (full, composite, sarsa) and the parameters of cmdp plan by their "
         "registry names (samples=..., samples_per_action=..., depth=...). output=PATH writes the plan file as "
         "the build goes, resumably (Ctrl-C raises cmdp.Interrupted with every completed chunk saved); "
         "progress(label, done, total) is called from this thread about every 0.1 s; robust={'shift_x': (lo, hi), ...} "
-        "plans over a spread of worlds.");
+        "plans over a spread of worlds; localize={'shift_x': (lo, hi), 'step': s} makes its executors find the fixture by touch.");
   m.def("resume", &resume_plan, "path"_a, py::kw_only(), "threads"_a = 0, "progress"_a = py::none(),
         "Finishes an interrupted build (as cmdp plan --resume) and returns the plan; a complete file is loaded.");
 

@@ -31,6 +31,7 @@ add_executable(cmdp_tests
   test_golden.cpp
   test_shared_plans.cpp
   test_world.cpp
+  test_localization.cpp
   test_runtime.cpp
 )
 target_link_libraries(cmdp_tests PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
@@ -54,7 +55,7 @@ CompositeMdp.EndToEndBeatsTheWaypointControllerOnTheSameTrials:CompositeMdp.Bloc
 RobustPlanning.*:Se3Pipeline.CompositePlans*")
 set(CMDP_SHARED_PLAN_TESTS "NoiseFreeSearch.CorridorPolicyIsNearTheBestNoiseFreePaths:\
 CompositeMdp.NoiseFreeCorridorBluntFirstDoesNotJam")
-set(CMDP_E2E_TESTS "Runtime.*:World.RobustPlans*:Artifact.*:Cli.*:*GoldenDigest*:FullMdp.*:CompositeMdp.*:NoiseFreeSearch.*:*Plots*:*EveryScene*:\
+set(CMDP_E2E_TESTS "Runtime.*:LocalizingExecutor.*:World.RobustPlans*:Artifact.*:Cli.*:*GoldenDigest*:FullMdp.*:CompositeMdp.*:NoiseFreeSearch.*:*Plots*:*EveryScene*:\
 Scene.CliExitsWithCode2OnEveryBadScene")
 gtest_discover_tests(cmdp_tests DISCOVERY_TIMEOUT 60
   TEST_FILTER "*-${CMDP_E2E_TESTS}:${CMDP_SLOW_TESTS}:${CMDP_SHARED_PLAN_TESTS}:SharedPlans.*"

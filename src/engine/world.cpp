@@ -168,32 +168,37 @@ std::string Localization::text() const {
   return out;
 }
 
+double Localization::grid_step() const {
+  if (step > 0.0) return step;
+  double widest = 0.0;
+  for (const auto& [key, r] : fixture.ranges()) widest = std::max(widest, r.hi - r.lo);
+  return widest / 20.0;
+}
+
 std::vector<FixtureCandidate> localization_grid(const Scene& scene, const Localization& loc, const std::string& source) {
   std::vector<FixtureCandidate> out;
   if (loc.empty()) return out;
   if (loc.fixture.friction || loc.fixture.sigma)
     throw InputError(source, 0, "localization finds the fixture (shift_x, shift_y, rotate), not friction or sigma");
   if (scene.space->name() == "se3" && loc.fixture.rotate) throw InputError(source, 0, kSe3NoTurn);
-  double widest = 0.0;
-  for (const auto& [key, r] : loc.fixture.ranges()) widest = std::max(widest, r.hi - r.lo);
-  const double step = loc.step > 0.0 ? loc.step : widest / 20.0;
-  // Each axis: its values from lo to hi in equal spaces no wider than the step; a missing one: 0.
-  const auto axis = [&](const std::optional<Interval>& r) {
-    if (!r) return std::vector<double>{0.0};
-    const double n = std::ceil((r->hi - r->lo) / step - 1e-9);
-    if (!(n < double(kMaxFixtureCandidates))) return std::vector<double>(kMaxFixtureCandidates + 1, 0.0);
-    std::vector<double> v;
-    for (int i = 0; i <= int(n); ++i) v.push_back(n > 0 ? r->lo + (r->hi - r->lo) * i / n : r->lo);
-    return v;
-  };
-  const auto xs = axis(loc.fixture.shift_x), ys = axis(loc.fixture.shift_y), as = axis(loc.fixture.rotate);
-  const double total = double(xs.size()) * double(ys.size()) * double(as.size());
-  if (total > double(kMaxFixtureCandidates)) {
+  const double step = loc.grid_step();
+  // Each axis: its values from lo to hi in n equal spaces no wider than the step; a missing one: 0.
+  const auto spaces = [&](const std::optional<Interval>& r) { return r ? std::ceil((r->hi - r->lo) / step - 1e-9) : 0.0; };
+  const double nx = spaces(loc.fixture.shift_x), ny = spaces(loc.fixture.shift_y), na = spaces(loc.fixture.rotate);
+  const double total = (nx + 1) * (ny + 1) * (na + 1);
+  if (!(total <= double(kMaxFixtureCandidates))) {
     char b[200];
     std::snprintf(b, sizeof b, "the localization grid would hold %.0f candidate fixtures (at most %zu): give a larger step",
                   total, kMaxFixtureCandidates);
     throw InputError(source, 0, b);
   }
+  const auto axis = [](const std::optional<Interval>& r, double n) {
+    std::vector<double> v;
+    if (!r) return std::vector<double>{0.0};
+    for (int i = 0; i <= int(n); ++i) v.push_back(n > 0 ? r->lo + (r->hi - r->lo) * i / n : r->lo);
+    return v;
+  };
+  const auto xs = axis(loc.fixture.shift_x, nx), ys = axis(loc.fixture.shift_y, ny), as = axis(loc.fixture.rotate, na);
   for (double dx : xs)
     for (double dy : ys)
       for (double a : as) out.push_back({dx, dy, a, fixture_world(scene, dx, dy, a)});

@@ -84,6 +84,8 @@ struct Localization {
   double step = 0.0;
 
   bool empty() const { return fixture.empty(); }
+  // The grid's spacing: step, or the widest range / 20 without one.
+  double grid_step() const;
   // "KEY=LO,HI;...;step=S" with every digit (step only if given), what parse_localization reads split at ';'.
   std::string text() const;
 };
