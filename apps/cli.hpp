@@ -33,6 +33,11 @@ class Cli {
   const std::vector<std::string>& robust_items() const {
     return app.got_subcommand("plan") ? plan_args.run.robust : run.robust;
   }
+  // The --localize items of the parsed run, plan or evaluate command (empty for other commands).
+  const std::vector<std::string>& localize_items() const {
+    if (app.got_subcommand("evaluate")) return evaluate_args.localize;
+    return app.got_subcommand("plan") ? plan_args.run.localize : run.localize;
+  }
 
  private:
   const std::vector<cmdp::Method> planning = {cmdp::Method::Full, cmdp::Method::Composite, cmdp::Method::Sarsa};

@@ -1,12 +1,14 @@
 // libFuzzer target: arguments (the input split at NUL bytes) -> a resolved command or a usage
 // error (CLI11's, or an InputError), never a crash. Nothing is executed, but --perturb items are
-// parsed and applied to a built-in scene, as run and evaluate do first, and --robust items parsed.
+// parsed and applied to a built-in scene, as run and evaluate do first, --robust items parsed, and
+// --localize items made into a built-in scene's candidate grid.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "cli.hpp"
+#include "run_method.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/eval/perturbation.hpp"
 
@@ -30,6 +32,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!cli.perturbation().empty())
       (void)cmdp::perturbed(cmdp::load_scene("peg_in_hole"), cmdp::parse_perturbation(cli.perturbation()));
     if (!cli.robust_items().empty()) (void)cmdp::parse_world_spread(cli.robust_items());
+    if (!cli.localize_items().empty()) {  // as run, plan and evaluate apply them
+      cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
+      cmdp_app::set_localization(scene, cli.localize_items());
+    }
   } catch (const CLI::Error&) {
   } catch (const cmdp::InputError&) {
   }

@@ -137,7 +137,9 @@ TEST(Localization, OnlyContactTellsTheCandidatesApart) {
   const auto& w = ex.log_weights();
   for (std::size_t i = 0; i < w.size(); ++i) {
     const double d = ex.candidates()[i].dx;
-    if (std::abs(d) < 0.01) EXPECT_LT(w[i], -2.0) << "candidate " << d << " would have let it drop in";
+    if (std::abs(d) < 0.01) {
+      EXPECT_LT(w[i], -2.0) << "candidate " << d << " would have let it drop in";
+    }
   }
   EXPECT_GT(w[20], -1.0) << "the true fixture is among the most likely";
   EXPECT_GE(std::abs(ex.candidates()[ex.estimate()].dx), 0.01);

@@ -9,7 +9,11 @@
 // candidate has the hole -- tells them apart), scored by a Gaussian kernel as wide as a step's noise.
 // A Bayes filter with that likelihood; the estimate moves only when another candidate is strictly
 // more likely (ties keep it, then go to the nearest), so it starts, and stays, at the scene's fixture
-// until contact says otherwise. Deterministic: the noise draws are keyed by the step's index.
+// until contact says otherwise. The most likely candidate, not the posterior mean: a belief split
+// between "left of the peg" and "right of it" has its mean where contact has ruled the hole out.
+// K = 32: at sigma 0.5 the filter's own sampling noise moved the estimate by up to 0.04 with K = 16
+// (92.0% in the world as planned against 97.7% without localizing; 93.3% with 32, 95.7% with 64,
+// at 2x and 4x the cost). Deterministic: the noise draws are keyed by the step's index.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -24,7 +28,7 @@ namespace cmdp {
 
 class LocalizingExecutor final : public Controller {
  public:
-  static constexpr int kOutcomes = 16;         // K: simulated outcomes per candidate and step
+  static constexpr int kOutcomes = 32;         // K: simulated outcomes per candidate and step
   static constexpr double kFloor = 1e-3;       // likelihood floor: one step costs a candidate at most log(1/kFloor)
   static constexpr double kDropped = 30.0;     // log-likelihood behind the best at which a candidate is dropped
 
