@@ -149,15 +149,6 @@ const std::vector<std::string>& localization_keys() {
   return keys;
 }
 
-const std::string& localization_key_list() {
-  static const std::string list = [] {
-    std::string s;
-    for (const std::string& k : localization_keys()) s += (s.empty() ? "" : ", ") + k;
-    return s;
-  }();
-  return list;
-}
-
 std::string Localization::text() const {
   std::string out = fixture.text();
   if (step > 0.0) {

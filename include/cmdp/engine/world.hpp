@@ -89,9 +89,8 @@ struct Localization {
   // "KEY=LO,HI;...;step=S" with every digit (step only if given), what parse_localization reads split at ';'.
   std::string text() const;
 };
-// The keys a localization block has ("shift_x, shift_y, rotate, step").
+// The keys a localization block has: shift_x, shift_y, rotate, step.
 const std::vector<std::string>& localization_keys();
-const std::string& localization_key_list();
 // A bound on the grid, so that a step meant for another range cannot stall every executed step.
 constexpr std::size_t kMaxFixtureCandidates = 1000;
 struct FixtureCandidate {
