@@ -9,6 +9,7 @@
 
 #include "cmdp/artifact.hpp"
 #include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/eval/perturbation.hpp"
 #include "test_support.hpp"
@@ -143,6 +144,47 @@ TEST(Localization, OnlyContactTellsTheCandidatesApart) {
   }
   EXPECT_GT(w[20], -1.0) << "the true fixture is among the most likely";
   EXPECT_GE(std::abs(ex.candidates()[ex.estimate()].dx), 0.01);
+}
+
+// The same in SE3 (Bullet moves its fixture in x and y): the square peg dropped onto a hole moved
+// 0.05 in x puts the candidates under which it would have gone in, or tipped the other way, behind.
+TEST(Localization, OnlyContactTellsTheCandidatesApartInSe3) {
+  const Scene scene = localized("peg_in_hole_3d", {"shift_x=-0.05,0.05", "step=0.01"});
+  const auto engine = make_engine(scene);
+  Twist down;
+  down[2] = -1.0;
+  LocalizingExecutor ex(scene, *engine, std::make_unique<Constant>(down));
+  const auto world = engine->make_simulator();
+  world->set_world(fixture_world(scene, 0.05, 0.0, 0.0));
+  Pose pose;
+  pose[2] = 1.35;
+  ex.reset();
+  for (int step = 0; step < 5; ++step) {
+    const Twist u = ex.act(pose);
+    const bool free = world->clearance(pose) > 0.15;
+    pose = world->propagate(pose, u, Twist{}, scene.physics.dt);
+    if (free && step > 0) {
+      for (double w : ex.log_weights()) EXPECT_EQ(w, 0.0) << "free flight told a candidate apart";
+    }
+  }
+  ex.act(pose);
+  EXPECT_NEAR(pose[2], 1.0, 0.03) << "resting on the plate";
+  const auto& w = ex.log_weights();
+  ASSERT_EQ(w.size(), 11u);
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (std::abs(ex.candidates()[i].dx) < 0.01) {
+      EXPECT_LT(w[i], -2.0) << "candidate " << ex.candidates()[i].dx << " would have let it drop in";
+    }
+  }
+  // Landing on the hole's -x edge tips the peg towards +x: holes moved the other way are behind too,
+  // and the estimate is on the side the hole went (the tipping, one noise-free step, does not single
+  // out 0.05 among 0.02-0.05).
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (ex.candidates()[i].dx < 0.0) {
+      EXPECT_LT(w[i], -2.0) << "candidate " << ex.candidates()[i].dx;
+    }
+  }
+  EXPECT_GE(ex.candidates()[ex.estimate()].dx, 0.02);
 }
 
 // End to end on peg_in_hole with the hole 0.05 off (twice its play): the nominal plan's executor
