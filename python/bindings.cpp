@@ -626,6 +626,10 @@ PYBIND11_MODULE(_cmdp, m) {
       .def_property_readonly("substeps", [](const cmdp::Scene& s) { return s.physics.substeps; })
       .def_property_readonly("noise", [](const cmdp::Scene& s) { return noise_dict(s.noise); })
       .def_property_readonly("robust", [](const cmdp::Scene& s) { return json_to_python(cmdp_app::to_json(s.robust)); })
+      .def_property_readonly("localize", [](const cmdp::Scene& s) {
+        if (s.localize.empty()) return json_to_python(nlohmann::json::object());
+        return json_to_python(cmdp_app::to_json(s.localize, cmdp::localization_grid(s, s.localize, s.source).size()));
+      }, "Where the executor looks for the fixture: {'shift_x': [lo, hi], ..., 'step': s, 'candidates': n}, or {}.")
       .def_readonly("gamma", &cmdp::Scene::gamma)
       .def_readonly("step_budget", &cmdp::Scene::step_budget)
       .def("goal_index", [](const cmdp::Scene& s, py::handle pose) { return s.goal_index(to_pose(s, pose)); },

@@ -145,6 +145,27 @@ def test_a_robust_plan_records_its_spread(scene):
         cmdp.plan(scene, "composite", robust={"shift_x": (0.1, -0.1)}, **SMALL)
 
 
+def test_a_localizing_plan_records_its_block_and_evaluate_can_change_it(tmp_path, scene, composite):
+    plan = cmdp.plan(scene, "composite", localize={"shift_x": (-0.05, 0.05), "step": 0.005}, **SMALL)
+    expected = {"shift_x": [-0.05, 0.05], "step": 0.005, "candidates": 21}
+    assert plan.scene.localize == expected and plan.report()["localize"] == expected
+    assert scene.localize == {} and composite.scene.localize == {}
+    path = tmp_path / "localized.h5"
+    plan.save(str(path))
+    assert run_cli("info", path, "--json")["localize"] == expected
+    assert cmdp.Plan.load(str(path)).scene.localize == expected
+    # The same trials with and without it: the block is the executor's, not the plan's transitions.
+    kept = plan.evaluate(trials=20, perturb={"shift": (0.05, 0)})
+    dropped = plan.evaluate(trials=20, perturb={"shift": (0.05, 0)}, localize={})
+    assert "localize" in kept and "localize" not in dropped
+    added = composite.evaluate(trials=20, perturb={"shift": (0.05, 0)}, localize={"shift_x": (-0.05, 0.05)})
+    assert added["localize"]["candidates"] == 21
+    with pytest.raises(ValueError, match="localize: error: expects KEY=LO,HI"):
+        cmdp.plan(scene, "composite", localize={"friction": (0.1, 1.0)}, **SMALL)
+    with pytest.raises(ValueError, match="candidate fixtures"):
+        composite.evaluate(trials=2, localize={"shift_x": (-1, 1), "step": 1e-4})
+
+
 def test_interrupted_builds_keep_their_chunks_and_resume_to_the_same_plan(tmp_path, scene, composite):
     path = tmp_path / "interrupted.h5"
     seen = []
