@@ -14,7 +14,8 @@ constexpr const char* kRobustHelp =
 
 constexpr const char* kLocalizeHelp =
     "find the fixture by touch as the plan runs, KEY=LO,HI over shift_x, shift_y, rotate (RAD), and step=S "
-    "(the candidates' spacing; default: the widest range / 20), repeatable, in place of the scene's localize block";
+    "(the candidates' spacing; default: the widest range / 20), repeatable, in place of the scene's localize block "
+    "(none: without it)";
 
 constexpr const char* kPerturbHelp =
     "evaluate in a changed world, KEY=VALUE, repeatable: friction=F, shift=DX,DY (obstacles and goals), "

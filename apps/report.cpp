@@ -70,26 +70,26 @@ json to_json(const cmdp::Localization& loc, std::size_t candidates) {
   return out;
 }
 
+namespace {
+
+// "shift_x -0.05 to 0.05, friction 0.1 to 2.5"
+std::string ranges_text(const cmdp::WorldSpread& spread) {
+  std::string out;
+  for (const auto& [key, iv] : spread.ranges()) {
+    char b[96];
+    std::snprintf(b, sizeof b, "%s%s %g to %g", out.empty() ? "" : ", ", key.c_str(), iv.lo, iv.hi);
+    out += b;
+  }
+  return out;
+}
+
+}  // namespace
+
 void print_robust(const RunReport& r) {
-  if (!r.localize.empty()) {
-    std::string ranges;
-    for (const auto& [key, iv] : r.localize.fixture.ranges()) {
-      char b[96];
-      std::snprintf(b, sizeof b, "%s%s %g to %g", ranges.empty() ? "" : ", ", key.c_str(), iv.lo, iv.hi);
-      ranges += b;
-    }
+  if (!r.localize.empty())
     std::printf("localize: the executor finds the fixture by touch among %zu candidates over %s\n",
-                r.localize_candidates, ranges.c_str());
-  }
-  if (!r.robust.empty()) {
-    std::string spread;
-    for (const auto& [key, iv] : r.robust.ranges()) {
-      char b[96];
-      std::snprintf(b, sizeof b, "%s%s %g to %g", spread.empty() ? "" : ", ", key.c_str(), iv.lo, iv.hi);
-      spread += b;
-    }
-    std::printf("robust: planned over worlds with %s\n", spread.c_str());
-  }
+                r.localize_candidates, ranges_text(r.localize.fixture).c_str());
+  if (!r.robust.empty()) std::printf("robust: planned over worlds with %s\n", ranges_text(r.robust).c_str());
   if (!r.plan || r.plan->persistence_failures.empty()) return;
   const PlanSummary& p = *r.plan;
   std::string failed, scaled;

@@ -66,13 +66,13 @@ std::optional<cmdp::Perturbation> parse_perturb(const std::vector<std::string>& 
   return p;
 }
 
-void set_localization(cmdp::Scene& scene, const std::vector<std::string>& items) {
+void set_localization(cmdp::Scene& scene, const std::vector<std::string>& items, const std::string& source) {
   if (items.size() == 1 && items[0] == "none") {
     scene.localize = {};
     return;
   }
-  scene.localize = cmdp::parse_localization(items);
-  (void)cmdp::localization_grid(scene, scene.localize, "--localize");  // its size, and SE3's rule
+  scene.localize = cmdp::parse_localization(items, source);
+  (void)cmdp::localization_grid(scene, scene.localize, source);  // its size, and SE3's rule
 }
 
 cmdp::Scene planning_scene(RunArgs& a) {

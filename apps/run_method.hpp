@@ -38,8 +38,10 @@ struct RunArgs {
 // bad item, --robust with a method that builds no transitions, or --localize with one that makes no plan.
 cmdp::Scene planning_scene(RunArgs& args);
 
-// scene.localize from --localize's items ("none": no localization); InputError for a bad item or grid.
-void set_localization(cmdp::Scene& scene, const std::vector<std::string>& items);
+// scene.localize from --localize's items ("none": no localization); InputError naming `source` for a
+// bad item or grid.
+void set_localization(cmdp::Scene& scene, const std::vector<std::string>& items,
+                      const std::string& source = "--localize");
 
 // Resolves the run-time settings of `args` (threads, progress, engine) and checks trials.
 void prepare(RunArgs& args);

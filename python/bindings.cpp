@@ -343,18 +343,18 @@ cmdp::Method method_of(const std::string& name) {
   return *m;
 }
 
-// scene.localize from a localize= dict ({'shift_x': (lo, hi), 'step': s}), or none for {} (errors name "localize").
-void set_localization(cmdp::Scene& scene, const py::object& localize) {
-  const std::vector<std::string> items = items_of(localize, "localize");
-  scene.localize = items.empty() ? cmdp::Localization{} : cmdp::parse_localization(items, "localize");
-  if (!items.empty()) (void)cmdp::localization_grid(scene, scene.localize, "localize");
+// A localize= dict ({'shift_x': (lo, hi), 'step': s}; {}: none) as --localize's items.
+std::vector<std::string> localize_items(const py::object& localize) {
+  std::vector<std::string> items = items_of(localize, "localize");
+  if (items.empty()) items = {"none"};
+  return items;
 }
 
 std::shared_ptr<PyPlan> make_plan(cmdp::Scene scene, const std::string& method_name, const py::object& output,
                                   int threads, const py::object& progress, const py::object& robust,
                                   const py::object& localize, bool engine_only, const py::kwargs& kwargs) {
   const cmdp::Method method = method_of(method_name);
-  if (!localize.is_none()) set_localization(scene, localize);
+  if (!localize.is_none()) cmdp_app::set_localization(scene, localize_items(localize), "localize");
   const std::vector<std::string> spread = items_of(robust, "robust");
   if (!spread.empty()) {
     if (!cmdp::builds_transitions(method))
@@ -801,10 +801,7 @@ PYBIND11_MODULE(_cmdp, m) {
         a.threads = threads;
         a.quiet = true;
         a.perturb = items_of(perturb, "perturb");
-        if (!localize.is_none()) {
-          a.localize = items_of(localize, "localize");
-          if (a.localize.empty()) a.localize = {"none"};
-        }
+        if (!localize.is_none()) a.localize = localize_items(localize);
         cmdp_app::RunReport r;
         {
           py::gil_scoped_release release;
@@ -817,7 +814,7 @@ PYBIND11_MODULE(_cmdp, m) {
       .def("rollout", [](const PyPlan& p, std::uint64_t trial, const py::object& seed, const py::object& perturb,
                          const py::object& localize) {
         cmdp::Scene believed = p.art.scene;
-        if (!localize.is_none()) set_localization(believed, localize);
+        if (!localize.is_none()) cmdp_app::set_localization(believed, localize_items(localize), "localize");
         const cmdp::Scene& scene = believed;
         const auto pert = perturbation_of(perturb);
         const cmdp::Scene world = cmdp_app::evaluation_world(scene, pert);

@@ -6,18 +6,36 @@
 #include <utility>
 
 namespace cmdp {
+namespace {
+
+// How far apart two fixtures are as the body feels them: a turn counts by the body's radius.
+double offset_distance2(const FixtureCandidate& a, const FixtureCandidate& b, double radius) {
+  const double dx = a.dx - b.dx, dy = a.dy - b.dy, da = (a.angle - b.angle) * radius;
+  return dx * dx + dy * dy + da * da;
+}
+
+// The candidate nearest `to` among those `eligible` says, the lower index on a tie.
+template <class Eligible>
+std::size_t nearest(const std::vector<FixtureCandidate>& candidates, const FixtureCandidate& to, double radius,
+                    Eligible eligible, std::size_t otherwise) {
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t pick = otherwise;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (!eligible(i)) continue;
+    const double d = offset_distance2(candidates[i], to, radius);
+    if (d < best) best = d, pick = i;
+  }
+  return pick;
+}
+
+}  // namespace
 
 LocalizingExecutor::LocalizingExecutor(const Scene& scene, const Engine& engine, std::unique_ptr<Controller> inner)
     : scene_(scene), inner_(std::move(inner)), sim_(engine.make_simulator()), noise_(make_noise_model(scene)),
       candidates_(localization_grid(scene, scene.localize, scene.source)) {
   if (candidates_.empty()) throw std::invalid_argument("LocalizingExecutor: the scene has no localize block");
   // The scene's own fixture, or the candidate nearest it, is where the belief starts.
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < candidates_.size(); ++i) {
-    const FixtureCandidate& c = candidates_[i];
-    const double d = c.dx * c.dx + c.dy * c.dy + c.angle * c.angle;
-    if (d < best) best = d, nominal_ = i;
-  }
+  nominal_ = nearest(candidates_, FixtureCandidate{}, scene.body_radius(), [](std::size_t) { return true; }, 0);
   nuisance_.friction = scene.robust.friction;
   nuisance_.sigma = scene.robust.sigma;
   kernel_ = noise_->scale() * scene.physics.dt;
@@ -51,15 +69,14 @@ void LocalizingExecutor::update(const Pose& measured) {
   double top = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
     if (!std::isfinite(log_w_[i])) continue;  // dropped
+    // sim_ is this executor's alone: each call below sets the world it runs in.
     World world = candidates_[i].world;
+    sim_->set_world(world);
     double mean = 0.0;
-    const bool valid = [&] {  // a body overlapping this fixture rules it out
-      const WorldScope in(*sim_, world);
-      return sim_->is_valid(measured);
-    }();
+    const bool valid = sim_->is_valid(measured);  // a body overlapping this fixture rules it out
     for (int k = 0; valid && k < kOutcomes; ++k) {
       world.friction = friction[k];
-      const WorldScope in(*sim_, world);
+      sim_->set_world(world);
       const double d = space.distance(sim_->propagate(last_pose_, last_command_, draws[k], scene_.physics.dt), measured);
       mean += std::exp(-d * d * inv2h2) / kOutcomes;
     }
@@ -71,20 +88,8 @@ void LocalizingExecutor::update(const Pose& measured) {
     if (w < -kDropped) w = -std::numeric_limits<double>::infinity();
   }
   if (log_w_[current_] >= 0.0) return;  // still among the most likely: keep it
-  // The most likely candidate nearest the current estimate (offsets compared as the body moves:
-  // a turn by its radius), the lower index on a tie.
-  const FixtureCandidate& at = candidates_[current_];
-  const double r = scene_.body_radius();
-  double best = std::numeric_limits<double>::infinity();
-  std::size_t pick = current_;
-  for (std::size_t i = 0; i < candidates_.size(); ++i) {
-    if (log_w_[i] < 0.0) continue;
-    const FixtureCandidate& c = candidates_[i];
-    const double dx = c.dx - at.dx, dy = c.dy - at.dy, da = (c.angle - at.angle) * r;
-    const double d = dx * dx + dy * dy + da * da;
-    if (d < best) best = d, pick = i;
-  }
-  current_ = pick;
+  current_ = nearest(candidates_, candidates_[current_], scene_.body_radius(),
+                     [&](std::size_t i) { return log_w_[i] >= 0.0; }, current_);
 }
 
 Twist LocalizingExecutor::act(const Pose& pose) {

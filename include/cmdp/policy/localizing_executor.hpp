@@ -13,7 +13,7 @@
 // between "left of the peg" and "right of it" has its mean where contact has ruled the hole out.
 // K = 32: at sigma 0.5 the filter's own sampling noise moved the estimate by up to 0.04 with K = 16
 // (92.0% in the world as planned against 97.7% without localizing; 93.3% with 32, 95.7% with 64,
-// at 2x and 4x the cost). Deterministic: the noise draws are keyed by the step's index.
+// with twice and four times the simulations). Deterministic: the noise draws are keyed by the step's index.
 #include <cstdint>
 #include <memory>
 #include <vector>
