@@ -61,7 +61,11 @@ add_library(cmdp_core STATIC
   src/geometry.cpp
   src/method.cpp
   src/parameters.cpp
-  src/scene.cpp
+  src/scene/scene.cpp
+  src/scene/spaces.cpp
+  src/scene/planar_parts.cpp
+  src/scene/solid_parts.cpp
+  src/scene/plan_block.cpp
   src/mesh.cpp
   src/space/state_space.cpp
   src/space/se2.cpp

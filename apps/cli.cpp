@@ -79,6 +79,7 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   simulate->add_option("--seed", sim.seed, "noise seed")->capture_default_str()->check(CLI::NonNegativeNumber);
   sigma_opt = simulate->add_option("--sigma", sim.sigma, "override the scene's noise sigma (all axes)");
   simulate->add_flag("--json", sim.json, "print one JSON object");
+  simulate->add_option("--engine", sim.engine, "physics engine by name (default: the scene's, else its space's: box2d for SE2, bullet for SE3)");
   simulate->add_flag("--engine-only", sim.engine_only, "run every step through the physics engine (no analytic free-space path)");
 
   auto* run_cmd = app.add_subcommand("run", "plan (where the method plans) and evaluate in one process");
@@ -90,6 +91,7 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   run_cmd->add_option("--plot", run.plot, "write the value function and one executed path (.png or .svg)");
   run_cmd->add_option("--rollout-plot", run.rollout_plot, "write the scene with the body along one executed path");
   run_cmd->add_option("--plot-learning", run.learning_plot, "sarsa: write the learning curve (.png or .svg)");
+  run_cmd->add_option("--engine", run.engine.name, "physics engine by name (default: the scene's, else its space's: box2d for SE2, bullet for SE3)");
   run_cmd->add_flag("--engine-only", run.engine_only, "every step through the physics engine (no analytic free-space path)");
   run_cmd->add_option("--perturb", run.perturb, kPerturbHelp)
       ->expected(1)
@@ -117,6 +119,7 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   plan_cmd->add_flag("--json", plan_args.run.json, "print the plan report as JSON");
+  plan_cmd->add_option("--engine", plan_args.run.engine.name, "physics engine by name (default: the scene's, else its space's: box2d for SE2, bullet for SE3)");
   plan_cmd->add_flag("--engine-only", plan_args.run.engine_only, "every step through the physics engine (no analytic free-space path)");
   add_planning(plan_cmd, plan_flags, mdps);
   plan_cmd->add_option("-o,--output", plan_args.run.output, "plan file to write (.h5)");
@@ -130,6 +133,7 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   evaluate_cmd->add_option("--threads", evaluate_args.threads, "worker threads (0: all cores)")->capture_default_str();
   evaluate_cmd->add_flag("--json", evaluate_args.json, "print one JSON object");
   evaluate_cmd->add_flag("--quiet", evaluate_args.quiet, "no progress bars");
+  evaluate_cmd->add_option("--engine", evaluate_args.engine, "run the trials in this physics engine (default: the plan's)");
   evaluate_cmd->add_option("--plot", evaluate_args.plot, "write the value function and one executed path (.png or .svg)");
   evaluate_cmd->add_option("--perturb", evaluate_args.perturb, kPerturbHelp)
       ->expected(1)

@@ -219,7 +219,16 @@ RunReport evaluate_plan(const cmdp::PlanArtifact& art, const EvaluateArgs& a) {
   // The executor believes the plan's scene; the trials run in `world` (the same unless perturbed).
   out.perturbation = parse_perturb(a.perturb);
   const cmdp::Scene world = evaluation_world(scene, out.perturbation);
-  const auto world_engine = out.perturbation ? cmdp::make_engine(world, art.engine, a.file) : nullptr;
+  std::unique_ptr<cmdp::Engine> world_engine;  // the plan's engine in a changed world, or another engine
+  if (!a.engine.empty()) {
+    cmdp::EngineOptions other;
+    other.name = a.engine;
+    other.analytic_free_space = engine->analytic_free_space();
+    world_engine = cmdp::make_engine(world, other);
+    out.evaluation_engine = world_engine->info().name;
+  } else if (out.perturbation) {
+    world_engine = cmdp::make_engine(world, art.engine, a.file);
+  }
   out.plan_file = a.file;
   EvalArgs e;
   e.trials = a.trials;

@@ -31,6 +31,7 @@ struct EvaluateArgs {
   std::string plot;
   std::vector<std::string> perturb;  // KEY=VALUE: evaluate in a changed world
   std::vector<std::string> localize;  // KEY=LO,HI, step=S or none: in place of the plan's localization
+  std::string engine;  // the trials' engine by registry name; empty: the plan's
 };
 int cmd_evaluate(const EvaluateArgs& args);
 // What `cmdp evaluate --json` reports on a complete plan (args.file names it in messages and the

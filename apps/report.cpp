@@ -47,6 +47,7 @@ RunReport plan_report(const cmdp::Scene& scene, const cmdp::Engine& engine, cmdp
   r.method = method;
   r.options = options;
   r.engine_only = !engine.analytic_free_space();
+  r.engine = engine.info().name;
   if (plan) r.robust = scene.robust;
   if (plan && !scene.localize.empty()) {
     r.localize = scene.localize;
@@ -116,6 +117,8 @@ json to_json(const RunReport& r) {
   out["num_options"] = p.options;
   out["sim_calls"] = p.stats.calls;
   out["engine_calls"] = p.stats.engine_calls;
+  out["engine"] = r.engine;
+  if (!r.evaluation_engine.empty()) out["evaluation_engine"] = r.evaluation_engine;
   out["engine_only"] = r.engine_only;
   out["samples"] = r.plan ? r.options.samples : 0;
   out["samples_per_action"] = r.plan ? r.options.samples_per_action : 0;

@@ -48,6 +48,8 @@ struct RunReport {
   cmdp::Method method = cmdp::Method::Full;
   cmdp::PlanOptions options;
   bool engine_only = false;
+  std::string engine;             // the plan's engine (registry name)
+  std::string evaluation_engine;  // the trials' when another (cmdp evaluate --engine)
   int threads = 0;                          // the planning threads
   std::vector<std::string> goal_names;      // the scene's, for the evaluation's goal counts
   std::optional<PlanSummary> plan;          // none for the waypoint controller

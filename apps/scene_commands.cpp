@@ -77,6 +77,7 @@ int cmd_simulate(const SimulateArgs& a) {
   }
   const auto noise = cmdp::make_noise_model(scene);
   cmdp::EngineOptions def;
+  def.name = a.engine;
   def.analytic_free_space = !a.engine_only;
   const auto engine = cmdp::make_engine(scene, def);
   const auto simulator = engine->make_simulator();

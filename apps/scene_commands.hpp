@@ -12,6 +12,7 @@ struct SimulateArgs {
   unsigned long long seed = 0;
   double sigma = 0.0;
   bool has_sigma = false;
+  std::string engine;  // registry name; empty: the scene's
   bool json = false, engine_only = false;
 };
 int cmd_simulate(const SimulateArgs& args);

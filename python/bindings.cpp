@@ -522,6 +522,16 @@ py::dict region_dict(const cmdp::StateSpace& space, const cmdp::Region& r) {
   return d;
 }
 
+// The scene's parts of one kind, empty where its space holds the other (Scene.body of an SE3 scene is []).
+template <class P>
+const P& parts_or_none(const cmdp::Scene& s) {
+  static const P none;
+  const P* p = std::get_if<P>(&s.parts);
+  return p ? *p : none;
+}
+const cmdp::PlanarParts& planar(const cmdp::Scene& s) { return parts_or_none<cmdp::PlanarParts>(s); }
+const cmdp::SolidParts& solid(const cmdp::Scene& s) { return parts_or_none<cmdp::SolidParts>(s); }
+
 py::list polygons(const std::vector<cmdp::Polygon>& polys) {
   py::list out;
   for (const auto& poly : polys) {
@@ -606,13 +616,13 @@ PYBIND11_MODULE(_cmdp, m) {
         for (int i = 0; i < s.space->twist_dim(); ++i) a.push_back(s.space->twist_name(i));
         return a;
       })
-      .def_property_readonly("body", [](const cmdp::Scene& s) { return polygons(s.body); },
+      .def_property_readonly("body", [](const cmdp::Scene& s) { return polygons(planar(s).body); },
                              "The body's convex polygons in its frame (origin: the grasp pivot), (n, 2) arrays.")
-      .def_property_readonly("obstacles", [](const cmdp::Scene& s) { return polygons(s.obstacles); },
+      .def_property_readonly("obstacles", [](const cmdp::Scene& s) { return polygons(planar(s).obstacles); },
                              "The obstacles' convex polygons in the world frame, (n, 2) arrays.")
-      .def_property_readonly("body_solids", [](const cmdp::Scene& s) { return solids(s.body_solids); },
+      .def_property_readonly("body_solids", [](const cmdp::Scene& s) { return solids(solid(s).body); },
                              "SE3: the body's convex solids (their points, (n, 3) arrays) in its frame.")
-      .def_property_readonly("obstacle_solids", [](const cmdp::Scene& s) { return solids(s.obstacle_solids); },
+      .def_property_readonly("obstacle_solids", [](const cmdp::Scene& s) { return solids(solid(s).obstacles); },
                              "SE3: the obstacles' convex solids (their points, (n, 3) arrays).")
       .def_property_readonly("workspace", [](const cmdp::Scene& s) { return region_dict(*s.space, s.workspace); })
       .def_property_readonly("start", [](const cmdp::Scene& s) { return region_dict(*s.space, s.start); })

@@ -56,8 +56,11 @@ Twist StudentTNoise::sample(const Pose&, const Twist&, CounterRng& rng) const {
 
 ContactGaussianNoise::ContactGaussianNoise(const Scene& scene, std::vector<double> sigma,
                                            std::vector<double> contact_sigma, double distance)
-    : body_(scene.body), obstacles_(scene.obstacles), sigma_(std::move(sigma)),
-      contact_sigma_(std::move(contact_sigma)), distance_(distance) {}
+    : sigma_(std::move(sigma)),
+      contact_sigma_(std::move(contact_sigma)), distance_(distance) {
+  // The polygons' separation measures nearness; a scene of solids has none yet (never near).
+  if (const auto* g = std::get_if<PlanarParts>(&scene.parts)) body_ = g->body, obstacles_ = g->obstacles;
+}
 
 bool ContactGaussianNoise::near_contact(const Pose& state) const {
   for (const Polygon& local : body_) {

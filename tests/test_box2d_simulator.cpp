@@ -52,8 +52,8 @@ double projected_overlap(const Polygon& a, const Polygon& b) {
 
 double worst_overlap(const Scene& s, const Pose& p) {
   double worst = 0.0;
-  for (const auto& body : s.body)
-    for (const auto& obstacle : s.obstacles) worst = std::max(worst, projected_overlap(place(body, p), obstacle));
+  for (const auto& body : s.polygons().body)
+    for (const auto& obstacle : s.polygons().obstacles) worst = std::max(worst, projected_overlap(place(body, p), obstacle));
   return worst;
 }
 
@@ -258,7 +258,7 @@ TEST(Box2DSimulator, ClearanceAndContactMatchTheGeometry) {
     const double d = sim.signed_distance(q);
     if (d <= 0) continue;
     double brute = 1e300;
-    for (const auto& o : scene.obstacles) brute = std::min(brute, brute_distance(place(scene.body[0], q), o));
+    for (const auto& o : scene.polygons().obstacles) brute = std::min(brute, brute_distance(place(scene.polygons().body[0], q), o));
     EXPECT_NEAR(d, brute, 1e-5);
   }
 }

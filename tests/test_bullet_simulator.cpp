@@ -35,8 +35,7 @@ Scene plane_scene(double mu = 0.5) {
   Scene s;
   s.name = "plane";
   s.space = std::make_shared<Se3Space>(0.2);
-  s.body_solids = {box(0.1, 0.1, 0.1, {0, 0, -0.1})};
-  s.obstacle_solids = {box(5, 5, 0.5, {0, 0, -0.5})};
+  s.parts = SolidParts{{box(0.1, 0.1, 0.1, {0, 0, -0.1})}, {box(5, 5, 0.5, {0, 0, -0.5})}};
   s.physics = {mu, 0.1, 10};
   return s;
 }
@@ -151,9 +150,9 @@ TEST(BulletSimulator, ACallDoesNotDependOnTheCallsBeforeIt) {
   // The plate-with-a-hole scene's many obstacles: the broadphase's pairs, whose order the solver
   // follows, must not remember earlier calls.
   Scene s = plane_scene();
-  s.obstacle_solids = {box(1, 2, 0.5, {1.277, 0, -0.5}), box(1, 2, 0.5, {-1.277, 0, -0.5}),
+  s.solids().obstacles = {box(1, 2, 0.5, {1.277, 0, -0.5}), box(1, 2, 0.5, {-1.277, 0, -0.5}),
                        box(0.277, 0.8, 0.5, {0, 1.077, -0.5}), box(0.277, 0.8, 0.5, {0, -1.077, -0.5})};
-  s.body_solids = {box(0.25, 0.25, 0.5, {0, 0, -0.5})};
+  s.solids().body = {box(0.25, 0.25, 0.5, {0, 0, -0.5})};
   const auto engine = make_bullet_engine(s);
   const Pose at_edge{0.2, 0.03, 0.02, 0.02, -0.03, 0.01};
   const Twist u{-0.5, 0.1, -0.8, 0.2, 0.1, 0.0};

@@ -168,26 +168,26 @@ TEST(Mesh, ASceneFromMeshFilesHasTheSolidsWrittenByHand) {
   write((dir / "meshed.yaml").string(), meshed);
   const Scene a = load_scene((dir / "meshed.yaml").string());
   const Scene b = parse_scene(by_hand, "by_hand.yaml");
-  ASSERT_EQ(a.body_solids.size(), 1u);
-  ASSERT_EQ(a.obstacle_solids.size(), 2u);
-  EXPECT_EQ(sorted(a.body_solids[0]), sorted(b.body_solids[0]));
-  for (int k = 0; k < 2; ++k) EXPECT_EQ(sorted(a.obstacle_solids[k]), sorted(b.obstacle_solids[k]));
+  ASSERT_EQ(a.solids().body.size(), 1u);
+  ASSERT_EQ(a.solids().obstacles.size(), 2u);
+  EXPECT_EQ(sorted(a.solids().body[0]), sorted(b.solids().body[0]));
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(sorted(a.solids().obstacles[k]), sorted(b.solids().obstacles[k]));
 
   // The text a plan file keeps holds the pieces as hulls: it reads without the mesh files, to the
   // same points in the same order.
   EXPECT_EQ(a.text.find("mesh:"), std::string::npos) << a.text;
   fs::remove_all(dir / "parts");
   const Scene c = parse_scene(a.text, "from_the_plan_file");
-  ASSERT_EQ(c.body_solids.size(), 1u);
-  ASSERT_EQ(c.obstacle_solids.size(), 2u);
+  ASSERT_EQ(c.solids().body.size(), 1u);
+  ASSERT_EQ(c.solids().obstacles.size(), 2u);
   const auto same = [](const Solid& x, const Solid& y) {
     if (x.size() != y.size()) return false;
     for (std::size_t i = 0; i < x.size(); ++i)
       if (std::memcmp(&x[i], &y[i], sizeof(Vec3)) != 0) return false;
     return true;
   };
-  EXPECT_TRUE(same(c.body_solids[0], a.body_solids[0]));
-  for (int k = 0; k < 2; ++k) EXPECT_TRUE(same(c.obstacle_solids[k], a.obstacle_solids[k]));
+  EXPECT_TRUE(same(c.solids().body[0], a.solids().body[0]));
+  for (int k = 0; k < 2; ++k) EXPECT_TRUE(same(c.solids().obstacles[k], a.solids().obstacles[k]));
   EXPECT_EQ(c.goals.size(), a.goals.size());
   EXPECT_EQ(c.physics.substeps, a.physics.substeps);
 }

@@ -65,11 +65,11 @@ TEST(Perturbation, ParsesEveryKeyAndRefusesWhatItCannotUse) {
 TEST(Perturbation, NoneLeavesTheWorldAsPlanned) {
   const Scene scene = load_scene("peg_in_hole");
   const Scene same = perturbed(scene, Perturbation{});
-  ASSERT_EQ(same.obstacles.size(), scene.obstacles.size());
-  for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
-    for (std::size_t k = 0; k < scene.obstacles[i].size(); ++k) {
-      EXPECT_EQ(same.obstacles[i][k].x, scene.obstacles[i][k].x);
-      EXPECT_EQ(same.obstacles[i][k].y, scene.obstacles[i][k].y);
+  ASSERT_EQ(same.polygons().obstacles.size(), scene.polygons().obstacles.size());
+  for (std::size_t i = 0; i < scene.polygons().obstacles.size(); ++i)
+    for (std::size_t k = 0; k < scene.polygons().obstacles[i].size(); ++k) {
+      EXPECT_EQ(same.polygons().obstacles[i][k].x, scene.polygons().obstacles[i][k].x);
+      EXPECT_EQ(same.polygons().obstacles[i][k].y, scene.polygons().obstacles[i][k].y);
     }
   const Evaluation a = cmdp_test::waypoint_baseline(scene, cmdp_test::trials(60, 0));
   const Evaluation b = cmdp_test::waypoint_baseline(same, cmdp_test::trials(60, 0));
@@ -85,8 +85,8 @@ TEST(Perturbation, FixtureShiftAndTurnMoveObstaclesAndGoalsTogether) {
   const Pose probe{0.005, 0.3, 0.01};  // in the hole, near its right wall
   {
     const Scene s = perturbed(scene, parse_perturbation({"shift=0.05,-0.02"}));
-    EXPECT_EQ(s.obstacles[0][1].x, scene.obstacles[0][1].x + 0.05);
-    EXPECT_EQ(s.obstacles[0][1].y, scene.obstacles[0][1].y - 0.02);
+    EXPECT_EQ(s.polygons().obstacles[0][1].x, scene.polygons().obstacles[0][1].x + 0.05);
+    EXPECT_EQ(s.polygons().obstacles[0][1].y, scene.polygons().obstacles[0][1].y - 0.02);
     EXPECT_EQ(s.goals[0].axis[se2::kX].lo, scene.goals[0].axis[se2::kX].lo + 0.05);
     EXPECT_EQ(s.start.axis[se2::kX].lo, scene.start.axis[se2::kX].lo);
     const auto moved = make_box2d_engine(s)->make_checker();
@@ -131,17 +131,17 @@ TEST(Perturbation, Se3FixtureShiftsWithItsGoal) {
   const Scene nominal = load_scene("peg_in_hole_3d");
   Perturbation p = parse_perturbation({"shift=0.3,-0.1", "friction=1.5", "sigma=0.3", "body_scale=1.1"}, "--perturb");
   const Scene s = perturbed(nominal, p);
-  ASSERT_EQ(s.obstacle_solids.size(), nominal.obstacle_solids.size());
-  for (std::size_t k = 0; k < s.obstacle_solids.size(); ++k)
-    for (std::size_t i = 0; i < s.obstacle_solids[k].size(); ++i) {
-      EXPECT_DOUBLE_EQ(s.obstacle_solids[k][i].x, nominal.obstacle_solids[k][i].x + 0.3);
-      EXPECT_DOUBLE_EQ(s.obstacle_solids[k][i].y, nominal.obstacle_solids[k][i].y - 0.1);
-      EXPECT_EQ(s.obstacle_solids[k][i].z, nominal.obstacle_solids[k][i].z);
+  ASSERT_EQ(s.solids().obstacles.size(), nominal.solids().obstacles.size());
+  for (std::size_t k = 0; k < s.solids().obstacles.size(); ++k)
+    for (std::size_t i = 0; i < s.solids().obstacles[k].size(); ++i) {
+      EXPECT_DOUBLE_EQ(s.solids().obstacles[k][i].x, nominal.solids().obstacles[k][i].x + 0.3);
+      EXPECT_DOUBLE_EQ(s.solids().obstacles[k][i].y, nominal.solids().obstacles[k][i].y - 0.1);
+      EXPECT_EQ(s.solids().obstacles[k][i].z, nominal.solids().obstacles[k][i].z);
     }
   EXPECT_DOUBLE_EQ(s.goals[0].axis[se3::kX].mid(), nominal.goals[0].axis[se3::kX].mid() + 0.3);
   EXPECT_DOUBLE_EQ(s.goals[0].axis[se3::kY].mid(), nominal.goals[0].axis[se3::kY].mid() - 0.1);
   EXPECT_EQ(s.goals[0].axis[se3::kRz].lo, nominal.goals[0].axis[se3::kRz].lo);
-  EXPECT_DOUBLE_EQ(s.body_solids[0][0].z, 1.1 * nominal.body_solids[0][0].z);
+  EXPECT_DOUBLE_EQ(s.solids().body[0][0].z, 1.1 * nominal.solids().body[0][0].z);
   EXPECT_EQ(s.physics.friction, 1.5);
   EXPECT_EQ(s.noise.sigma, std::vector<double>(6, 0.3));
 

@@ -118,7 +118,7 @@ TEST_P(EveryScene, ObstaclesAreDrawnWhereTheSceneHasThem) {
   const Png png(file);
   ASSERT_TRUE(png.ok());
   int inside = 0, outside = 0;
-  for (const Polygon& o : scene.obstacles) {
+  for (const Polygon& o : scene.polygons().obstacles) {
     double cx = 0, cy = 0;
     for (const Vec2& v : o) {
       cx += v.x / o.size();
@@ -146,7 +146,7 @@ TEST_P(EveryScene, ObstaclesAreDrawnWhereTheSceneHasThem) {
     for (int j = 1; j < 20; ++j) {
       const double x = f.x0 + (f.x1 - f.x0) * i / 20.0, y = f.y0 + (f.y1 - f.y0) * j / 20.0;
       bool in_obstacle = false, near_obstacle = false;
-      for (const Polygon& o : scene.obstacles) {
+      for (const Polygon& o : scene.polygons().obstacles) {
         const Polygon dot = {{x - 0.02, y - 0.02}, {x + 0.02, y - 0.02}, {x + 0.02, y + 0.02}, {x - 0.02, y + 0.02}};
         const double sep = sat_separation(dot, o);
         in_obstacle |= sep < -0.05;

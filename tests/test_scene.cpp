@@ -89,7 +89,7 @@ TEST(Scene, ShippedFilesMatchTheBuiltins) {
 
 TEST(Scene, DocumentedExampleParses) {
   const Scene s = load_scene(std::string(CMDP_TEST_DATA_DIR) + "/example_scene.yaml");
-  EXPECT_EQ(s.body.size(), 2u);
+  EXPECT_EQ(s.polygons().body.size(), 2u);
   EXPECT_EQ(s.goals.size(), 2u);
   EXPECT_DOUBLE_EQ(s.noise.sigma[2], 0.1);
   EXPECT_EQ(s.physics.substeps, 12);
@@ -104,8 +104,8 @@ TEST(Scene, ClockwisePolygonsAreAcceptedAndNormalised) {
   const std::string cw = "[[-0.25, 0.0], [0.25, 0.0], [0.25, -1.0], [-0.25, -1.0]]";
   text.replace(text.find(ccw), ccw.size(), cw);
   const Scene s = parse_scene(text, "cw.yaml");
-  EXPECT_GT(signed_area(s.body[0]), 0.0);
-  EXPECT_NEAR(signed_area(s.body[0]), 0.5, 1e-12);
+  EXPECT_GT(signed_area(s.polygons().body[0]), 0.0);
+  EXPECT_NEAR(signed_area(s.polygons().body[0]), 0.5, 1e-12);
 }
 
 TEST(Scene, EveryBadSceneGetsItsMessageAndLine) {

@@ -35,16 +35,16 @@ noise: {model: gaussian, sigma: [0.1, 0.1, 0.1, 0.05, 0.05, 0.05]}
 TEST(Se3Pipeline, SceneFormatReadsSolids) {
   const Scene s = parse_scene(kSolids, "solids.yaml");
   EXPECT_EQ(s.space->name(), "se3");
-  ASSERT_EQ(s.body_solids.size(), 2u);
-  EXPECT_EQ(s.body_solids[0].size(), 32u);  // 16 sides, two ends
-  EXPECT_NEAR(s.body_solids[0][0].x, 0.2, 1e-15);
-  EXPECT_EQ(s.obstacle_solids.at(0).size(), 8u);
-  EXPECT_TRUE(s.body.empty());
+  ASSERT_EQ(s.solids().body.size(), 2u);
+  EXPECT_EQ(s.solids().body[0].size(), 32u);  // 16 sides, two ends
+  EXPECT_NEAR(s.solids().body[0][0].x, 0.2, 1e-15);
+  EXPECT_EQ(s.solids().obstacles.at(0).size(), 8u);
+  EXPECT_TRUE(std::holds_alternative<SolidParts>(s.parts));
   EXPECT_EQ(s.noise.sigma.size(), 6u);
   EXPECT_DOUBLE_EQ(s.noise.sigma[3], 0.05);
   EXPECT_NEAR(s.body_radius(), std::hypot(0.2, 0.8), 1e-12);
   const Scene peg = load_scene("peg_in_hole_3d");
-  EXPECT_EQ(peg.obstacle_solids.size(), 5u);
+  EXPECT_EQ(peg.solids().obstacles.size(), 5u);
   EXPECT_EQ(peg.space->dim(), 6);
   EXPECT_EQ(make_engine(peg)->info().name, "bullet");
   EXPECT_THROW(make_engine(peg, make_engine(load_scene("peg_in_hole"))->info(), "p.h5"), InputError);

@@ -77,7 +77,7 @@ TEST(Views3d, SectionsOfACubeAndACornerTetrahedron) {
 
 TEST(Views3d, SilhouettesFollowThePose) {
   const Scene scene = load_scene("peg_in_hole_3d");
-  const Solid& peg = scene.body_solids.front();  // 0.5 x 0.5 x 1.0 below its pivot
+  const Solid& peg = scene.solids().body.front();  // 0.5 x 0.5 x 1.0 below its pivot
   // Upright at (1, 0, 2): in the front view (x-z) the rectangle [0.75, 1.25] x [1, 2].
   const Polygon front = viz::silhouette(peg, se3_pose(1, 0, 2), 0, 2);
   EXPECT_NEAR(signed_area(front), 0.5, 1e-12);

@@ -53,7 +53,7 @@ TEST(Waypoint, WorksForATaskTurnedByNinetyDegrees) {
 TEST(Waypoint, RefusesAGoalWithNoWayOut) {
   Scene scene = load_scene("peg_in_hole");
   // Close the hole with a lid just above the peg's top in the goal.
-  scene.obstacles.push_back({{-0.3, 0.81}, {0.3, 0.81}, {0.3, 0.9}, {-0.3, 0.9}});
+  scene.polygons().obstacles.push_back({{-0.3, 0.81}, {0.3, 0.81}, {0.3, 0.9}, {-0.3, 0.9}});
   const auto engine = make_box2d_engine(scene);
   try {
     make_waypoint_plan(scene, *engine->make_checker());

@@ -17,7 +17,7 @@ namespace cmdp {
 struct PhysicsSpec {
   double friction = 0.5;  // Coulomb coefficient between body and obstacles
   double dt = 0.1;        // duration of one MDP step
-  int substeps = 10;      // minimum Box2D steps per dt (more are taken when the motion needs them)
+  int substeps = 10;      // minimum engine steps per dt (more are taken when the motion needs them)
 };
 
 // The action noise (noise.hpp). Every model's sigma is its standard deviation per component, so
@@ -36,12 +36,13 @@ struct Scene {
   std::string description;
   std::string source;  // file name used in messages
   std::string text;    // the YAML text as given, kept for provenance
-  std::vector<Polygon> body;       // body frame, origin = grasp pivot, counter-clockwise
-  std::vector<Polygon> obstacles;  // world frame, counter-clockwise
-  // SE3 scenes (space se3) have solids instead: the body's in its frame (origin the grasp pivot),
-  // the obstacles' in the world frame.
-  std::vector<Solid> body_solids, obstacle_solids;
   SpacePtr space = std::make_shared<Se2Space>(0.5);  // SE2 with the metric weight w of (x, y, w * theta)
+  // The body (its frame, origin the grasp pivot) and the obstacles (world frame), as the space
+  // holds them (space/parts.hpp): polygons for SE2, solids for SE3.
+  SceneGeometry parts;
+  // The physics engine by its registry name (engines/registry.hpp); empty: the space's default.
+  std::string engine;
+  int engine_line = 0;  // where the scene file names it, for messages
   Region workspace;                // sampling bounds of the state space
   std::vector<Region> goals;
   Region start;
@@ -60,19 +61,25 @@ struct Scene {
   };
   std::vector<PlanDefault> plan_defaults;
 
+  // The parts as polygons (SE2) or solids (SE3); std::logic_error if the space holds the other kind.
+  const PlanarParts& polygons() const;
+  PlanarParts& polygons();
+  const SolidParts& solids() const;
+  SolidParts& solids();
+
   // Index of the first goal region containing p, or -1.
   int goal_index(const Pose& p) const;
-  // Largest distance from the pivot to any body vertex (polygon or solid).
+  // Largest distance from the pivot to any point of the body (the space's body_radius).
   double body_radius() const;
 };
 
-// The body's true shapes at `pose` overlap an obstacle, no skin: polygons by the separating-axis
-// test (SE2), solids by GJK (SE3).
+// The body's true shapes at `pose` overlap an obstacle, no skin (the space's collides: polygons by
+// the separating-axis test in SE2, solids by GJK in SE3).
 bool collides(const Scene& scene, const Pose& pose);
 
-// The largest |coordinate| on axis `axis` of a scene's space that cmdp computes with (lengths 1000,
-// angles 100 rad: beyond them Box2D's single precision loses its tolerances). Scenes are held to it,
-// and so are poses given from outside (the command line, Python, a robot's measurements).
+// The largest |coordinate| on axis `axis` of a scene's space that cmdp computes with (the space's
+// coordinate_limit). Scenes are held to it, and so are poses given from outside (the command line,
+// Python, a robot's measurements).
 double coordinate_limit(const Scene& scene, int axis);
 // InputError(source, line, ...) naming `what` if a coordinate of `pose` is not finite or beyond the limit.
 void check_pose(const Scene& scene, const Pose& pose, const std::string& source, int line, const std::string& what);

@@ -1,6 +1,7 @@
 #include "cmdp/engine/world.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -8,8 +9,6 @@
 #include "cmdp/engine/simulator.hpp"
 #include "cmdp/scene.hpp"
 #include "cmdp/error.hpp"
-#include "cmdp/space/se2.hpp"
-#include "cmdp/space/se3.hpp"
 
 namespace cmdp {
 
@@ -81,21 +80,16 @@ std::string WorldSpread::text() const {
 
 World fixture_world(const Scene& scene, double dx, double dy, double angle) {
   World w;
-  Pose f;
-  if (scene.space->name() == "se3") {
-    if (angle != 0.0) throw std::invalid_argument("fixture_world: an SE3 fixture is shifted, not turned");
-    f[se3::kX] = dx;  // a shift only (check_spread refuses a turn in SE3)
-    f[se3::kY] = dy;
-  } else {
-    // Turned about the first goal's centre c, then shifted: q -> R (q - c) + c + d.
-    const Pose c = scene.goals.front().center();
-    const double cs = std::cos(angle), sn = std::sin(angle);
-    f[se2::kX] = c[se2::kX] + dx - (cs * c[se2::kX] - sn * c[se2::kY]);
-    f[se2::kY] = c[se2::kY] + dy - (sn * c[se2::kX] + cs * c[se2::kY]);
-    f[se2::kTheta] = angle;
-  }
-  w.fixture = f;
+  const Pose about = scene.goals.empty() ? Pose{} : scene.goals.front().center();
+  w.fixture = scene.space->fixture_pose(about, dx, dy, angle);
   return w;
+}
+
+std::string fixture_turn_refusal(const StateSpace& space) {
+  std::string name = space.name();
+  for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return (std::string("aeiofhlmnrsx").find(static_cast<char>(std::tolower(name[0]))) != std::string::npos ? "an " : "a ") +
+         name + " scene's fixture can be shifted (shift_x, shift_y), not turned (rotate)";
 }
 
 World draw_world(const Scene& scene, const WorldSpread& spread, CounterRng& rng) {
@@ -103,8 +97,8 @@ World draw_world(const Scene& scene, const WorldSpread& spread, CounterRng& rng)
   if (spread.empty()) return w;
   const auto draw = [&](const std::optional<Interval>& r) { return r ? rng.uniform(r->lo, r->hi) : 0.0; };
   const double dx = draw(spread.shift_x), dy = draw(spread.shift_y), angle = draw(spread.rotate);
-  if (scene.space->name() == "se3" && spread.rotate)
-    throw std::invalid_argument("draw_world: an SE3 fixture is shifted, not turned");
+  if (spread.rotate && !scene.space->fixture_motions().turn)
+    throw std::invalid_argument("draw_world: " + fixture_turn_refusal(*scene.space));
   if (spread.shift_x || spread.shift_y || spread.rotate) w = fixture_world(scene, dx, dy, angle);
   if (spread.friction) w.friction = draw(spread.friction);
   if (spread.sigma) {
@@ -116,32 +110,11 @@ World draw_world(const Scene& scene, const WorldSpread& spread, CounterRng& rng)
 }
 
 Pose to_fixture_frame(const Scene& scene, const World& world, const Pose& pose) {
-  if (!world.fixture) return pose;
-  const Pose& f = *world.fixture;
-  Pose q = pose;
-  if (scene.space->name() == "se3") {
-    q[se3::kX] -= f[se3::kX];
-    q[se3::kY] -= f[se3::kY];
-    return q;
-  }
-  // p in the world is R^T (p - f) in the scene's frame, its angle less the fixture's.
-  const double c = std::cos(f[se2::kTheta]), s = std::sin(f[se2::kTheta]);
-  const double dx = pose[se2::kX] - f[se2::kX], dy = pose[se2::kY] - f[se2::kY];
-  q[se2::kX] = c * dx + s * dy;
-  q[se2::kY] = -s * dx + c * dy;
-  q[se2::kTheta] = pose[se2::kTheta] - f[se2::kTheta];
-  return q;
+  return world.fixture ? scene.space->to_fixture_frame(*world.fixture, pose) : pose;
 }
 
 Twist from_fixture_frame(const Scene& scene, const World& world, const Twist& command) {
-  if (!world.fixture || scene.space->name() == "se3") return command;  // SE3 fixtures are shifted only
-  const double a = (*world.fixture)[se2::kTheta];
-  if (a == 0.0) return command;
-  const double c = std::cos(a), s = std::sin(a);
-  Twist v = command;
-  v[0] = c * command[0] - s * command[1];  // SE2 twists are (vx, vy, omega) in the world's axes
-  v[1] = s * command[0] + c * command[1];
-  return v;
+  return world.fixture ? scene.space->from_fixture_frame(*world.fixture, command) : command;
 }
 
 const std::vector<std::string>& localization_keys() {
@@ -171,7 +144,7 @@ std::vector<FixtureCandidate> localization_grid(const Scene& scene, const Locali
   if (loc.empty()) return out;
   if (loc.fixture.friction || loc.fixture.sigma)
     throw InputError(source, 0, "localization finds the fixture (shift_x, shift_y, rotate), not friction or sigma");
-  if (scene.space->name() == "se3" && loc.fixture.rotate) throw InputError(source, 0, kSe3NoTurn);
+  if (loc.fixture.rotate && !scene.space->fixture_motions().turn) throw InputError(source, 0, fixture_turn_refusal(*scene.space));
   const double step = loc.grid_step();
   // Each axis: its values from lo to hi in n equal spaces no wider than the step; a missing one: 0.
   const auto spaces = [&](const std::optional<Interval>& r) { return r ? std::ceil((r->hi - r->lo) / step - 1e-9) : 0.0; };
@@ -197,8 +170,7 @@ std::vector<FixtureCandidate> localization_grid(const Scene& scene, const Locali
 }
 
 void check_spread(const Scene& scene, const WorldSpread& spread, const std::string& source) {
-  if (scene.space->name() == "se3" && spread.rotate)
-    throw InputError(source, 0, kSe3NoTurn);
+  if (spread.rotate && !scene.space->fixture_motions().turn) throw InputError(source, 0, fixture_turn_refusal(*scene.space));
 }
 
 World draw_world_at(const Scene& scene, const WorldSpread& spread, Simulator& sim, const Pose& pose, CounterRng& rng) {

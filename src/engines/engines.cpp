@@ -6,27 +6,78 @@
 
 namespace cmdp {
 
+const std::vector<EngineEntry>& engine_registry() {
+  static const std::vector<EngineEntry> engines = {
+      {"box2d", "se2", "Box2D 2.4.1: planar polygons, exact Coulomb friction",
+       [](const Scene& scene, const EngineOptions& o) {
+         Box2DDef def;
+         def.analytic_free_space = o.analytic_free_space;
+         return make_box2d_engine(scene, def);
+       },
+       [](const Scene& scene, const EngineInfo& info, const std::string& source) {
+         return make_box2d_engine(scene, info, source);
+       }},
+      {"bullet", "se3", "Bullet 3.24 in double precision: convex solids",
+       [](const Scene& scene, const EngineOptions& o) {
+         BulletDef def;
+         def.analytic_free_space = o.analytic_free_space;
+         return make_bullet_engine(scene, def);
+       },
+       [](const Scene& scene, const EngineInfo& info, const std::string& source) {
+         return make_bullet_engine(scene, info, source);
+       }},
+  };
+  return engines;
+}
+
+const EngineEntry* find_engine(const std::string& name) {
+  for (const EngineEntry& e : engine_registry())
+    if (name == e.name) return &e;
+  return nullptr;
+}
+
+std::vector<const EngineEntry*> engines_for(const StateSpace& space) {
+  std::vector<const EngineEntry*> out;
+  for (const EngineEntry& e : engine_registry())
+    if (space.name() == e.space) out.push_back(&e);
+  return out;
+}
+
+std::string engine_names(const StateSpace& space) {
+  std::string out;
+  for (const EngineEntry* e : engines_for(space)) out += (out.empty() ? "" : ", ") + std::string(e->name);
+  return out;
+}
+
 namespace {
-bool is_se3(const Scene& scene) { return scene.space->name() == "se3"; }
+// `name` as an engine for the scene's space, or InputError(source, line, ...).
+const EngineEntry& engine_for(const Scene& scene, const std::string& name, const std::string& source, int line,
+                              const std::string& what) {
+  const EngineEntry* e = find_engine(name);
+  const std::string known = engine_names(*scene.space);
+  if (!e) throw InputError(source, line, what + " '" + name + "' is no engine of cmdp's (for this scene: " + known + ")");
+  if (scene.space->name() != e->space)
+    throw InputError(source, line, what + " '" + name + "' simulates " + e->space + " scenes; " + scene.name + " is " +
+                                       scene.space->name() + " (" + known + ")");
+  return *e;
+}
 }  // namespace
 
+const EngineEntry& resolve_engine(const Scene& scene, const EngineOptions& options) {
+  if (!options.name.empty()) return engine_for(scene, options.name, "--engine", 0, "engine");
+  if (!scene.engine.empty()) return engine_for(scene, scene.engine, scene.source, scene.engine_line, "'engine'");
+  const std::string fallback = scene.space->default_engine();
+  if (fallback.empty())
+    throw InputError(scene.source, 0, "the " + scene.space->name() + " space has no default engine: name one (engine:)");
+  return engine_for(scene, fallback, scene.source, 0, "the space's default engine");
+}
+
 std::unique_ptr<Engine> make_engine(const Scene& scene, const EngineOptions& options) {
-  if (is_se3(scene)) {
-    BulletDef def;
-    def.analytic_free_space = options.analytic_free_space;
-    return make_bullet_engine(scene, def);
-  }
-  Box2DDef def;
-  def.analytic_free_space = options.analytic_free_space;
-  return make_box2d_engine(scene, def);
+  return resolve_engine(scene, options).make(scene, options);
 }
 
 std::unique_ptr<Engine> make_engine(const Scene& scene, const EngineInfo& info, const std::string& source) {
-  const char* expected = is_se3(scene) ? "bullet" : "box2d";
-  if (info.name != expected)
-    throw InputError(source, 0, "the plan's engine is '" + info.name + "', but its " + scene.space->name() +
-                                    " scene runs on " + expected);
-  return is_se3(scene) ? make_bullet_engine(scene, info, source) : make_box2d_engine(scene, info, source);
+  return engine_for(scene, info.name, source, 0, "the plan's engine").from_info(scene, info, source);
 }
 
 }  // namespace cmdp

@@ -7,8 +7,6 @@
 
 #include "cmdp/error.hpp"
 #include "cmdp/noise.hpp"
-#include "cmdp/space/se2.hpp"
-#include "cmdp/space/se3.hpp"
 
 namespace cmdp {
 namespace {
@@ -49,13 +47,6 @@ double one_number(const std::string& source, const std::string& key, const std::
   const std::vector<double> v = numbers(source, key, text, lo, hi, "a number");
   if (v.size() != 1) throw InputError(source, 0, key + " expects one number, got '" + text + "'");
   return v[0];
-}
-
-// p turned by (c, s) = (cos, sin) of an angle about `about`, then shifted; a shift alone is exact.
-Vec2 turn(const Vec2& p, const Vec2& about, double c, double s, const Vec2& shift) {
-  if (s == 0.0 && c == 1.0) return {p.x + shift.x, p.y + shift.y};
-  const double dx = p.x - about.x, dy = p.y - about.y;
-  return {about.x + c * dx - s * dy + shift.x, about.y + s * dx + c * dy + shift.y};
 }
 
 constexpr const char* kKeys =
@@ -176,14 +167,14 @@ Localization parse_localization(const std::vector<std::string>& items, const std
 }
 
 Scene perturbed(const Scene& nominal, const Perturbation& p) {
-  const bool se3 = nominal.space->name() == "se3";
-  if (nominal.space->name() != "se2" && !se3 && !p.empty())
-    throw InputError("--perturb", 0, "perturbed worlds are for SE2 and SE3 scenes (" + nominal.name + " is " +
-                                         nominal.space->name() + ")");
+  const StateSpace::FixtureMotions can = nominal.space->fixture_motions();
+  if (!can.shift && (p.shift.x != 0.0 || p.shift.y != 0.0 || p.rotate != 0.0))
+    throw InputError("--perturb", 0, "the " + nominal.space->name() + " space of " + nominal.name +
+                                         " cannot move its fixture (shift, rotate)");
   // A turn of the fixture about the vertical through the goal would have to turn the goal's
   // orientation box too, which in SE3's rotation-vector coordinates is no box.
-  if (se3 && p.rotate != 0.0)
-    throw InputError("--perturb", 0, "rotate is for SE2 scenes; an SE3 fixture can be shifted (shift=DX,DY)");
+  if (!can.turn && p.rotate != 0.0)
+    throw InputError("--perturb", 0, "rotate is for SE2 scenes; " + fixture_turn_refusal(*nominal.space) + " (shift=DX,DY)");
   Scene s = nominal;
   const std::string where = nominal.source + " (perturbed)";
   if (p.friction) s.physics.friction = *p.friction;
@@ -211,38 +202,13 @@ Scene perturbed(const Scene& nominal, const Perturbation& p) {
     throw InputError("--perturb", 0, "contact_sigma belongs to the contact_gaussian noise model, not " + s.noise.model);
   if (s.noise.model == "contact_gaussian" && s.noise.contact_sigma.size() != n)
     throw InputError("--perturb", 0, "noise=contact_gaussian needs contact_sigma=S");
-  if (se3 && (p.shift.x != 0.0 || p.shift.y != 0.0)) {  // the fixture's solids and the goals, in x and y
-    for (Solid& solid : s.obstacle_solids)
-      for (Vec3& v : solid) v = {v.x + p.shift.x, v.y + p.shift.y, v.z};
-    for (Region& g : s.goals) {
-      g.axis[se3::kX] = {g.axis[se3::kX].lo + p.shift.x, g.axis[se3::kX].hi + p.shift.x};
-      g.axis[se3::kY] = {g.axis[se3::kY].lo + p.shift.y, g.axis[se3::kY].hi + p.shift.y};
-    }
-  } else if (p.rotate != 0.0 || p.shift.x != 0.0 || p.shift.y != 0.0) {
+  if (p.rotate != 0.0 || p.shift.x != 0.0 || p.shift.y != 0.0) {  // the fixture and the goals with it
     if (s.goals.empty()) throw InputError(where, 0, "the scene has no goal region to move with the fixture");
-    const Pose c0 = s.goals[0].center();
-    const Vec2 about{c0[se2::kX], c0[se2::kY]};
-    const double c = std::cos(p.rotate), sn = std::sin(p.rotate);
-    for (Polygon& poly : s.obstacles)
-      for (Vec2& v : poly) v = turn(v, about, c, sn, p.shift);
-    for (Region& g : s.goals) {
-      Interval& x = g.axis[se2::kX];
-      Interval& y = g.axis[se2::kY];
-      const Vec2 gc{x.mid(), y.mid()}, moved = turn(gc, about, c, sn, p.shift);
-      x = {x.lo + (moved.x - gc.x), x.hi + (moved.x - gc.x)};
-      y = {y.lo + (moved.y - gc.y), y.hi + (moved.y - gc.y)};
-      g.axis[se2::kTheta] = {g.axis[se2::kTheta].lo + p.rotate, g.axis[se2::kTheta].hi + p.rotate};
-    }
+    s.space->move_fixture(s.parts, s.goals, s.goals[0].center(), p.shift.x, p.shift.y, p.rotate);
   }
-  if (p.body_scale != 1.0) {
-    for (Solid& solid : s.body_solids)  // about the pivot, as the polygons
-      for (Vec3& v : solid) v = {v.x * p.body_scale, v.y * p.body_scale, v.z * p.body_scale};
-    for (Polygon& poly : s.body) {
-      for (Vec2& v : poly) v = {v.x * p.body_scale, v.y * p.body_scale};
-      if (const auto problem = polygon_problem(poly))
-        throw InputError(where, 0, "body_scale " + number_text(p.body_scale) + " leaves a body polygon unusable: " + *problem);
-    }
-  }
+  if (p.body_scale != 1.0)
+    if (const auto problem = s.space->scale_body(s.parts, p.body_scale))
+      throw InputError(where, 0, "body_scale " + number_text(p.body_scale) + " leaves a body polygon unusable: " + *problem);
   return s;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cmdp/geometry.hpp"
 #include "cmdp/mdp/actions.hpp"
 
 namespace cmdp {
@@ -97,6 +98,74 @@ std::vector<Twist> Se2Space::translations() const {
     out.push_back({c, s, 0.0});
   }
   return out;
+}
+
+double Se2Space::coordinate_limit(int axis) const { return axis == kTheta ? 100.0 : 1000.0; }
+
+Pose Se2Space::fixture_pose(const Pose& c, double dx, double dy, double angle) const {
+  // Turned about c, then shifted: q -> R (q - c) + c + d.
+  const double cs = std::cos(angle), sn = std::sin(angle);
+  Pose f;
+  f[kX] = c[kX] + dx - (cs * c[kX] - sn * c[kY]);
+  f[kY] = c[kY] + dy - (sn * c[kX] + cs * c[kY]);
+  f[kTheta] = angle;
+  return f;
+}
+
+Pose Se2Space::to_fixture_frame(const Pose& f, const Pose& pose) const {
+  // p in the world is R^T (p - f) in the scene's frame, its angle less the fixture's.
+  Pose q = pose;
+  const double c = std::cos(f[kTheta]), s = std::sin(f[kTheta]);
+  const double dx = pose[kX] - f[kX], dy = pose[kY] - f[kY];
+  q[kX] = c * dx + s * dy;
+  q[kY] = -s * dx + c * dy;
+  q[kTheta] = pose[kTheta] - f[kTheta];
+  return q;
+}
+
+Twist Se2Space::from_fixture_frame(const Pose& f, const Twist& command) const {
+  const double a = f[kTheta];
+  if (a == 0.0) return command;
+  const double c = std::cos(a), s = std::sin(a);
+  Twist v = command;
+  v[0] = c * command[0] - s * command[1];  // twists are (vx, vy, omega) in the world's axes
+  v[1] = s * command[0] + c * command[1];
+  return v;
+}
+
+namespace {
+// p turned by (c, s) = (cos, sin) of an angle about `about`, then shifted; a shift alone is exact.
+Vec2 turn(const Vec2& p, const Vec2& about, double c, double s, const Vec2& shift) {
+  if (s == 0.0 && c == 1.0) return {p.x + shift.x, p.y + shift.y};
+  const double dx = p.x - about.x, dy = p.y - about.y;
+  return {about.x + c * dx - s * dy + shift.x, about.y + s * dx + c * dy + shift.y};
+}
+}  // namespace
+
+void Se2Space::move_fixture(SceneGeometry& parts, std::vector<Region>& goals, const Pose& c0, double dx, double dy,
+                            double angle) const {
+  const Vec2 about{c0[kX], c0[kY]}, shift{dx, dy};
+  const double c = std::cos(angle), sn = std::sin(angle);
+  for (Polygon& poly : std::get<PlanarParts>(parts).obstacles)
+    for (Vec2& v : poly) v = turn(v, about, c, sn, shift);
+  for (Region& g : goals) {  // each goal's box moved with its centre, its heading turned
+    Interval& x = g.axis[kX];
+    Interval& y = g.axis[kY];
+    const Vec2 gc{x.mid(), y.mid()}, moved = turn(gc, about, c, sn, shift);
+    x = {x.lo + (moved.x - gc.x), x.hi + (moved.x - gc.x)};
+    y = {y.lo + (moved.y - gc.y), y.hi + (moved.y - gc.y)};
+    g.axis[kTheta] = {g.axis[kTheta].lo + angle, g.axis[kTheta].hi + angle};
+  }
+}
+
+bool Se2Space::collides(const SceneGeometry& parts, const Pose& pose) const {
+  const PlanarParts& g = std::get<PlanarParts>(parts);
+  for (const auto& local : g.body) {
+    const Polygon placed = place(local, pose);
+    for (const auto& obstacle : g.obstacles)
+      if (sat_separation(placed, obstacle) < 0.0) return true;
+  }
+  return false;
 }
 
 }  // namespace cmdp

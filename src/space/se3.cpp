@@ -1,7 +1,9 @@
 #include "cmdp/space/se3.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "cmdp/mdp/actions.hpp"
 
@@ -190,6 +192,74 @@ std::vector<Twist> Se3Space::translations() const {
   std::vector<Twist> out;
   for (const Twist& t : lattice_directions(3, 1)) out.push_back({t[0], t[1], t[2], 0, 0, 0});
   return out;
+}
+
+double Se3Space::coordinate_limit(int axis) const { return axis >= se3::kRx ? se3::kMaxAngle : 1000.0; }
+
+namespace {
+void refuse_turn(double angle, const char* what) {
+  if (angle != 0.0) throw std::invalid_argument(std::string(what) + ": an SE3 fixture is shifted, not turned");
+}
+}  // namespace
+
+Pose Se3Space::fixture_pose(const Pose&, double dx, double dy, double angle) const {
+  refuse_turn(angle, "fixture_pose");
+  Pose f;
+  f[se3::kX] = dx;
+  f[se3::kY] = dy;
+  return f;
+}
+
+Pose Se3Space::to_fixture_frame(const Pose& f, const Pose& pose) const {
+  Pose q = pose;
+  q[se3::kX] -= f[se3::kX];
+  q[se3::kY] -= f[se3::kY];
+  return q;
+}
+
+Twist Se3Space::from_fixture_frame(const Pose&, const Twist& command) const { return command; }  // shifted only
+
+void Se3Space::move_fixture(SceneGeometry& parts, std::vector<Region>& goals, const Pose&, double dx, double dy,
+                            double angle) const {
+  refuse_turn(angle, "move_fixture");
+  for (Solid& solid : std::get<SolidParts>(parts).obstacles)
+    for (Vec3& v : solid) v = {v.x + dx, v.y + dy, v.z};
+  for (Region& g : goals) {
+    g.axis[se3::kX] = {g.axis[se3::kX].lo + dx, g.axis[se3::kX].hi + dx};
+    g.axis[se3::kY] = {g.axis[se3::kY].lo + dy, g.axis[se3::kY].hi + dy};
+  }
+}
+
+namespace {
+struct Box3 {
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  void add(const Vec3& p) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  bool meets(const Box3& o) const {
+    return lo.x <= o.hi.x && o.lo.x <= hi.x && lo.y <= o.hi.y && o.lo.y <= hi.y && lo.z <= o.hi.z && o.lo.z <= hi.z;
+  }
+};
+}  // namespace
+
+bool Se3Space::collides(const SceneGeometry& parts, const Pose& pose) const {
+  const SolidParts& g = std::get<SolidParts>(parts);
+  Solid placed;
+  for (const Solid& local : g.body) {
+    placed.clear();
+    Box3 box;
+    for (const Vec3& v : local) {
+      placed.push_back(se3::place(v, pose));
+      box.add(placed.back());
+    }
+    for (const Solid& obstacle : g.obstacles) {
+      Box3 other;
+      for (const Vec3& v : obstacle) other.add(v);
+      if (box.meets(other) && solids_overlap(placed, obstacle)) return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace cmdp

@@ -1,5 +1,9 @@
 #include "cmdp/space/state_space.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
 namespace cmdp {
 
 Twist random_direction(const StateSpace& space, CounterRng& rng, double length) {
@@ -8,6 +12,60 @@ Twist random_direction(const StateSpace& space, CounterRng& rng, double length) 
   const double n = a.norm();
   for (int i = 0; i < space.twist_dim(); ++i) a[i] = length * a[i] / n;
   return a;
+}
+
+double StateSpace::coordinate_limit(int) const { return 1000.0; }
+
+Pose StateSpace::fixture_pose(const Pose&, double, double, double) const {
+  throw std::invalid_argument("the " + name() + " space cannot move a scene's fixture");
+}
+
+Pose StateSpace::to_fixture_frame(const Pose&, const Pose&) const {
+  throw std::invalid_argument("the " + name() + " space cannot move a scene's fixture");
+}
+
+Twist StateSpace::from_fixture_frame(const Pose&, const Twist&) const {
+  throw std::invalid_argument("the " + name() + " space cannot move a scene's fixture");
+}
+
+void StateSpace::move_fixture(SceneGeometry&, std::vector<Region>&, const Pose&, double, double, double) const {
+  throw std::invalid_argument("the " + name() + " space cannot move a scene's fixture");
+}
+
+namespace {
+double norm(const Vec2& v) { return std::hypot(v.x, v.y); }
+double norm(const Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+Vec2 scaled(const Vec2& v, double k) { return {v.x * k, v.y * k}; }
+Vec3 scaled(const Vec3& v, double k) { return {v.x * k, v.y * k, v.z * k}; }
+std::optional<std::string> problem(const Polygon& p) { return polygon_problem(p); }
+std::optional<std::string> problem(const Solid&) { return std::nullopt; }
+}  // namespace
+
+std::optional<std::string> StateSpace::scale_body(SceneGeometry& parts, double k) const {
+  return std::visit(
+      [k](auto& g) -> std::optional<std::string> {
+        for (auto& shape : g.body) {
+          for (auto& v : shape) v = scaled(v, k);
+          if (auto why = problem(shape)) return why;
+        }
+        return std::nullopt;
+      },
+      parts);
+}
+
+bool StateSpace::collides(const SceneGeometry&, const Pose&) const {
+  throw std::logic_error("the " + name() + " space has no collision test for a scene's parts");
+}
+
+double StateSpace::body_radius(const SceneGeometry& parts) const {
+  return std::visit(
+      [](const auto& g) {
+        double r = 0.0;
+        for (const auto& shape : g.body)
+          for (const auto& v : shape) r = std::max(r, norm(v));
+        return r;
+      },
+      parts);
 }
 
 }  // namespace cmdp

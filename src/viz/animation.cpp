@@ -91,7 +91,7 @@ void animate_rollout(const std::string& file, const Scene& scene, const std::vec
     cairo_set_source_rgb(cr, 0.2, 0.0, 0.2);
     viz::draw_body(cr, view, scene, path[k], false);
   };
-  if (scene.space->name() == "se3") {
+  if (scene.space->drawing() == StateSpace::Drawing::Views3d) {
     const viz::Sheet sheet = viz::sheet_views(scene, 70, 70, opt.width - 20.0, opt.height - 55.0);
     draw = [&, sheet](cairo_t* cr, std::size_t k) {
       viz::draw_views(cr, sheet, scene, [&](const viz::View& view) {

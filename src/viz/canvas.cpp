@@ -78,9 +78,8 @@ Axes scaled_axes(double left, double top, double scale, const Interval& x, const
 }
 
 Region scene_extent(const Scene& scene) {
-  if (scene.space->name() != "se2")
-    throw InputError(scene.source, 0,
-                     "pictures are drawn for SE2 and SE3 scenes; " + scene.name + " is " + scene.space->name());
+  if (scene.space->drawing() != StateSpace::Drawing::Plane)
+    throw InputError(scene.source, 0, "pictures are drawn for SE2 and SE3 scenes; " + scene.name + " is " + scene.space->name());
   Region r = scene.workspace;
   r.axis[se2::kY].lo -= scene.body_radius();
   return r;
@@ -161,7 +160,7 @@ void polygon_path(cairo_t* cr, const Axes& a, const Polygon& p) {
 
 void draw_obstacles(cairo_t* cr, const Axes& a, const Scene& scene) {
   cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
-  for (const auto& o : scene.obstacles) {
+  for (const auto& o : scene.polygons().obstacles) {
     polygon_path(cr, a, o);
     cairo_fill(cr);
   }
@@ -190,7 +189,7 @@ void draw_regions(cairo_t* cr, const Axes& a, const Scene& scene) {
 }
 
 void draw_body(cairo_t* cr, const Axes& a, const Scene& scene, const Pose& pose, bool filled) {
-  for (const auto& b : scene.body) {
+  for (const auto& b : scene.polygons().body) {
     polygon_path(cr, a, place(b, pose));
     if (filled) cairo_fill_preserve(cr);
     cairo_stroke(cr);

@@ -90,7 +90,7 @@ PlotFrame plot_options_views(const std::string& file, const Scene& scene, const 
 
 PlotFrame plot_options(const std::string& file, const Scene& scene, const Mdp& mdp, const OptionCone* cone,
                   const PlotOptions& opt) {
-  if (scene.space->name() == "se3") return plot_options_views(file, scene, mdp, cone, opt);
+  if (scene.space->drawing() == StateSpace::Drawing::Views3d) return plot_options_views(file, scene, mdp, cone, opt);
   viz::Canvas c(file, opt.width, opt.height);
   cairo_t* cr = c.cr();
   const Region ext = viz::scene_extent(scene);

@@ -52,7 +52,7 @@ PlotFrame plot_rollout_views(const std::string& file, const Scene& scene, const 
 }  // namespace
 
 PlotFrame plot_rollout(const std::string& file, const Scene& scene, const std::vector<Pose>& path, const PlotOptions& opt) {
-  if (scene.space->name() == "se3") return plot_rollout_views(file, scene, path, opt);
+  if (scene.space->drawing() == StateSpace::Drawing::Views3d) return plot_rollout_views(file, scene, path, opt);
   viz::Canvas c(file, opt.width, opt.height);
   cairo_t* cr = c.cr();
   const Region ext = viz::scene_extent(scene);

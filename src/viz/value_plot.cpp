@@ -86,7 +86,7 @@ PlotFrame plot_value_views(const std::string& file, const Scene& scene, const Md
 
 PlotFrame plot_value(const std::string& file, const Scene& scene, const Mdp& mdp, const std::vector<double>& value,
                 const std::vector<Pose>& path, const PlotOptions& opt, Projection projection) {
-  if (scene.space->name() == "se3") {
+  if (scene.space->drawing() == StateSpace::Drawing::Views3d) {
     if (projection != Projection::XY)
       throw InputError(file, 0, "the x-theta projection is for SE2 scenes; an SE3 plan's values are drawn in three views");
     return plot_value_views(file, scene, mdp, value, path, opt);

@@ -86,7 +86,7 @@ void draw_fixture(cairo_t* cr, const View& view, const Scene& scene) {
   if (view.section) {
     cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
     cairo_set_line_width(cr, 1.0);
-    for (const Solid& s : scene.obstacle_solids) {
+    for (const Solid& s : scene.solids().obstacles) {
       path_of(cr, view, section(s, view.normal, view.cut, view.u, view.v));
       cairo_fill_preserve(cr);
       cairo_stroke(cr);  // no antialiased seam between solids that touch
@@ -96,7 +96,7 @@ void draw_fixture(cairo_t* cr, const View& view, const Scene& scene) {
   // From above: lower tops first and lighter, so that what is higher covers it.
   std::vector<std::pair<double, const Solid*>> order;
   double lo = 1e300, hi = -1e300;
-  for (const Solid& s : scene.obstacle_solids) {
+  for (const Solid& s : scene.solids().obstacles) {
     double top = -1e300;
     for (const Vec3& p : s) top = std::max(top, coord(p, view.normal));
     order.push_back({top, &s});
@@ -146,7 +146,7 @@ Polygon silhouette(const Solid& solid, const Pose& pose, int u, int v) {
 }
 
 void draw_body(cairo_t* cr, const View& view, const Scene& scene, const Pose& pose, bool filled) {
-  for (const Solid& s : scene.body_solids) {
+  for (const Solid& s : scene.solids().body) {
     path_of(cr, view, silhouette(s, pose, view.u, view.v));
     if (filled) cairo_fill_preserve(cr);
     cairo_stroke(cr);

@@ -53,10 +53,12 @@ const std::optional<Interval>& spread_range(const WorldSpread& spread, const std
 // lo < hi, shifts within +-1000, rotation within +-pi, friction from 0 to 100, sigma above 0 to 100.
 std::optional<std::string> world_range_problem(const std::string& key, const Interval& range);
 
-// SE3 fixtures are shifted, not turned (a turn about the vertical would have to turn the goal's
-// orientation box, which in rotation-vector coordinates is no box).
-inline constexpr const char* kSe3NoTurn = "an SE3 scene's fixture can be shifted (shift_x, shift_y), not turned (rotate)";
-// InputError(source, 0, ...) if `scene` cannot be planned over `spread` (SE3: rotate).
+class StateSpace;
+// What is said where a spread or grid turns the fixture of a space that cannot turn it (SE3: a turn
+// about the vertical would have to turn the goal's orientation box, which in rotation-vector
+// coordinates is no box): "an SE3 scene's fixture can be shifted (shift_x, shift_y), not turned (rotate)".
+std::string fixture_turn_refusal(const StateSpace& space);
+// InputError(source, 0, ...) if `scene` cannot be planned over `spread` (a turn its space cannot make).
 void check_spread(const Scene& scene, const WorldSpread& spread, const std::string& source);
 
 // One world drawn from the spread (a uniform draw per range set, in the order above).

@@ -37,6 +37,22 @@ class Se2Space final : public StateSpace {
   std::vector<Twist> actions(int resolution) const override;
   std::vector<Twist> translations() const override;  // 72 directions, every 5 degrees from +x
 
+  // Lengths within 1000 and theta within 100 rad: beyond them Box2D's single precision loses its
+  // tolerances.
+  double coordinate_limit(int axis) const override;
+  std::string default_engine() const override { return "box2d"; }
+  Drawing drawing() const override { return Drawing::Plane; }
+  // The fixture turns about the vertical through a point and shifts: a scene point q is really at
+  // R(theta) q + (x, y) for the fixture pose (x, y, theta).
+  FixtureMotions fixture_motions() const override { return {true, true}; }
+  Pose fixture_pose(const Pose& about, double dx, double dy, double angle) const override;
+  Pose to_fixture_frame(const Pose& fixture, const Pose& pose) const override;
+  Twist from_fixture_frame(const Pose& fixture, const Twist& command) const override;
+  void move_fixture(SceneGeometry& parts, std::vector<Region>& goals, const Pose& about, double dx, double dy,
+                    double angle) const override;
+  // Polygons by the separating-axis test.
+  bool collides(const SceneGeometry& parts, const Pose& pose) const override;
+
  private:
   double w_;
 };

@@ -73,6 +73,21 @@ class Se3Space final : public StateSpace {
   std::vector<Twist> actions(int resolution) const override;
   std::vector<Twist> translations() const override;  // the 26 lattice directions, axes exact
 
+  // Lengths within 1000; rotation-vector components within pi/2 (where the space is smooth).
+  double coordinate_limit(int axis) const override;
+  std::string default_engine() const override { return "bullet"; }
+  Drawing drawing() const override { return Drawing::Views3d; }
+  // The fixture shifts in x and y, and does not turn: a turn about the vertical would have to turn
+  // the goal's orientation box too, which in rotation-vector coordinates is no box.
+  FixtureMotions fixture_motions() const override { return {true, false}; }
+  Pose fixture_pose(const Pose& about, double dx, double dy, double angle) const override;
+  Pose to_fixture_frame(const Pose& fixture, const Pose& pose) const override;
+  Twist from_fixture_frame(const Pose& fixture, const Twist& command) const override;
+  void move_fixture(SceneGeometry& parts, std::vector<Region>& goals, const Pose& about, double dx, double dy,
+                    double angle) const override;
+  // Solids by GJK (solids_overlap), after their bounding boxes meet.
+  bool collides(const SceneGeometry& parts, const Pose& pose) const override;
+
  private:
   double w_;
 };

@@ -11,11 +11,13 @@
 //   (eq. 7 normalises the plain coordinate difference), so command_distance / dt is a flight's
 //   length in steps.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cmdp/pose.hpp"
 #include "cmdp/rng.hpp"
+#include "cmdp/space/parts.hpp"
 #include "cmdp/space/region.hpp"
 
 namespace cmdp {
@@ -56,6 +58,39 @@ class StateSpace {
   // waypoint controller looks for the way out of a goal (axis directions exact, so that marching
   // along one changes that coordinate only).
   virtual std::vector<Twist> translations() const = 0;
+
+  // ---- What the space knows of its scenes: nobody asks a space its name (OMPL). ----
+  // Largest |coordinate| on `axis` that cmdp computes with; scenes and poses from outside (the
+  // command line, Python, a robot's measurements) are held to it.
+  virtual double coordinate_limit(int axis) const;
+  // The engine (engines/registry.hpp) a scene of this space runs on unless it names another; none.
+  virtual std::string default_engine() const { return ""; }
+  // How the pictures (viz/plots.hpp) show a pose of this space: not at all, in the plane (x, y and
+  // the heading), or as three orthographic views of solids.
+  enum class Drawing { None, Plane, Views3d };
+  virtual Drawing drawing() const { return Drawing::None; }
+
+  // The fixture as a rigid motion of the scene's frame (World::fixture, engine/world.hpp): which
+  // motions the space can express -- a shift in x and y, a turn about the vertical --, the motion
+  // of a shift (dx, dy) after a turn `angle` about the vertical through `about` (std::invalid_argument
+  // for one it cannot express), and a pose and a command taken between the world and the scene's frame.
+  struct FixtureMotions {
+    bool shift = false, turn = false;
+  };
+  virtual FixtureMotions fixture_motions() const { return {}; }
+  virtual Pose fixture_pose(const Pose& about, double dx, double dy, double angle) const;
+  virtual Pose to_fixture_frame(const Pose& fixture, const Pose& pose) const;
+  virtual Twist from_fixture_frame(const Pose& fixture, const Twist& command) const;
+  // A perturbed world's scene: its obstacles and goal regions moved by that shift and turn.
+  virtual void move_fixture(SceneGeometry& parts, std::vector<Region>& goals, const Pose& about, double dx,
+                            double dy, double angle) const;
+
+  // The scene's parts (space/parts.hpp) as this space holds them: the body scaled by k about its
+  // pivot (why the result is unusable, or nothing); whether the body's true shapes at `pose`
+  // overlap an obstacle, no skin; the largest distance from the pivot to a point of the body.
+  virtual std::optional<std::string> scale_body(SceneGeometry& parts, double k) const;
+  virtual bool collides(const SceneGeometry& parts, const Pose& pose) const;
+  virtual double body_radius(const SceneGeometry& parts) const;
 
   // An empty region of this space's dimension (bounds to be filled).
   Region region(std::string name) const {

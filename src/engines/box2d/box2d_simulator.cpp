@@ -55,9 +55,10 @@ b2PolygonShape make_shape(const Polygon& p) {
 double box2d_polygon_skin() { return b2_polygonRadius; }
 
 Box2DEngine::Box2DEngine(const Scene& scene, const Box2DDef& def) : scene_(scene), def_(def) {
-  if (scene.space->name() != "se2") throw std::invalid_argument("the Box2D engine simulates SE2 scenes");
+  if (!std::holds_alternative<PlanarParts>(scene.parts) || scene.space->dim() != 3)
+    throw std::invalid_argument("the Box2D engine simulates SE2 scenes (polygons in the plane)");
   double mass = 0.0;
-  for (const auto& p : scene_.body) {
+  for (const auto& p : parts().body) {
     body_shapes_.push_back(make_shape(p));
     b2MassData md;
     body_shapes_.back().ComputeMass(&md, 1.0f);
@@ -67,7 +68,7 @@ Box2DEngine::Box2DEngine(const Scene& scene, const Box2DDef& def) : scene_(scene
   }
   local_com_x_ /= mass;
   local_com_y_ /= mass;
-  for (const auto& p : scene_.obstacles) obstacle_shapes_.push_back(make_shape(p));
+  for (const auto& p : parts().obstacles) obstacle_shapes_.push_back(make_shape(p));
   body_radius_ = scene_.body_radius();
 }
 
@@ -120,8 +121,8 @@ std::unique_ptr<Engine> make_box2d_engine(const Scene& scene, const EngineInfo& 
 }
 
 Box2DSimulator::Box2DSimulator(const Box2DEngine& engine)
-    : engine_(engine), scene_(engine_.scene()), friction_(static_cast<float>(scene_.physics.friction)) {
-  placed_.resize(scene_.body.size());
+    : engine_(engine), scene_(engine_.scene()), parts_(engine_.parts()), friction_(static_cast<float>(scene_.physics.friction)) {
+  placed_.resize(parts_.body.size());
 }
 
 void Box2DSimulator::set_world(const World& world) {
@@ -154,17 +155,17 @@ double Box2DSimulator::sweep(const Twist& v, double dt) const {
 double Box2DSimulator::signed_distance(const Pose& pose) const { return signed_distance(pose, nullptr); }
 
 double Box2DSimulator::signed_distance(const Pose& pose, std::vector<double>* pair_separation) const {
-  for (size_t i = 0; i < placed_.size(); ++i) place_into(scene_.body[i], pose, placed_[i]);
-  if (pair_separation) pair_separation->resize(placed_.size() * scene_.obstacles.size());
+  for (size_t i = 0; i < placed_.size(); ++i) place_into(parts_.body[i], pose, placed_[i]);
+  if (pair_separation) pair_separation->resize(placed_.size() * parts_.obstacles.size());
   double best = std::numeric_limits<double>::infinity();
   const b2Transform xf_body(b2Vec2(static_cast<float>(pose[kX]), static_cast<float>(pose[kY])),
                             b2Rot(static_cast<float>(pose[kTheta])));
   b2Transform xf_world;
   xf_world.SetIdentity();
   for (size_t i = 0; i < placed_.size(); ++i) {
-    for (size_t j = 0; j < scene_.obstacles.size(); ++j) {
-      const double sep = sat_separation(placed_[i], scene_.obstacles[j]);
-      if (pair_separation) (*pair_separation)[i * scene_.obstacles.size() + j] = sep;
+    for (size_t j = 0; j < parts_.obstacles.size(); ++j) {
+      const double sep = sat_separation(placed_[i], parts_.obstacles[j]);
+      if (pair_separation) (*pair_separation)[i * parts_.obstacles.size() + j] = sep;
       if (sep < 0.0) {
         best = std::min(best, sep);  // exact penetration depth
         continue;
@@ -190,8 +191,8 @@ bool Box2DSimulator::is_valid(const Pose& pose) const { return is_valid_in_scene
 
 bool Box2DSimulator::is_valid_in_scene(const Pose& pose) const {
   for (size_t i = 0; i < placed_.size(); ++i) {
-    place_into(scene_.body[i], pose, placed_[i]);
-    for (const auto& obstacle : scene_.obstacles)
+    place_into(parts_.body[i], pose, placed_[i]);
+    for (const auto& obstacle : parts_.obstacles)
       if (sat_separation(placed_[i], obstacle) < 0.0) return false;
   }
   return true;

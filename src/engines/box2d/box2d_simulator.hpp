@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "cmdp/engines/box2d.hpp"
@@ -23,6 +24,7 @@ class Box2DEngine final : public Engine {
   bool analytic_free_space() const override { return def_.analytic_free_space; }
 
   const Scene& scene() const { return scene_; }
+  const PlanarParts& parts() const { return std::get<PlanarParts>(scene_.parts); }  // checked when made
   const Box2DDef& def() const { return def_; }
   const std::vector<b2PolygonShape>& body_shapes() const { return body_shapes_; }
   const std::vector<b2PolygonShape>& obstacle_shapes() const { return obstacle_shapes_; }
@@ -75,6 +77,7 @@ class Box2DSimulator final : public Simulator {
 
   const Box2DEngine engine_;  // a copy (shapes and scene): cheap, made once per thread
   const Scene& scene_;        // engine_'s
+  const PlanarParts& parts_;  // its polygons
   // The world set (set_world): the fixture's placement (cos, sin of its angle) and the friction.
   bool moved_ = false;
   double fixture_x_ = 0.0, fixture_y_ = 0.0, fixture_angle_ = 0.0, fixture_cos_ = 1.0, fixture_sin_ = 0.0;

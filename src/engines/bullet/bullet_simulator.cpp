@@ -38,8 +38,9 @@ struct BulletModel {
 };
 
 std::shared_ptr<const BulletModel> compile(const Scene& scene, const BulletDef& def) {
-  if (scene.space->name() != "se3") throw std::invalid_argument("the Bullet engine simulates SE3 scenes");
-  if (scene.body_solids.empty()) throw std::invalid_argument("the Bullet engine needs the body's solids");
+  if (!std::holds_alternative<SolidParts>(scene.parts) || scene.space->dim() != 6)
+    throw std::invalid_argument("the Bullet engine simulates SE3 scenes (solids)");
+  if (scene.solids().body.empty()) throw std::invalid_argument("the Bullet engine needs the body's solids");
   if (!(def.solver_iterations >= 1 && def.solver_iterations <= 1000) || !(def.margin > 0.0 && def.margin <= 0.01))
     throw std::invalid_argument("Bullet: solver_iterations from 1 to 1000, margin in (0, 0.01]");
   auto m = std::make_shared<BulletModel>();
@@ -48,7 +49,7 @@ std::shared_ptr<const BulletModel> compile(const Scene& scene, const BulletDef& 
   // The centre of mass: each solid's point mean, weighted by its bounding box's volume (uniform
   // density, exact for boxes and regular prisms).
   double total = 0.0;
-  for (const Solid& s : scene.body_solids) {
+  for (const Solid& s : scene.solids().body) {
     Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300}, mean;
     for (const Vec3& v : s) {
       lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
@@ -60,7 +61,7 @@ std::shared_ptr<const BulletModel> compile(const Scene& scene, const BulletDef& 
     total += vol;
   }
   m->com = {m->com.x / total, m->com.y / total, m->com.z / total};
-  for (const Solid& s : scene.body_solids) {
+  for (const Solid& s : scene.solids().body) {
     Solid c;
     for (const Vec3& v : s) c.push_back({v.x - m->com.x, v.y - m->com.y, v.z - m->com.z});
     m->body.push_back(c);
@@ -102,7 +103,7 @@ class BulletSimulator final : public Simulator {
     world_.getSolverInfo().m_numIterations = m_->def.solver_iterations;
     world_.getDispatchInfo().m_enableSatConvex = true;
     const double mu = m_->scene.physics.friction;
-    for (const Solid& s : m_->scene.obstacle_solids) {
+    for (const Solid& s : m_->scene.solids().obstacles) {
       obstacle_shapes_.push_back(hull(s, m_->def.margin));
       btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, obstacle_shapes_.back().get());
       info.m_friction = 1.0;  // Bullet multiplies the two coefficients: the body's is mu
