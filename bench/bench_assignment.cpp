@@ -12,7 +12,7 @@
 #include "cmdp/mdp/transitions.hpp"
 #include "cmdp/noise.hpp"
 #include "cmdp/nn/kdtree.hpp"
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/scene.hpp"
 #include "cmdp/engine/sim_pool.hpp"
 
@@ -27,7 +27,7 @@ struct Cloud {
   std::unique_ptr<KdTree> tree;
   std::vector<Pose> outcomes;
   Cloud() {
-    const auto engine = make_box2d_engine(scene);
+    const auto engine = make_engine(scene);
     SimPool sims(*engine, 2);
     ContactSamplerOptions co;
     co.samples = 5000;

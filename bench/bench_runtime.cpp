@@ -16,7 +16,7 @@
 #include <filesystem>
 
 #include "cmdp/artifact.hpp"
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/eval/perturbation.hpp"
 #include "cmdp/noise.hpp"
@@ -33,7 +33,7 @@ struct LoadedPlan {
   std::vector<std::vector<Pose>> rollouts;  // the trials the rollout poses come from, in order
   explicit LoadedPlan(bool localized) {
     Scene scene = load_scene("peg_in_hole");
-    const auto engine = make_box2d_engine(scene);
+    const auto engine = make_engine(scene);
     const PlanOptions po = default_options(Method::Composite);
     RunSettings run;
     run.threads = 2;
@@ -45,7 +45,7 @@ struct LoadedPlan {
     runtime = std::make_unique<PlanRuntime>(file);
     std::filesystem::remove(file);
     state_poses = runtime->plan().mdp.states;
-    const auto sim = make_box2d_engine(world)->make_simulator();
+    const auto sim = make_engine(world)->make_simulator();
     const auto noise = make_noise_model(world);
     std::vector<Pose> path;
     for (std::uint64_t trial = 0; rollout_poses.size() < 10000; ++trial) {

@@ -352,7 +352,8 @@ std::vector<std::string> localize_items(const py::object& localize) {
 
 std::shared_ptr<PyPlan> make_plan(cmdp::Scene scene, const std::string& method_name, const py::object& output,
                                   int threads, const py::object& progress, const py::object& robust,
-                                  const py::object& localize, bool engine_only, const py::kwargs& kwargs) {
+                                  const py::object& localize, bool engine_only, const std::string& engine_name,
+                                  const py::kwargs& kwargs) {
   const cmdp::Method method = method_of(method_name);
   if (!localize.is_none()) cmdp_app::set_localization(scene, localize_items(localize), "localize");
   const std::vector<std::string> spread = items_of(robust, "robust");
@@ -372,6 +373,7 @@ std::shared_ptr<PyPlan> make_plan(cmdp::Scene scene, const std::string& method_n
   }
   cmdp::check_memory(scene, p->art.options, method);
   cmdp::EngineOptions def;
+  def.name = engine_name;
   def.analytic_free_space = !engine_only;
   const auto engine = cmdp::make_engine(scene, def);
   cmdp::RunSettings run;
@@ -802,8 +804,9 @@ PYBIND11_MODULE(_cmdp, m) {
          "Solves the stored transitions for another goal (a goal region of the scene by name, or "
          "'x0,x1,y0,y1,theta0,theta1'), in place; returns what cmdp resolve --json reports.")
       .def("evaluate", [](const PyPlan& p, int trials, const py::object& seed, int threads, const py::object& perturb,
-                          const py::object& localize) {
+                          const py::object& localize, const std::string& engine) {
         cmdp_app::EvaluateArgs a;
+        a.engine = engine;
         a.file = p.file;
         a.trials = trials;
         a.has_seed = !seed.is_none();
@@ -819,8 +822,10 @@ PYBIND11_MODULE(_cmdp, m) {
         }
         return json_to_python(cmdp_app::to_json(r));
       }, "trials"_a = 500, "seed"_a = py::none(), "threads"_a = 0, "perturb"_a = py::none(), "localize"_a = py::none(),
+         "engine"_a = "",
          "Rolls the plan out in the simulator: the dictionary `cmdp evaluate --json` prints. localize= in place of "
-         "the plan's localization ({'shift_x': (lo, hi), 'step': s}; {}: none).")
+         "the plan's localization ({'shift_x': (lo, hi), 'step': s}; {}: none); engine= runs the trials in another "
+         "registered engine for the scene's space (default: the plan's).")
       .def("rollout", [](const PyPlan& p, std::uint64_t trial, const py::object& seed, const py::object& perturb,
                          const py::object& localize) {
         cmdp::Scene believed = p.art.scene;
@@ -866,12 +871,13 @@ PYBIND11_MODULE(_cmdp, m) {
 
   m.def("plan", &make_plan, "scene"_a, "method"_a = "composite", py::kw_only(), "output"_a = py::none(),
         "threads"_a = 0, "progress"_a = py::none(), "robust"_a = py::none(), "localize"_a = py::none(),
-        "engine_only"_a = false,
+        "engine_only"_a = false, "engine"_a = "",
         "Plans `scene` with `method` (full, composite, sarsa) and the parameters of cmdp plan by their "
         "registry names (samples=..., samples_per_action=..., depth=...). output=PATH writes the plan file as "
         "the build goes, resumably (Ctrl-C raises cmdp.Interrupted with every completed chunk saved); "
         "progress(label, done, total) is called from this thread about every 0.1 s; robust={'shift_x': (lo, hi), ...} "
-        "plans over a spread of worlds; localize={'shift_x': (lo, hi), 'step': s} makes its executors find the fixture by touch.");
+        "plans over a spread of worlds; localize={'shift_x': (lo, hi), 'step': s} makes its executors find the fixture by touch; "
+        "engine='bullet' names the physics engine (default: the scene's, else its space's).");
   m.def("resume", &resume_plan, "path"_a, py::kw_only(), "threads"_a = 0, "progress"_a = py::none(),
         "Finishes an interrupted build (as cmdp plan --resume) and returns the plan; a complete file is loaded.");
 

@@ -33,6 +33,7 @@ add_executable(cmdp_tests
   test_world.cpp
   test_localization.cpp
   test_runtime.cpp
+  engines/engine_properties.cpp
 )
 target_link_libraries(cmdp_tests PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   box2d::box2d Eigen3::Eigen PkgConfig::CAIRO PkgConfig::HDF5 GIF::GIF)

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "cmdp/artifact.hpp"
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/parameters.hpp"
 #include "cmdp/planner.hpp"
@@ -38,7 +38,7 @@ inline std::unique_ptr<cmdp::Plan> shared_plan(const std::string& name, const cm
       // damaged or foreign: built again below
     }
   }
-  const auto engine = cmdp::make_box2d_engine(scene);
+  const auto engine = cmdp::make_engine(scene);
   auto plan = cmdp::make_plan(scene, *engine, options, method);
   fs::create_directories(dir, ec);
   cmdp::write_plan_file(path.string(), scene, engine->info(), options, *plan, cmdp::Provenance{});

@@ -1,7 +1,7 @@
 // Plan files: round trip, digests across thread counts and interrupted builds, damaged files.
 #include <gtest/gtest.h>
 
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "test_support.hpp"
 #include <hdf5.h>
 #include <sys/wait.h>
@@ -28,7 +28,7 @@ using namespace cmdp::se2;  // kX, kY, kTheta
 namespace {
 
 // The engine information every plan of these tests records: Box2D with its defaults.
-const cmdp::EngineInfo kBox2D = cmdp::make_box2d_engine(cmdp::load_scene("peg_in_hole"))->info();
+const cmdp::EngineInfo kBox2D = cmdp::make_engine(cmdp::load_scene("peg_in_hole"))->info();
 
 cmdp::PlanOptions small_options() {
   cmdp::PlanOptions po;
@@ -72,7 +72,7 @@ struct Built {
 const Built& composite_plan() {
   static const Built b = [] {
     Built x;
-    x.plan = cmdp::plan_composite(x.scene, *cmdp::make_box2d_engine(x.scene), small_options());
+    x.plan = cmdp::plan_composite(x.scene, *cmdp::make_engine(x.scene), small_options());
     x.path = scratch("composite.h5").string();
     cmdp::write_plan_file(x.path, x.scene, kBox2D, small_options(), *x.plan, test_provenance());
     return x;
@@ -188,7 +188,7 @@ TEST(Artifact, RoundTripKeepsEveryArray) {
 
 TEST(Artifact, DigestIsTheSameForOneAndTwoThreads) {
   const cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
-  const auto engine = cmdp::make_box2d_engine(scene);
+  const auto engine = cmdp::make_engine(scene);
   for (cmdp::Method method : {cmdp::Method::Full, cmdp::Method::Composite}) {
     cmdp::PlanOptions one = small_options(), two = small_options();
     two.chunk_states = 17;  // chunking must not matter either
@@ -226,7 +226,7 @@ cmdp::BuildInterrupted build_until_stopped(const cmdp::Scene& scene, const cmdp:
   std::atomic<bool> stop{false};
   StoppingJournal journal(dir, stop, after, stage);
   try {
-    cmdp::finish_plan(scene, *cmdp::make_box2d_engine(scene), opt, plan, cmdp_test::journalled(&journal, &stop));
+    cmdp::finish_plan(scene, *cmdp::make_engine(scene), opt, plan, cmdp_test::journalled(&journal, &stop));
   } catch (const cmdp::BuildInterrupted& e) {
     return e;
   }
@@ -239,7 +239,7 @@ TEST(Artifact, InterruptedAndResumedBuildHasTheSameDigest) {
   const std::string path = scratch("resumed.h5").string();
   fs::remove_all(path + ".parts");
   const cmdp::PlanOptions opt = small_options();
-  auto plan = cmdp::sample_plan(scene, *cmdp::make_box2d_engine(scene), opt, cmdp::Method::Composite);
+  auto plan = cmdp::sample_plan(scene, *cmdp::make_engine(scene), opt, cmdp::Method::Composite);
   cmdp::write_partial_plan_file(path, scene, kBox2D, opt, *plan);
   const cmdp::BuildInterrupted stopped = build_until_stopped(scene, opt, *plan, path, 3, 0);
   EXPECT_EQ(stopped.stage, 0u);
@@ -248,11 +248,11 @@ TEST(Artifact, InterruptedAndResumedBuildHasTheSameDigest) {
   cmdp::PlanArtifact partial = cmdp::read_plan_file(path);
   ASSERT_FALSE(partial.complete);
   cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, kBox2D, partial.options));
-  cmdp::finish_plan(partial.scene, *cmdp::make_box2d_engine(partial.scene, partial.engine, path), partial.options,
+  cmdp::finish_plan(partial.scene, *cmdp::make_engine(partial.scene, partial.engine, path), partial.options,
                     *partial.plan, cmdp_test::journalled(&dir, nullptr, 1));  // resumed on another thread count
   EXPECT_EQ(dir.loaded(), stopped.saved_chunks);  // the saved chunks were loaded, not simulated again
 
-  const auto whole = cmdp::plan_composite(scene, *cmdp::make_box2d_engine(scene), opt);
+  const auto whole = cmdp::plan_composite(scene, *cmdp::make_engine(scene), opt);
   EXPECT_EQ(cmdp::transitions_digest(partial.plan->mdp), cmdp::transitions_digest(whole->mdp));
   EXPECT_EQ(partial.plan->stats.calls, whole->stats.calls);
   EXPECT_EQ(partial.plan->solution.value, whole->solution.value);
@@ -267,7 +267,7 @@ TEST(Artifact, BuildInterruptedDuringRefinementResumes) {
   fs::remove_all(path + ".parts");
   cmdp::PlanOptions opt = small_options();
   opt.chunk_states = 16;
-  auto plan = cmdp::sample_plan(scene, *cmdp::make_box2d_engine(scene), opt, cmdp::Method::Composite);
+  auto plan = cmdp::sample_plan(scene, *cmdp::make_engine(scene), opt, cmdp::Method::Composite);
   const std::size_t sampled = plan->mdp.num_states();
   cmdp::write_partial_plan_file(path, scene, kBox2D, opt, *plan);
   const cmdp::BuildInterrupted stopped = build_until_stopped(scene, opt, *plan, path, 1, /*stage=*/1);
@@ -278,11 +278,11 @@ TEST(Artifact, BuildInterruptedDuringRefinementResumes) {
   ASSERT_FALSE(partial.complete);
   ASSERT_EQ(partial.plan->mdp.num_states(), sampled);  // the partial file holds the sampled states
   cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, kBox2D, partial.options));
-  cmdp::finish_plan(partial.scene, *cmdp::make_box2d_engine(partial.scene, partial.engine, path), partial.options,
+  cmdp::finish_plan(partial.scene, *cmdp::make_engine(partial.scene, partial.engine, path), partial.options,
                     *partial.plan, cmdp_test::journalled(&dir, nullptr, 1));  // resumed on another thread count
   EXPECT_EQ(dir.loaded(), (sampled + opt.chunk_states - 1) / opt.chunk_states + stopped.saved_chunks);
 
-  const auto whole = cmdp::plan_composite(scene, *cmdp::make_box2d_engine(scene), opt);
+  const auto whole = cmdp::plan_composite(scene, *cmdp::make_engine(scene), opt);
   ASSERT_EQ(whole->refined.size(), 2u);
   EXPECT_GT(whole->refined[0], 0u);
   EXPECT_EQ(partial.plan->refined, whole->refined);
@@ -296,18 +296,18 @@ TEST(Artifact, ChunksOfAnotherBuildAreRefused) {
   const std::string path = scratch("foreign.h5").string();
   fs::remove_all(path + ".parts");
   cmdp::PlanOptions opt = small_options();
-  auto plan = cmdp::sample_plan(scene, *cmdp::make_box2d_engine(scene), opt, cmdp::Method::Full);
+  auto plan = cmdp::sample_plan(scene, *cmdp::make_engine(scene), opt, cmdp::Method::Full);
   {
     cmdp::ChunkDirectory dir(path, cmdp::build_tag(*plan, kBox2D, opt));
     std::atomic<bool> stop{false};
     StoppingJournal journal(dir, stop, 1);
-    EXPECT_THROW(cmdp::finish_plan(scene, *cmdp::make_box2d_engine(scene), opt, *plan, cmdp_test::journalled(&journal, &stop)),
+    EXPECT_THROW(cmdp::finish_plan(scene, *cmdp::make_engine(scene), opt, *plan, cmdp_test::journalled(&journal, &stop)),
                  cmdp::BuildInterrupted);
   }
   opt.samples_per_action = 5;  // another build: its chunks must not be mixed in
   cmdp::ChunkDirectory other(path, cmdp::build_tag(*plan, kBox2D, opt));
   try {
-    cmdp::finish_plan(scene, *cmdp::make_box2d_engine(scene), opt, *plan, cmdp_test::journalled(&other, nullptr));
+    cmdp::finish_plan(scene, *cmdp::make_engine(scene), opt, *plan, cmdp_test::journalled(&other, nullptr));
     FAIL() << "foreign chunk accepted";
   } catch (const cmdp::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("belongs to another build"), std::string::npos) << e.what();

@@ -364,3 +364,46 @@ TEST(Cli, ASceneFilesPlanBlockSetsDefaultsUnderTheFlags) {
   const auto full = nlohmann::json::parse(run("run --scene " + scene + " --method full --samples 400 --sims 2 --trials 2 --quiet --json").out);
   EXPECT_EQ(full["parameters"]["samples"], 400);  // the block is the composite's only
 }
+
+TEST(Cli, TheEngineIsChosenByNameAndCheckedAgainstTheScenesSpace) {
+  const std::string sim = "simulate --scene peg_in_hole --pose 0,1.3,0 --command 0,-1,0 --steps 4 --seed 3 --json";
+  const CliResult by_default = run(sim), named = run(sim + " --engine box2d");
+  ASSERT_EQ(by_default.code, 0);
+  EXPECT_EQ(named.out, by_default.out) << "box2d is the SE2 scenes' default";
+  const CliResult wrong = run_with_errors(sim + " --engine bullet");
+  EXPECT_EQ(wrong.code, 2);
+  EXPECT_NE(wrong.out.find("--engine: error: engine 'bullet' simulates se3 scenes; peg_in_hole is se2 (box2d)"),
+            std::string::npos)
+      << wrong.out;
+  const CliResult unknown = run_with_errors(sim + " --engine ode");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.out.find("'ode' is no engine of cmdp's (for this scene: box2d)"), std::string::npos) << unknown.out;
+  // A scene file's `engine:` is checked where it is written.
+  const std::string file = testing::TempDir() + "/engine_scene.yaml";
+  std::string text = cmdp::builtin_scenes().front().text;
+  text += "\nengine: bullet\n";
+  FILE* f = std::fopen(file.c_str(), "w");
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+  const int line = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+  const CliResult in_file = run_with_errors("simulate --scene " + file + " --pose 0,1.3,0 --command 0,-1,0");
+  EXPECT_EQ(in_file.code, 2);
+  EXPECT_NE(in_file.out.find(file + ":" + std::to_string(line) + ": error: 'engine' 'bullet' simulates se3 scenes"),
+            std::string::npos)
+      << in_file.out;
+}
+
+TEST(Cli, EvaluateReportsThePlansEngineAndTheTrialsOne) {
+  const std::string plan = testing::TempDir() + "/engine_plan.h5";
+  ASSERT_EQ(run("plan --scene peg_in_hole --method composite --samples 300 --sims 2 --refine 0 --quiet --engine box2d -o " + plan).code, 0);
+  const CliResult same = run("evaluate " + plan + " --trials 20 --json --quiet");
+  const CliResult named = run("evaluate " + plan + " --trials 20 --json --quiet --engine box2d");
+  ASSERT_EQ(same.code, 0);
+  ASSERT_EQ(named.code, 0);
+  const auto a = nlohmann::json::parse(same.out), b = nlohmann::json::parse(named.out);
+  EXPECT_EQ(a["engine"], "box2d");
+  EXPECT_FALSE(a.contains("evaluation_engine"));
+  EXPECT_EQ(b["evaluation_engine"], "box2d");
+  EXPECT_EQ(a["evaluation"]["successes"], b["evaluation"]["successes"]) << "the same engine runs the same trials";
+  EXPECT_EQ(run("evaluate " + plan + " --trials 5 --quiet --engine bullet").code, 2);
+}

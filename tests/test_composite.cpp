@@ -1,7 +1,7 @@
 // The composite MDP: Alg. 1 sampling, Alg. 2 reachability, feedback options, end to end.
 #include <gtest/gtest.h>
 
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 
 #include <algorithm>
 #include <array>
@@ -179,7 +179,7 @@ TEST(OutcomeAssignment, Se3UsesTheWholePose) {
 
 TEST(ContactSampler, StatesAreNearContactAndDecimated) {
   const Scene scene = load_scene("peg_in_hole");
-  SimPool sims(*make_box2d_engine(scene), 2);
+  SimPool sims(*make_engine(scene), 2);
   ContactSamplerOptions opt;
   opt.samples = 1500;
   opt.base.goal_samples = 10;
@@ -211,7 +211,7 @@ TEST(ContactSampler, StatesAreNearContactAndDecimated) {
 TEST(FeedbackOption, ReachesItsTargetRegionInMostNoisyRuns) {
   // A surface point resting on the surface left of the hole, and a target across free space.
   const Scene scene = load_scene("peg_in_hole");
-  const auto simulator = make_box2d_engine(scene)->make_simulator();
+  const auto simulator = make_engine(scene)->make_simulator();
   Simulator& sim = *simulator;
   const auto noise = make_noise_model(scene);
   std::vector<Pose> states = {{-1.2, 1.02, 0.0}, {-0.2, 1.6, 0.0}, {0.6, 1.02, 0.0}};
@@ -237,7 +237,7 @@ TEST(CompositeMdp, IdenticalForOneAndTwoThreads) {
   po.samples_per_action = 4;
   po.seed = 2;
   auto run = [&](int threads) {
-    return plan_composite(scene, *cmdp::make_box2d_engine(scene), po, cmdp_test::threads(threads));
+    return plan_composite(scene, *cmdp::make_engine(scene), po, cmdp_test::threads(threads));
   };
   const auto a = run(1), b = run(2);
   auto same = [](const auto& x, const auto& y) {
@@ -263,7 +263,7 @@ TEST(CompositeMdp, IdenticalForOneAndTwoThreads) {
 
 TEST(CompositeMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto plan = plan_composite(scene, *cmdp::make_box2d_engine(scene), cmdp_test::plan_options(3000, 6));
+  const auto plan = plan_composite(scene, *cmdp::make_engine(scene), cmdp_test::plan_options(3000, 6));
   const EvalOptions eo = cmdp_test::trials(200, 6);
   const Evaluation composite = cmdp_test::evaluate_plan(scene, *plan, eo);
   const Evaluation base = cmdp_test::waypoint_baseline(scene, eo);
@@ -274,7 +274,7 @@ TEST(CompositeMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
 
 TEST(CompositeMdp, BlockIntoOpeningBeatsTheWaypointController) {
   const Scene scene = load_scene("block_opening");
-  const auto plan = plan_composite(scene, *cmdp::make_box2d_engine(scene), cmdp_test::plan_options(3000, 7));
+  const auto plan = plan_composite(scene, *cmdp::make_engine(scene), cmdp_test::plan_options(3000, 7));
   const EvalOptions eo = cmdp_test::trials(150, 7);
   const Evaluation composite = cmdp_test::evaluate_plan(scene, *plan, eo);
   const Evaluation base = cmdp_test::waypoint_baseline(scene, eo);
@@ -289,7 +289,7 @@ TEST(CompositeMdp, NarrowCorridorPrefersTheAngledSide) {
   const Scene scene = load_scene("narrow_corridor");
   ASSERT_EQ(scene.goals.size(), 2u);
   ASSERT_EQ(scene.goals[0].name, "angled_first");
-  const auto plan = plan_composite(scene, *cmdp::make_box2d_engine(scene), cmdp_test::plan_options(5000, 3));
+  const auto plan = plan_composite(scene, *cmdp::make_engine(scene), cmdp_test::plan_options(5000, 3));
   const Evaluation ev = cmdp_test::evaluate_plan(scene, *plan, cmdp_test::trials(100, 3));
   EXPECT_GE(ev.success_rate, 0.95);
   EXPECT_GE(ev.goal_counts[0], 0.9 * ev.successes) << "angled " << ev.goal_counts[0] << ", blunt " << ev.goal_counts[1];

@@ -1,7 +1,7 @@
 // The full MDP pipeline on real scenes: sampling, transitions, determinism, end to end.
 #include <gtest/gtest.h>
 
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 
 #include <cstring>
 
@@ -31,7 +31,7 @@ PlanOptions small_plan() {
 
 TEST(Sampler, StatesAreValidInTheWorkspaceAndGoalStatesAreTagged) {
   const Scene scene = load_scene("peg_in_hole");
-  SimPool sims(*make_box2d_engine(scene), 2);
+  SimPool sims(*make_engine(scene), 2);
   SamplerOptions opt;
   opt.samples = 2000;
   opt.goal_samples = 30;
@@ -55,7 +55,7 @@ TEST(Sampler, StatesAreValidInTheWorkspaceAndGoalStatesAreTagged) {
 
 TEST(FullMdp, RowsAreDistributionsAndFreeSpaceMovesLikeTheCommand) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto plan = plan_full(scene, *cmdp::make_box2d_engine(scene), small_plan(), cmdp_test::threads(2));
+  const auto plan = plan_full(scene, *cmdp::make_engine(scene), small_plan(), cmdp_test::threads(2));
   const Mdp& m = plan->mdp;
   EXPECT_EQ(m.check(), "");
   EXPECT_EQ(m.actions.size(), 26u);
@@ -83,8 +83,8 @@ TEST(FullMdp, RowsAreDistributionsAndFreeSpaceMovesLikeTheCommand) {
 
 TEST(FullMdp, IdenticalForOneAndTwoThreads) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto a = plan_full(scene, *cmdp::make_box2d_engine(scene), small_plan(), cmdp_test::threads(1));
-  const auto b = plan_full(scene, *cmdp::make_box2d_engine(scene), small_plan(), cmdp_test::threads(2));
+  const auto a = plan_full(scene, *cmdp::make_engine(scene), small_plan(), cmdp_test::threads(1));
+  const auto b = plan_full(scene, *cmdp::make_engine(scene), small_plan(), cmdp_test::threads(2));
   auto same = [](const auto& x, const auto& y) {
     return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(x[0])) == 0;
   };
@@ -115,7 +115,7 @@ TEST(Evaluation, WilsonIntervalAndDeterministicTrials) {
   }
 
   const Scene scene = load_scene("peg_in_hole");
-  const auto engine = make_box2d_engine(scene);
+  const auto engine = make_engine(scene);
   const WaypointPlan wp = make_waypoint_plan(scene, *engine->make_checker());
   EvalOptions eo;
   eo.trials = 40;
@@ -134,7 +134,7 @@ TEST(Evaluation, WilsonIntervalAndDeterministicTrials) {
 
 TEST(FullMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto engine = make_box2d_engine(scene);
+  const auto engine = make_engine(scene);
   const auto plan = plan_full(scene, *engine, cmdp_test::plan_options(8000, 5));
   const EvalOptions eo = cmdp_test::trials(200, 5);
   const Evaluation mdp = evaluate(
@@ -150,7 +150,7 @@ TEST(FullMdp, PlansTooLargeForMemoryAreRefusedUpFront) {
   PlanOptions po = default_options(Method::Full);
   po.samples = 100000000;  // the registry's largest: about 800 GB of transitions
   EXPECT_THROW(check_memory(scene, po, Method::Full), InputError);
-  EXPECT_THROW(plan_full(scene, *make_box2d_engine(scene), po), InputError);
+  EXPECT_THROW(plan_full(scene, *make_engine(scene), po), InputError);
   EXPECT_NO_THROW(check_memory(scene, default_options(Method::Full), Method::Full));
   EXPECT_NO_THROW(check_memory(scene, default_options(Method::Composite), Method::Composite));
 }

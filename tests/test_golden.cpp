@@ -8,7 +8,7 @@
 #include <string>
 
 #include "cmdp/artifact.hpp"
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/planner.hpp"
 #include "test_support.hpp"
 
@@ -35,7 +35,7 @@ cmdp::PlanOptions golden_options(const std::string& method) {
 
 std::unique_ptr<cmdp::Plan> golden_plan(const cmdp::Scene& scene, const std::string& method, int threads) {
   const cmdp::PlanOptions po = golden_options(method);
-  const auto engine = cmdp::make_box2d_engine(scene);
+  const auto engine = cmdp::make_engine(scene);
   const cmdp::RunSettings run = cmdp_test::threads(threads);
   return is_full(method) ? cmdp::plan_full(scene, *engine, po, run) : cmdp::plan_composite(scene, *engine, po, run);
 }
@@ -114,7 +114,7 @@ TEST(GoldenDigest, BaselinesAreUnchanged) {
       cmdp::PlanOptions po = cmdp_test::plan_options(1500, 0);
       if (g.aided) po.sarsa = cmdp::default_options(cmdp::Method::Sarsa).sarsa;
       po.sarsa.budget = 100000;
-      const auto plan = cmdp::plan_sarsa(scene, *cmdp::make_box2d_engine(scene), po);
+      const auto plan = cmdp::plan_sarsa(scene, *cmdp::make_engine(scene), po);
       episodes = plan->sarsa.episodes;
       q_hash = fnv1a(plan->sarsa.q);
       ev = cmdp_test::evaluate_plan(scene, *plan, cmdp_test::trials(kTrials, 0));

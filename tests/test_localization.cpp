@@ -84,7 +84,7 @@ TEST(Localization, TheGridSpansEveryRangeAtMostAStepApart) {
 // with the command turned into that frame, is stepping the world's (to float rounding).
 TEST(Localization, TheFixtureFrameIsTheOneTheEngineSees) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto engine = make_box2d_engine(scene);
+  const auto engine = make_engine(scene);
   const auto world_sim = engine->make_simulator();
   const auto scene_sim = engine->make_simulator();
   const World w = fixture_world(scene, 0.03, -0.01, 0.04);
@@ -115,7 +115,7 @@ TEST(Localization, TheFixtureFrameIsTheOneTheEngineSees) {
 // and the estimate leaves the scene's fixture.
 TEST(Localization, OnlyContactTellsTheCandidatesApart) {
   const Scene scene = localized("peg_in_hole", {"shift_x=-0.05,0.05", "step=0.005"});
-  const auto engine = make_box2d_engine(scene);
+  const auto engine = make_engine(scene);
   LocalizingExecutor ex(scene, *engine, std::make_unique<Constant>(Twist{{0.0, -1.0, 0.0}}));
   const auto world = engine->make_simulator();
   world->set_world(fixture_world(scene, 0.05, 0.0, 0.0));
@@ -193,10 +193,10 @@ TEST(Localization, OnlyContactTellsTheCandidatesApartInSe3) {
 TEST(LocalizingExecutor, FindsAMovedHoleByTouch) {
   const Scene nominal = load_scene("peg_in_hole");
   const Scene scene = localized("peg_in_hole", {"shift_x=-0.05,0.05", "step=0.005"});
-  const auto engine = make_box2d_engine(nominal);
+  const auto engine = make_engine(nominal);
   const auto plan = make_plan(nominal, *engine, default_options(Method::Composite), Method::Composite);
   const Scene world = perturbed(nominal, parse_perturbation({"shift=0.05,0"}));
-  const auto world_engine = make_box2d_engine(world);
+  const auto world_engine = make_engine(world);
   const auto run = [&](const Scene& belief, const Scene& in, const Engine& in_engine, int threads) {
     EvalOptions eo = cmdp_test::trials(150, 0);
     eo.threads = threads;

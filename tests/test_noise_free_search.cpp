@@ -2,7 +2,7 @@
 // composite policy against it on the corridor without noise.
 #include <gtest/gtest.h>
 
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 
 #include <cmath>
 #include <functional>
@@ -46,7 +46,7 @@ TEST(NoiseFreeSearch, StraightTranslationInFreeSpace) {
   there.axis[kY] = {2.2, 2.3};
   there.axis[kTheta] = {-0.3, 0.3};
   scene.goals = {there};
-  const auto simulator = make_box2d_engine(scene)->make_simulator();
+  const auto simulator = make_engine(scene)->make_simulator();
   Simulator& sim = *simulator;
   const auto r = noise_free_shortest_path(scene, sim, Pose{0.0, 2.25, 0.0}, scene.space->actions(1));
   EXPECT_EQ(r.steps, 10);  // 0.95 away at 0.1 per step
@@ -61,7 +61,7 @@ TEST(NoiseFreeSearch, StraightTranslationInFreeSpace) {
 // engine.
 TEST(NoiseFreeSearch, MatchesExhaustiveSearchIntoTheHole) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto simulator = make_box2d_engine(scene)->make_simulator();
+  const auto simulator = make_engine(scene)->make_simulator();
   Simulator& sim = *simulator;
   const auto actions = scene.space->actions(1);
   const Pose start{0.09, 1.04, 0.06};
@@ -97,7 +97,7 @@ TEST(NoiseFreeSearch, CorridorPolicyIsNearTheBestNoiseFreePaths) {
     const Region& goal = only.goals[0];
     const auto plan = cmdp_test::noise_free_corridor_plan(g);
     const Evaluation ev = cmdp_test::evaluate_plan(only, *plan, cmdp_test::trials(starts, 1));
-    SimPool sims(*cmdp::make_box2d_engine(only), 2);
+    SimPool sims(*cmdp::make_engine(only), 2);
     std::vector<int> best(starts);
     parallel_for(starts, 2, [&](std::size_t t, int w) {
       best[t] = noise_free_shortest_path(only, sims[w], start_pose(only, sims[w], 1, t), plan->mdp.actions).steps;

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "cmdp/artifact.hpp"
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/parameters.hpp"
 #include "cmdp/scene.hpp"
 
@@ -134,7 +134,7 @@ TEST(Parameters, EveryPlanFileParameterRoundTripsThroughThePlanFile) {
   ASSERT_EQ(changed, in_file) << "a registry parameter this test does not set away from its default";
 
   const Scene scene = load_scene("peg_in_hole");
-  const auto engine = make_box2d_engine(scene);
+  const auto engine = make_engine(scene);
   const auto plan = plan_full(scene, *engine, o);
   const std::string path = (std::filesystem::temp_directory_path() / "cmdp_registry_roundtrip.h5").string();
   write_plan_file(path, scene, engine->info(), o, *plan, Provenance{});

@@ -81,7 +81,7 @@ TEST(Perturbation, NoneLeavesTheWorldAsPlanned) {
 // centre; a body pose moved with them has the same clearance; the start region and the body stay.
 TEST(Perturbation, FixtureShiftAndTurnMoveObstaclesAndGoalsTogether) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto nominal = make_box2d_engine(scene)->make_checker();
+  const auto nominal = make_engine(scene)->make_checker();
   const Pose probe{0.005, 0.3, 0.01};  // in the hole, near its right wall
   {
     const Scene s = perturbed(scene, parse_perturbation({"shift=0.05,-0.02"}));
@@ -89,7 +89,7 @@ TEST(Perturbation, FixtureShiftAndTurnMoveObstaclesAndGoalsTogether) {
     EXPECT_EQ(s.polygons().obstacles[0][1].y, scene.polygons().obstacles[0][1].y - 0.02);
     EXPECT_EQ(s.goals[0].axis[se2::kX].lo, scene.goals[0].axis[se2::kX].lo + 0.05);
     EXPECT_EQ(s.start.axis[se2::kX].lo, scene.start.axis[se2::kX].lo);
-    const auto moved = make_box2d_engine(s)->make_checker();
+    const auto moved = make_engine(s)->make_checker();
     EXPECT_NEAR(moved->clearance({probe[0] + 0.05, probe[1] - 0.02, probe[2]}), nominal->clearance(probe), 1e-5);
     EXPECT_LT(moved->clearance(probe), nominal->clearance(probe)) << "the wall came closer";
   }
@@ -101,7 +101,7 @@ TEST(Perturbation, FixtureShiftAndTurnMoveObstaclesAndGoalsTogether) {
     const double dx = probe[0] - c[0], dy = probe[1] - c[1];
     const Pose turned{c[0] - std::sin(turn) * dy + std::cos(turn) * dx, c[1] + std::sin(turn) * dx + std::cos(turn) * dy,
                       probe[2] + turn};
-    EXPECT_NEAR(make_box2d_engine(s)->make_checker()->clearance(turned), nominal->clearance(probe), 1e-4);
+    EXPECT_NEAR(make_engine(s)->make_checker()->clearance(turned), nominal->clearance(probe), 1e-4);
     EXPECT_NEAR(s.goals[0].axis[se2::kTheta].lo, scene.goals[0].axis[se2::kTheta].lo + turn, 1e-12);
     EXPECT_NEAR(s.goals[0].center()[0], c[0], 1e-12) << "the pivot is the goal's centre";
   }
@@ -112,14 +112,14 @@ TEST(Perturbation, FixtureShiftAndTurnMoveObstaclesAndGoalsTogether) {
 // physics (friction, body size, noise) reach the trials.
 TEST(Perturbation, TheControllerKeepsItsBeliefInAChangedWorld) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto engine = make_box2d_engine(scene);
+  const auto engine = make_engine(scene);
   const WaypointPlan wp = make_waypoint_plan(scene, *engine->make_checker());
   const auto factory = [&] { return std::make_unique<WaypointController>(wp); };
   const EvalOptions opt = cmdp_test::trials(300, 0);
   const Evaluation nominal = evaluate(scene, *engine, factory, opt, nullptr);
   for (const char* item : {"shift=0.05,0", "body_scale=1.05", "sigma=0.8"}) {
     const Scene world = perturbed(scene, parse_perturbation({item}));
-    const Evaluation e = evaluate(world, *make_box2d_engine(world), factory, opt, nullptr);
+    const Evaluation e = evaluate(world, *make_engine(world), factory, opt, nullptr);
     EXPECT_LT(e.success_rate, nominal.ci_lo) << item << ": " << e.successes << " vs " << nominal.successes;
   }
 }

@@ -6,7 +6,7 @@
 #include <gif_lib.h>
 #include <gtest/gtest.h>
 
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "png_image.hpp"
 
 #include <array>
@@ -58,7 +58,7 @@ ScenePlan small_composite(const std::string& name) {
   po.goal_samples = 5;
   po.samples_per_action = 2;
   po.composite.option_samples = 2;
-  const auto engine = make_box2d_engine(sp.scene);
+  const auto engine = make_engine(sp.scene);
   sp.plan = plan_composite(sp.scene, *engine, po);
   const auto sim = engine->make_simulator();
   const auto noise = make_noise_model(sp.scene);
@@ -174,7 +174,7 @@ TEST(Plots, APlanWithoutOptionsSaysSo) {
   po.samples = 300;
   po.goal_samples = 5;
   po.samples_per_action = 2;
-  const auto plan = plan_full(scene, *cmdp::make_box2d_engine(scene), po);
+  const auto plan = plan_full(scene, *cmdp::make_engine(scene), po);
   ASSERT_TRUE(plan->mdp.option_target.empty());
   PlotOptions opt;
   plot_options(temp("no_options.svg"), scene, plan->mdp, nullptr, opt);

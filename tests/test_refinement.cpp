@@ -1,7 +1,7 @@
 // Policy-driven refinement of the composite cloud (mdp/refinement.hpp).
 #include <gtest/gtest.h>
 
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/mdp/refinement.hpp"
@@ -25,14 +25,14 @@ PlanOptions options(std::size_t samples, std::uint64_t seed, int rounds) {
 // outside the goal, each farther than the radius from every state before it.
 TEST(Refinement, AddsUncoveredContactPosesAfterTheSampledStates) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto base = plan_composite(scene, *cmdp::make_box2d_engine(scene), options(1500, 2, 0));
-  const auto plan = plan_composite(scene, *cmdp::make_box2d_engine(scene), options(1500, 2, 2));
+  const auto base = plan_composite(scene, *cmdp::make_engine(scene), options(1500, 2, 0));
+  const auto plan = plan_composite(scene, *cmdp::make_engine(scene), options(1500, 2, 2));
   const std::size_t S0 = base->mdp.num_states();
   ASSERT_EQ(plan->refined.size(), 2u);
   ASSERT_GT(plan->refined[0], 0u);
   ASSERT_EQ(plan->mdp.num_states(), S0 + plan->refined[0] + plan->refined[1]);
   EXPECT_TRUE(plan->mdp.check().empty()) << plan->mdp.check();
-  const auto checker = make_box2d_engine(scene)->make_checker();
+  const auto checker = make_engine(scene)->make_checker();
   const GeometryChecker& sim = *checker;
   const double radius = PlanOptions{}.composite.refine_radius;
   for (std::size_t s = 0; s < S0; ++s) {  // the sampled cloud is kept as it was
@@ -57,8 +57,8 @@ TEST(Refinement, AddsUncoveredContactPosesAfterTheSampledStates) {
 // 5000 states, measured over 300 trials) is repaired by the states its own rollouts visit.
 TEST(Refinement, LiftsAWeakCloudOnPegInHole) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto base = plan_composite(scene, *cmdp::make_box2d_engine(scene), options(5000, 104, 0));
-  const auto refined = plan_composite(scene, *cmdp::make_box2d_engine(scene), options(5000, 104, 2));
+  const auto base = plan_composite(scene, *cmdp::make_engine(scene), options(5000, 104, 0));
+  const auto refined = plan_composite(scene, *cmdp::make_engine(scene), options(5000, 104, 2));
   const EvalOptions eo = cmdp_test::trials(200, 0);
   const Evaluation b = cmdp_test::evaluate_plan(scene, *base, eo);
   const Evaluation r = cmdp_test::evaluate_plan(scene, *refined, eo);

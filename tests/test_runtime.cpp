@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "cmdp/artifact.hpp"
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/noise.hpp"
@@ -23,7 +23,7 @@ namespace {
 
 std::string small_composite_plan_file(const std::string& name) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto engine = make_box2d_engine(scene);
+  const auto engine = make_engine(scene);
   const PlanOptions po = cmdp_test::plan_options(800, 0);
   const auto plan = make_plan(scene, *engine, po, Method::Composite);
   const std::string file = (std::filesystem::temp_directory_path() / ("cmdp_runtime_" + name + ".h5")).string();
@@ -36,7 +36,7 @@ std::string small_composite_plan_file(const std::string& name) {
 TEST(Runtime, GivesTheCommandsEvaluateExecutes) {
   const std::string file = small_composite_plan_file("evaluate");
   const PlanArtifact art = read_plan_file(file);
-  const auto engine = make_box2d_engine(art.scene, art.engine, file);
+  const auto engine = make_engine(art.scene, art.engine, file);
   EvalOptions eo = cmdp_test::trials(40, 3);
   const Evaluation ev =
       evaluate(art.scene, *engine, [&] { return make_executor(art.scene, *engine, *art.plan); }, eo, nullptr);
@@ -73,7 +73,7 @@ TEST(Runtime, RefusesWhatIsNotACompletePlan) {
   };
   refused("/nonexistent/plan.h5", "error");
   const Scene scene = load_scene("peg_in_hole");
-  const auto engine = make_box2d_engine(scene);
+  const auto engine = make_engine(scene);
   const PlanOptions po = cmdp_test::plan_options(300, 0);
   const auto partial = sample_plan(scene, *engine, po, Method::Composite);
   const std::string file = (std::filesystem::temp_directory_path() / "cmdp_runtime_partial.h5").string();

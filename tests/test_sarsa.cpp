@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 
 #include "cmdp/planner.hpp"
 
@@ -110,7 +110,7 @@ TEST(Sarsa, LearnsTheOptimalPolicyOfAChain) {
 TEST(Sarsa, ScenePlanIsDeterministicAndSpendsItsBudget) {
   const Scene scene = load_scene("peg_in_hole");
   const PlanOptions po = small_scene_options();
-  const auto engine = cmdp::make_box2d_engine(scene);
+  const auto engine = cmdp::make_engine(scene);
   const auto a = plan_sarsa(scene, *engine, po), b = plan_sarsa(scene, *engine, po);
   EXPECT_EQ(a->sarsa.q, b->sarsa.q);
   EXPECT_EQ(a->sarsa.episodes, b->sarsa.episodes);
@@ -200,7 +200,7 @@ TEST(Sarsa, SceneLearningAidsAreDeterministic) {
   po.sarsa.epsilon = 0.3;
   po.sarsa.epsilon_end = 0.01;
   po.sarsa.episode_steps = 25;
-  const auto engine = cmdp::make_box2d_engine(scene);
+  const auto engine = cmdp::make_engine(scene);
   RunSettings one, two;
   one.threads = 1;
   two.threads = 2;

@@ -3,7 +3,7 @@
 #include <atomic>
 
 #include "cmdp/baselines/waypoint.hpp"
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/planner.hpp"
 
@@ -11,7 +11,7 @@ namespace cmdp_test {
 
 // The default waypoint controller evaluated on the same trials as `opt`.
 inline cmdp::Evaluation waypoint_baseline(const cmdp::Scene& scene, const cmdp::EvalOptions& opt) {
-  const auto engine = cmdp::make_box2d_engine(scene);
+  const auto engine = cmdp::make_engine(scene);
   const cmdp::WaypointPlan wp = cmdp::make_waypoint_plan(scene, *engine->make_checker());
   return cmdp::evaluate(scene, *engine, [&] { return std::make_unique<cmdp::WaypointController>(wp); }, opt, nullptr);
 }
@@ -50,7 +50,7 @@ inline cmdp::PlanOptions plan_options(std::size_t samples, std::uint64_t seed) {
 
 // A plan's own executor evaluated on the trials of `opt`.
 inline cmdp::Evaluation evaluate_plan(const cmdp::Scene& scene, const cmdp::Plan& plan, const cmdp::EvalOptions& opt) {
-  const auto engine = cmdp::make_box2d_engine(scene);
+  const auto engine = cmdp::make_engine(scene);
   return cmdp::evaluate(scene, *engine, [&] { return cmdp::make_executor(scene, *engine, plan); }, opt, nullptr);
 }
 

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
 #include "test_support.hpp"
 
@@ -18,7 +18,7 @@ Scene rotated_peg_in_hole() { return load_scene(std::string(CMDP_TEST_DATA_DIR) 
 TEST(Waypoint, ApproachesThePaperTasksFromAbove) {
   for (const char* name : {"peg_in_hole", "block_opening", "narrow_corridor"}) {
     const Scene scene = load_scene(name);
-    const WaypointPlan wp = make_waypoint_plan(scene, *make_box2d_engine(scene)->make_checker());
+    const WaypointPlan wp = make_waypoint_plan(scene, *make_engine(scene)->make_checker());
     EXPECT_EQ(wp.approach[0], 0.0) << name;
     EXPECT_EQ(wp.approach[1], 1.0) << name;
     EXPECT_EQ(wp.approach[2], 0.0) << name;
@@ -26,7 +26,7 @@ TEST(Waypoint, ApproachesThePaperTasksFromAbove) {
     EXPECT_GT(wp.waypoint[1], wp.goal[1]) << name;
   }
   const Scene peg = load_scene("peg_in_hole");
-  EXPECT_NEAR(make_waypoint_plan(peg, *make_box2d_engine(peg)->make_checker()).waypoint[1], 1.05, 1e-9);
+  EXPECT_NEAR(make_waypoint_plan(peg, *make_engine(peg)->make_checker()).waypoint[1], 1.05, 1e-9);
 }
 
 // peg_in_hole turned by 90 degrees: the hole opens towards -x, so the waypoint lies along -x, as far
@@ -35,8 +35,8 @@ TEST(Waypoint, ApproachesThePaperTasksFromAbove) {
 // before, gave 0 of 500 here.
 TEST(Waypoint, WorksForATaskTurnedByNinetyDegrees) {
   const Scene upright = load_scene("peg_in_hole"), turned = rotated_peg_in_hole();
-  const WaypointPlan a = make_waypoint_plan(upright, *make_box2d_engine(upright)->make_checker());
-  const WaypointPlan b = make_waypoint_plan(turned, *make_box2d_engine(turned)->make_checker());
+  const WaypointPlan a = make_waypoint_plan(upright, *make_engine(upright)->make_checker());
+  const WaypointPlan b = make_waypoint_plan(turned, *make_engine(turned)->make_checker());
   EXPECT_EQ(b.approach[0], -1.0);
   EXPECT_EQ(b.approach[1], 0.0);
   EXPECT_NEAR(b.goal[0] - b.waypoint[0], a.waypoint[1] - a.goal[1], 1e-9) << "the same distance out of the hole";
@@ -54,7 +54,7 @@ TEST(Waypoint, RefusesAGoalWithNoWayOut) {
   Scene scene = load_scene("peg_in_hole");
   // Close the hole with a lid just above the peg's top in the goal.
   scene.polygons().obstacles.push_back({{-0.3, 0.81}, {0.3, 0.81}, {0.3, 0.9}, {-0.3, 0.9}});
-  const auto engine = make_box2d_engine(scene);
+  const auto engine = make_engine(scene);
   try {
     make_waypoint_plan(scene, *engine->make_checker());
     FAIL() << "no error";

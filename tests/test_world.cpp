@@ -9,7 +9,7 @@
 #include <filesystem>
 
 #include "cmdp/artifact.hpp"
-#include "cmdp/engines/box2d.hpp"
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/eval/perturbation.hpp"
 #include "cmdp/noise.hpp"
@@ -55,8 +55,8 @@ TEST(World, AMovedFixtureActsLikeTheSceneMovedAlike) {
     // The world's draw is within 1e-9 of `value`; the scene is moved by `value` itself.
     const Perturbation p =
         parse_perturbation({key == "rotate" ? "rotate=" + std::to_string(value) : "shift=" + std::to_string(value) + ",0"});
-    const auto moved = make_box2d_engine(perturbed(scene, p))->make_simulator();
-    const auto sim = make_box2d_engine(scene)->make_simulator();
+    const auto moved = make_engine(perturbed(scene, p))->make_simulator();
+    const auto sim = make_engine(scene)->make_simulator();
     sim->set_world(w);
     for (const Pose& pose : kPoses) {
       EXPECT_EQ(sim->is_valid(pose), moved->is_valid(pose));
@@ -78,7 +78,7 @@ TEST(World, AMovedFixtureActsLikeTheSceneMovedAlike) {
 // the world's (2.5: inside it).
 TEST(World, ItsFrictionDecidesBetweenStickAndSlide) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto sim = make_box2d_engine(scene)->make_simulator();
+  const auto sim = make_engine(scene)->make_simulator();
   const Pose against_wall{-0.2775 + 0.25 + 0.017, 0.2, 0.0};  // skins touching the left wall
   ASSERT_TRUE(sim->in_contact(against_wall));
   const Twist push{{-std::sqrt(0.5), -std::sqrt(0.5), 0.0}};
@@ -95,7 +95,7 @@ TEST(World, ItsFrictionDecidesBetweenStickAndSlide) {
 // A scope puts the scene back: afterwards every result is the nominal one, bit for bit.
 TEST(World, AScopeRestoresTheScene) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto engine = make_box2d_engine(scene);
+  const auto engine = make_engine(scene);
   const auto fresh = engine->make_simulator();
   const auto sim = engine->make_simulator();
   World w = narrow_world(scene, "shift_x", 0.03);
@@ -159,7 +159,7 @@ TEST(World, ItsNoiseScaleScalesTheDraws) {
 // left wall rules out holes moved far to the right.
 TEST(World, AnOutcomesWorldAdmitsItsState) {
   const Scene scene = with_spread("peg_in_hole", {"shift_x=-0.05,0.05"});
-  const auto sim = make_box2d_engine(scene)->make_simulator();
+  const auto sim = make_engine(scene)->make_simulator();
   const Pose near_left_wall{-0.02, 0.3, 0.0};  // 0.0075 of play left on its left
   ASSERT_TRUE(sim->is_valid(near_left_wall));
   int right = 0;
@@ -213,7 +213,7 @@ TEST(World, TheSceneFormatDeclaresASpread) {
 // spread, its persistence rounds, rows summing below 1), and its rounds found traps.
 TEST(World, RobustPlansAreDeterministicAndStoredWhole) {
   const Scene scene = with_spread("peg_in_hole", {"shift_x=-0.05,0.05", "friction=0.1,2.5"});
-  const auto engine = make_box2d_engine(scene);
+  const auto engine = make_engine(scene);
   PlanOptions po = default_options(Method::Composite);
   po.samples = 1500;
   po.samples_per_action = 4;
@@ -252,14 +252,14 @@ TEST(RobustPlanning, KeepsSucceedingWhereTheFixtureMovedAndTheFrictionRose) {
   const Scene nominal = load_scene("peg_in_hole");
   const Scene robust = with_spread("peg_in_hole", {"shift_x=-0.05,0.05", "friction=0.1,2.5", "sigma=0.167,0.5"});
   const PlanOptions po = default_options(Method::Composite);
-  const auto engine = make_box2d_engine(nominal);
+  const auto engine = make_engine(nominal);
   const auto plain = make_plan(nominal, *engine, po, Method::Composite);
   const auto sturdy = make_plan(robust, *engine, po, Method::Composite);
   const Scene world = perturbed(nominal, parse_perturbation({"shift=0.05,0", "friction=2.5", "step_budget=100"}));
-  const auto world_engine = make_box2d_engine(world);
+  const auto world_engine = make_engine(world);
   const EvalOptions eo = cmdp_test::trials(200, 0);
   const auto run = [&](const Scene& belief, const Plan& plan) {
-    const auto belief_engine = make_box2d_engine(belief);
+    const auto belief_engine = make_engine(belief);
     return evaluate(world, *world_engine, [&] { return make_executor(belief, *belief_engine, plan); }, eo, nullptr);
   };
   const Evaluation a = run(nominal, *plain), b = run(robust, *sturdy);

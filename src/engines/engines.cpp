@@ -8,7 +8,9 @@ namespace cmdp {
 
 const std::vector<EngineEntry>& engine_registry() {
   static const std::vector<EngineEntry> engines = {
-      {"box2d", "se2", "Box2D 2.4.1: planar polygons, exact Coulomb friction",
+      // Measured on the bench (tests/engines): slide error 3e-7, creep 8e-5, clearance -0.0095
+      // (its skins, 0.01 per shape, overlap; the true shapes stay apart).
+      {"box2d", "se2", "Box2D 2.4.1: planar polygons, exact Coulomb friction", {1e-4, 5e-4, 0.012},
        [](const Scene& scene, const EngineOptions& o) {
          Box2DDef def;
          def.analytic_free_space = o.analytic_free_space;
@@ -17,7 +19,8 @@ const std::vector<EngineEntry>& engine_registry() {
        [](const Scene& scene, const EngineInfo& info, const std::string& source) {
          return make_box2d_engine(scene, info, source);
        }},
-      {"bullet", "se3", "Bullet 3.24 in double precision: convex solids",
+      // Measured: slide error 5e-7, creep 3e-8, clearance -0.0027 (0.001 of penetration and both skins).
+      {"bullet", "se3", "Bullet 3.24 in double precision: convex solids", {1e-4, 1e-6, 0.003},
        [](const Scene& scene, const EngineOptions& o) {
          BulletDef def;
          def.analytic_free_space = o.analytic_free_space;

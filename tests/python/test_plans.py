@@ -191,3 +191,16 @@ def test_a_progress_callback_that_raises_stops_the_plan(scene):
 
     with pytest.raises(RuntimeError, match="enough"):
         cmdp.plan(scene, "composite", progress=fail, **SMALL)
+
+
+def test_the_engine_is_chosen_by_name(scene, composite):
+    a = composite.evaluate(trials=20)
+    b = composite.evaluate(trials=20, engine="box2d")
+    assert a["engine"] == "box2d" and "evaluation_engine" not in a and b["evaluation_engine"] == "box2d"
+    assert a["evaluation"]["successes"] == b["evaluation"]["successes"]
+    with pytest.raises(ValueError, match="engine 'bullet' simulates se3 scenes"):
+        composite.evaluate(trials=5, engine="bullet")
+    with pytest.raises(ValueError, match="'ode' is no engine of cmdp's"):
+        cmdp.plan(scene, "composite", samples=100, engine="ode")
+    assert cmdp.plan(scene, "full", samples=300, samples_per_action=2, engine="box2d").digest == \
+        cmdp.plan(scene, "full", samples=300, samples_per_action=2).digest

@@ -18,10 +18,20 @@ struct EngineOptions {
   bool analytic_free_space = true;  // false: every step in the engine (--engine-only)
 };
 
+// How closely an engine follows the contact model (quasi-static compliant motion, Coulomb friction),
+// as measured by the engine-generic tests (tests/engines/engine_properties.cpp), which hold it to
+// these: a body pressed on a floor at an angle phi from its normal, per unit command.
+struct EngineFidelity {
+  double slide_error;  // |tangential speed - (sin phi - mu cos phi)| outside the friction cone
+  double creep;        // |tangential speed| inside it
+  double penetration;  // how far below 0 the clearance goes while pressing
+};
+
 struct EngineEntry {
   const char* name;   // as scenes, flags and plan files say it ("box2d")
   const char* space;  // the space whose scenes it simulates (StateSpace::name)
   const char* what;   // one line for help texts
+  EngineFidelity fidelity;
   // The engine for a scene of that space, with its definition struct's defaults but for `options`.
   std::unique_ptr<Engine> (*make)(const Scene& scene, const EngineOptions& options);
   // The same from what a plan file recorded (EngineInfo of this engine's name); InputError naming
