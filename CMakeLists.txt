@@ -153,12 +153,22 @@ if(NOT git_result EQUAL 0 OR CMDP_GIT_REVISION STREQUAL "")
   set(CMDP_GIT_REVISION unknown)
 endif()
 
-# The commands' shared layer (apps/: reports, runs, plan-file commands, experiments), used by the
-# CLI, the fuzzer of the CLI and the Python module, so that they report alike.
+# The library's verbs for front ends (include/cmdp/api: plan to a file and resume, evaluate,
+# describe, resolve, reports as JSON): the CLI and the Python module call them alike.
+add_library(cmdp_api STATIC src/api/report.cpp src/api/plan_files.cpp src/api/evaluation.cpp src/api/describe.cpp)
+target_link_libraries(cmdp_api PUBLIC cmdp nlohmann_json::nlohmann_json)
+target_include_directories(cmdp_api PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(cmdp_api PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(cmdp_api PRIVATE CMDP_VERSION="${PROJECT_VERSION}" CMDP_GIT_REVISION="${CMDP_GIT_REVISION}")
+set_target_properties(cmdp_api PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(cmdp::cmdp_api ALIAS cmdp_api)
+
+# The command line's layer (apps/: flags, commands, summaries, experiments), used by the CLI and
+# its fuzzer.
 add_library(cmdp_app STATIC
   apps/cli.cpp
   apps/parameter_flags.cpp
-  apps/report.cpp
+  apps/summary.cpp
   apps/run_method.cpp
   apps/plan_commands.cpp
   apps/plot_commands.cpp
@@ -170,10 +180,10 @@ add_library(cmdp_app STATIC
   apps/experiments/corridor.cpp
   apps/experiments/tune_waypoint.cpp
   apps/experiments/robustness.cpp)
-target_link_libraries(cmdp_app PUBLIC cmdp::cmdp CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(cmdp_app PUBLIC cmdp_api CLI11::CLI11)
+target_compile_definitions(cmdp_app PRIVATE CMDP_VERSION="${PROJECT_VERSION}")
 target_include_directories(cmdp_app PUBLIC ${PROJECT_SOURCE_DIR}/apps)
 target_compile_options(cmdp_app PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(cmdp_app PRIVATE CMDP_VERSION="${PROJECT_VERSION}" CMDP_GIT_REVISION="${CMDP_GIT_REVISION}")
 set_target_properties(cmdp_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # examples/: a control loop's interface to a plan, linking only the runtime.

@@ -39,32 +39,10 @@ void ParameterFlags::collect() {
 
 cmdp::PlanOptions ParameterFlags::resolve(cmdp::Method method, bool strict, const cmdp::Scene* scene) const {
   cmdp::PlanOptions o = scene ? cmdp::default_options(method, *scene) : cmdp::default_options(method);
-  for (const auto& [name, text] : given_) {
-    const cmdp::Parameter* p = cmdp::find_parameter(name);
-    if (!p) throw std::logic_error("no parameter " + name);
-    if (!p->applies_to(method)) {
-      if (!strict) continue;
-      std::string scope;
-      for (cmdp::Method m : p->methods) scope += (scope.empty() ? "" : ", ") + std::string(cmdp::to_string(m));
-      throw cmdp::InputError("cmdp", 0, p->flag + " shapes " + scope + " plans only, not --method " +
-                                            cmdp::to_string(method) + "'s");
-    }
-    try {
-      cmdp::set_parameter(o, *p, cmdp::parse_parameter(*p, text));
-    } catch (const std::invalid_argument& e) {
-      throw cmdp::InputError("cmdp", 0, p->flag + " " + e.what());
-    }
-  }
+  std::vector<cmdp::NamedValue> values;
+  for (const auto& [name, text] : given_) values.push_back({name, text});
+  cmdp::apply_parameters(o, method, values, "cmdp", cmdp::ParameterNaming::Flags, strict);
   return o;
-}
-
-json parameters_json(const cmdp::PlanOptions& o, cmdp::Method method) {
-  json out = json::object();
-  for (const cmdp::Parameter& p : cmdp::parameters()) {
-    if (!p.applies_to(method)) continue;
-    std::visit([&](const auto& v) { out[p.name] = v; }, p.get(o));
-  }
-  return out;
 }
 
 }  // namespace cmdp_app

@@ -36,7 +36,4 @@ class ParameterFlags {
   std::map<std::string, std::string> given_;  // name -> text
 };
 
-// {name: value} for every parameter of the method, as the reports print them.
-json parameters_json(const cmdp::PlanOptions& options, cmdp::Method method);
-
 }  // namespace cmdp_app

@@ -23,58 +23,6 @@ void prepare(RunArgs& a) {
   if (a.trials < 1) throw cmdp::InputError("cmdp", 0, "--trials must be at least 1");
 }
 
-void add_evaluation(RunReport& report, const cmdp::Scene& scene, const cmdp::Engine& engine,
-                    const cmdp::ControllerFactory& factory, const cmdp::Plan* plan, const EvalArgs& a) {
-  cmdp::EvalOptions eo;
-  eo.trials = a.trials;
-  eo.seed = a.seed;
-  eo.threads = a.threads;
-  const auto t0 = std::chrono::steady_clock::now();
-  cmdp::Progress bar("evaluation", static_cast<std::uint64_t>(a.trials), a.progress);
-  EvaluationReport e;
-  e.result = cmdp::evaluate(scene, engine, factory, eo, &bar);
-  e.result.results.clear();
-  bar.finish();
-  e.seed = a.seed;
-  e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  report.evaluation = e;
-  if (a.plot.empty() && a.rollout_plot.empty()) return;
-  const auto simulator = engine.make_simulator();
-  const auto noise = cmdp::make_noise_model(scene);
-  auto controller = factory();
-  std::vector<cmdp::Pose> path;
-  const cmdp::TrialResult trial = cmdp::rollout(scene, *noise, *controller, *simulator, a.seed, 0, &path);
-  std::string name = scene.name + ", " + cmdp::to_string(report.method);
-  if (plan) name += " (" + std::to_string(plan->mdp.num_states()) + " states)";
-  cmdp::PlotOptions po;
-  if (!a.plot.empty()) {
-    po.title = name + ": value, and evaluation trial 0";
-    cmdp::plot_value(a.plot, scene, plan->mdp, cmdp::state_values(*plan), path, po);
-    report.plot = a.plot;
-  }
-  if (!a.rollout_plot.empty()) {
-    po.title = name + ": evaluation trial 0, " + (trial.success ? "reached the goal" : "failed");
-    cmdp::plot_rollout(a.rollout_plot, scene, path, po);
-    report.rollout_plot = a.rollout_plot;
-  }
-}
-
-std::optional<cmdp::Perturbation> parse_perturb(const std::vector<std::string>& items) {
-  if (items.empty()) return std::nullopt;
-  const cmdp::Perturbation p = cmdp::parse_perturbation(items);  // checked even when it changes nothing
-  if (p.empty()) return std::nullopt;
-  return p;
-}
-
-void set_localization(cmdp::Scene& scene, const std::vector<std::string>& items, const std::string& source) {
-  if (items.size() == 1 && items[0] == "none") {
-    scene.localize = {};
-    return;
-  }
-  scene.localize = cmdp::parse_localization(items, source);
-  (void)cmdp::localization_grid(scene, scene.localize, source);  // its size, and SE3's rule
-}
-
 cmdp::Scene planning_scene(RunArgs& a) {
   cmdp::Scene scene = cmdp::load_scene(a.scene);
   a.plan = a.flags.resolve(a.method, true, &scene);
@@ -91,10 +39,6 @@ cmdp::Scene planning_scene(RunArgs& a) {
   return scene;
 }
 
-cmdp::Scene evaluation_world(const cmdp::Scene& scene, const std::optional<cmdp::Perturbation>& perturbation) {
-  return perturbation ? cmdp::perturbed(scene, *perturbation) : scene;
-}
-
 EvalArgs eval_args(const RunArgs& a) {
   EvalArgs e;
   e.trials = a.trials;
@@ -104,12 +48,6 @@ EvalArgs eval_args(const RunArgs& a) {
   e.plot = a.plot;
   e.rollout_plot = a.rollout_plot;
   return e;
-}
-
-void check_output_directory(const std::string& path) {
-  const std::filesystem::path dir = std::filesystem::absolute(path).parent_path();
-  if (!std::filesystem::is_directory(dir))
-    throw cmdp::InputError(path, 0, "cannot write here: directory " + dir.string() + " does not exist");
 }
 
 RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
@@ -157,14 +95,6 @@ RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
     report.learning_plot = a.learning_plot;
   }
   return report;
-}
-
-cmdp::Provenance provenance(int threads) {
-  cmdp::Provenance p;
-  p.cmdp_version = CMDP_VERSION;
-  p.git_revision = CMDP_GIT_REVISION;
-  p.threads = threads;
-  return p;
 }
 
 }  // namespace cmdp_app

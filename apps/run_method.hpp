@@ -3,15 +3,26 @@
 // plan, evaluate and the experiments.
 #include <string>
 
+#include "cmdp/api/evaluation.hpp"
+#include "cmdp/api/plan_files.hpp"
 #include "cmdp/artifact.hpp"
 #include "cmdp/engines/engines.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/planner.hpp"
 #include "cmdp/scene.hpp"
 #include "parameter_flags.hpp"
-#include "report.hpp"
+#include "summary.hpp"
 
 namespace cmdp_app {
+
+// The library's verbs the commands share (cmdp/api/).
+using cmdp::add_evaluation;
+using cmdp::check_output_directory;
+using cmdp::evaluation_world;
+using cmdp::parse_perturb;
+using cmdp::provenance;
+using cmdp::set_localization;
+using EvalArgs = cmdp::EvaluationSettings;
 
 struct RunArgs {
   std::string scene = "peg_in_hole";
@@ -38,38 +49,11 @@ struct RunArgs {
 // bad item, --robust with a method that builds no transitions, or --localize with one that makes no plan.
 cmdp::Scene planning_scene(RunArgs& args);
 
-// scene.localize from --localize's items ("none": no localization); InputError naming `source` for a
-// bad item or grid.
-void set_localization(cmdp::Scene& scene, const std::vector<std::string>& items,
-                      const std::string& source = "--localize");
-
 // Resolves the run-time settings of `args` (threads, progress, engine) and checks trials.
 void prepare(RunArgs& args);
 
-struct EvalArgs {
-  int trials = 500;
-  std::uint64_t seed = 0;
-  int threads = 1;
-  bool progress = false;
-  std::string plot;          // value picture (needs a plan)
-  std::string rollout_plot;  // rollout picture
-};
-EvalArgs eval_args(const RunArgs& args);
-
-// The world the trials run in: `scene` changed by `perturbation`, or `scene` itself without one.
-cmdp::Scene evaluation_world(const cmdp::Scene& scene, const std::optional<cmdp::Perturbation>& perturbation);
-// The --perturb items parsed (InputError for a bad one), or nothing when there are none.
-std::optional<cmdp::Perturbation> parse_perturb(const std::vector<std::string>& items);
-
-// Evaluates the controllers `factory` makes into report.evaluation, and draws the pictures asked for.
-void add_evaluation(RunReport& report, const cmdp::Scene& scene, const cmdp::Engine& engine,
-                    const cmdp::ControllerFactory& factory, const cmdp::Plan* plan, const EvalArgs& args);
-
-// An InputError (before any work) if the directory `path` would be written to does not exist.
-void check_output_directory(const std::string& path);
-
-// This build's version and revision, for plan files.
-cmdp::Provenance provenance(int threads);
+// The evaluation settings of a run: its trials, seed, threads, progress and pictures.
+cmdp::EvaluationSettings eval_args(const RunArgs& args);
 
 RunReport run_method(const cmdp::Scene& scene, RunArgs args);
 

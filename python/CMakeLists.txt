@@ -4,7 +4,7 @@ set(PYBIND11_FINDPYTHON ON)
 pybind11_add_module(cmdp_python MODULE bindings.cpp)
 set_target_properties(cmdp_python PROPERTIES OUTPUT_NAME _cmdp
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/cmdp)
-target_link_libraries(cmdp_python PRIVATE cmdp_app)
+target_link_libraries(cmdp_python PRIVATE cmdp_api)
 target_compile_options(cmdp_python PRIVATE -Wall -Wextra)
 
 set(CMDP_PYTHON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmdp/__init__.py)

@@ -20,6 +20,10 @@
 #include <thread>
 #include <vector>
 
+#include "cmdp/api/describe.hpp"
+#include "cmdp/api/evaluation.hpp"
+#include "cmdp/api/plan_files.hpp"
+#include "cmdp/api/report.hpp"
 #include "cmdp/artifact.hpp"
 #include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
@@ -30,10 +34,6 @@
 #include "cmdp/planner.hpp"
 #include "cmdp/progress.hpp"
 #include "cmdp/scene.hpp"
-#include "parameter_flags.hpp"
-#include "plan_commands.hpp"
-#include "report.hpp"
-#include "run_method.hpp"
 
 namespace py = pybind11;
 using namespace py::literals;
@@ -293,7 +293,7 @@ std::shared_ptr<PyPlan> load_plan(const std::string& path) {
   auto p = std::make_shared<PyPlan>();
   {
     py::gil_scoped_release release;
-    p->art = cmdp_app::read_complete(path);
+    p->art = cmdp::read_complete_plan(path);
   }
   p->file = path;
   p->make_engine();
@@ -304,22 +304,8 @@ std::shared_ptr<PyPlan> load_plan(const std::string& path) {
 // from `kwargs`; written (resumably) to `output` when given.
 cmdp::PlanOptions plan_options(cmdp::Method method, const cmdp::Scene& scene, const py::kwargs& kwargs) {
   cmdp::PlanOptions o = cmdp::default_options(method, scene);
+  std::vector<cmdp::NamedValue> values;
   for (const auto& [k, v] : kwargs) {
-    const std::string name = py::str(k);
-    const cmdp::Parameter* p = cmdp::find_parameter(name);
-    if (!p) {
-      std::string known;
-      for (const auto& q : cmdp::parameters())
-        if (q.applies_to(method)) known += (known.empty() ? "" : ", ") + q.name;
-      throw cmdp::InputError("cmdp.plan", 0, "unknown parameter '" + name + "' (" + cmdp::to_string(method) +
-                                                 " plans take: " + known + ")");
-    }
-    if (!p->applies_to(method)) {
-      std::string scope;
-      for (cmdp::Method m : p->methods) scope += (scope.empty() ? "" : ", ") + std::string(cmdp::to_string(m));
-      throw cmdp::InputError("cmdp.plan", 0, name + " shapes " + scope + " plans only, not " +
-                                                 cmdp::to_string(method) + "'s");
-    }
     std::string text;
     if (py::isinstance<py::bool_>(v)) text = v.cast<bool>() ? "true" : "false";
     else if (py::isinstance<py::float_>(v)) {
@@ -327,12 +313,9 @@ cmdp::PlanOptions plan_options(cmdp::Method method, const cmdp::Scene& scene, co
       std::snprintf(b, sizeof b, "%.17g", v.cast<double>());
       text = b;
     } else text = py::str(v);
-    try {
-      cmdp::set_parameter(o, *p, cmdp::parse_parameter(*p, text));
-    } catch (const std::invalid_argument& e) {
-      throw cmdp::InputError("cmdp.plan", 0, name + " " + e.what());
-    }
+    values.push_back({py::str(k), text});
   }
+  cmdp::apply_parameters(o, method, values, "cmdp.plan", cmdp::ParameterNaming::Names);
   return o;
 }
 
@@ -355,7 +338,7 @@ std::shared_ptr<PyPlan> make_plan(cmdp::Scene scene, const std::string& method_n
                                   const py::object& localize, bool engine_only, const std::string& engine_name,
                                   const py::kwargs& kwargs) {
   const cmdp::Method method = method_of(method_name);
-  if (!localize.is_none()) cmdp_app::set_localization(scene, localize_items(localize), "localize");
+  if (!localize.is_none()) cmdp::set_localization(scene, localize_items(localize), "localize");
   const std::vector<std::string> spread = items_of(robust, "robust");
   if (!spread.empty()) {
     if (!cmdp::builds_transitions(method))
@@ -369,7 +352,7 @@ std::shared_ptr<PyPlan> make_plan(cmdp::Scene scene, const std::string& method_n
   if (!path.empty()) {
     if (!cmdp::builds_transitions(method))
       throw cmdp::InputError("cmdp.plan", 0, "output= writes a plan file: use it with full or composite");
-    cmdp_app::check_plan_target(path);
+    cmdp::check_plan_target(path);
   }
   cmdp::check_memory(scene, p->art.options, method);
   cmdp::EngineOptions def;
@@ -388,14 +371,10 @@ std::shared_ptr<PyPlan> make_plan(cmdp::Scene scene, const std::string& method_n
           plan = cmdp::make_plan(scene, *engine, p->art.options, method, run);
           return;
         }
-        std::error_code ec;
-        std::filesystem::remove_all(path + ".parts", ec);  // chunks of an older, overwritten plan
-        plan = cmdp::sample_plan(scene, *engine, p->art.options, method, run);
-        cmdp::write_partial_plan_file(path, scene, engine->info(), p->art.options, *plan);
         try {
-          cmdp_app::build_plan_file(path, scene, *engine, p->art.options, run, *plan);  // a fresh build: nothing to resume
+          plan = cmdp::plan_to_file(path, scene, *engine, p->art.options, method, run);
         } catch (const cmdp::BuildInterrupted& e) {
-          interrupted = cmdp_app::interrupted_message(path, e) + " (from Python: cmdp.resume('" + path + "'))";
+          interrupted = cmdp::interrupted_message(path, e) + " (from Python: cmdp.resume('" + path + "'))";
           throw;
         }
       },
@@ -404,7 +383,7 @@ std::shared_ptr<PyPlan> make_plan(cmdp::Scene scene, const std::string& method_n
   p->art.engine = engine->info();
   p->art.plan = std::move(plan);
   p->art.complete = true;
-  p->art.provenance = cmdp_app::provenance(run.threads);
+  p->art.provenance = cmdp::provenance(run.threads);
   p->art.digest = cmdp::transitions_digest(p->art.plan->mdp);
   p->file = path;
   p->make_engine();
@@ -418,7 +397,6 @@ std::shared_ptr<PyPlan> resume_plan(const std::string& path, int threads, const 
     art = cmdp::read_plan_file(path);
   }
   if (art.complete) return load_plan(path);
-  const auto engine = cmdp::make_engine(art.scene, art.engine, path);
   cmdp::RunSettings run;
   run.threads = cmdp::resolve_threads(threads);
   std::atomic<bool> stop{false};
@@ -427,9 +405,9 @@ std::shared_ptr<PyPlan> resume_plan(const std::string& path, int threads, const 
   run_long(
       [&] {
         try {
-          cmdp_app::build_plan_file(path, art.scene, *engine, art.options, run, *art.plan);
+          cmdp::resume_plan_file(path, art, run);
         } catch (const cmdp::BuildInterrupted& e) {
-          interrupted = cmdp_app::interrupted_message(path, e) + " (from Python: cmdp.resume('" + path + "'))";
+          interrupted = cmdp::interrupted_message(path, e) + " (from Python: cmdp.resume('" + path + "'))";
           throw;
         }
       },
@@ -437,7 +415,7 @@ std::shared_ptr<PyPlan> resume_plan(const std::string& path, int threads, const 
   return load_plan(path);
 }
 
-py::object json_to_python(const cmdp_app::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+py::object json_to_python(const cmdp::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
 // ---- the simulator ------------------------------------------------------------------------------
 
@@ -490,7 +468,7 @@ py::array_t<T> PySimulator::per_pose(py::handle poses, int threads, Fn&& value) 
 std::shared_ptr<PySimulator> make_simulator(const cmdp::Scene& scene, const py::object& perturb,
                                             bool analytic_free_space) {
   const auto p = perturbation_of(perturb);
-  cmdp::Scene world = cmdp_app::evaluation_world(scene, p);
+  cmdp::Scene world = cmdp::evaluation_world(scene, p);
   cmdp::EngineOptions def;
   def.analytic_free_space = analytic_free_space;
   auto engine = cmdp::make_engine(world, def);
@@ -561,17 +539,6 @@ py::list solids(const std::vector<cmdp::Solid>& list) {
   return out;
 }
 
-py::dict noise_dict(const cmdp::NoiseSpec& n) {
-  py::dict d("model"_a = n.model, "sigma"_a = n.sigma);
-  if (n.model == "student_t") d["nu"] = n.nu;
-  if (n.model == "contact_gaussian") {
-    d["contact_sigma"] = n.contact_sigma;
-    d["contact_distance"] = n.contact_distance;
-  }
-  if (n.model == "biased_gaussian") d["bias"] = n.bias;
-  return d;
-}
-
 }  // namespace
 
 PYBIND11_MODULE(_cmdp, m) {
@@ -636,11 +603,11 @@ PYBIND11_MODULE(_cmdp, m) {
       .def_property_readonly("friction", [](const cmdp::Scene& s) { return s.physics.friction; })
       .def_property_readonly("dt", [](const cmdp::Scene& s) { return s.physics.dt; })
       .def_property_readonly("substeps", [](const cmdp::Scene& s) { return s.physics.substeps; })
-      .def_property_readonly("noise", [](const cmdp::Scene& s) { return noise_dict(s.noise); })
-      .def_property_readonly("robust", [](const cmdp::Scene& s) { return json_to_python(cmdp_app::to_json(s.robust)); })
+      .def_property_readonly("noise", [](const cmdp::Scene& s) { return json_to_python(cmdp::noise_json(s.noise)); })
+      .def_property_readonly("robust", [](const cmdp::Scene& s) { return json_to_python(cmdp::to_json(s.robust)); })
       .def_property_readonly("localize", [](const cmdp::Scene& s) {
         if (s.localize.empty()) return json_to_python(nlohmann::json::object());
-        return json_to_python(cmdp_app::to_json(s.localize, cmdp::localization_grid(s, s.localize, s.source).size()));
+        return json_to_python(cmdp::to_json(s.localize, cmdp::localization_grid(s, s.localize, s.source).size()));
       }, "Where the executor looks for the fixture: {'shift_x': [lo, hi], ..., 'step': s, 'candidates': n}, or {}.")
       .def_readonly("gamma", &cmdp::Scene::gamma)
       .def_readonly("step_budget", &cmdp::Scene::step_budget)
@@ -743,7 +710,7 @@ PYBIND11_MODULE(_cmdp, m) {
       .def("save", [](PyPlan& p, const std::string& path) {
         if (!cmdp::builds_transitions(p.plan().method))
           throw cmdp::InputError(path, 0, "only full and composite plans are written to plan files");
-        cmdp_app::check_output_directory(path);
+        cmdp::check_output_directory(path);
         cmdp::check_plan_output(path);
         py::gil_scoped_release release;
         cmdp::write_plan_file(path, p.art.scene, p.art.engine, p.art.options, p.plan(), p.art.provenance);
@@ -755,7 +722,7 @@ PYBIND11_MODULE(_cmdp, m) {
       .def_property_readonly("digest", [](const PyPlan& p) { return p.art.digest; },
                              "transitions_digest: equal for equal transition functions.")
       .def_property_readonly("parameters", [](const PyPlan& p) {
-        return json_to_python(cmdp_app::parameters_json(p.art.options, p.plan().method));
+        return json_to_python(cmdp::parameters_json(p.art.options, p.plan().method));
       })
       .def_property_readonly("states", [](py::object self) {
         const cmdp::Mdp& m = self.cast<PyPlan&>().mdp();
@@ -794,10 +761,10 @@ PYBIND11_MODULE(_cmdp, m) {
          "outcomes row_outcomes[r]:row_outcomes[r+1] (next state, probability, steps tau); row_action[r] >= 0 "
          "is a primitive action, -(k+1) the option towards state option_target[k].")
       .def("resolve", [](PyPlan& p, const std::string& goal, int threads) {
-        cmdp_app::json out;
+        cmdp::json out;
         {
           py::gil_scoped_release release;
-          out = cmdp_app::resolve_plan(p.art, goal, threads);
+          out = cmdp::resolve_plan(p.art, goal, threads);
         }
         return json_to_python(out);
       }, "goal"_a, "threads"_a = 0,
@@ -805,22 +772,20 @@ PYBIND11_MODULE(_cmdp, m) {
          "'x0,x1,y0,y1,theta0,theta1'), in place; returns what cmdp resolve --json reports.")
       .def("evaluate", [](const PyPlan& p, int trials, const py::object& seed, int threads, const py::object& perturb,
                           const py::object& localize, const std::string& engine) {
-        cmdp_app::EvaluateArgs a;
+        cmdp::EvaluateRequest a;
         a.engine = engine;
         a.file = p.file;
         a.trials = trials;
-        a.has_seed = !seed.is_none();
-        if (a.has_seed) a.seed = seed.cast<std::uint64_t>();
+        if (!seed.is_none()) a.seed = seed.cast<std::uint64_t>();
         a.threads = threads;
-        a.quiet = true;
         a.perturb = items_of(perturb, "perturb");
         if (!localize.is_none()) a.localize = localize_items(localize);
-        cmdp_app::RunReport r;
+        cmdp::RunReport r;
         {
           py::gil_scoped_release release;
-          r = cmdp_app::evaluate_plan(p.art, a);
+          r = cmdp::evaluate_plan(p.art, a);
         }
-        return json_to_python(cmdp_app::to_json(r));
+        return json_to_python(cmdp::to_json(r));
       }, "trials"_a = 500, "seed"_a = py::none(), "threads"_a = 0, "perturb"_a = py::none(), "localize"_a = py::none(),
          "engine"_a = "",
          "Rolls the plan out in the simulator: the dictionary `cmdp evaluate --json` prints. localize= in place of "
@@ -829,10 +794,10 @@ PYBIND11_MODULE(_cmdp, m) {
       .def("rollout", [](const PyPlan& p, std::uint64_t trial, const py::object& seed, const py::object& perturb,
                          const py::object& localize) {
         cmdp::Scene believed = p.art.scene;
-        if (!localize.is_none()) cmdp_app::set_localization(believed, localize_items(localize), "localize");
+        if (!localize.is_none()) cmdp::set_localization(believed, localize_items(localize), "localize");
         const cmdp::Scene& scene = believed;
         const auto pert = perturbation_of(perturb);
-        const cmdp::Scene world = cmdp_app::evaluation_world(scene, pert);
+        const cmdp::Scene world = cmdp::evaluation_world(scene, pert);
         const auto world_engine = cmdp::make_engine(world, p.art.engine, "plan");
         const auto sim = world_engine->make_simulator();
         const auto noise = cmdp::make_noise_model(world);
@@ -854,16 +819,19 @@ PYBIND11_MODULE(_cmdp, m) {
          "(localize= as evaluate's).")
       .def("simulator", [](const PyPlan& p, const py::object& perturb) {
         const auto pert = perturbation_of(perturb);
-        cmdp::Scene world = cmdp_app::evaluation_world(p.art.scene, pert);
+        cmdp::Scene world = cmdp::evaluation_world(p.art.scene, pert);
         auto engine = cmdp::make_engine(world, p.art.engine, "plan");
         return std::make_shared<PySimulator>(std::move(world), std::move(engine));
       }, "perturb"_a = py::none(), "A simulator of the plan's scene with the plan's engine settings (as evaluate runs).")
       .def("report", [](const PyPlan& p) {
-        cmdp_app::RunReport r = cmdp_app::plan_report(p.art.scene, *p.engine, p.plan().method, p.art.options, &p.plan());
+        cmdp::RunReport r = cmdp::plan_report(p.art.scene, *p.engine, p.plan().method, p.art.options, &p.plan());
         r.threads = p.art.provenance.threads;
         r.plan_file = p.file;
-        return json_to_python(cmdp_app::to_json(r));
+        return json_to_python(cmdp::to_json(r));
       }, "What cmdp plan --json reports: sizes, timing, simulator calls, solver status.")
+      .def("describe", [](const PyPlan& p) { return json_to_python(cmdp::describe_plan(p.art, p.file)); },
+           "What cmdp info --json prints of the plan: counts, parameters, engine, goals, noise, provenance, "
+           "digest (file and file_bytes only for a plan on disk).")
       .def("__repr__", [](const PyPlan& p) {
         return "<cmdp.Plan " + std::string(cmdp::to_string(p.plan().method)) + " '" + p.art.scene.name + "', " +
                std::to_string(p.mdp().num_states()) + " states>";

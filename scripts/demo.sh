@@ -4,7 +4,7 @@
 # 500 noisy trials; plan files and pictures go to out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+bash scripts/setup.sh tool
 scene=${1:-peg_in_hole}
 mkdir -p out
 echo

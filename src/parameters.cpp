@@ -1,5 +1,7 @@
 #include "cmdp/parameters.hpp"
 
+#include "cmdp/error.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -236,6 +238,33 @@ std::string to_text(const ParamValue& v) {
     return buf;
   }
   return std::get<std::string>(v);
+}
+
+void apply_parameters(PlanOptions& o, Method method, const std::vector<NamedValue>& values, const std::string& source,
+                      ParameterNaming naming, bool strict) {
+  const bool flags = naming == ParameterNaming::Flags;
+  for (const NamedValue& v : values) {
+    const Parameter* p = find_parameter(v.name);
+    if (!p) {
+      std::string known;
+      for (const Parameter& q : parameters())
+        if (q.applies_to(method)) known += (known.empty() ? "" : ", ") + q.name;
+      throw InputError(source, 0, "unknown parameter '" + v.name + "' (" + to_string(method) + " plans take: " + known + ")");
+    }
+    const std::string label = flags ? p->flag : p->name;
+    if (!p->applies_to(method)) {
+      if (!strict) continue;
+      std::string scope;
+      for (Method m : p->methods) scope += (scope.empty() ? "" : ", ") + std::string(to_string(m));
+      throw InputError(source, 0, label + " shapes " + scope + " plans only, not " + (flags ? "--method " : "") +
+                                      to_string(method) + "'s");
+    }
+    try {
+      set_parameter(o, *p, parse_parameter(*p, v.text));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(source, 0, label + " " + e.what());
+    }
+  }
 }
 
 PlanOptions default_options(Method method, const Scene& scene) {

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "../report.hpp"
+#include "../summary.hpp"
 
 namespace cmdp_app {
 

@@ -79,7 +79,7 @@ int run_robustness(const RobustnessArgs& a) {
   for (const std::string& s : a.sweep) axes.push_back(parse_axis(s));
   if (axes.size() == 2 && axes[0].name == axes[1].name) throw cmdp::InputError("cmdp", 0, "the two --sweep axes are the same");
   std::vector<cmdp::PlanArtifact> plans;
-  for (const std::string& f : a.files) plans.push_back(read_complete(f));
+  for (const std::string& f : a.files) plans.push_back(cmdp::read_complete_plan(f));
   const cmdp::Scene& scene = plans[0].scene;
 
   // Every point of the grid, checked before any trial runs.

@@ -77,6 +77,9 @@ class ChunkDirectory : public RowJournal {
   std::size_t loaded_ = 0;
 };
 
+// How many chunks of the sampled states (stage 0) are saved beside the plan at `plan_path`.
+std::size_t saved_chunks(const std::string& plan_path);
+
 // The tag a partial plan's chunks carry: a digest of its method, engine, parameters and states.
 std::string build_tag(const Plan& plan, const EngineInfo& engine, const PlanOptions& options);
 

@@ -45,6 +45,17 @@ void set_parameter(PlanOptions& options, const Parameter& p, const ParamValue& v
 ParamValue parse_parameter(const Parameter& p, const std::string& text);
 // Canonical text: integers as such, reals with 17 significant digits, flags true/false.
 std::string to_text(const ParamValue& value);
+// Named values as text ("5000", "true", "probe") applied to `options` for `method`, in order, each
+// checked as above: what the command line's flags, Python's keyword arguments and a scene's plan
+// block give. InputError(source, 0, ...) names a value by its flag ("--samples", as the command
+// line says it) or by its name ("samples"): an unknown name, one that does not shape `method`'s
+// plans (refused, or passed over when !strict), or a refused value.
+enum class ParameterNaming { Flags, Names };
+struct NamedValue {
+  std::string name, text;
+};
+void apply_parameters(PlanOptions& options, Method method, const std::vector<NamedValue>& values,
+                      const std::string& source, ParameterNaming naming, bool strict = true);
 // default_options(method) with the scene's plan block applied (Scene::plan_defaults).
 PlanOptions default_options(Method method, const Scene& scene);
 // "25000 (full, sarsa), 5000 (composite)" or "0.5": the defaults of default_options() among `methods`.

@@ -21,6 +21,14 @@ std::string ChunkDirectory::chunk_path(std::size_t stage, std::size_t index) con
   return dir_ + name;
 }
 
+std::size_t saved_chunks(const std::string& plan_path) {
+  std::size_t n = 0;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(plan_path + ".parts", ec))
+    if (e.path().extension() == ".h5" && e.path().filename().string().rfind("chunk-", 0) == 0) ++n;  // chunk_path's stage 0
+  return n;
+}
+
 bool ChunkDirectory::load(RowChunk& chunk) {
   const std::string path = chunk_path(chunk.stage, chunk.index);
   if (!std::filesystem::exists(path)) return false;

@@ -204,3 +204,17 @@ def test_the_engine_is_chosen_by_name(scene, composite):
         cmdp.plan(scene, "composite", samples=100, engine="ode")
     assert cmdp.plan(scene, "full", samples=300, samples_per_action=2, engine="box2d").digest == \
         cmdp.plan(scene, "full", samples=300, samples_per_action=2).digest
+
+
+def test_describe_is_what_cmdp_info_prints_key_by_key(tmp_path, composite_file):
+    info = run_cli("info", composite_file, "--json")
+    described = cmdp.Plan.load(str(composite_file)).describe()
+    assert list(described) == list(info)
+    for key in info:
+        assert described[key] == info[key], key
+    # A biased noise model's bias is described (it was missing from cmdp info once).
+    scene = cmdp.Scene.from_yaml(cmdp.Scene("peg_in_hole").text.replace(
+        "noise: {model: gaussian, sigma: 0.167}", "noise: {model: biased_gaussian, sigma: 0.167, bias: 0.05}"))
+    assert scene.noise["bias"] == [0.05, 0.05, 0.05]
+    plan = cmdp.plan(scene, "full", samples=200, samples_per_action=2, output=str(tmp_path / "biased.h5"))
+    assert run_cli("info", tmp_path / "biased.h5", "--json")["noise"] == plan.describe()["noise"] == scene.noise

@@ -1,12 +1,12 @@
-#include "report.hpp"
+#include "cmdp/api/report.hpp"
 
 #include <cmath>
 #include <cstdio>
 
 #include "cmdp/mdp/persistence.hpp"
-#include "parameter_flags.hpp"
+#include "cmdp/parameters.hpp"
 
-namespace cmdp_app {
+namespace cmdp {
 namespace {
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 }  // namespace
@@ -71,9 +71,6 @@ json to_json(const cmdp::Localization& loc, std::size_t candidates) {
   return out;
 }
 
-namespace {
-
-// "shift_x -0.05 to 0.05, friction 0.1 to 2.5"
 std::string ranges_text(const cmdp::WorldSpread& spread) {
   std::string out;
   for (const auto& [key, iv] : spread.ranges()) {
@@ -82,24 +79,6 @@ std::string ranges_text(const cmdp::WorldSpread& spread) {
     out += b;
   }
   return out;
-}
-
-}  // namespace
-
-void print_robust(const RunReport& r) {
-  if (!r.localize.empty())
-    std::printf("localize: the executor finds the fixture by touch among %zu candidates over %s\n",
-                r.localize_candidates, ranges_text(r.localize.fixture).c_str());
-  if (!r.robust.empty()) std::printf("robust: planned over worlds with %s\n", ranges_text(r.robust).c_str());
-  if (!r.plan || r.plan->persistence_failures.empty()) return;
-  const PlanSummary& p = *r.plan;
-  std::string failed, scaled;
-  for (std::size_t i = 0; i < p.persistence_failures.size(); ++i) {
-    failed += (i ? ", " : "") + std::to_string(p.persistence_failures[i]);
-    scaled += (i ? ", " : "") + std::to_string(p.persistence_trapped[i]);
-  }
-  std::printf("persistence rounds: failed rollouts %s (of %d each); rows scaled %s\n", failed.c_str(),
-              cmdp::PersistenceOptions{}.trials, scaled.c_str());
 }
 
 json to_json(const RunReport& r) {
@@ -211,80 +190,30 @@ json to_json(const RunReport& r) {
   return out;
 }
 
-void print_summary(const RunReport& r) {
-  std::printf("%s, %s", r.scene.c_str(), cmdp::to_string(r.method));
-  if (r.plan) {
-    const PlanSummary& p = *r.plan;
-    const cmdp::PlanTiming& t = p.timing;
-    std::printf(": %zu states, %zu actions, %.2fM simulator calls (%.2fM in the engine)\n", p.states,
-                p.primitive_actions, p.stats.calls / 1e6, p.stats.engine_calls / 1e6);
-    if (r.method == cmdp::Method::Composite) {
-      std::printf("%zu surface points, %zu feedback options\n", p.surface_points, p.options);
-      if (!p.refined.empty()) {
-        std::string added;
-        for (std::uint64_t n : p.refined) added += (added.empty() ? "" : ", ") + std::to_string(n);
-        std::printf("refinement: states added per round %s (%.1f s of the transitions%s)\n", added.c_str(), t.refine_s,
-                    p.persistence_failures.empty() ? "" : ", persistence rounds included");
-      }
-    }
-    print_robust(r);
-    if (r.method == cmdp::Method::Sarsa)
-      std::printf("plan %.1f s (sampling %.1f, learning %.1f); %llu episodes, %llu reached the goal while learning "
-                  "(%llu of the %llu from the start region)\n",
-                  t.plan_s, t.sampling_s, t.transitions_s, static_cast<unsigned long long>(p.episodes),
-                  static_cast<unsigned long long>(p.learning_successes),
-                  static_cast<unsigned long long>(p.start_successes), static_cast<unsigned long long>(p.start_episodes));
-    else
-      std::printf("plan %.1f s (sampling %.1f, transitions %.1f, solve %.1f); value iteration %s after %d iterations\n",
-                  t.plan_s, t.sampling_s, t.transitions_s, t.solve_s, cmdp::to_string(p.status), p.iterations);
-  } else {
-    std::printf(" (no planning)\n");
+json parameters_json(const PlanOptions& o, Method method) {
+  json out = json::object();
+  for (const Parameter& p : parameters()) {
+    if (!p.applies_to(method)) continue;
+    std::visit([&](const auto& v) { out[p.name] = v; }, p.get(o));
   }
-  if (r.waypoint) {
-    const cmdp::WaypointPlan& w = *r.waypoint;
-    const cmdp::StateSpace& space = *w.space;
-    const auto num = [](double v) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.4g", v);
-      return std::string(b);
-    };
-    std::string pose, approach;
-    for (int i = 0; i < space.dim(); ++i)
-      pose += std::string(i ? ", " : "") + space.axis_name(i) + " " + num(w.waypoint[i]);
-    for (int i = 0; i < space.twist_dim(); ++i)
-      approach += std::string(i ? ", " : "") + num(w.approach[i]);
-    std::printf("waypoint at %s, out of the goal along (%s)%s\n", pose.c_str(), approach.c_str(),
-                w.retry_after > 0 ? (", retrying after " + std::to_string(w.retry_after) + " steps without progress").c_str()
-                                  : "");
-  }
-  if (r.perturbation) {
-    std::string what;
-    for (const auto& [key, value] : r.perturbation->items()) what += (what.empty() ? "" : ", ") + key + " " + value;
-    std::printf("evaluated in a perturbed world: %s\n", what.c_str());
-  }
-  if (r.evaluation) {
-    const cmdp::Evaluation& e = r.evaluation->result;
-    std::printf("evaluation: %d/%d succeeded (%.1f%%, 95%% CI %.1f-%.1f%%), mean %.2f steps, median %.1f, %.1f s\n",
-                e.successes, e.trials, 100 * e.success_rate, 100 * e.ci_lo, 100 * e.ci_hi, e.mean_steps,
-                e.median_steps, r.evaluation->seconds);
-    if (e.searches) std::printf("feedback-target searches: %llu\n", static_cast<unsigned long long>(e.searches));
-  }
-  if (!r.plot.empty()) std::printf("plot: %s\n", r.plot.c_str());
-  if (!r.rollout_plot.empty()) std::printf("rollout plot: %s\n", r.rollout_plot.c_str());
-  if (!r.learning_plot.empty()) std::printf("learning curve: %s\n", r.learning_plot.c_str());
-  if (!r.plan_file.empty()) std::printf("plan file: %s\n", r.plan_file.c_str());
+  return out;
 }
 
-void print_plan(const RunReport& r, const std::string& path) {
-  const PlanSummary& p = *r.plan;
-  const cmdp::PlanTiming& t = p.timing;
-  std::printf("%s, %s: %zu states (%zu in the goal), %zu actions, %zu options, %zu transitions, %.2fM simulator calls\n",
-              r.scene.c_str(), cmdp::to_string(r.method), p.states, p.goal_states, p.primitive_actions, p.options,
-              p.transitions, p.stats.calls / 1e6);
-  std::printf("plan %.1f s (sampling %.1f, transitions %.1f, solve %.2f); value iteration %s\n", t.plan_s,
-              t.sampling_s, t.transitions_s, t.solve_s, cmdp::to_string(p.status));
-  print_robust(r);
-  std::printf("plan file: %s\n", path.c_str());
+json region_json(const StateSpace& space, const Region& r) {
+  json out = {{"name", r.name}};
+  for (int i = 0; i < space.dim(); ++i) out[space.axis_name(i)] = {r.axis[i].lo, r.axis[i].hi};
+  return out;
 }
 
-}  // namespace cmdp_app
+json noise_json(const NoiseSpec& n) {
+  json out = {{"model", n.model}, {"sigma", n.sigma}};
+  if (n.model == "student_t") out["nu"] = n.nu;
+  if (n.model == "contact_gaussian") {
+    out["contact_sigma"] = n.contact_sigma;
+    out["contact_distance"] = n.contact_distance;
+  }
+  if (n.model == "biased_gaussian") out["bias"] = n.bias;
+  return out;
+}
+
+}  // namespace cmdp

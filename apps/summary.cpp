@@ -1,0 +1,102 @@
+#include "summary.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "cmdp/mdp/persistence.hpp"
+
+namespace cmdp_app {
+
+void print_robust(const RunReport& r) {
+  if (!r.localize.empty())
+    std::printf("localize: the executor finds the fixture by touch among %zu candidates over %s\n",
+                r.localize_candidates, ranges_text(r.localize.fixture).c_str());
+  if (!r.robust.empty()) std::printf("robust: planned over worlds with %s\n", ranges_text(r.robust).c_str());
+  if (!r.plan || r.plan->persistence_failures.empty()) return;
+  const PlanSummary& p = *r.plan;
+  std::string failed, scaled;
+  for (std::size_t i = 0; i < p.persistence_failures.size(); ++i) {
+    failed += (i ? ", " : "") + std::to_string(p.persistence_failures[i]);
+    scaled += (i ? ", " : "") + std::to_string(p.persistence_trapped[i]);
+  }
+  std::printf("persistence rounds: failed rollouts %s (of %d each); rows scaled %s\n", failed.c_str(),
+              cmdp::PersistenceOptions{}.trials, scaled.c_str());
+}
+
+void print_summary(const RunReport& r) {
+  std::printf("%s, %s", r.scene.c_str(), cmdp::to_string(r.method));
+  if (r.plan) {
+    const PlanSummary& p = *r.plan;
+    const cmdp::PlanTiming& t = p.timing;
+    std::printf(": %zu states, %zu actions, %.2fM simulator calls (%.2fM in the engine)\n", p.states,
+                p.primitive_actions, p.stats.calls / 1e6, p.stats.engine_calls / 1e6);
+    if (r.method == cmdp::Method::Composite) {
+      std::printf("%zu surface points, %zu feedback options\n", p.surface_points, p.options);
+      if (!p.refined.empty()) {
+        std::string added;
+        for (std::uint64_t n : p.refined) added += (added.empty() ? "" : ", ") + std::to_string(n);
+        std::printf("refinement: states added per round %s (%.1f s of the transitions%s)\n", added.c_str(), t.refine_s,
+                    p.persistence_failures.empty() ? "" : ", persistence rounds included");
+      }
+    }
+    print_robust(r);
+    if (r.method == cmdp::Method::Sarsa)
+      std::printf("plan %.1f s (sampling %.1f, learning %.1f); %llu episodes, %llu reached the goal while learning "
+                  "(%llu of the %llu from the start region)\n",
+                  t.plan_s, t.sampling_s, t.transitions_s, static_cast<unsigned long long>(p.episodes),
+                  static_cast<unsigned long long>(p.learning_successes),
+                  static_cast<unsigned long long>(p.start_successes), static_cast<unsigned long long>(p.start_episodes));
+    else
+      std::printf("plan %.1f s (sampling %.1f, transitions %.1f, solve %.1f); value iteration %s after %d iterations\n",
+                  t.plan_s, t.sampling_s, t.transitions_s, t.solve_s, cmdp::to_string(p.status), p.iterations);
+  } else {
+    std::printf(" (no planning)\n");
+  }
+  if (r.waypoint) {
+    const cmdp::WaypointPlan& w = *r.waypoint;
+    const cmdp::StateSpace& space = *w.space;
+    const auto num = [](double v) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.4g", v);
+      return std::string(b);
+    };
+    std::string pose, approach;
+    for (int i = 0; i < space.dim(); ++i)
+      pose += std::string(i ? ", " : "") + space.axis_name(i) + " " + num(w.waypoint[i]);
+    for (int i = 0; i < space.twist_dim(); ++i)
+      approach += std::string(i ? ", " : "") + num(w.approach[i]);
+    std::printf("waypoint at %s, out of the goal along (%s)%s\n", pose.c_str(), approach.c_str(),
+                w.retry_after > 0 ? (", retrying after " + std::to_string(w.retry_after) + " steps without progress").c_str()
+                                  : "");
+  }
+  if (r.perturbation) {
+    std::string what;
+    for (const auto& [key, value] : r.perturbation->items()) what += (what.empty() ? "" : ", ") + key + " " + value;
+    std::printf("evaluated in a perturbed world: %s\n", what.c_str());
+  }
+  if (r.evaluation) {
+    const cmdp::Evaluation& e = r.evaluation->result;
+    std::printf("evaluation: %d/%d succeeded (%.1f%%, 95%% CI %.1f-%.1f%%), mean %.2f steps, median %.1f, %.1f s\n",
+                e.successes, e.trials, 100 * e.success_rate, 100 * e.ci_lo, 100 * e.ci_hi, e.mean_steps,
+                e.median_steps, r.evaluation->seconds);
+    if (e.searches) std::printf("feedback-target searches: %llu\n", static_cast<unsigned long long>(e.searches));
+  }
+  if (!r.plot.empty()) std::printf("plot: %s\n", r.plot.c_str());
+  if (!r.rollout_plot.empty()) std::printf("rollout plot: %s\n", r.rollout_plot.c_str());
+  if (!r.learning_plot.empty()) std::printf("learning curve: %s\n", r.learning_plot.c_str());
+  if (!r.plan_file.empty()) std::printf("plan file: %s\n", r.plan_file.c_str());
+}
+
+void print_plan(const RunReport& r, const std::string& path) {
+  const PlanSummary& p = *r.plan;
+  const cmdp::PlanTiming& t = p.timing;
+  std::printf("%s, %s: %zu states (%zu in the goal), %zu actions, %zu options, %zu transitions, %.2fM simulator calls\n",
+              r.scene.c_str(), cmdp::to_string(r.method), p.states, p.goal_states, p.primitive_actions, p.options,
+              p.transitions, p.stats.calls / 1e6);
+  std::printf("plan %.1f s (sampling %.1f, transitions %.1f, solve %.2f); value iteration %s\n", t.plan_s,
+              t.sampling_s, t.transitions_s, t.solve_s, cmdp::to_string(p.status));
+  print_robust(r);
+  std::printf("plan file: %s\n", path.c_str());
+}
+
+}  // namespace cmdp_app

@@ -1,0 +1,25 @@
+#pragma once
+// The command line's human-readable summaries of a report (--json prints cmdp::to_json instead).
+#include <string>
+
+#include "cmdp/api/report.hpp"
+
+namespace cmdp_app {
+
+using cmdp::json;
+using cmdp::RunReport;
+using cmdp::PlanSummary;
+using cmdp::EvaluationReport;
+using cmdp::to_json;
+using cmdp::plan_report;
+using cmdp::summarize;
+using cmdp::parameters_json;
+
+// The lines saying what a robust plan was built over and what its persistence rounds found (none
+// for other plans).
+void print_robust(const RunReport& report);
+// Of a run (plan and evaluation), of a plan file just written.
+void print_summary(const RunReport& report);
+void print_plan(const RunReport& report, const std::string& path);
+
+}  // namespace cmdp_app
