@@ -1,7 +1,7 @@
-# The cmdp Python package: cmdp/_cmdp (the bindings, bindings.cpp) and cmdp/__init__.py, laid out
+# The cmdp Python package: cmdp/_cmdp (the bindings, module.cpp and one file per concept) and cmdp/__init__.py, laid out
 # in build/python so that PYTHONPATH=build/python imports it from the build tree.
 set(PYBIND11_FINDPYTHON ON)
-pybind11_add_module(cmdp_python MODULE bindings.cpp)
+pybind11_add_module(cmdp_python MODULE module.cpp scene.cpp simulator.cpp plans.cpp long_work.cpp)
 set_target_properties(cmdp_python PROPERTIES OUTPUT_NAME _cmdp
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/cmdp)
 target_link_libraries(cmdp_python PRIVATE cmdp_api)

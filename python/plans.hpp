@@ -1,0 +1,32 @@
+#pragma once
+// cmdp.Plan, cmdp.plan(), cmdp.resume() and cmdp.Controller: plans in Python, over the library's verbs
+// (cmdp/api).
+#include <memory>
+#include <string>
+
+#include "cmdp/artifact.hpp"
+#include "cmdp/engines/engines.hpp"
+#include "cmdp/policy/controller.hpp"
+#include "convert.hpp"
+
+namespace cmdp_py {
+
+struct PyPlan {
+  cmdp::PlanArtifact art;
+  std::unique_ptr<cmdp::Engine> engine;  // the engine that built it (executors' free-space tests)
+  std::string file;                      // where it was read from or last written to ("" in memory)
+
+  const cmdp::Plan& plan() const { return *art.plan; }
+  const cmdp::Mdp& mdp() const { return art.plan->mdp; }
+  void make_engine() { engine = cmdp::make_engine(art.scene, art.engine, file.empty() ? "plan" : file); }
+};
+
+struct PyController {
+  std::shared_ptr<PyPlan> plan;
+  std::unique_ptr<cmdp::Controller> controller;
+};
+
+// cmdp.Plan, cmdp.plan, cmdp.resume, cmdp.Controller.
+void bind_plans(py::module_& m);
+
+}  // namespace cmdp_py
