@@ -84,6 +84,7 @@ std::shared_ptr<PyPlan> make_plan(cmdp::Scene scene, const std::string& method_n
   cmdp::check_memory(scene, p->art.options, method);
   cmdp::EngineOptions def;
   def.name = engine_name;
+  def.source = "engine";
   def.analytic_free_space = !engine_only;
   const auto engine = cmdp::make_engine(scene, def);
   cmdp::RunSettings run;
@@ -214,6 +215,7 @@ void bind_plans(py::module_& m) {
                           const py::object& localize, const std::string& engine) {
         cmdp::EvaluateRequest a;
         a.engine = engine;
+        a.engine_source = "engine";
         a.file = p.file;
         a.trials = trials;
         if (!seed.is_none()) a.seed = seed.cast<std::uint64_t>();

@@ -85,6 +85,7 @@ RunReport evaluate_plan(const PlanArtifact& art, const EvaluateRequest& a) {
   if (!a.engine.empty()) {
     EngineOptions other;
     other.name = a.engine;
+    other.source = a.engine_source;
     other.analytic_free_space = engine->analytic_free_space();
     world_engine = make_engine(world, other);
     out.evaluation_engine = world_engine->info().name;

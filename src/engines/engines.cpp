@@ -67,7 +67,7 @@ const EngineEntry& engine_for(const Scene& scene, const std::string& name, const
 }  // namespace
 
 const EngineEntry& resolve_engine(const Scene& scene, const EngineOptions& options) {
-  if (!options.name.empty()) return engine_for(scene, options.name, "--engine", 0, "engine");
+  if (!options.name.empty()) return engine_for(scene, options.name, options.source, 0, "engine");
   if (!scene.engine.empty()) return engine_for(scene, scene.engine, scene.source, scene.engine_line, "'engine'");
   const std::string fallback = scene.space->default_engine();
   if (fallback.empty())

@@ -15,6 +15,7 @@ namespace cmdp {
 
 struct EngineOptions {
   std::string name;                 // a registry name; empty: the scene's engine, else its space's default
+  std::string source = "--engine";  // where the name was given, for messages ("engine" in Python)
   bool analytic_free_space = true;  // false: every step in the engine (--engine-only)
 };
 
