@@ -96,6 +96,8 @@ add_library(cmdp_core STATIC
   src/planner.cpp
   src/progress.cpp
   src/interrupt.cpp
+  src/cluster/row_codec.cpp
+  src/cluster/ledger.cpp
   ${PROJECT_BINARY_DIR}/generated/builtin_scenes.cpp
 )
 target_link_libraries(cmdp_core PUBLIC Threads::Threads PRIVATE yaml-cpp $<BUILD_INTERFACE:nanoflann::nanoflann>)
@@ -199,7 +201,7 @@ if(CMDP_MPI)
   if(NOT MPI_CXX_FOUND)
     message(FATAL_ERROR "CMDP_MPI needs MPI (apt-get install libopenmpi-dev openmpi-bin)")
   endif()
-  add_library(cmdp_mpi STATIC src/cluster/mpi_cluster.cpp src/cluster/row_codec.cpp)
+  add_library(cmdp_mpi STATIC src/cluster/mpi_cluster.cpp src/cluster/dealing.cpp src/cluster/transport.cpp)
   target_link_libraries(cmdp_mpi PUBLIC cmdp_core PRIVATE MPI::MPI_CXX)
   target_include_directories(cmdp_mpi PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(cmdp_mpi PRIVATE -Wall -Wextra -Wpedantic)

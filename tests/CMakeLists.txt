@@ -34,6 +34,7 @@ add_executable(cmdp_tests
   test_localization.cpp
   test_runtime.cpp
   engines/engine_properties.cpp
+  cluster/ledger.cpp
 )
 target_link_libraries(cmdp_tests PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   box2d::box2d Eigen3::Eigen PkgConfig::CAIRO PkgConfig::HDF5 GIF::GIF)
