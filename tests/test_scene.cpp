@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "cmdp/error.hpp"
@@ -82,9 +83,25 @@ TEST(Scene, BuiltinScenesLoadWithValidStartRegions) {
   EXPECT_EQ(corridor.goals[1].name, "blunt_first");
 }
 
-TEST(Scene, ShippedFilesMatchTheBuiltins) {
-  for (const auto& b : builtin_scenes())
-    EXPECT_EQ(read(fs::path(CMDP_SOURCE_DIR) / b.file), std::string(b.text)) << b.name;
+TEST(Scene, EveryShippedSceneIsABuiltinThatLoadsAsItsFile) {
+  // Every scenes/*.yaml is compiled in (a file left out of CMDP_SCENES is not), and the compiled
+  // text reads as the same scene as the file does (the text survives CMake's embedding).
+  std::set<std::string> shipped, builtin;
+  for (const auto& e : fs::directory_iterator(fs::path(CMDP_SOURCE_DIR) / "scenes"))
+    if (e.path().extension() == ".yaml") shipped.insert(e.path().stem().string());
+  for (const auto& b : builtin_scenes()) {
+    builtin.insert(b.name);
+    EXPECT_EQ(std::string(b.file), "scenes/" + std::string(b.name) + ".yaml");
+    const Scene compiled = load_scene(b.name);
+    const Scene from_file = load_scene((fs::path(CMDP_SOURCE_DIR) / b.file).string());
+    EXPECT_EQ(compiled.name, b.name);
+    EXPECT_EQ(compiled.text, from_file.text) << b.name;
+    EXPECT_EQ(compiled.space->name(), from_file.space->name()) << b.name;
+    EXPECT_EQ(compiled.goals.size(), from_file.goals.size()) << b.name;
+    EXPECT_EQ(compiled.body_radius(), from_file.body_radius()) << b.name;
+    EXPECT_EQ(compiled.plan_defaults.size(), from_file.plan_defaults.size()) << b.name;
+  }
+  EXPECT_EQ(shipped, builtin);
 }
 
 TEST(Scene, DocumentedExampleParses) {
