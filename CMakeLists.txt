@@ -159,7 +159,8 @@ endif()
 # describe, resolve, reports as JSON): the CLI and the Python module call them alike.
 add_library(cmdp_api STATIC src/api/report.cpp src/api/plan_files.cpp src/api/evaluation.cpp src/api/describe.cpp)
 target_link_libraries(cmdp_api PUBLIC cmdp nlohmann_json::nlohmann_json)
-target_include_directories(cmdp_api PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(cmdp_api PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(cmdp_api PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(cmdp_api PRIVATE CMDP_VERSION="${PROJECT_VERSION}" CMDP_GIT_REVISION="${CMDP_GIT_REVISION}")
 set_target_properties(cmdp_api PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -251,7 +252,7 @@ endif()
 
 # Install + exported package: find_package(cmdp CONFIG) gives cmdp::cmdp.
 include(CMakePackageConfigHelpers)
-install(TARGETS cmdp cmdp_core cmdp_box2d cmdp_bullet cmdp_engines cmdp_io cmdp_runtime cmdp_viz EXPORT cmdpTargets
+install(TARGETS cmdp cmdp_core cmdp_box2d cmdp_bullet cmdp_engines cmdp_io cmdp_runtime cmdp_viz cmdp_api EXPORT cmdpTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS cmdp_cli cmdp_act RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/cmdp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
