@@ -31,5 +31,5 @@ CXX=clang++-14 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_F
   -DCMDP_SANITIZE=thread -DCMDP_BUILD_BENCHMARKS=OFF -DCMDP_BUILD_PYTHON=OFF -DCMDP_MPI=OFF >/dev/null
 cmake --build build-tsan -j"$jobs" --target cmdp_tests
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
-build-tsan/tests/cmdp_tests --gtest_brief=1 --gtest_filter='*IdenticalForOneAndTwoThreads*:*ForOneAndTwoThreads*:*AnyThreadCount*:GoldenDigest.OneThreadMatchesTheGoldenComposite:Sampler.*:ContactSampler.*:Artifact.InterruptedAndResumedBuildHasTheSameDigest:BulletSimulator.CallsAreBitIdenticalAcrossCallsSimulatorsAndThreads'
+build-tsan/tests/cmdp_tests --gtest_brief=1 --gtest_filter='*IdenticalForOneAndTwoThreads*:*ForOneAndTwoThreads*:*AnyThreadCount*:GoldenDigest.OneThreadMatchesTheGoldenComposite:Sampler.*:ContactSampler.*:Artifact.InterruptedAndResumedBuildHasTheSameDigest:Registered/EngineProperties.CallsAreBitIdenticalAcrossCallsSimulatorsAndThreads/*'
 echo "sanitizers: no reports"

@@ -68,9 +68,6 @@ void sample_uniform_states(const Scene& scene, const PlanOptions& opt, const Run
 
 }  // namespace
 
-double default_decimation_radius(std::size_t samples) {
-  return 0.04 * std::sqrt(5000.0 / static_cast<double>(std::max<std::size_t>(samples, 1)));
-}
 
 static CompositeTransitionOptions composite_transition_options(const Scene& scene, const PlanOptions& opt) {
   const CompositeParams& cp = opt.composite;
@@ -95,8 +92,8 @@ static CompositeTransitionOptions composite_transition_options(const Scene& scen
 PlanOptions default_options(Method method) {
   PlanOptions o;
   if (method == Method::Composite) {
-    o.samples = 5000;
-    o.samples_per_action = 8;
+    o.samples = kCompositeSamples;
+    o.samples_per_action = kCompositeOutcomes;
   }
   if (method == Method::Sarsa) {
     // The learning aids at the best of a grid on peg_in_hole, seed 1 (docs/reproducing-the-paper.md):
@@ -367,7 +364,7 @@ std::unique_ptr<Plan> plan_sarsa(const Scene& scene, const Engine& engine, const
   so.gamma = scene.gamma;
   so.max_episode_steps = opt.sarsa.episode_steps > 0 ? opt.sarsa.episode_steps : scene.step_budget;
   so.seed = opt.seed;
-  so.budget = opt.sarsa.budget ? opt.sarsa.budget : opt.samples * plan->mdp.actions.size() * 24;
+  so.budget = opt.sarsa.budget ? opt.sarsa.budget : opt.samples * plan->mdp.actions.size() * kFullOutcomes;
   SceneEnvironment env(scene, engine, plan->mdp.states, *plan->tree, plan->mdp.actions, opt.seed);
   plan->sarsa = learn_sarsa(env, so);
   plan->timing.transitions_s = seconds_since(t0);  // the learning phase

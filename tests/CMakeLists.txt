@@ -35,6 +35,7 @@ add_executable(cmdp_tests
   test_runtime.cpp
   engines/engine_properties.cpp
   cluster/ledger.cpp
+  mdp/defaults.cpp
 )
 target_link_libraries(cmdp_tests PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   box2d::box2d Eigen3::Eigen PkgConfig::CAIRO PkgConfig::HDF5 GIF::GIF)

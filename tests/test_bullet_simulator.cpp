@@ -1,11 +1,11 @@
 // The SE3 engine (Bullet, engines/bullet.hpp) as the SE2 engine is tested: stick inside the friction
 // cone, slide outside it at Coulomb's speed, no penetration beyond a stated bound, coercion, the
-// analytic free-space step against the engine, bit-identical across calls and threads.
+// analytic free-space step against the engine, a call independent of the calls before it (bit
+// identity across calls, simulators and threads: the engine-generic suite, tests/engines).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
-#include <thread>
 
 #include "cmdp/engines/box2d.hpp"
 #include "cmdp/engines/bullet.hpp"
@@ -120,30 +120,6 @@ TEST(BulletSimulator, TheAnalyticFreeStepIsTheEnginesFreeMotion) {
   }
   EXPECT_EQ(analytic->stats().engine_calls, 0u);
   EXPECT_EQ(engine->stats().engine_calls, 3u);
-}
-
-TEST(BulletSimulator, CallsAreBitIdenticalAcrossCallsSimulatorsAndThreads) {
-  const auto engine = make_bullet_engine(plane_scene());
-  const auto run = [&](Simulator& sim) {
-    std::vector<double> out;
-    for (double phi : {10.0, 45.0, 70.0}) {
-      Pose p{0.05, 0.0, 0.21, 0.05, 0.02, 0.0};
-      for (int k = 0; k < 4; ++k) {
-        p = sim.propagate(p, pressing(phi), {0.01, -0.02, 0.0, 0.1, 0.0, 0.05}, 0.1);
-        out.insert(out.end(), p.q, p.q + 6);
-      }
-    }
-    return out;
-  };
-  const auto a = engine->make_simulator();
-  const std::vector<double> first = run(*a), again = run(*a);
-  EXPECT_EQ(first, again);
-  std::vector<double> t1, t2;
-  std::thread x([&] { t1 = run(*engine->make_simulator()); }), y([&] { t2 = run(*engine->make_simulator()); });
-  x.join();
-  y.join();
-  EXPECT_EQ(t1, first);
-  EXPECT_EQ(t2, first);
 }
 
 TEST(BulletSimulator, ACallDoesNotDependOnTheCallsBeforeIt) {

@@ -18,64 +18,10 @@
 #include "cmdp/scene.hpp"
 #include "cmdp/engine/simulator.hpp"
 #include "cmdp/method.hpp"
+#include "cmdp/plan_options.hpp"
 
 namespace cmdp {
 
-
-// The composite MDP's own parameters (paper Section III); see docs/architecture.md for defaults.
-struct CompositeParams {
-  double depth = 2.0;                 // n: the contact cloud reaches (1 + n sigma) dt above contact
-  ContactTest test = ContactTest::Probe;
-  double decimate_radius = 0.0;       // r; 0: 0.04 sqrt(5000 / samples) (the cloud is mostly a surface)
-  int decimate_neighbours = 4;        // k (0: no decimation)
-  double far_radius = 0.06;           // NUMTOOFAR distance; also "free space" and "close" for flights
-  double too_far_share = 0.5;         // mu
-  double occlusion_radius = 0.05;     // Alg. 2 cone radius
-  std::size_t max_targets = 16;       // options per surface point (nearest reachable first)
-  double max_option_distance = 1.5;   // options reach at most this far (metric)
-  int option_samples = 8;             // FBSIM runs per option
-  TauMode tau = TauMode::Distance;
-  int assign_k = 3;                   // primitive outcomes go to their k nearest states (1: the nearest, the paper)
-  int refine_rounds = 2;              // policy-driven refinement rounds (mdp/refinement.hpp); 0: none
-  int refine_trials = 200;            // rollouts per round
-  double refine_radius = 0.02;        // visited poses farther than this from every state are added
-};
-
-// SARSA's own parameters; states come from PlanOptions::samples (uniform, as the full MDP's). The
-// struct's defaults are the paper's plain SARSA; default_options(Method::Sarsa) turns on the
-// learning aids that give it a fair chance on a sparse reward (docs/reproducing-the-paper.md
-// measures each).
-struct SarsaParams {
-  std::uint64_t budget = 0;  // simulator calls; 0: what the full MDP's transitions use (samples x actions x 24)
-  double alpha = 0.1;
-  double epsilon = 0.1;
-  double epsilon_end = 0.1;
-  double initial_q = 0.0;
-  double lambda = 0.0;
-  double explore = 0.0;
-  int episode_steps = 0;     // learning episodes' length; 0: the task's step budget
-};
-
-// The paper's plain SARSA from `p` (its budget, alpha and initial values kept): one-step, epsilon
-// 0.1 throughout, every episode from the start region and as long as the task's step budget.
-SarsaParams plain_sarsa(SarsaParams p);
-
-// What shapes a plan: every field is in the parameter registry (cmdp/parameters.hpp), which writes
-// them to plan files and reports and makes them command-line flags. The struct's defaults are the
-// full MDP's; default_options() gives each method its own. How the work is done is RunSettings'.
-struct PlanOptions {
-  std::size_t samples = 25000;       // sampled states (goal states come on top)
-  std::size_t goal_samples = 50;     // explicit states per goal region
-  int action_resolution = 1;         // the space's coarsest action set (26 for SE2)
-  int samples_per_action = 24;       // M, Monte Carlo outcomes per (state, action)
-  std::uint64_t seed = 0;
-  bool goal_rows = false;            // also simulate goal states (see TransitionOptions::goal_rows)
-  std::size_t chunk_states = 256;    // transition build unit: what is saved and resumed (see row_builder.hpp)
-  double tolerance = 1e-7;           // value iteration stopping threshold
-  int max_iterations = 20000;
-  CompositeParams composite;
-  SarsaParams sarsa;
-};
 
 // How the work is done, not what it computes: a plan is bit-identical for any of these.
 struct RunSettings {
@@ -145,9 +91,6 @@ void set_executor_options(const Scene& scene, const PlanOptions& opt, Plan& plan
 // The full MDP (paper Section II).
 std::unique_ptr<Plan> plan_full(const Scene& scene, const Engine& engine, const PlanOptions& opt,
                                 const RunSettings& run = {});
-// Decimation radius for a composite cloud of `samples` states when none is given: 0.04 at 5000,
-// shrinking as 1/sqrt(samples) because the cloud is mostly the (2-D) resting manifold.
-double default_decimation_radius(std::size_t samples);
 // The composite MDP (paper Section III).
 std::unique_ptr<Plan> plan_composite(const Scene& scene, const Engine& engine, const PlanOptions& opt,
                                      const RunSettings& run = {});

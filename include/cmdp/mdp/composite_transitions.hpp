@@ -8,25 +8,19 @@
 #include "cmdp/mdp/feedback_option.hpp"
 #include "cmdp/mdp/reachable.hpp"
 #include "cmdp/mdp/transitions.hpp"
+#include "cmdp/plan_options.hpp"
 
 namespace cmdp {
 
-enum class TauMode {
-  Distance,  // the paper: tau = DIST(s, s') / dt (unit-speed commands)
-  Measured,  // the mean number of steps the option actually took to reach s'
-};
-TauMode parse_tau_mode(const std::string& name);  // "distance" | "measured"
-const char* to_string(TauMode mode);
-
 struct CompositeTransitionOptions {
   TransitionOptions primitive;      // M, seed
-  double far_radius = 0.06;         // an outcome farther than this from every state is "too far"
-  double too_far_share = 0.5;       // mu: a row with at least this share too far is dropped
+  double far_radius = CompositeParams{}.far_radius;  // an outcome farther than this from every state is "too far"
+  double too_far_share = CompositeParams{}.too_far_share;  // mu: a row with at least this share too far is dropped
   ReachableOptions reach;           // targets of the options from a surface point
   FlightRule flight;                // when an option ends
-  int option_samples = 8;           // FBSIM runs per option
-  TauMode tau = TauMode::Distance;
-  int assign_k = 3;                 // a primitive outcome goes to its k nearest states (assign_outcome)
+  int option_samples = CompositeParams{}.option_samples;  // FBSIM runs per option
+  TauMode tau = CompositeParams{}.tau;
+  int assign_k = CompositeParams{}.assign_k;  // a primitive outcome goes to its k nearest states (assign_outcome)
 };
 
 struct CompositeStats {

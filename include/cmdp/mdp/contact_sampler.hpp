@@ -6,24 +6,18 @@
 #include <vector>
 
 #include "cmdp/mdp/sampler.hpp"
+#include "cmdp/plan_options.hpp"
 
 namespace cmdp {
 
-enum class ContactTest {
-  Probe,      // Alg. 1: random commands scaled by (1 + n sigma) simulated forward until contact
-  Clearance,  // fast equivalent: clearance <= probe_steps (1 + n sigma) dt
-};
-ContactTest parse_contact_test(const std::string& name);  // "probe" | "clearance"
-const char* to_string(ContactTest t);
-
 struct ContactSamplerOptions {
-  std::size_t samples = 5000;      // contact-likely states kept (goal states on top)
-  double depth = 2.0;              // n: how many sigma the cloud extends above the contact manifold
-  ContactTest test = ContactTest::Probe;
+  std::size_t samples = kCompositeSamples;  // contact-likely states kept (goal states on top)
+  double depth = CompositeParams{}.depth;  // n: how many sigma the cloud extends above the contact manifold
+  ContactTest test = CompositeParams{}.test;
   int probe_actions = 16;          // random commands tried per valid candidate
   int probe_steps = 1;             // forward steps per command (the iteration limit of Alg. 1)
-  double decimate_radius = 0.04;   // r: drop a candidate with more than k kept states within r
-  int decimate_neighbours = 4;     // k; 0 turns decimation off
+  double decimate_radius = default_decimation_radius(kCompositeSamples);  // r: drop a candidate with more than k kept states within r
+  int decimate_neighbours = CompositeParams{}.decimate_neighbours;  // k; 0 turns decimation off
   SamplerOptions base;             // seed, threads, goal states, coercion limit
 };
 

@@ -9,12 +9,13 @@
 #include <vector>
 
 #include "cmdp/nn/kdtree.hpp"
+#include "cmdp/plan_options.hpp"
 #include "cmdp/pose.hpp"
 
 namespace cmdp {
 
 struct ReachableOptions {
-  double occlusion_radius = 0.05;  // r in the cone cosine d / sqrt(d^2 + r^2)
+  double occlusion_radius = CompositeParams{}.occlusion_radius;  // r in the cone cosine d / sqrt(d^2 + r^2)
   double min_distance = 0.0;       // closer states occlude but are not returned (the paper: sigma dt)
   double max_distance = std::numeric_limits<double>::infinity();  // candidates beyond are not visited
   std::size_t max_targets = std::numeric_limits<std::size_t>::max();  // keep the nearest this many

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "cmdp/plan_options.hpp"
 #include "cmdp/nn/kdtree.hpp"
 #include "cmdp/noise.hpp"
 #include "cmdp/policy/controller.hpp"
@@ -21,8 +22,8 @@
 namespace cmdp {
 
 struct RefinementOptions {
-  int trials = 200;             // rollouts of the current policy per round
-  double radius = 0.02;         // a visited pose farther than this from every state is added
+  int trials = CompositeParams{}.refine_trials;  // rollouts of the current policy per round
+  double radius = CompositeParams{}.refine_radius;  // a visited pose farther than this from every state is added
   double contact_depth = 0.13;  // only poses with clearance at most this (the cloud's band)
   std::uint64_t seed = 0;
   std::size_t round = 1;        // keys the rollouts' randomness (Stream::Refinement)

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "cmdp/plan_options.hpp"
 #include "cmdp/cluster.hpp"
 #include "cmdp/pose.hpp"
 #include "cmdp/progress.hpp"
@@ -22,8 +23,8 @@ struct SampledStates {
 };
 
 struct SamplerOptions {
-  std::size_t samples = 25000;       // states besides the explicit goal states
-  std::size_t goal_samples = 50;     // explicit states per goal region
+  std::size_t samples = kFullSamples;  // states besides the explicit goal states
+  std::size_t goal_samples = PlanOptions{}.goal_samples;  // explicit states per goal region
   int coerce_iterations = 5;
   std::uint64_t seed = 0;
   int threads = 1;

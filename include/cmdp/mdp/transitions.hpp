@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "cmdp/plan_options.hpp"
 #include "cmdp/mdp/mdp.hpp"
 #include "cmdp/nn/kdtree.hpp"
 #include "cmdp/noise.hpp"
@@ -15,7 +16,7 @@
 namespace cmdp {
 
 struct TransitionOptions {
-  int samples_per_action = 24;  // M (the planner passes PlanOptions::samples_per_action)
+  int samples_per_action = kFullOutcomes;  // M (the planner passes PlanOptions::samples_per_action)
   std::uint64_t seed = 0;
   // Simulate goal states too. They are absorbing for the goal solved for, so this costs calls
   // (12% of the full MDP's states on peg_in_hole are goal states) but lets the stored transitions
