@@ -34,7 +34,7 @@ for t in $targets; do
   objects+=(-object "build-cov/$t")
 done
 llvm-profdata-14 merge -sparse build-cov/profiles/*.profraw -o build-cov/readers.profdata
-files="src/scene.cpp src/io/plan_reader.cpp src/io/hdf5_file.cpp src/parameters.cpp apps/parameter_flags.cpp apps/cli.cpp"
+files="src/scene/scene.cpp src/scene/reader.hpp src/scene/planar_parts.cpp src/scene/solid_parts.cpp src/scene/plan_block.cpp src/io/plan_reader.cpp src/io/hdf5_file.cpp src/parameters.cpp apps/parameter_flags.cpp apps/cli.cpp"
 # shellcheck disable=SC2086
 llvm-cov-14 report "${objects[@]:1}" -instr-profile=build-cov/readers.profdata -show-branch-summary $files
 # hdf5_file.cpp also holds the writing half of the HDF5 wrapper, which no fuzz target runs: the
