@@ -79,6 +79,8 @@ int cmd_plan(PlanArgs a) {
       throw cmdp::InputError("cmdp", 0, "--resume continues with the spread the plan file records: leave out --robust");
     if (!a.run.localize.empty())
       throw cmdp::InputError("cmdp", 0, "--resume continues with the localization the plan file records: leave out --localize");
+    if (!a.run.engine.name.empty())
+      throw cmdp::InputError("cmdp", 0, "--resume continues with the engine the plan file records: leave out --engine");
     cmdp::PlanArtifact art = cmdp::read_plan_file(a.resume);
     if (art.complete) {
       std::printf("%s is complete: nothing to resume\n", a.resume.c_str());

@@ -330,6 +330,7 @@ TEST(Cli, PlanOverASpreadOfWorlds) {
           "KEY one of shift_x, shift_y, rotate, friction, sigma");
   refused("run --method waypoint --trials 2 --robust friction=0.1,2.5", "use it with full or composite");
   refused("plan --resume " + p + " --robust friction=0.1,2.5", "leave out --robust");
+  refused("plan --resume " + p + " --engine box2d", "continues with the engine the plan file records");
 }
 
 // A scene's plan block sets its plans' defaults; a flag overrides it; the plan file records the result.
