@@ -2,46 +2,47 @@ find_package(GTest REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 include(GoogleTest)
 
+# One folder per module of the library (space/, scene/, engines/, mdp/, ...), one binary.
 add_executable(cmdp_tests
-  test_geometry.cpp
-  test_rng.cpp
-  test_scene.cpp
-  test_box2d_simulator.cpp
-  test_bullet_simulator.cpp
-  test_cli.cpp
-  test_kdtree.cpp
-  test_space.cpp
-  test_se3_space.cpp
-  test_se3_pipeline.cpp
-  test_point_robot.cpp
-  test_parameters.cpp
-  test_value_iteration.cpp
-  test_full_mdp.cpp
-  test_composite.cpp
-  test_sarsa.cpp
-  test_waypoint.cpp
-  test_perturbation.cpp
-  test_noise.cpp
-  test_plots.cpp
-  test_views3d.cpp
-  test_mesh.cpp
-  test_artifact.cpp
-  test_refinement.cpp
-  test_noise_free_search.cpp
-  test_golden.cpp
-  test_shared_plans.cpp
-  test_world.cpp
-  test_localization.cpp
-  test_runtime.cpp
-  engines/engine_properties.cpp
+  baselines/sarsa.cpp
+  baselines/waypoint.cpp
+  cli/cli.cpp
   cluster/ledger.cpp
+  core/noise.cpp
+  core/parameters.cpp
+  core/rng.cpp
+  engines/box2d_simulator.cpp
+  engines/bullet_simulator.cpp
+  engines/engine_properties.cpp
+  engines/world.cpp
+  eval/noise_free_search.cpp
+  eval/perturbation.cpp
+  golden/golden.cpp
+  golden/shared_plans.cpp
+  io/artifact.cpp
+  mdp/composite.cpp
   mdp/defaults.cpp
+  mdp/full_mdp.cpp
+  mdp/refinement.cpp
+  mdp/se3_pipeline.cpp
+  mdp/value_iteration.cpp
+  nn/kdtree.cpp
+  policy/localization.cpp
+  policy/runtime.cpp
+  scene/mesh.cpp
+  scene/scene.cpp
+  space/geometry.cpp
+  space/point_robot.cpp
+  space/se3_space.cpp
+  space/space.cpp
+  viz/plots.cpp
+  viz/views3d.cpp
 )
 target_link_libraries(cmdp_tests PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   box2d::box2d Eigen3::Eigen PkgConfig::CAIRO PkgConfig::HDF5 GIF::GIF)
 target_compile_options(cmdp_tests PRIVATE -Wall -Wextra -Wpedantic)
 # The Box2D engine tests reach its private header (src/engines/box2d), and Box2D itself.
-target_include_directories(cmdp_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(cmdp_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(cmdp_tests PRIVATE
   CMDP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CMDP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

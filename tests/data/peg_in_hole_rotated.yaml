@@ -1,7 +1,7 @@
 # peg_in_hole turned by 90 degrees counter-clockwise (x, y, theta) -> (-y, x, theta + pi/2): the hole
 # opens towards -x, the peg approaches lying down. The same task in every other respect (isotropic
 # noise, the same action lattice): a controller that finds its approach direction from the scene
-# does as well here as upright (tests/test_waypoint.cpp).
+# does as well here as upright (tests/baselines/waypoint.cpp).
 name: peg_in_hole_rotated
 description: peg_in_hole turned by 90 degrees, the hole opening towards -x
 body:

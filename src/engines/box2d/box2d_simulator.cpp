@@ -23,7 +23,7 @@
 // no result depends on it, so these definitions take the place of libbox2d's: its calls to b2Timer
 // go through the PLT, and the dynamic linker binds them to the first definition in the process --
 // this one, since it is linked into the program (ELF symbol interposition). The profile then reads
-// zeros; tests/test_box2d_simulator.cpp checks that the interposition is in effect. Where it is not
+// zeros; tests/engines/box2d_simulator.cpp checks that the interposition is in effect. Where it is not
 // (a library loaded with RTLD_LOCAL, say), Box2D keeps its own timers: slower, the same results.
 b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
 void b2Timer::Reset() {}
@@ -267,7 +267,7 @@ static double end_separation(const b2Manifold& m, int q, const b2Transform& xfA,
 // Baumgarte's correction is zero. Free motion makes the substep poses known in closed form, so the
 // manifolds are the ones Box2D would build; both fixture orders are checked because the reference
 // face, and so the points, may depend on it. Only obstacles the motion can reach are examined; the
-// first violation ends the check (tests/test_box2d_simulator.cpp compares with the engine).
+// first violation ends the check (tests/engines/box2d_simulator.cpp compares with the engine).
 bool Box2DSimulator::contact_motion_is_free(const Pose& pose, const Twist& v, double dt) {
   // The pose's separations were remembered with its clearance (free_motion_is_clear ran first).
   const double reach = sweep(v, dt) + 2.0 * b2_polygonRadius + kAnalyticMargin;

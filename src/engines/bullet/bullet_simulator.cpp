@@ -6,7 +6,7 @@
 // Each simulator keeps one Bullet world and resets it before every call (the body's transform and
 // world-frame inertia, the broadphase with its proxies' ids and pairs, the solver's seed): a call
 // then depends on its arguments only, bit for bit as in a fresh world, whatever calls came before
-// (tests/test_bullet_simulator.cpp).
+// (tests/engines/bullet_simulator.cpp).
 #include <btBulletDynamicsCommon.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>

@@ -127,7 +127,7 @@ TEST(Box2DSimulator, NoPenetrationUnderRandomNoisyPushes) {
   for (const auto& b : builtin_scenes()) {
     SCOPED_TRACE(b.name);
     const Scene scene = load_scene(b.name);
-    if (scene.space->name() != "se2") continue;  // Box2D's scenes (SE3's engine: test_bullet_simulator.cpp)
+    if (scene.space->name() != "se2") continue;  // Box2D's scenes (SE3's engine: tests/engines/bullet_simulator.cpp)
     Box2DSimulator sim(scene);
     const auto noise = make_noise_model(scene);
     CounterRng rng(11, Stream::Validation);
