@@ -39,8 +39,8 @@ cmdp::Scene planning_scene(RunArgs& a) {
   return scene;
 }
 
-EvalArgs eval_args(const RunArgs& a) {
-  EvalArgs e;
+cmdp::EvaluationSettings eval_args(const RunArgs& a) {
+  cmdp::EvaluationSettings e;
   e.trials = a.trials;
   e.seed = a.plan.seed;
   e.threads = a.settings.threads;

@@ -22,7 +22,6 @@ using cmdp::evaluation_world;
 using cmdp::parse_perturb;
 using cmdp::provenance;
 using cmdp::set_localization;
-using EvalArgs = cmdp::EvaluationSettings;
 
 struct RunArgs {
   std::string scene = "peg_in_hole";

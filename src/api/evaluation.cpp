@@ -82,7 +82,7 @@ RunReport evaluate_plan(const PlanArtifact& art, const EvaluateRequest& a) {
   out.perturbation = parse_perturb(a.perturb);
   const Scene world = evaluation_world(scene, out.perturbation);
   std::unique_ptr<Engine> world_engine;  // the plan's engine in a changed world, or another engine
-  if (!a.engine.empty()) {
+  if (!a.engine.empty() && a.engine != art.engine.name) {
     EngineOptions other;
     other.name = a.engine;
     other.source = a.engine_source;

@@ -88,8 +88,7 @@ World fixture_world(const Scene& scene, double dx, double dy, double angle) {
 std::string fixture_turn_refusal(const StateSpace& space) {
   std::string name = space.name();
   for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return (std::string("aeiofhlmnrsx").find(static_cast<char>(std::tolower(name[0]))) != std::string::npos ? "an " : "a ") +
-         name + " scene's fixture can be shifted (shift_x, shift_y), not turned (rotate)";
+  return name + " fixtures can be shifted (shift_x, shift_y), not turned (rotate)";
 }
 
 World draw_world(const Scene& scene, const WorldSpread& spread, CounterRng& rng) {
@@ -144,7 +143,7 @@ std::vector<FixtureCandidate> localization_grid(const Scene& scene, const Locali
   if (loc.empty()) return out;
   if (loc.fixture.friction || loc.fixture.sigma)
     throw InputError(source, 0, "localization finds the fixture (shift_x, shift_y, rotate), not friction or sigma");
-  if (loc.fixture.rotate && !scene.space->fixture_motions().turn) throw InputError(source, 0, fixture_turn_refusal(*scene.space));
+  check_spread(scene, loc.fixture, source);
   const double step = loc.grid_step();
   // Each axis: its values from lo to hi in n equal spaces no wider than the step; a missing one: 0.
   const auto spaces = [&](const std::optional<Interval>& r) { return r ? std::ceil((r->hi - r->lo) / step - 1e-9) : 0.0; };

@@ -174,7 +174,7 @@ Scene perturbed(const Scene& nominal, const Perturbation& p) {
   // A turn of the fixture about the vertical through the goal would have to turn the goal's
   // orientation box too, which in SE3's rotation-vector coordinates is no box.
   if (!can.turn && p.rotate != 0.0)
-    throw InputError("--perturb", 0, "rotate is for SE2 scenes; " + fixture_turn_refusal(*nominal.space) + " (shift=DX,DY)");
+    throw InputError("--perturb", 0, "rotate: " + fixture_turn_refusal(*nominal.space) + "; give shift=DX,DY");
   Scene s = nominal;
   const std::string where = nominal.source + " (perturbed)";
   if (p.friction) s.physics.friction = *p.friction;

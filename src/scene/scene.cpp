@@ -32,17 +32,18 @@ void check_pose(const Scene& scene, const Pose& pose, const std::string& source,
 }
 
 namespace {
-template <class P>
-P& parts_as(SceneGeometry& g, const Scene& s, const char* kind) {
-  if (P* p = std::get_if<P>(&g)) return *p;
+// The parts of kind P of `s` (const or not, as `s` is), or std::logic_error.
+template <class P, class S>
+auto& parts_as(S& s, const char* kind) {
+  if (auto* p = std::get_if<P>(&s.parts)) return *p;
   throw std::logic_error("scene '" + s.name + "' (" + s.space->name() + ") has no " + kind);
 }
 }  // namespace
 
-const PlanarParts& Scene::polygons() const { return parts_as<PlanarParts>(const_cast<SceneGeometry&>(parts), *this, "polygons"); }
-PlanarParts& Scene::polygons() { return parts_as<PlanarParts>(parts, *this, "polygons"); }
-const SolidParts& Scene::solids() const { return parts_as<SolidParts>(const_cast<SceneGeometry&>(parts), *this, "solids"); }
-SolidParts& Scene::solids() { return parts_as<SolidParts>(parts, *this, "solids"); }
+const PlanarParts& Scene::polygons() const { return parts_as<PlanarParts>(*this, "polygons"); }
+PlanarParts& Scene::polygons() { return parts_as<PlanarParts>(*this, "polygons"); }
+const SolidParts& Scene::solids() const { return parts_as<SolidParts>(*this, "solids"); }
+SolidParts& Scene::solids() { return parts_as<SolidParts>(*this, "solids"); }
 
 int Scene::goal_index(const Pose& p) const {
   for (size_t i = 0; i < goals.size(); ++i)

@@ -16,20 +16,18 @@ Twist random_direction(const StateSpace& space, CounterRng& rng, double length) 
 
 double StateSpace::coordinate_limit(int) const { return 1000.0; }
 
-Pose StateSpace::fixture_pose(const Pose&, double, double, double) const {
-  throw std::invalid_argument("the " + name() + " space cannot move a scene's fixture");
+namespace {
+// What a space without fixture motions (fixture_motions(): none) answers to every fixture call.
+[[noreturn]] void no_fixture_motion(const StateSpace& space) {
+  throw std::invalid_argument("the " + space.name() + " space cannot move a scene's fixture");
 }
+}  // namespace
 
-Pose StateSpace::to_fixture_frame(const Pose&, const Pose&) const {
-  throw std::invalid_argument("the " + name() + " space cannot move a scene's fixture");
-}
-
-Twist StateSpace::from_fixture_frame(const Pose&, const Twist&) const {
-  throw std::invalid_argument("the " + name() + " space cannot move a scene's fixture");
-}
-
+Pose StateSpace::fixture_pose(const Pose&, double, double, double) const { no_fixture_motion(*this); }
+Pose StateSpace::to_fixture_frame(const Pose&, const Pose&) const { no_fixture_motion(*this); }
+Twist StateSpace::from_fixture_frame(const Pose&, const Twist&) const { no_fixture_motion(*this); }
 void StateSpace::move_fixture(SceneGeometry&, std::vector<Region>&, const Pose&, double, double, double) const {
-  throw std::invalid_argument("the " + name() + " space cannot move a scene's fixture");
+  no_fixture_motion(*this);
 }
 
 namespace {

@@ -404,7 +404,7 @@ TEST(Cli, EvaluateReportsThePlansEngineAndTheTrialsOne) {
   const auto a = nlohmann::json::parse(same.out), b = nlohmann::json::parse(named.out);
   EXPECT_EQ(a["engine"], "box2d");
   EXPECT_FALSE(a.contains("evaluation_engine"));
-  EXPECT_EQ(b["evaluation_engine"], "box2d");
+  EXPECT_FALSE(b.contains("evaluation_engine")) << "naming the plan's own engine runs it as recorded";
   EXPECT_EQ(a["evaluation"]["successes"], b["evaluation"]["successes"]) << "the same engine runs the same trials";
   EXPECT_EQ(run("evaluate " + plan + " --trials 5 --quiet --engine bullet").code, 2);
 }

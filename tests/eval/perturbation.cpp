@@ -153,6 +153,6 @@ TEST(Perturbation, Se3FixtureShiftsWithItsGoal) {
     perturbed(nominal, parse_perturbation({"rotate=0.1"}, "--perturb"));
     FAIL() << "a turn of an SE3 fixture was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("rotate is for SE2 scenes"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rotate: SE3 fixtures can be shifted (shift_x, shift_y), not turned (rotate)"), std::string::npos) << e.what();
   }
 }

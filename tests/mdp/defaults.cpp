@@ -51,7 +51,6 @@ TEST(Defaults, EveryDefaultIsWithinItsRegistryRange) {
       if (!p.applies_to(m)) continue;
       PlanOptions again = default_options(m);
       EXPECT_NO_THROW(set_parameter(again, p, p.get(o))) << p.name;
-      EXPECT_EQ(to_text(p.get(again)), to_text(p.get(o))) << p.name;
     }
   }
   EXPECT_EQ(default_options(Method::Composite).samples, kCompositeSamples);

@@ -196,7 +196,7 @@ def test_a_progress_callback_that_raises_stops_the_plan(scene):
 def test_the_engine_is_chosen_by_name(scene, composite):
     a = composite.evaluate(trials=20)
     b = composite.evaluate(trials=20, engine="box2d")
-    assert a["engine"] == "box2d" and "evaluation_engine" not in a and b["evaluation_engine"] == "box2d"
+    assert a["engine"] == "box2d" and "evaluation_engine" not in a and "evaluation_engine" not in b
     assert a["evaluation"]["successes"] == b["evaluation"]["successes"]
     with pytest.raises(ValueError, match="engine 'bullet' simulates se3 scenes"):
         composite.evaluate(trials=5, engine="bullet")

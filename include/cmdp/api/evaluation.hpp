@@ -43,7 +43,7 @@ struct EvaluateRequest {
   std::string plot;
   std::vector<std::string> perturb;   // KEY=VALUE: evaluate in a changed world
   std::vector<std::string> localize;  // KEY=LO,HI, step=S or none: in place of the plan's localization
-  std::string engine;                 // the trials' engine by registry name; empty: the plan's
+  std::string engine;                 // the trials' engine by registry name; empty or the plan's: as recorded
   std::string engine_source = "--engine";  // where it was given, for messages
 };
 // What `cmdp evaluate --json` reports on a complete plan.

@@ -56,7 +56,7 @@ std::optional<std::string> world_range_problem(const std::string& key, const Int
 class StateSpace;
 // What is said where a spread or grid turns the fixture of a space that cannot turn it (SE3: a turn
 // about the vertical would have to turn the goal's orientation box, which in rotation-vector
-// coordinates is no box): "an SE3 scene's fixture can be shifted (shift_x, shift_y), not turned (rotate)".
+// coordinates is no box): "SE3 fixtures can be shifted (shift_x, shift_y), not turned (rotate)".
 std::string fixture_turn_refusal(const StateSpace& space);
 // InputError(source, 0, ...) if `scene` cannot be planned over `spread` (a turn its space cannot make).
 void check_spread(const Scene& scene, const WorldSpread& spread, const std::string& source);

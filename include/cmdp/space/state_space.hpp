@@ -63,7 +63,7 @@ class StateSpace {
   // Largest |coordinate| on `axis` that cmdp computes with; scenes and poses from outside (the
   // command line, Python, a robot's measurements) are held to it.
   virtual double coordinate_limit(int axis) const;
-  // The engine (engines/registry.hpp) a scene of this space runs on unless it names another; none.
+  // The engine (engines/engines.hpp) a scene of this space runs on unless it names another; none.
   virtual std::string default_engine() const { return ""; }
   // How the pictures (viz/plots.hpp) show a pose of this space: not at all, in the plane (x, y and
   // the heading), or as three orthographic views of solids.

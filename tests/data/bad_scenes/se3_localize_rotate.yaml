@@ -1,4 +1,4 @@
-# expect: 14 'localize.rotate': an SE3 scene's fixture can be shifted
+# expect: 14 'localize.rotate': SE3 fixtures can be shifted
 name: bad3d
 space: se3
 body:

@@ -1,4 +1,4 @@
-# expect: 14 'robust.rotate': an SE3 scene's fixture can be shifted (shift_x, shift_y), not turned (rotate)
+# expect: 14 'robust.rotate': SE3 fixtures can be shifted (shift_x, shift_y), not turned (rotate)
 name: bad3d
 space: se3
 body:
