@@ -80,6 +80,7 @@ add_library(cmdp_core STATIC
   src/mdp/value_iteration.cpp
   src/mdp/contact_sampler.cpp
   src/mdp/reachable.cpp
+  src/mdp/goal_reach.cpp
   src/mdp/feedback_option.cpp
   src/mdp/composite_transitions.cpp
   src/mdp/row_builder.cpp
@@ -102,6 +103,12 @@ add_library(cmdp_core STATIC
 )
 target_link_libraries(cmdp_core PUBLIC Threads::Threads PRIVATE yaml-cpp $<BUILD_INTERFACE:nanoflann::nanoflann>)
 target_include_directories(cmdp_core SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
+# Compiled in unity batches of 8 files (the tool's build on 2 cores is the README's main job).
+set_target_properties(cmdp_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+# Files whose file-local names clash with another of the batch, or whose type reaches nanoflann's
+# anonymous namespace, compile alone.
+set_source_files_properties(src/space/se3.cpp src/mdp/contact_sampler.cpp src/nn/kdtree.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Box2D behind the engine interface, linked privately: no Box2D type in a public header.
 add_library(cmdp_box2d STATIC src/engines/box2d/box2d_simulator.cpp)
@@ -187,7 +194,9 @@ target_link_libraries(cmdp_app PUBLIC cmdp_api CLI11::CLI11)
 target_compile_definitions(cmdp_app PRIVATE CMDP_VERSION="${PROJECT_VERSION}")
 target_include_directories(cmdp_app PUBLIC ${PROJECT_SOURCE_DIR}/apps)
 target_compile_options(cmdp_app PRIVATE -Wall -Wextra -Wpedantic)
-set_target_properties(cmdp_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Compiled in two unity batches: its files share CLI11's and nlohmann/json's headers, whose
+# parsing and per-file static objects were most of the tool's build time on 2 cores.
+set_target_properties(cmdp_app PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
 
 # examples/: a control loop's interface to a plan, linking only the runtime.
 add_executable(cmdp_act examples/act_from_stdin.cpp)

@@ -1,4 +1,5 @@
 #include "cli.hpp"
+#include "command_line.hpp"
 
 #include <iostream>
 
@@ -265,6 +266,38 @@ int Cli::execute() {
   if (app.got_subcommand("tune-waypoint")) return run_tune_waypoint(tune);
   if (app.got_subcommand("robustness")) return run_robustness(robustness);
   return 0;
+}
+
+int run_command_line(int argc, char** argv, int rank, int ranks) {
+  const bool root = rank == 0;
+  Cli cli;
+  try {
+    cli.app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return cli.app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return cli.app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    if (root) std::cerr << "cmdp: error: " << e.what() << "\n(run 'cmdp --help' for usage)\n";
+    return 2;
+  }
+  try {
+    if (ranks > 1 && !cli.app.got_subcommand("plan"))
+      throw cmdp::InputError("cmdp", 0,
+                             "under mpirun with " + std::to_string(ranks) +
+                                 " ranks only 'cmdp plan' runs (it spreads its transition build over them); "
+                                 "run the other commands as one process");
+    cli.resolve();
+    return cli.execute();
+  } catch (const cmdp::InputError& e) {
+    if (root) std::cerr << e.what() << "\n";  // every rank meets the same input, and fails alike
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "cmdp" << (root ? "" : " (rank " + std::to_string(rank) + ")") << ": internal error: " << e.what() << "\n";
+    return 1;
+  }
 }
 
 }  // namespace cmdp_app

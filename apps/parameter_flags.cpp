@@ -1,5 +1,6 @@
 #include "parameter_flags.hpp"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <stdexcept>
 

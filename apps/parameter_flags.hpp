@@ -1,7 +1,6 @@
 #pragma once
 // The parameter registry (cmdp/parameters.hpp) on the command line: one flag per parameter, its
 // help and defaults from the registry, its value checked by it.
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <map>
@@ -10,6 +9,12 @@
 
 #include "cmdp/method.hpp"
 #include "cmdp/planner.hpp"
+
+// CLI11 is parsed only where flags are declared (its header costs seconds per file).
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
 
 namespace cmdp_app {
 

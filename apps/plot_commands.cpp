@@ -1,5 +1,6 @@
 #include "plot_commands.hpp"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -1,12 +1,17 @@
 #pragma once
 // Pictures from files: `cmdp plot PLAN.h5` and `cmdp plot-sweep SWEEP.csv`.
-#include <CLI/CLI.hpp>
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "cmdp/viz/plots.hpp"
+
+// CLI11 is parsed only where flags are declared (its header costs seconds per file).
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
 
 namespace cmdp_app {
 

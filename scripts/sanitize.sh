@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sanitizer builds (docs/architecture.md "Tests"), both with clang-14:
 # - build-asan/: AddressSanitizer + UndefinedBehaviorSanitizer (and libFuzzer's coverage, so that
-#   scripts/fuzz.sh fuzzes the same build): the unit tests, the golden digests, plan files and a
+#   scripts/fuzz.sh fuzzes the same build): every test but the slow ones (ctest -LE slow), and a
 #   small end-to-end plan and evaluation from the command line;
 # - build-tsan/: ThreadSanitizer: the threaded transition builds, sampling and evaluations.
 # Any report fails (the sanitizers stop at the first). Run after scripts/setup.sh.
@@ -17,9 +17,7 @@ CXX=clang++-14 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_F
 cmake --build build-asan -j"$jobs"
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan.supp:print_suppressions=0
-ctest --test-dir build-asan -L unit -j"$jobs" --output-on-failure
-ctest --test-dir build-asan -R 'GoldenDigest|Cli\.|Artifact\.(Damaged|RoundTrip)|PlanFile\.WriteSmallPlan' -j"$jobs" \
-  --output-on-failure
+ctest --test-dir build-asan -LE slow -j"$jobs" --output-on-failure
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 build-asan/cmdp plan --scene peg_in_hole --method composite --samples 300 --sims 2 --quiet -o "$work/p.h5"
@@ -29,7 +27,7 @@ build-asan/cmdp run --scene narrow_corridor --method full --samples 300 --trials
 echo "== ThreadSanitizer (build-tsan)"
 CXX=clang++-14 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
   -DCMDP_SANITIZE=thread -DCMDP_BUILD_BENCHMARKS=OFF -DCMDP_BUILD_PYTHON=OFF -DCMDP_MPI=OFF >/dev/null
-cmake --build build-tsan -j"$jobs" --target cmdp_tests
+cmake --build build-tsan -j"$jobs"
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
-build-tsan/tests/cmdp_tests --gtest_brief=1 --gtest_filter='*IdenticalForOneAndTwoThreads*:*ForOneAndTwoThreads*:*AnyThreadCount*:GoldenDigest.OneThreadMatchesTheGoldenComposite:Sampler.*:ContactSampler.*:Artifact.InterruptedAndResumedBuildHasTheSameDigest:Registered/EngineProperties.CallsAreBitIdenticalAcrossCallsSimulatorsAndThreads/*'
+ctest --test-dir build-tsan -j"$jobs" --output-on-failure -R 'ForOneAndTwoThreads|AnyThreadCount|GoldenDigest\.OneThread|^Sampler\.|^ContactSampler\.|Artifact\.InterruptedAndResumedBuildHasTheSameDigest|EngineProperties\.CallsAreBitIdentical'
 echo "sanitizers: no reports"

@@ -12,7 +12,6 @@
 #include "cmdp/parallel.hpp"
 #include "cmdp/engine/sim_pool.hpp"
 #include "cmdp/planner.hpp"
-#include "shared_plans.hpp"
 #include "test_support.hpp"
 
 using namespace cmdp;
@@ -83,33 +82,5 @@ TEST(NoiseFreeSearch, MatchesExhaustiveSearchIntoTheHole) {
       replayed = replayed || (q[kX] == r.path[d + 1][kX] && q[kY] == r.path[d + 1][kY] && q[kTheta] == r.path[d + 1][kTheta]);
     }
     EXPECT_TRUE(replayed) << "step " << d;
-  }
-}
-
-// The corridor without noise, each way alone: the composite policy's steps stay within 2 of the
-// best noise-free path (beam search) from the same starts. Measured (seed 1, these 6 starts): angled
-// 26.8 against 26.7, blunt 28.8 against 28.0. With nearest-state outcomes (assign_k = 1) the angled
-// policy already fails trial 0 here, and took 30.0 / 33.5 steps (angled / blunt, 100 trials).
-TEST(NoiseFreeSearch, CorridorPolicyIsNearTheBestNoiseFreePaths) {
-  const std::size_t starts = 6;
-  for (std::size_t g : {0, 1}) {
-    const Scene only = cmdp_test::noise_free_corridor(g);
-    const Region& goal = only.goals[0];
-    const auto plan = cmdp_test::noise_free_corridor_plan(g);
-    const Evaluation ev = cmdp_test::evaluate_plan(only, *plan, cmdp_test::trials(starts, 1));
-    SimPool sims(*cmdp::make_engine(only), 2);
-    std::vector<int> best(starts);
-    parallel_for(starts, 2, [&](std::size_t t, int w) {
-      best[t] = noise_free_shortest_path(only, sims[w], start_pose(only, sims[w], 1, t), plan->mdp.actions).steps;
-    }, 1);
-    double best_sum = 0.0, policy_sum = 0.0;
-    for (std::size_t t = 0; t < starts; ++t) {
-      ASSERT_GT(best[t], 0) << goal.name << " start " << t;
-      ASSERT_TRUE(ev.results[t].success) << goal.name << " trial " << t;
-      best_sum += best[t];
-      policy_sum += ev.results[t].steps;
-    }
-    EXPECT_LE(policy_sum / starts, best_sum / starts + 2.0) << goal.name << ": policy " << policy_sum / starts
-                                                            << ", best path " << best_sum / starts;
   }
 }

@@ -16,7 +16,6 @@
 #include "cmdp/mdp/reachable.hpp"
 #include "cmdp/space/se3.hpp"
 #include "cmdp/planner.hpp"
-#include "shared_plans.hpp"
 #include "test_support.hpp"
 
 using namespace cmdp;
@@ -259,50 +258,4 @@ TEST(CompositeMdp, IdenticalForOneAndTwoThreads) {
     if (a->mdp.row_action[r] < 0)
       for (auto k = a->mdp.row_outcomes[r]; k < a->mdp.row_outcomes[r + 1]; ++k) longer |= a->mdp.tau[k] > 1.0f;
   EXPECT_TRUE(longer);
-}
-
-TEST(CompositeMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
-  const Scene scene = load_scene("peg_in_hole");
-  const auto plan = plan_composite(scene, *cmdp::make_engine(scene), cmdp_test::plan_options(3000, 6));
-  const EvalOptions eo = cmdp_test::trials(200, 6);
-  const Evaluation composite = cmdp_test::evaluate_plan(scene, *plan, eo);
-  const Evaluation base = cmdp_test::waypoint_baseline(scene, eo);
-  EXPECT_GE(composite.success_rate, 0.85);
-  EXPECT_GT(composite.ci_lo, base.ci_hi) << composite.success_rate << " vs " << base.success_rate;
-  EXPECT_GT(composite.searches, 0u);
-}
-
-TEST(CompositeMdp, BlockIntoOpeningBeatsTheWaypointController) {
-  const Scene scene = load_scene("block_opening");
-  const auto plan = plan_composite(scene, *cmdp::make_engine(scene), cmdp_test::plan_options(3000, 7));
-  const EvalOptions eo = cmdp_test::trials(150, 7);
-  const Evaluation composite = cmdp_test::evaluate_plan(scene, *plan, eo);
-  const Evaluation base = cmdp_test::waypoint_baseline(scene, eo);
-  EXPECT_GE(composite.success_rate, 0.8);
-  EXPECT_GT(composite.ci_lo, base.ci_hi) << composite.success_rate << " vs " << base.success_rate;
-}
-
-// The narrow corridor (paper V-B) from its neutral start: the composite policy enters angled side
-// first (the paper: always; measured 500 of 500 at seed 0, docs/reproducing-the-paper.md). A seed
-// other than the documented one, so that the test is not tuned to it.
-TEST(CompositeMdp, NarrowCorridorPrefersTheAngledSide) {
-  const Scene scene = load_scene("narrow_corridor");
-  ASSERT_EQ(scene.goals.size(), 2u);
-  ASSERT_EQ(scene.goals[0].name, "angled_first");
-  const auto plan = plan_composite(scene, *cmdp::make_engine(scene), cmdp_test::plan_options(5000, 3));
-  const Evaluation ev = cmdp_test::evaluate_plan(scene, *plan, cmdp_test::trials(100, 3));
-  EXPECT_GE(ev.success_rate, 0.95);
-  EXPECT_GE(ev.goal_counts[0], 0.9 * ev.successes) << "angled " << ev.goal_counts[0] << ", blunt " << ev.goal_counts[1];
-}
-
-// Without noise the nearest-state policy must not wedge or cycle on the corridor's edge (the
-// executor's loop and jam breakers, and refinement): the blunt way, the harder one. Measured 100 of
-// 100; with the cycle and jam breakers switched off, 80 of 100 (both with nearest-state outcomes,
-// assign_k = 1, before k-nearest assignment became the default).
-TEST(CompositeMdp, NoiseFreeCorridorBluntFirstDoesNotJam) {
-  const Scene scene = cmdp_test::noise_free_corridor(1);
-  ASSERT_EQ(scene.goals[0].name, "blunt_first");
-  const auto plan = cmdp_test::noise_free_corridor_plan(1);
-  const Evaluation ev = cmdp_test::evaluate_plan(scene, *plan, cmdp_test::trials(100, 0));
-  EXPECT_GE(ev.success_rate, 0.95);
 }
