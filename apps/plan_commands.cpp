@@ -97,10 +97,10 @@ int cmd_plan(PlanArgs a) {
     const int rc = interruptible(a.resume, run, [&] { loaded = cmdp::resume_plan_file(a.resume, art, run); });
     if (rc != 0) return rc;
     if (!a.run.quiet && loaded) std::printf("resumed: %zu chunks came from the interrupted build\n", loaded);
-    if (!a.run.quiet) {
-      const auto engine = cmdp::make_engine(art.scene, art.engine, a.resume);
-      print_plan(plan_report(art.scene, *engine, art.plan->method, art.options, art.plan.get()), a.resume);
-    }
+    const auto engine = cmdp::make_engine(art.scene, art.engine, a.resume);
+    const RunReport report = plan_report(art.scene, *engine, art.plan->method, art.options, art.plan.get());
+    if (!a.run.quiet) print_plan(report, a.resume);
+    print_warnings(report);
     if (g_cluster && !a.run.quiet) std::printf("cluster: %s\n", g_cluster->report().c_str());
     return 0;
   }
@@ -123,6 +123,7 @@ int cmd_plan(PlanArgs a) {
   report.threads = r.settings.threads;
   if (r.json) std::cout << to_json(report).dump(2) << "\n";
   else if (!r.quiet) print_plan(report, r.output);
+  print_warnings(report);
   if (g_cluster && !r.quiet && !r.json) std::printf("cluster: %s\n", g_cluster->report().c_str());
   return 0;
 }
@@ -146,6 +147,7 @@ int cmd_evaluate(const EvaluateArgs& a) {
   const RunReport out = cmdp::evaluate_plan(art, a.request());
   if (a.json) std::cout << to_json(out).dump(2) << "\n";
   else print_summary(out);
+  print_warnings(out);
   return 0;
 }
 
@@ -197,6 +199,7 @@ int cmd_info(const InfoArgs& a) {
   if (art.provenance.resumed_chunks)
     std::printf("resumed: %zu chunks came from an interrupted build\n", art.provenance.resumed_chunks);
   std::printf("transitions_digest %s\n", art.digest.c_str());
+  if (out.contains("warnings")) print_warnings(out["warnings"].get<std::vector<std::string>>());
   std::printf("file size %.1f MB\n", out["file_bytes"].get<double>() / 1e6);
   return 0;
 }

@@ -81,6 +81,7 @@ RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
   if (!a.output.empty()) cmdp::write_plan_file(a.output, scene, engine->info(), a.plan, *plan, provenance(a.settings.threads));
   RunReport report = plan_report(scene, *engine, a.method, a.plan, plan.get());
   report.threads = a.settings.threads;
+  print_warnings(report);
   if (!plan) report.waypoint = waypoint;
   report.perturbation = perturbation;
   // The controller believes `scene`; the trials run in `world` (the same scene unless perturbed).

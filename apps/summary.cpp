@@ -99,4 +99,13 @@ void print_plan(const RunReport& r, const std::string& path) {
   std::printf("plan file: %s\n", path.c_str());
 }
 
+void print_warnings(const std::vector<std::string>& warnings) {
+  std::fflush(stdout);  // after the summary it qualifies
+  for (const std::string& w : warnings) std::fprintf(stderr, "cmdp: warning: %s\n", w.c_str());
+}
+
+void print_warnings(const RunReport& r) {
+  if (r.plan) print_warnings(r.plan->warnings);
+}
+
 }  // namespace cmdp_app

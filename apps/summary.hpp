@@ -21,5 +21,8 @@ void print_robust(const RunReport& report);
 // Of a run (plan and evaluation), of a plan file just written.
 void print_summary(const RunReport& report);
 void print_plan(const RunReport& report, const std::string& path);
+// The plan's warnings (a plan without a way into the goal), on stderr whatever --quiet and --json say.
+void print_warnings(const std::vector<std::string>& warnings);
+void print_warnings(const RunReport& report);
 
 }  // namespace cmdp_app

@@ -7,6 +7,7 @@
 #include "cmdp/api/describe.hpp"
 #include "cmdp/api/evaluation.hpp"
 #include "cmdp/api/plan_files.hpp"
+#include "cmdp/mdp/goal_reach.hpp"
 #include "cmdp/parallel.hpp"
 #include "cmdp/parameters.hpp"
 #include "cmdp/planner.hpp"
@@ -14,6 +15,24 @@
 #include "simulator.hpp"
 
 namespace cmdp_py {
+
+std::vector<std::string> PyPlan::warnings() const {
+  if (!cmdp::builds_transitions(plan().method)) return {};
+  return cmdp::reach_warnings(cmdp::goal_reach(mdp(), plan().solution, art.scene.start));
+}
+
+namespace {
+
+PyObject* g_plan_warning = nullptr;
+
+// A freshly built plan's warnings as Python warnings (cmdp.PlanWarning), as cmdp plan prints them.
+std::shared_ptr<PyPlan> warned(std::shared_ptr<PyPlan> p) {
+  for (const std::string& w : p->warnings())
+    if (PyErr_WarnEx(g_plan_warning, w.c_str(), 2) != 0) throw py::error_already_set();
+  return p;
+}
+
+}  // namespace
 namespace {
 
 std::shared_ptr<PyPlan> load_plan(const std::string& path) {
@@ -24,7 +43,7 @@ std::shared_ptr<PyPlan> load_plan(const std::string& path) {
   }
   p->file = path;
   p->make_engine();
-  return p;
+  return warned(p);
 }
 
 // A plan of `method` for `scene`: the defaults, the scene's plan block, then registry parameters
@@ -115,7 +134,7 @@ std::shared_ptr<PyPlan> make_plan(cmdp::Scene scene, const std::string& method_n
   p->art.digest = cmdp::transitions_digest(p->art.plan->mdp);
   p->file = path;
   p->make_engine();
-  return p;
+  return warned(p);
 }
 
 std::shared_ptr<PyPlan> resume_plan(const std::string& path, int threads, const py::object& progress) {
@@ -140,12 +159,14 @@ std::shared_ptr<PyPlan> resume_plan(const std::string& path, int threads, const 
         }
       },
       progress, stop, interrupted);
-  return load_plan(path);
+  return warned(load_plan(path));
 }
 
 }  // namespace
 
 void bind_plans(py::module_& m) {
+  g_plan_warning = PyErr_NewException("cmdp.PlanWarning", PyExc_UserWarning, nullptr);
+  m.attr("PlanWarning") = py::handle(g_plan_warning);
   py::class_<PyPlan, std::shared_ptr<PyPlan>>(m, "Plan", "A solved plan: states, actions, transitions, values, policy.")
       .def_static("load", &load_plan, "path"_a, "A complete plan file (ValueError naming the file otherwise).")
       .def("save", [](PyPlan& p, const std::string& path) {
@@ -158,6 +179,8 @@ void bind_plans(py::module_& m) {
         p.file = path;
       }, "path"_a, "Writes the plan file (atomically: PATH.tmp, then renamed).")
       .def_property_readonly("file", [](const PyPlan& p) { return p.file; })
+      .def_property_readonly("warnings", &PyPlan::warnings,
+                             "What cmdp plan warns of (a plan without a way into the goal); [] for a sound plan.")
       .def_property_readonly("method", [](const PyPlan& p) { return std::string(cmdp::to_string(p.plan().method)); })
       .def_property_readonly("scene", [](const PyPlan& p) { return p.art.scene; })
       .def_property_readonly("digest", [](const PyPlan& p) { return p.art.digest; },

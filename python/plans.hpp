@@ -19,6 +19,8 @@ struct PyPlan {
   const cmdp::Plan& plan() const { return *art.plan; }
   const cmdp::Mdp& mdp() const { return art.plan->mdp; }
   void make_engine() { engine = cmdp::make_engine(art.scene, art.engine, file.empty() ? "plan" : file); }
+  // What cmdp plan warns of (cmdp/mdp/goal_reach.hpp): empty when the plan has a way into the goal.
+  std::vector<std::string> warnings() const;
 };
 
 struct PyController {
@@ -26,7 +28,7 @@ struct PyController {
   std::unique_ptr<cmdp::Controller> controller;
 };
 
-// cmdp.Plan, cmdp.plan, cmdp.resume, cmdp.Controller.
+// cmdp.Plan, cmdp.plan, cmdp.resume, cmdp.Controller; cmdp.PlanWarning.
 void bind_plans(py::module_& m);
 
 }  // namespace cmdp_py

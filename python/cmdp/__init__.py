@@ -10,13 +10,15 @@ The C++ library's scenes, simulator, planners, plan files and executor (docs/pyt
     controller = cmdp.Controller(plan)            # a robot's loop: controller.act(pose) -> twist
 
 Errors in what is given (a bad scene, a bad parameter, a file that is not a plan) raise ValueError
-with the CLI's message (FILE:LINE: error: ...).
+with the CLI's message (FILE:LINE: error: ...). A plan without a way into the goal warns with
+cmdp.PlanWarning (the CLI's "cmdp: warning: ..." text) and lists it in plan.warnings.
 """
 
 from ._cmdp import (  # noqa: F401
     Controller,
     Interrupted,
     Plan,
+    PlanWarning,
     Scene,
     Simulator,
     TrialNoise,
@@ -29,6 +31,7 @@ __all__ = [
     "Controller",
     "Interrupted",
     "Plan",
+    "PlanWarning",
     "Scene",
     "Simulator",
     "TrialNoise",

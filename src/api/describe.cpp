@@ -80,6 +80,11 @@ json describe_plan(const PlanArtifact& art, const std::string& file) {
     out["solve"] = {{"status", to_string(p.solution.status)},
                     {"iterations", p.solution.iterations},
                     {"residual", p.solution.residual}};
+    if (builds_transitions(p.method)) {
+      const GoalReach reach = goal_reach(m, p.solution, art.scene.start);
+      out["reach"] = to_json(reach);
+      out["warnings"] = reach_warnings(reach);
+    }
     out["provenance"] = {{"cmdp_version", art.provenance.cmdp_version},
                          {"git_revision", art.provenance.git_revision},
                          {"threads", art.provenance.threads},

@@ -11,7 +11,7 @@ namespace {
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 }  // namespace
 
-PlanSummary summarize(const cmdp::Plan& p) {
+PlanSummary summarize(const cmdp::Scene& scene, const cmdp::Plan& p) {
   PlanSummary s;
   s.states = p.mdp.num_states();
   s.goal_states = p.mdp.num_goal_states();
@@ -37,6 +37,10 @@ PlanSummary summarize(const cmdp::Plan& p) {
   s.start_episodes = p.sarsa.start_episodes;
   s.start_successes = p.sarsa.start_successes;
   s.learning_curve = p.sarsa.curve;
+  if (cmdp::builds_transitions(p.method)) {
+    s.reach = cmdp::goal_reach(p.mdp, p.solution, scene.start);
+    s.warnings = cmdp::reach_warnings(s.reach);
+  }
   return s;
 }
 
@@ -54,8 +58,15 @@ RunReport plan_report(const cmdp::Scene& scene, const cmdp::Engine& engine, cmdp
     r.localize_candidates = cmdp::localization_grid(scene, scene.localize, scene.source).size();
   }
   for (const auto& g : scene.goals) r.goal_names.push_back(g.name);
-  if (plan) r.plan = summarize(*plan);
+  if (plan) r.plan = summarize(scene, *plan);
   return r;
+}
+
+json to_json(const cmdp::GoalReach& g) {
+  return {{"goal_states", g.goal_states},   {"other_states", g.other_states},
+          {"reaching", g.reaching},         {"start_states", g.start_states},
+          {"start_reaching", g.start_reaching}, {"targets", g.targets},
+          {"targets_reaching", g.targets_reaching}};
 }
 
 json to_json(const cmdp::WorldSpread& spread) {
@@ -138,6 +149,8 @@ json to_json(const RunReport& r) {
                    {"plan_s", p.timing.plan_s}};
   if (r.plan && cmdp::builds_transitions(r.method))
     out["solve"] = {{"status", cmdp::to_string(p.status)}, {"iterations", p.iterations}, {"residual", p.residual}};
+  if (r.plan && cmdp::builds_transitions(r.method)) out["reach"] = cmdp::to_json(p.reach);
+  if (r.plan) out["warnings"] = p.warnings;
   if (r.evaluation) {
     const cmdp::Evaluation& ev = r.evaluation->result;
     out["timing"]["evaluate_s"] = r.evaluation->seconds;

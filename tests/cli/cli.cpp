@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "cmdp/scene.hpp"
@@ -407,4 +408,28 @@ TEST(Cli, EvaluateReportsThePlansEngineAndTheTrialsOne) {
   EXPECT_FALSE(b.contains("evaluation_engine")) << "naming the plan's own engine runs it as recorded";
   EXPECT_EQ(a["evaluation"]["successes"], b["evaluation"]["successes"]) << "the same engine runs the same trials";
   EXPECT_EQ(run("evaluate " + plan + " --trials 5 --quiet --engine bullet").code, 2);
+}
+
+// A plan whose starts have no way into the goal (a lid over the hole) says so on the terminal, in
+// its report and in cmdp info, though value iteration converged.
+TEST(Cli, APlanWithoutAWayIntoTheGoalWarns) {
+  const std::string scene = std::string(CMDP_TEST_DATA_DIR) + "/lidded_hole.yaml";
+  const std::string file = (std::filesystem::temp_directory_path() / "cmdp_lidded_hole.h5").string();
+  const CliResult plan = run_with_errors("plan --scene " + scene + " --method full --samples 1500 --quiet -o " + file);
+  ASSERT_EQ(plan.code, 0) << plan.out;
+  EXPECT_NE(plan.out.find("cmdp: warning: none of the"), std::string::npos) << plan.out;
+  EXPECT_NE(plan.out.find("states in the start region has a way into the goal"), std::string::npos) << plan.out;
+  const CliResult info = run("info " + file + " --json");
+  ASSERT_EQ(info.code, 0);
+  const auto j = nlohmann::json::parse(info.out);
+  EXPECT_EQ(j["solve"]["status"], "converged");
+  EXPECT_EQ(j["reach"]["start_reaching"], 0);
+  EXPECT_GT(j["reach"]["start_states"].get<int>(), 0);
+  ASSERT_EQ(j["warnings"].size(), 1u);
+  // The same plan over the open hole: no warning.
+  const CliResult open = run_with_errors("plan --scene peg_in_hole --method full --samples 1500 --quiet --json -o " + file);
+  ASSERT_EQ(open.code, 0);
+  EXPECT_EQ(open.out.find("cmdp: warning"), std::string::npos) << open.out;
+  EXPECT_NE(open.out.find("\"warnings\": []"), std::string::npos);
+  std::filesystem::remove(file);
 }

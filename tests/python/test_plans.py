@@ -1,5 +1,7 @@
 """Plans in Python against the CLI: the same digests both ways, arrays, evaluation, resolve,
 the controller reproducing cmdp evaluate bit for bit, errors, interruption and resume."""
+import warnings
+
 import numpy as np
 import pytest
 
@@ -218,3 +220,14 @@ def test_describe_is_what_cmdp_info_prints_key_by_key(tmp_path, composite_file):
     assert scene.noise["bias"] == [0.05, 0.05, 0.05]
     plan = cmdp.plan(scene, "full", samples=200, samples_per_action=2, output=str(tmp_path / "biased.h5"))
     assert run_cli("info", tmp_path / "biased.h5", "--json")["noise"] == plan.describe()["noise"] == scene.noise
+
+
+def test_a_plan_without_a_way_into_the_goal_warns():
+    lidded = cmdp.Scene("tests/data/lidded_hole.yaml")
+    with pytest.warns(cmdp.PlanWarning, match="states in the start region has a way into the goal"):
+        plan = cmdp.plan(lidded, "full", samples=1500)
+    assert len(plan.warnings) == 1 and plan.warnings[0] in plan.report()["warnings"]
+    assert plan.describe()["reach"]["start_reaching"] == 0
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a sound plan warns of nothing
+        assert cmdp.plan(cmdp.Scene("peg_in_hole"), "full", samples=1500).warnings == []

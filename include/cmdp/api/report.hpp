@@ -11,6 +11,7 @@
 #include "cmdp/baselines/waypoint.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/eval/perturbation.hpp"
+#include "cmdp/mdp/goal_reach.hpp"
 #include "cmdp/method.hpp"
 #include "cmdp/planner.hpp"
 #include "cmdp/scene.hpp"
@@ -35,8 +36,11 @@ struct PlanSummary {
   // SARSA:
   std::uint64_t episodes = 0, learning_successes = 0, start_episodes = 0, start_successes = 0;
   std::vector<LearningBlock> learning_curve;
+  // MDP plans: whether their states have a way into the goal, and what to tell the user if not.
+  GoalReach reach;
+  std::vector<std::string> warnings;
 };
-PlanSummary summarize(const Plan& plan);
+PlanSummary summarize(const Scene& scene, const Plan& plan);
 
 struct EvaluationReport {
   Evaluation result;
@@ -74,6 +78,8 @@ RunReport plan_report(const Scene& scene, const Engine& engine, Method method,
 json to_json(const RunReport& report);
 // {"shift_x": [lo, hi], ...} for what the spread sets.
 json to_json(const WorldSpread& spread);
+// {"goal_states": N, "other_states": N, "reaching": N, "start_states": ..., "targets": ...}.
+json to_json(const GoalReach& reach);
 // {"shift_x": [lo, hi], ..., "step": S, "candidates": N} (the step as the grid uses it).
 json to_json(const Localization& localization, std::size_t candidates);
 // {name: value} for every parameter of the method, as the reports print them.
