@@ -26,6 +26,8 @@ struct Soup {
   std::vector<Vec3> vertices;
   std::vector<std::array<std::size_t, 3>> triangles;
   std::vector<int> line;  // per triangle: where it came from (0 for binary STL)
+  std::vector<std::size_t> group;  // per triangle: the file's object it belongs to (OBJ o/g, ASCII STL solid)
+  std::size_t current_group = 0;
   std::map<std::array<double, 3>, std::size_t> index;
 
   std::size_t vertex(const Vec3& p) {
@@ -36,6 +38,7 @@ struct Soup {
   void triangle(std::size_t a, std::size_t b, std::size_t c, int at) {
     triangles.push_back({a, b, c});
     line.push_back(at);
+    group.push_back(current_group);
   }
 };
 
@@ -140,6 +143,7 @@ Soup read_ascii_stl(const std::string& path, const std::string& bytes) {
     if (key == "solid") {
       if (in_solid) throw InputError(path, line, "'solid' inside a solid (missing 'endsolid')");
       in_solid = true;
+      if (!soup.triangles.empty()) ++soup.current_group;
     } else if (!in_solid) {
       throw InputError(path, line, "expected 'solid', got '" + t[0] + "'");
     } else if (key == "endsolid") {
@@ -179,11 +183,13 @@ Soup read_stl(const std::string& path, const std::string& bytes) {
 }
 
 // Wavefront OBJ: 'v x y z' and 'f a b c ...' (1-based, negative from the end, 'i/t/n' forms; a
-// polygon is a fan of triangles); other statements (normals, texture, groups, materials) are
-// skipped.
+// polygon is a fan of triangles); 'o NAME' and 'g NAME' put the faces that follow in the object of
+// that name (the group of 'g a b' is the names together); other statements (normals, texture,
+// materials) are skipped.
 Soup read_obj(const std::string& path, const std::string& bytes) {
   Soup soup;
   std::vector<std::size_t> ids;  // OBJ's vertex numbers to the joined vertices
+  std::map<std::string, std::size_t> groups{{"", 0}};
   std::istringstream in(bytes);
   std::string text;
   int line = 0;
@@ -191,7 +197,11 @@ Soup read_obj(const std::string& path, const std::string& bytes) {
     ++line;
     const std::vector<std::string> t = split(text);
     if (t.empty() || t[0][0] == '#') continue;
-    if (t[0] == "v") {
+    if (t[0] == "o" || t[0] == "g") {
+      std::string name = t[0];
+      for (std::size_t k = 1; k < t.size(); ++k) name += " " + t[k];
+      soup.current_group = groups.emplace(name, groups.size()).first->second;
+    } else if (t[0] == "v") {
       if (t.size() < 4 || t.size() > 5) throw InputError(path, line, "'v' needs three numbers (x y z)");
       ids.push_back(soup.vertex({number(t[1], path, line, "coordinate"), number(t[2], path, line, "coordinate"),
                                  number(t[3], path, line, "coordinate")}));
@@ -287,15 +297,20 @@ std::vector<Solid> parse_mesh(const std::string& bytes, const std::string& path,
     return soup.line[t] > 0 ? "the face at line " + std::to_string(soup.line[t]) : "triangle " + std::to_string(t);
   };
 
-  // Pieces: triangles joined through shared vertices.
-  std::vector<std::size_t> parent(soup.vertices.size());
+  // Pieces: triangles joined through shared vertices, within one of the file's objects (touching
+  // convex parts exported as objects of their own stay apart).
+  std::vector<std::size_t> parent(soup.triangles.size());
   std::iota(parent.begin(), parent.end(), 0);
-  for (const auto& tri : soup.triangles)
-    for (int k = 1; k < 3; ++k) parent[root(parent, tri[k])] = root(parent, tri[0]);
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> first_with;  // (object, vertex) -> triangle
+  for (std::size_t t = 0; t < soup.triangles.size(); ++t)
+    for (std::size_t v : soup.triangles[t]) {
+      const auto [it, added] = first_with.emplace(std::make_pair(soup.group[t], v), t);
+      if (!added) parent[root(parent, t)] = root(parent, it->second);
+    }
   std::map<std::size_t, std::size_t> piece_of_root;  // in the order of the pieces' first triangles
   std::vector<std::vector<std::size_t>> faces;
   for (std::size_t t = 0; t < soup.triangles.size(); ++t) {
-    const auto [it, added] = piece_of_root.emplace(root(parent, soup.triangles[t][0]), faces.size());
+    const auto [it, added] = piece_of_root.emplace(root(parent, t), faces.size());
     if (added) faces.emplace_back();
     faces[it->second].push_back(t);
   }
@@ -327,8 +342,9 @@ std::vector<Solid> parse_mesh(const std::string& bytes, const std::string& path,
                        piece + " is not convex: it has vertices on both sides of the plane of " +
                            where(bulge->triangle) + " (vertex " + point_text(soup.vertices[bulge->vertex]) + " is " +
                            length_text(bulge->front) + " in front of it, another vertex " + length_text(bulge->back) +
-                           " behind); split the part into convex pieces (in the CAD tool, or with V-HACD) and put "
-                           "them in one file");
+                           " behind); split the part into convex pieces (in the CAD tool, or with V-HACD) and "
+                           "export each as an object of its own (OBJ 'o' or 'g', ASCII STL 'solid' ... 'endsolid'): "
+                           "pieces that touch are joined unless they are separate objects");
     Solid solid;
     for (std::size_t v : verts) {
       const Vec3& p = soup.vertices[v];

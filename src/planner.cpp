@@ -57,7 +57,7 @@ void set_actions(const Scene& scene, const PlanOptions& opt, Mdp& mdp) {
 // The full MDP's (and SARSA's) states: uniform with coercion, plus goal states; and the actions.
 void sample_uniform_states(const Scene& scene, const PlanOptions& opt, const RunSettings& run, int threads, SimPool& sims,
                            Plan& plan) {
-  Progress bar("sampling", opt.samples, run.progress);
+  Progress bar("sampling", opt.samples + opt.goal_samples * scene.goals.size(), run.progress);
   SampledStates sampled = sample_uniform(scene, sampler_options(opt, threads, run.cluster), sims, &bar);
   bar.finish();
   plan.mdp.states = std::move(sampled.states);
@@ -157,7 +157,7 @@ std::unique_ptr<Plan> sample_plan(const Scene& scene, const Engine& engine, cons
     co.decimate_radius = cp.decimate_radius > 0 ? cp.decimate_radius : default_decimation_radius(opt.samples);
     co.decimate_neighbours = cp.decimate_neighbours;
     co.base = sampler_options(opt, threads, run.cluster);
-    Progress bar("sampling", opt.samples, run.progress);
+    Progress bar("sampling", opt.samples + opt.goal_samples * scene.goals.size(), run.progress);
     ContactSamples cs = sample_contact_likely(scene, co, sims, &bar);
     bar.finish();
     plan->mdp.states = std::move(cs.sampled.states);

@@ -48,6 +48,13 @@ inline cmdp::PlanOptions plan_options(std::size_t samples, std::uint64_t seed) {
   return po;
 }
 
+// The same with `refine_rounds` rounds of the composite MDP's refinement.
+inline cmdp::PlanOptions plan_options(std::size_t samples, std::uint64_t seed, int refine_rounds) {
+  cmdp::PlanOptions po = plan_options(samples, seed);
+  po.composite.refine_rounds = refine_rounds;
+  return po;
+}
+
 // A plan's own executor evaluated on the trials of `opt`.
 inline cmdp::Evaluation evaluate_plan(const cmdp::Scene& scene, const cmdp::Plan& plan, const cmdp::EvalOptions& opt) {
   const auto engine = cmdp::make_engine(scene);

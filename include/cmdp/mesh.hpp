@@ -1,11 +1,11 @@
 #pragma once
 // Parts from CAD for SE3 scenes: triangle meshes in STL (ASCII or binary) or Wavefront OBJ, read
-// as convex pieces. The triangles are joined where they share a vertex (exactly the same
-// coordinates, as exporters write them); each connected piece must be convex -- every vertex on or
-// behind the plane of every face, to within 1e-5 of the piece's size -- and becomes one Solid (its
-// distinct vertices). A concave piece is refused with the face it bulges past: cmdp does not
-// decompose meshes (split the part into convex pieces in the CAD tool, or with V-HACD, and export
-// them to one file). Every problem is an InputError naming the file and, for text formats, the line.
+// as convex pieces. The triangles of one of the file's objects (OBJ 'o'/'g', ASCII STL 'solid') are
+// joined where they share a vertex (exactly the same coordinates, as exporters write them); each
+// connected piece must be convex -- every vertex on or behind the plane of every face, to within
+// 1e-5 of the piece's size -- and becomes one Solid (its distinct vertices). A concave piece is
+// refused with the face it bulges past: cmdp does not decompose meshes (split the part into convex
+// pieces in the CAD tool, or with V-HACD, and export each as an object of its own). Every problem is an InputError naming the file and, for text formats, the line.
 #include <string>
 #include <vector>
 

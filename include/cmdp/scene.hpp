@@ -1,6 +1,7 @@
 #pragma once
 // A scene: the body, the obstacles, the workspace, goal and start regions, physics, noise and task.
 // Loaded from YAML (docs/scene-format.md), validated once, immutable afterwards.
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,6 +44,7 @@ struct Scene {
   // The physics engine by its registry name (engines/registry.hpp); empty: the space's default.
   std::string engine;
   int engine_line = 0;  // where the scene file names it, for messages
+  std::map<std::string, int> goal_lines;  // goal region name -> where the scene file gives it, for messages
   Region workspace;                // sampling bounds of the state space
   std::vector<Region> goals;
   Region start;

@@ -116,7 +116,7 @@ ContactSamples sample_contact_likely(const Scene& scene, const ContactSamplerOpt
   out.accepted_coerced = kinds[kCoerced];
   out.accepted_probe = kinds[kProbe];
   for (const Pose& p : out.sampled.states) out.sampled.goal.push_back(scene.goal_index(p));
-  add_goal_states(scene, opt.base, sims, out.sampled);
+  add_goal_states(scene, opt.base, sims, out.sampled, progress);
   return out;
 }
 

@@ -46,19 +46,24 @@ void judge(std::uint64_t begin, std::uint64_t n, int threads, const Acceptor& ac
 
 std::vector<Pose> collect_samples(std::size_t count, std::uint64_t max_candidates, int threads, const Acceptor& accept,
                                   Progress* progress, std::uint64_t* candidates_used, const Keeper& keep,
-                                  Cluster* cluster, std::vector<std::uint64_t>* label_counts) {
+                                  Cluster* cluster, std::vector<std::uint64_t>* label_counts, bool allow_fewer) {
   std::vector<Pose> out;
   out.reserve(count);
   const std::uint64_t batch = std::max<std::uint64_t>(1024, count / 4);
   std::uint64_t begin = 0;
   std::vector<Verdict> results;
   while (out.size() < count) {
-    if (begin >= max_candidates)
+    if (begin >= max_candidates) {
+      if (allow_fewer) {
+        if (candidates_used) *candidates_used = begin;
+        return out;
+      }
       throw InputError("sampling", 0,
                        "only " + std::to_string(out.size()) + " of " + std::to_string(count) +
                            " states could be sampled in " + std::to_string(begin) +
                            " candidates; ask for fewer samples (or, for the composite MDP, a smaller decimation "
                            "radius or k, or a larger depth)");
+    }
     const std::uint64_t n = std::min(batch, max_candidates - begin);
     judge(begin, n, threads, accept, cluster, results);
     for (std::uint64_t i = 0; i < n && out.size() < count; ++i) {
@@ -79,18 +84,75 @@ std::vector<Pose> collect_samples(std::size_t count, std::uint64_t max_candidate
   return out;
 }
 
-void add_goal_states(const Scene& scene, const SamplerOptions& opt, SimPool& sims, SampledStates& out) {
-  for (std::size_t g = 0; g < scene.goals.size(); ++g) {
+namespace {
+
+// `r` shrunk about its centre to `fraction` of its width on every axis.
+Region shrunk(const Region& r, double fraction) {
+  Region out = r;
+  for (int i = 0; i < r.dim; ++i) {
+    const double half = 0.5 * fraction * r.axis[i].width();
+    out.axis[i] = {r.axis[i].mid() - half, r.axis[i].mid() + half};
+  }
+  return out;
+}
+
+}  // namespace
+
+void add_goal_states(const Scene& scene, const SamplerOptions& opt, SimPool& sims, SampledStates& out,
+                     Progress* progress) {
+  const std::size_t n = opt.goal_samples;
+  for (std::size_t g = 0; g < scene.goals.size() && n > 0; ++g) {
     const Region& region = scene.goals[g];
-    const Acceptor accept = [&](std::uint64_t c, int worker) -> Verdict {
-      const Pose p = random_pose(*scene.space, region, opt.seed, kGoalStreamBase + g, c);
+    const auto at = scene.goal_lines.find(region.name);
+    const int line = at == scene.goal_lines.end() ? 0 : at->second;
+    const auto settled = [&](const Pose& p, int worker) -> Verdict {
       const CoerceResult r = sims[worker].coerce(p, opt.coerce_iterations);
       if (r.ok && region.contains(r.pose)) return r.pose;
       return std::nullopt;
     };
-    const auto states = collect_samples(opt.goal_samples, 1000 * opt.goal_samples + 10000, opt.threads, accept,
-                                        nullptr, nullptr, nullptr, opt.cluster);
-    for (const Pose& p : states) {
+    // 1. Uniform over the region: enough where it leaves room (the built-in scenes need at most 1245
+    //    candidates for 50 states, peg_in_hole_3d); a sliver of valid poses moves on to 3 sooner.
+    std::uint64_t tried = 0, used = 0;
+    std::vector<Pose> found = collect_samples(
+        n, 50 * n + 1000, opt.threads,
+        [&](std::uint64_t c, int w) { return settled(random_pose(*scene.space, region, opt.seed, kGoalStreamBase + g, c), w); },
+        progress, &used, nullptr, opt.cluster, nullptr, true);
+    tried += used;
+    // 2. About its centre, where a hole's valid poses are (x, y and the tilts near the axis).
+    if (found.empty()) {
+      const Region core = shrunk(region, 0.1);
+      found = collect_samples(
+          n, 50 * n + 1000, opt.threads,
+          [&](std::uint64_t c, int w) { return settled(random_pose(*scene.space, core, opt.seed, kGoalStreamBase + 500 + g, c), w); },
+          progress, &used, nullptr, opt.cluster, nullptr, true);
+      tried += used;
+    }
+    if (found.empty())
+      throw InputError(scene.source, line,
+                       "goal region '" + region.name + "': none of " + std::to_string(tried) +
+                           " poses drawn in it (uniformly, then about its centre) is valid inside it once settled; "
+                           "it leaves the body no room: widen it (its angles too) or check the fixture's clearance");
+    // 3. About the valid states found: a sliver of the region (a tight clearance) fills up.
+    if (found.size() < n) {
+      const std::size_t seeds = found.size();
+      const std::vector<Pose> more = collect_samples(
+          n - seeds, 1000 * n + 10000, opt.threads,
+          [&](std::uint64_t c, int w) {
+            CounterRng rng(opt.seed, Stream::Sampling, kGoalStreamBase + 1000 + g, c);
+            Pose p = found[c % seeds];
+            for (int i = 0; i < region.dim; ++i) p[i] += 0.05 * region.axis[i].width() * (2.0 * rng.uniform() - 1.0);
+            return settled(p, w);
+          },
+          progress, &used, nullptr, opt.cluster, nullptr, true);
+      tried += used;
+      found.insert(found.end(), more.begin(), more.end());
+      if (found.size() < n)
+        throw InputError(scene.source, line,
+                         "goal region '" + region.name + "': only " + std::to_string(found.size()) + " of " +
+                             std::to_string(n) + " goal states found in " + std::to_string(tried) +
+                             " poses; widen the region or ask for fewer (--goal-samples)");
+    }
+    for (const Pose& p : found) {
       out.states.push_back(p);
       out.goal.push_back(static_cast<std::int32_t>(g));
     }
@@ -111,7 +173,7 @@ SampledStates sample_uniform(const Scene& scene, const SamplerOptions& opt, SimP
                                nullptr, opt.cluster);
   out.goal.resize(out.states.size());
   for (std::size_t i = 0; i < out.states.size(); ++i) out.goal[i] = scene.goal_index(out.states[i]);
-  add_goal_states(scene, opt, sims, out);
+  add_goal_states(scene, opt, sims, out, progress);
   return out;
 }
 

@@ -7,6 +7,13 @@ namespace cmdp {
 namespace {
 
 Polygon polygon(const Reader& rd, const YAML::Node& n, const std::string& path) {
+  if (n.IsMap() && n.size() == 1 && n.begin()->first.IsScalar()) {
+    const std::string kind = n.begin()->first.Scalar();
+    if (kind == "box" || kind == "hull" || kind == "prism" || kind == "mesh")
+      rd.fail(n, "'" + path + "' is an SE3 solid (" + kind +
+                     "): add 'space: se3' to the scene (without it a scene is SE2, whose parts are lists of "
+                     "[x, y] vertices)");
+  }
   if (!n.IsSequence()) rd.fail(n, "'" + path + "' must be a list of [x, y] vertices");
   Polygon p;
   for (size_t i = 0; i < n.size(); ++i) {

@@ -285,6 +285,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     g.name = name;
     check_region(rd, s, it->second, g, "goal region '" + name + "'");
     s.goals.push_back(g);
+    s.goal_lines[name] = it->first.Mark().line + 1;
   }
 
   const YAML::Node start = rd.require(root, "start", "scene");

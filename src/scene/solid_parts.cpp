@@ -43,7 +43,9 @@ std::optional<std::string> solid_problem(const Solid& s) {
 // the z axis, its first vertex on +x; a cylinder as an N-gon). Every solid becomes its points.
 Solid solid(const Reader& rd, const YAML::Node& n, const std::string& path) {
   if (!n.IsMap() || n.size() != 1)
-    rd.fail(n, "'" + path + "' must be one of {box: {min, max}}, {hull: [points]}, {prism: {sides, radius, z, center}}");
+    rd.fail(n, "'" + path +
+                   "' must be one of {box: {min, max}}, {hull: [points]}, {prism: {sides, radius, z, center}}, "
+                   "{mesh: {file, scale, offset}}");
   const std::string kind = n.begin()->first.IsScalar() ? n.begin()->first.Scalar() : "";
   const YAML::Node body = n.begin()->second;
   const std::string at = path + "." + kind;
@@ -76,7 +78,7 @@ Solid solid(const Reader& rd, const YAML::Node& n, const std::string& path) {
       for (double h : {z.lo, z.hi}) out.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a), h});
     }
   } else {
-    rd.fail(n, "'" + path + "': unknown solid '" + kind + "' (box, hull, prism)");
+    rd.fail(n, "'" + path + "': unknown solid '" + kind + "' (box, hull, prism, mesh)");
   }
   if (auto why = solid_problem(out)) rd.fail(n, "solid '" + path + "' " + *why);
   return out;

@@ -13,20 +13,12 @@
 using namespace cmdp;
 using namespace cmdp::se2;  // kX, kY, kTheta: these tests are about SE2 scenes
 
-namespace {
-PlanOptions options(std::size_t samples, std::uint64_t seed, int rounds) {
-  PlanOptions po = cmdp_test::plan_options(samples, seed);
-  po.composite.refine_rounds = rounds;
-  return po;
-}
-}  // namespace
-
 // The added states follow the sampled ones and are what refinement promises: contact-likely poses
 // outside the goal, each farther than the radius from every state before it.
 TEST(Refinement, AddsUncoveredContactPosesAfterTheSampledStates) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto base = plan_composite(scene, *cmdp::make_engine(scene), options(1500, 2, 0));
-  const auto plan = plan_composite(scene, *cmdp::make_engine(scene), options(1500, 2, 2));
+  const auto base = plan_composite(scene, *cmdp::make_engine(scene), cmdp_test::plan_options(1500, 2, 0));
+  const auto plan = plan_composite(scene, *cmdp::make_engine(scene), cmdp_test::plan_options(1500, 2, 2));
   const std::size_t S0 = base->mdp.num_states();
   ASSERT_EQ(plan->refined.size(), 2u);
   ASSERT_GT(plan->refined[0], 0u);

@@ -191,3 +191,68 @@ TEST(Mesh, ASceneFromMeshFilesHasTheSolidsWrittenByHand) {
   EXPECT_EQ(c.goals.size(), a.goals.size());
   EXPECT_EQ(c.physics.substeps, a.physics.substeps);
 }
+
+namespace {
+
+// An axis-aligned box [x0, x0 + 1] x [y0, y0 + 1] x [0, 1] as OBJ vertices and faces (quads),
+// numbered from `base` (the vertices written before it).
+std::string obj_box(double x0, double y0, int base) {
+  std::string s;
+  for (int k = 0; k < 8; ++k)
+    s += "v " + std::to_string(x0 + (k & 1)) + " " + std::to_string(y0 + ((k >> 1) & 1)) + " " +
+         std::to_string((k >> 2) & 1) + "\n";
+  const int f[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : f) {
+    s += "f";
+    for (int v : q) s += " " + std::to_string(base + v + 1);
+    s += "\n";
+  }
+  return s;
+}
+
+}  // namespace
+
+// Four unit boxes in a 2 x 2 square, touching along edges and sharing corners: as objects of their
+// own ('o', 'g', ASCII STL solids) four convex pieces; as one object one concave piece, refused.
+TEST(Mesh, TouchingConvexPartsExportedAsObjectsStayApart) {
+  const double at[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
+  std::string objects, one;
+  for (int b = 0; b < 4; ++b) {
+    objects += (b % 2 ? "g box" : "o box") + std::to_string(b) + "\n" + obj_box(at[b][0], at[b][1], 8 * b);
+    one += obj_box(at[b][0], at[b][1], 8 * b);
+  }
+  write(temp("four_boxes.obj"), objects);
+  const auto pieces = read_mesh(temp("four_boxes.obj"));
+  ASSERT_EQ(pieces.size(), 4u);
+  for (int b = 0; b < 4; ++b) {
+    ASSERT_EQ(pieces[b].size(), 8u) << b;
+    for (const Vec3& p : pieces[b]) {
+      EXPECT_TRUE(p.x == at[b][0] || p.x == at[b][0] + 1) << b;
+      EXPECT_TRUE(p.y == at[b][1] || p.y == at[b][1] + 1) << b;
+    }
+  }
+  write(temp("four_boxes_one_object.obj"), one);
+  // The first box's face at y = 1 (line 12) has the boxes beyond it in front and its own behind.
+  const std::string why = refusal(temp("four_boxes_one_object.obj"), 12);
+  EXPECT_NE(why.find("piece 1 of 1"), std::string::npos) << why;
+  EXPECT_NE(why.find("object of its own"), std::string::npos) << why;
+
+  // ASCII STL: two boxes sharing a face's edge, each its own 'solid'.
+  std::string stl;
+  for (int b = 0; b < 2; ++b) {
+    stl += "solid box" + std::to_string(b) + "\n";
+    const double x0 = b;
+    const double v[8][3] = {{x0, 0, 0}, {x0 + 1, 0, 0}, {x0, 1, 0}, {x0 + 1, 1, 0},
+                            {x0, 0, 1}, {x0 + 1, 0, 1}, {x0, 1, 1}, {x0 + 1, 1, 1}};
+    const int f[12][3] = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                          {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+    for (const auto& t : f) {
+      stl += "facet normal 0 0 0\nouter loop\n";
+      for (int k : t) stl += "vertex " + std::to_string(v[k][0]) + " " + std::to_string(v[k][1]) + " " + std::to_string(v[k][2]) + "\n";
+      stl += "endloop\nendfacet\n";
+    }
+    stl += "endsolid box" + std::to_string(b) + "\n";
+  }
+  write(temp("two_boxes.stl"), stl);
+  EXPECT_EQ(read_mesh(temp("two_boxes.stl")).size(), 2u);
+}

@@ -2,6 +2,8 @@
 // controller on the same noisy trials, and the corridor entered the paper's way.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "cmdp/engines/engines.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/planner.hpp"
@@ -9,25 +11,30 @@
 
 using namespace cmdp;
 
-TEST(CompositeMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
-  const Scene scene = load_scene("peg_in_hole");
-  const auto plan = plan_composite(scene, *cmdp::make_engine(scene), cmdp_test::plan_options(3000, 6));
-  const EvalOptions eo = cmdp_test::trials(200, 6);
+namespace {
+
+// A composite plan of `samples` states evaluated with the waypoint controller on the same `trials`
+// trials (seed `seed` for both): at least `least` success, and better beyond both intervals.
+Evaluation beats_the_waypoint_controller(const std::string& name, std::size_t samples, int trials,
+                                          std::uint64_t seed, double least) {
+  const Scene scene = load_scene(name);
+  const auto plan = plan_composite(scene, *cmdp::make_engine(scene), cmdp_test::plan_options(samples, seed));
+  const EvalOptions eo = cmdp_test::trials(trials, seed);
   const Evaluation composite = cmdp_test::evaluate_plan(scene, *plan, eo);
   const Evaluation base = cmdp_test::waypoint_baseline(scene, eo);
-  EXPECT_GE(composite.success_rate, 0.85);
-  EXPECT_GT(composite.ci_lo, base.ci_hi) << composite.success_rate << " vs " << base.success_rate;
-  EXPECT_GT(composite.searches, 0u);
+  EXPECT_GE(composite.success_rate, least) << name;
+  EXPECT_GT(composite.ci_lo, base.ci_hi) << name << ": " << composite.success_rate << " vs " << base.success_rate;
+  return composite;
+}
+
+}  // namespace
+
+TEST(CompositeMdp, EndToEndBeatsTheWaypointControllerOnTheSameTrials) {
+  EXPECT_GT(beats_the_waypoint_controller("peg_in_hole", 3000, 200, 6, 0.85).searches, 0u);
 }
 
 TEST(CompositeMdp, BlockIntoOpeningBeatsTheWaypointController) {
-  const Scene scene = load_scene("block_opening");
-  const auto plan = plan_composite(scene, *cmdp::make_engine(scene), cmdp_test::plan_options(3000, 7));
-  const EvalOptions eo = cmdp_test::trials(150, 7);
-  const Evaluation composite = cmdp_test::evaluate_plan(scene, *plan, eo);
-  const Evaluation base = cmdp_test::waypoint_baseline(scene, eo);
-  EXPECT_GE(composite.success_rate, 0.8);
-  EXPECT_GT(composite.ci_lo, base.ci_hi) << composite.success_rate << " vs " << base.success_rate;
+  beats_the_waypoint_controller("block_opening", 3000, 150, 7, 0.8);
 }
 
 // The narrow corridor (paper V-B) from its neutral start: the composite policy enters angled side

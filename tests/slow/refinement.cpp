@@ -8,20 +8,12 @@
 
 using namespace cmdp;
 
-namespace {
-PlanOptions options(std::size_t samples, std::uint64_t seed, int rounds) {
-  PlanOptions po = cmdp_test::plan_options(samples, seed);
-  po.composite.refine_rounds = rounds;
-  return po;
-}
-}  // namespace
-
 // What refinement is for: a cloud whose policy jams on the hole's edge (seed 104 gives 92% at
 // 5000 states, measured over 300 trials) is repaired by the states its own rollouts visit.
 TEST(Refinement, LiftsAWeakCloudOnPegInHole) {
   const Scene scene = load_scene("peg_in_hole");
-  const auto base = plan_composite(scene, *cmdp::make_engine(scene), options(5000, 104, 0));
-  const auto refined = plan_composite(scene, *cmdp::make_engine(scene), options(5000, 104, 2));
+  const auto base = plan_composite(scene, *cmdp::make_engine(scene), cmdp_test::plan_options(5000, 104, 0));
+  const auto refined = plan_composite(scene, *cmdp::make_engine(scene), cmdp_test::plan_options(5000, 104, 2));
   const EvalOptions eo = cmdp_test::trials(200, 0);
   const Evaluation b = cmdp_test::evaluate_plan(scene, *base, eo);
   const Evaluation r = cmdp_test::evaluate_plan(scene, *refined, eo);

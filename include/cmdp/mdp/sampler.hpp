@@ -49,17 +49,24 @@ using Keeper = std::function<bool(const Pose&)>;
 // The first `count` accepted (and kept) candidates in candidate order: the same for any thread
 // count, and any number of processes in `cluster` (each batch of candidates is spread over them).
 // label_counts[l]: candidates with label l accepted before the last one used, kept or not. Throws
-// InputError if fewer than `count` are found in `max_candidates`.
+// InputError if fewer than `count` are found in `max_candidates` (or, with allow_fewer, returns
+// those found).
 std::vector<Pose> collect_samples(std::size_t count, std::uint64_t max_candidates, int threads, const Acceptor& accept,
                                   Progress* progress, std::uint64_t* candidates_used, const Keeper& keep = nullptr,
-                                  Cluster* cluster = nullptr, std::vector<std::uint64_t>* label_counts = nullptr);
+                                  Cluster* cluster = nullptr, std::vector<std::uint64_t>* label_counts = nullptr,
+                                  bool allow_fewer = false);
 
 // A uniform pose in a region, from candidate c of `stream_id` (independent per id).
 Pose random_pose(const StateSpace& space, const Region& r, std::uint64_t seed, std::uint64_t stream_id,
                  std::uint64_t c);
 
-// Adds `goal_samples` valid states inside every goal region, tagged with the region.
-void add_goal_states(const Scene& scene, const SamplerOptions& opt, SimPool& sims, SampledStates& out);
+// Adds `goal_samples` valid states inside every goal region, tagged with the region (ticking
+// `progress` once per state). Drawn uniformly over the region and settled by zero-command steps;
+// where the region leaves the body little room (a tight hole: few of its poses are valid), drawn
+// about its centre and then about the valid states found. An InputError naming the region when
+// none is found.
+void add_goal_states(const Scene& scene, const SamplerOptions& opt, SimPool& sims, SampledStates& out,
+                     Progress* progress = nullptr);
 
 // The full MDP's states: uniform over the workspace, coerced when invalid, plus goal states.
 SampledStates sample_uniform(const Scene& scene, const SamplerOptions& opt, SimPool& sims, Progress* progress);
