@@ -89,6 +89,7 @@ add_library(cmdp_core STATIC
   src/policy/composite_executor.cpp
   src/policy/localizing_executor.cpp
   src/policy/mdp_policy.cpp
+  src/policy/supervisor.cpp
   src/baselines/waypoint.cpp
   src/baselines/sarsa.cpp
   src/eval/evaluate.cpp

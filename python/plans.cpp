@@ -316,15 +316,29 @@ void bind_plans(py::module_& m) {
 
   py::class_<PyController>(m, "Controller",
       "The executor of a plan for a control loop: a measured pose in, a unit command out.")
-      .def(py::init([](std::shared_ptr<PyPlan> plan) {
+      .def(py::init([](std::shared_ptr<PyPlan> plan, const py::object& step_budget) {
         auto c = cmdp::make_executor(plan->art.scene, *plan->engine, plan->plan());
-        return PyController{std::move(plan), std::move(c)};
-      }), "plan"_a)
+        const int budget = step_budget.is_none() ? plan->art.scene.step_budget : step_budget.cast<int>();
+        if (budget < 0)
+          throw cmdp::InputError("cmdp.Controller", 0, "step_budget must not be negative, got " + std::to_string(budget));
+        auto s = std::make_unique<cmdp::Supervisor>(plan->art.scene, *c, budget);
+        return PyController{std::move(plan), std::move(c), std::move(s)};
+      }), "plan"_a, py::kw_only(), "step_budget"_a = py::none(),
+         "step_budget: decisions that act per execution (decide(); default the scene's task.step_budget, 0 none).")
       .def("reset", [](PyController& c, py::handle pose) {
         if (!pose.is_none()) to_pose(c.plan->art.scene, pose);  // checked like act's
-        c.controller->reset();
+        c.supervisor->reset();
       }, "pose"_a = py::none(),
-         "A new execution (forgets a feedback flight in progress); a pose given is checked like act's.")
+         "A new execution (forgets a feedback flight in progress, decide()'s step count and stop); a pose given "
+         "is checked like act's.")
+      .def("decide", [](PyController& c, py::handle pose) {
+        const cmdp::Decision d = c.supervisor->decide(to_pose(c.plan->art.scene, pose));
+        return py::dict("command"_a = from_twist(*c.plan->art.scene.space, d.command),
+                        "status"_a = cmdp::to_string(d.status), "reason"_a = d.reason);
+      }, "pose"_a,
+         "The decision at `pose` (as cmdp_act's lines): {'command': twist, 'status': 'acting' | 'reached' | "
+         "'outside' | 'budget_spent' | 'stopped', 'reason': text}; a zero command for every status but acting.")
+      .def("stop", [](PyController& c) { c.supervisor->stop(); }, "decide() gives 'stopped' until reset().")
       .def("act", [](PyController& c, py::handle pose) {
         const cmdp::StateSpace& sp = *c.plan->art.scene.space;
         return from_twist(sp, c.controller->act(to_pose(c.plan->art.scene, pose)));

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "cmdp/policy/supervisor.hpp"
 #include "cmdp/artifact.hpp"
 #include "cmdp/engines/engines.hpp"
 #include "cmdp/policy/controller.hpp"
@@ -26,6 +27,7 @@ struct PyPlan {
 struct PyController {
   std::shared_ptr<PyPlan> plan;
   std::unique_ptr<cmdp::Controller> controller;
+  std::unique_ptr<cmdp::Supervisor> supervisor;  // decide(): over `controller`, the plan's scene
 };
 
 // cmdp.Plan, cmdp.plan, cmdp.resume, cmdp.Controller; cmdp.PlanWarning.

@@ -10,6 +10,7 @@
 #include "cmdp/artifact.hpp"
 #include "cmdp/engine/simulator.hpp"
 #include "cmdp/policy/controller.hpp"
+#include "cmdp/policy/supervisor.hpp"
 #include "cmdp/pose.hpp"
 
 namespace cmdp {
@@ -20,11 +21,19 @@ class PlanRuntime final : public Controller {
   // unfinished build, a damaged array).
   explicit PlanRuntime(const std::string& plan_file);
 
-  // A new execution: a composite plan forgets the feedback flight it was flying.
+  // A new execution: a composite plan forgets the feedback flight it was flying (and decide()'s
+  // step count and stop are cleared).
   void reset() override;
   // The command (the unit twist of the plan's action, or the feedback law towards a target) for the
-  // body measured at `pose`, in the scene's coordinates (SE2: x, y, theta of the grasp pivot).
+  // body measured at `pose`, in the scene's coordinates (SE2: x, y, theta of the grasp pivot; SE3:
+  // x, y, z and the rotation vector rx, ry, rz of the orientation).
   Twist act(const Pose& pose) override;
+  // The same with whether to go on (policy/supervisor.hpp): a zero command where the pose is in the
+  // goal, outside the plan's workspace, past the step budget or after stop(). The budget is the
+  // scene's task.step_budget (what `cmdp evaluate` measured) unless set (0: none).
+  Decision decide(const Pose& pose);
+  void stop() { supervisor_.stop(); }
+  void set_step_budget(int steps);
   std::uint64_t searches() const override { return controller_->searches(); }
 
   const Scene& scene() const { return artifact_.scene; }
@@ -35,6 +44,7 @@ class PlanRuntime final : public Controller {
   PlanArtifact artifact_;
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<Controller> controller_;
+  Supervisor supervisor_;
 };
 
 }  // namespace cmdp

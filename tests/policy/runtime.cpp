@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "cmdp/artifact.hpp"
 #include "cmdp/engines/engines.hpp"
@@ -106,7 +108,7 @@ TEST(Runtime, TheExampleLoopAnswersPosesOnStdin) {
     if (p[1] == 2.3 && expected.tellp() > 0) runtime.reset();
     const Twist u = runtime.act(p);
     char line[128];
-    std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", u[0], u[1], u[2]);
+    std::snprintf(line, sizeof line, "%.17g %.17g %.17g acting\n", u[0], u[1], u[2]);
     expected << line;
   }
   EXPECT_EQ(out, expected.str());
@@ -117,5 +119,63 @@ TEST(Runtime, TheExampleLoopAnswersPosesOnStdin) {
   EXPECT_EQ(code, 2);
   EXPECT_NE(far.find("stdin:1: error: the pose: theta must be a finite number within +-100"), std::string::npos) << far;
   EXPECT_THROW(runtime.act(Pose{2000.0, 1.0, 0.0}), InputError);
+  std::filesystem::remove(file);
+}
+
+// A decision, not just a twist: each status reached, with a zero command for all but acting, the
+// same from PlanRuntime::decide and from cmdp_act's lines.
+TEST(Runtime, DecisionsSayWhetherToGoOn) {
+  const std::string file = small_composite_plan_file("decisions");
+  PlanRuntime runtime(file);
+  const Scene& scene = runtime.scene();
+  EXPECT_EQ(runtime.decide(Pose{0.3, 2.3, 0.1}).status, DecisionStatus::Acting);
+  const Decision in_goal = runtime.decide(scene.goals[0].center());
+  EXPECT_EQ(in_goal.status, DecisionStatus::Reached);
+  EXPECT_EQ(in_goal.reason, "in goal region 'inserted'");
+  const Decision far = runtime.decide(Pose{5.0, 1.0, 0.0});
+  EXPECT_EQ(far.status, DecisionStatus::Outside);
+  EXPECT_NE(far.reason.find("x = 5 is outside the plan's workspace [-1.7, 1.7]"), std::string::npos) << far.reason;
+  for (const Decision& d : {in_goal, far})
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(d.command[i], 0.0);
+  runtime.set_step_budget(2);
+  EXPECT_EQ(runtime.decide(Pose{0.3, 2.3, 0.1}).status, DecisionStatus::Acting);
+  EXPECT_EQ(runtime.decide(Pose{0.3, 2.2, 0.1}).status, DecisionStatus::Acting);
+  EXPECT_EQ(runtime.decide(Pose{0.3, 2.1, 0.1}).status, DecisionStatus::BudgetSpent);
+  runtime.reset();
+  EXPECT_EQ(runtime.decide(Pose{0.3, 2.3, 0.1}).status, DecisionStatus::Acting);
+  runtime.stop();
+  EXPECT_EQ(runtime.decide(Pose{0.3, 2.3, 0.1}).status, DecisionStatus::Stopped);
+  runtime.reset();
+  EXPECT_EQ(runtime.decide(Pose{0.3, 2.3, 0.1}).status, DecisionStatus::Acting);
+  EXPECT_THROW(runtime.set_step_budget(-1), InputError);
+
+  // The same through cmdp_act: --budget 1, a goal pose, an outside pose, a stop line, a reset.
+  const std::string cmd = "printf '0.3 2.3 0.1\\n0.3 2.2 0.1\\n0 0.5 0\\n5 1 0\\n\\n0.3 2.3 0.1\\nstop\\n0.3 2.2 0.1\\n' | " +
+                          std::string(CMDP_ACT_EXE) + " " + file + " --budget 1 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
+  ASSERT_EQ(pclose(pipe), 0) << out;
+  std::istringstream lines(out);
+  std::vector<std::string> status;
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream in(line);
+    double v[3];
+    std::string word;
+    in >> v[0] >> v[1] >> v[2] >> word;
+    status.push_back(word);
+    if (word != "acting") EXPECT_TRUE(v[0] == 0 && v[1] == 0 && v[2] == 0) << line;
+  }
+  EXPECT_EQ(status, (std::vector<std::string>{"acting", "budget_spent", "reached", "outside", "acting", "stopped"}))
+      << out;
+  const std::string usage = "printf '' | " + std::string(CMDP_ACT_EXE) + " " + file + " --budget x 2>&1";
+  pipe = popen(usage.c_str(), "r");
+  out.clear();
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
+  const int code = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(code), 2);
+  EXPECT_NE(out.find("--budget takes a number of steps"), std::string::npos) << out;
   std::filesystem::remove(file);
 }

@@ -231,3 +231,22 @@ def test_a_plan_without_a_way_into_the_goal_warns():
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # a sound plan warns of nothing
         assert cmdp.plan(cmdp.Scene("peg_in_hole"), "full", samples=1500).warnings == []
+
+
+def test_decisions_say_whether_to_go_on(composite):
+    """A decision, not just a twist (cmdp_act's lines): each status, a zero command for all but acting."""
+    controller = cmdp.Controller(composite, step_budget=2)
+    first = controller.decide([0.3, 2.3, 0.1])
+    assert first["status"] == "acting" and first["reason"] == "" and np.any(first["command"])
+    assert controller.decide([0.3, 2.2, 0.1])["status"] == "acting"
+    spent = controller.decide([0.3, 2.1, 0.1])
+    assert spent["status"] == "budget_spent" and not np.any(spent["command"])
+    controller.reset()
+    reached = controller.decide([0.0, 0.5, 0.0])
+    assert reached == {"command": reached["command"], "status": "reached", "reason": "in goal region 'inserted'"}
+    outside = controller.decide([5.0, 1.0, 0.0])
+    assert outside["status"] == "outside" and "x = 5 is outside" in outside["reason"]
+    controller.stop()
+    assert controller.decide([0.3, 2.3, 0.1])["status"] == "stopped"
+    with pytest.raises(ValueError, match="step_budget must not be negative"):
+        cmdp.Controller(composite, step_budget=-1)

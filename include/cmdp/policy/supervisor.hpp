@@ -1,0 +1,42 @@
+#pragma once
+// A plan's executor in a robot's loop: every measured pose gets a decision -- the command and
+// whether to go on -- not just a twist. The command is zero whenever the loop should not move:
+// the pose is in a goal region (reached), outside the plan's workspace (the plan has no states
+// there), the step budget is spent, or stop() was called (until reset()).
+#include <string>
+
+#include "cmdp/policy/controller.hpp"
+#include "cmdp/scene.hpp"
+
+namespace cmdp {
+
+enum class DecisionStatus { Acting, Reached, Outside, BudgetSpent, Stopped };
+const char* to_string(DecisionStatus status);  // acting, reached, outside, budget_spent, stopped
+
+struct Decision {
+  Twist command;  // zero unless acting
+  DecisionStatus status = DecisionStatus::Acting;
+  std::string reason;  // why not acting ("" when acting)
+};
+
+class Supervisor {
+ public:
+  // step_budget: decisions that act before the budget is spent (0: no budget); the scene's
+  // task.step_budget is what the plan's evaluation measured.
+  Supervisor(const Scene& scene, Controller& controller, int step_budget);
+
+  Decision decide(const Pose& pose);
+  void stop() { stopped_ = true; }
+  void reset();  // a new execution: the executor's too
+  int steps() const { return steps_; }
+  int step_budget() const { return budget_; }
+
+ private:
+  const Scene* scene_;
+  Controller* controller_;
+  int budget_;
+  int steps_ = 0;
+  bool stopped_ = false;
+};
+
+}  // namespace cmdp
