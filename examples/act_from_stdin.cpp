@@ -1,7 +1,7 @@
 // A robot's control loop, reduced to its interface with a plan: `cmdp_act PLAN [--budget N]` reads
 // one measured pose per line from stdin ("x y theta" for SE2, "x y z rx ry rz" for SE3) and answers
 // each with the decision (PlanRuntime::decide), flushed at once: the command ("vx vy omega", SE3
-// "vx vy vz wx wy wz"), then the status -- acting, reached, outside, budget_spent or stopped --
+// "vx vy vz wx wy wz"), then the status -- acting, reached, outside, stuck, budget_spent or stopped --
 // and for every status but acting its reason. An empty line starts a new execution
 // (PlanRuntime::reset), a line "stop" stops it (zero commands until the next empty line).
 // --budget N: decisions that act per execution (default: the scene's task.step_budget; 0: none).

@@ -337,7 +337,7 @@ void bind_plans(py::module_& m) {
                         "status"_a = cmdp::to_string(d.status), "reason"_a = d.reason);
       }, "pose"_a,
          "The decision at `pose` (as cmdp_act's lines): {'command': twist, 'status': 'acting' | 'reached' | "
-         "'outside' | 'budget_spent' | 'stopped', 'reason': text}; a zero command for every status but acting.")
+         "'outside' | 'stuck' | 'budget_spent' | 'stopped', 'reason': text}; a zero command for every status but acting.")
       .def("stop", [](PyController& c) { c.supervisor->stop(); }, "decide() gives 'stopped' until reset().")
       .def("act", [](PyController& c, py::handle pose) {
         const cmdp::StateSpace& sp = *c.plan->art.scene.space;

@@ -7,9 +7,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/packages.sh
-install_missing clang-14 libclang-rt-14-dev llvm-14
+install_missing clang-14 libclang-rt-14-dev llvm-14 ninja-build
 flags="-O1 -fprofile-instr-generate -fcoverage-mapping"
-CXX=clang++-14 cmake -S . -B build-cov -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="$flags" \
+CXX=clang++-14 cmake -S . -B build-cov $(generator build-cov) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fprofile-instr-generate" -DCMDP_FUZZ=ON -DCMDP_BUILD_BENCHMARKS=OFF -DCMDP_BUILD_PYTHON=OFF >/dev/null
 targets="fuzz_scene fuzz_scene_plan fuzz_plan_file fuzz_cli"
 cmake --build build-cov -j"$(nproc)" --target $targets >/dev/null

@@ -9,12 +9,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/packages.sh
-install_missing clang-14 libclang-rt-14-dev
+install_missing clang-14 libclang-rt-14-dev ninja-build
 seconds=${1:-60}
 # The per-input time limit is wall-clock: on a machine busy with other work raise it (a real hang
 # still ends the run).
 timeout=${CMDP_FUZZ_TIMEOUT:-20}
-CXX=clang++-14 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
+CXX=clang++-14 cmake -S . -B build-asan $(generator build-asan) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
   -DCMDP_FUZZ=ON -DCMDP_SANITIZE=address,undefined -DCMDP_BUILD_BENCHMARKS=OFF -DCMDP_BUILD_PYTHON=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)" --target fuzz_scene fuzz_scene_plan fuzz_plan_file fuzz_cli fuzz_mesh
 mkdir -p build-asan/fuzz/crashes

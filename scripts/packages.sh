@@ -1,5 +1,8 @@
 # install_missing PACKAGE...: installs the Debian packages not yet installed (as root, apt-get).
-# Sourced by setup.sh, sanitize.sh and fuzz.sh.
+# generator DIR: the cmake generator flags for build directory DIR -- Ninja for a new one (it
+# compiles a library's dependants while it links; make waits, target by target), none for an
+# existing one (it keeps the generator it was configured with).
+# Sourced by setup.sh, sanitize.sh, fuzz.sh and coverage.sh.
 install_missing() {
   local missing=() p
   for p in "$@"; do
@@ -13,4 +16,8 @@ install_missing() {
   echo "installing: ${missing[*]}"
   apt-get update -q
   DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+generator() {
+  [ -f "$1/CMakeCache.txt" ] || echo "-G Ninja"
 }

@@ -8,11 +8,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/packages.sh
-install_missing clang-14 libclang-rt-14-dev
+install_missing clang-14 libclang-rt-14-dev ninja-build
 jobs=$(nproc)
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer (build-asan)"
-CXX=clang++-14 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
+CXX=clang++-14 cmake -S . -B build-asan $(generator build-asan) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
   -DCMDP_FUZZ=ON -DCMDP_SANITIZE=address,undefined -DCMDP_BUILD_BENCHMARKS=OFF -DCMDP_BUILD_PYTHON=OFF -DCMDP_MPI=OFF >/dev/null
 cmake --build build-asan -j"$jobs"
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
@@ -25,7 +25,7 @@ build-asan/cmdp evaluate "$work/p.h5" --trials 20 --quiet >/dev/null
 build-asan/cmdp run --scene narrow_corridor --method full --samples 300 --trials 10 --quiet >/dev/null
 
 echo "== ThreadSanitizer (build-tsan)"
-CXX=clang++-14 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
+CXX=clang++-14 cmake -S . -B build-tsan $(generator build-tsan) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
   -DCMDP_SANITIZE=thread -DCMDP_BUILD_BENCHMARKS=OFF -DCMDP_BUILD_PYTHON=OFF -DCMDP_MPI=OFF >/dev/null
 cmake --build build-tsan -j"$jobs"
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1

@@ -14,17 +14,12 @@ tool_packages=(cmake g++ make ninja-build pkg-config libbox2d-dev libnanoflann-d
 test_packages=(libeigen3-dev libgtest-dev libbenchmark-dev python3-h5py python3-dev pybind11-dev python3-numpy
   python3-pytest python3-matplotlib)
 
-# Ninja compiles a library's dependants while it links (make waits, target by target); an existing
-# build/ keeps the generator it was configured with.
-generator=()
-[ -f build/CMakeCache.txt ] || generator=(-G Ninja)
-
 if [ "${1:-all}" = tool ]; then
   install_missing "${tool_packages[@]}"
-  cmake -S . -B build "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DCMDP_BUILD_TESTS=OFF -DCMDP_BUILD_BENCHMARKS=OFF -DCMDP_BUILD_PYTHON=OFF
+  cmake -S . -B build $(generator build) -DCMAKE_BUILD_TYPE=Release -DCMDP_BUILD_TESTS=OFF -DCMDP_BUILD_BENCHMARKS=OFF -DCMDP_BUILD_PYTHON=OFF
   cmake --build build -j"$(nproc)" --target cmdp_cli
 else
   install_missing "${tool_packages[@]}" "${test_packages[@]}"
-  cmake -S . -B build "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DCMDP_BUILD_TESTS=ON -DCMDP_BUILD_BENCHMARKS=ON -DCMDP_BUILD_PYTHON=ON
+  cmake -S . -B build $(generator build) -DCMAKE_BUILD_TYPE=Release -DCMDP_BUILD_TESTS=ON -DCMDP_BUILD_BENCHMARKS=ON -DCMDP_BUILD_PYTHON=ON
   cmake --build build -j"$(nproc)"
 fi

@@ -29,7 +29,7 @@ class PlanRuntime final : public Controller {
   // x, y, z and the rotation vector rx, ry, rz of the orientation).
   Twist act(const Pose& pose) override;
   // The same with whether to go on (policy/supervisor.hpp): a zero command where the pose is in the
-  // goal, outside the plan's workspace, past the step budget or after stop(). The budget is the
+  // goal, outside the plan's workspace, stuck, past the step budget or after stop(). The budget is the
   // scene's task.step_budget (what `cmdp evaluate` measured) unless set (0: none).
   Decision decide(const Pose& pose);
   void stop() { supervisor_.stop(); }

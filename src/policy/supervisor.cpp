@@ -10,6 +10,7 @@ const char* to_string(DecisionStatus s) {
     case DecisionStatus::Acting: return "acting";
     case DecisionStatus::Reached: return "reached";
     case DecisionStatus::Outside: return "outside";
+    case DecisionStatus::Stuck: return "stuck";
     case DecisionStatus::BudgetSpent: return "budget_spent";
     case DecisionStatus::Stopped: return "stopped";
   }
@@ -24,6 +25,7 @@ Supervisor::Supervisor(const Scene& scene, Controller& controller, int step_budg
 void Supervisor::reset() {
   steps_ = 0;
   stopped_ = false;
+  recent_.clear();
   controller_->reset();
 }
 
@@ -45,14 +47,27 @@ Decision Supervisor::decide(const Pose& pose) {
     std::snprintf(text, sizeof text, "%s = %.6g is outside the plan's workspace [%.6g, %.6g]: the plan has no states there",
                   space.axis_name(i), pose[i], w.lo, w.hi);
     d.reason = text;
+  } else if (stuck(pose)) {
+    d.status = DecisionStatus::Stuck;
+    char text[160];
+    std::snprintf(text, sizeof text, "the body moved %.3g in its last %d steps (a step moves it up to %.3g)",
+                  space.distance(recent_.front(), pose), kStuckWindow, scene_->physics.dt);
+    d.reason = text;
   } else if (budget_ > 0 && steps_ >= budget_) {
     d.status = DecisionStatus::BudgetSpent;
     d.reason = "the step budget of " + std::to_string(budget_) + " decisions is spent";
   } else {
     ++steps_;
     d.command = controller_->act(pose);
+    recent_.push_back(pose);
+    if (recent_.size() > static_cast<std::size_t>(kStuckWindow)) recent_.pop_front();
   }
   return d;
+}
+
+bool Supervisor::stuck(const Pose& pose) const {
+  return recent_.size() == static_cast<std::size_t>(kStuckWindow) &&
+         scene_->space->distance(recent_.front(), pose) < kStuckShare * scene_->physics.dt;
 }
 
 }  // namespace cmdp

@@ -179,3 +179,38 @@ TEST(Runtime, DecisionsSayWhetherToGoOn) {
   EXPECT_NE(out.find("--budget takes a number of steps"), std::string::npos) << out;
   std::filesystem::remove(file);
 }
+
+// Stuck: ten decisions that did not move the body (a robot wedged, or not following) stop it with
+// a zero command; along the evaluation's own trials, where the body moves as the plan expects, no
+// decision before the goal is stuck (measured: 0 of the 40 trials' decisions).
+TEST(Runtime, AStuckBodyIsToldAndAMovingOneIsNot) {
+  const std::string file = small_composite_plan_file("stuck");
+  PlanRuntime runtime(file);
+  const Pose still{0.3, 1.2, 0.0};
+  for (int k = 0; k < Supervisor::kStuckWindow; ++k) ASSERT_EQ(runtime.decide(still).status, DecisionStatus::Acting) << k;
+  const Decision d = runtime.decide(still);
+  EXPECT_EQ(d.status, DecisionStatus::Stuck);
+  EXPECT_NE(d.reason.find("the body moved 0 in its last 10 steps"), std::string::npos) << d.reason;
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(d.command[i], 0.0);
+  runtime.reset();
+  EXPECT_EQ(runtime.decide(still).status, DecisionStatus::Acting);
+
+  const PlanArtifact art = read_plan_file(file);
+  const auto engine = make_engine(art.scene, art.engine, file);
+  const auto sim = engine->make_simulator();
+  const auto noise = make_noise_model(art.scene);
+  int successes = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<Pose> path;
+    runtime.reset();
+    const TrialResult r = rollout(art.scene, *noise, runtime, *sim, 3, static_cast<std::uint64_t>(trial), &path);
+    if (!r.success) continue;
+    ++successes;
+    runtime.reset();
+    for (std::size_t k = 0; k + 1 < path.size(); ++k)
+      ASSERT_EQ(runtime.decide(path[k]).status, DecisionStatus::Acting) << "trial " << trial << " step " << k;
+    EXPECT_EQ(runtime.decide(path.back()).status, DecisionStatus::Reached) << trial;
+  }
+  EXPECT_GT(successes, 20);
+  std::filesystem::remove(file);
+}
