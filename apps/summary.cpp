@@ -106,7 +106,7 @@ void print_warnings(const std::vector<std::string>& warnings) {
 }
 
 void print_warnings(const RunReport& r) {
-  if (r.plan) print_warnings(r.plan->warnings);
+  if (r.plan) print_warnings(r.plan->warnings());
 }
 
 }  // namespace cmdp_app

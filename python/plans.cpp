@@ -32,9 +32,6 @@ std::shared_ptr<PyPlan> warned(std::shared_ptr<PyPlan> p) {
   return p;
 }
 
-}  // namespace
-namespace {
-
 std::shared_ptr<PyPlan> load_plan(const std::string& path) {
   auto p = std::make_shared<PyPlan>();
   {
@@ -159,7 +156,7 @@ std::shared_ptr<PyPlan> resume_plan(const std::string& path, int threads, const 
         }
       },
       progress, stop, interrupted);
-  return warned(load_plan(path));
+  return load_plan(path);  // warned there
 }
 
 }  // namespace
@@ -319,8 +316,6 @@ void bind_plans(py::module_& m) {
       .def(py::init([](std::shared_ptr<PyPlan> plan, const py::object& step_budget) {
         auto c = cmdp::make_executor(plan->art.scene, *plan->engine, plan->plan());
         const int budget = step_budget.is_none() ? plan->art.scene.step_budget : step_budget.cast<int>();
-        if (budget < 0)
-          throw cmdp::InputError("cmdp.Controller", 0, "step_budget must not be negative, got " + std::to_string(budget));
         auto s = std::make_unique<cmdp::Supervisor>(plan->art.scene, *c, budget);
         return PyController{std::move(plan), std::move(c), std::move(s)};
       }), "plan"_a, py::kw_only(), "step_budget"_a = py::none(),

@@ -282,6 +282,38 @@ std::optional<Bulge> bulging_face(const Soup& soup, const std::vector<std::size_
   return std::nullopt;
 }
 
+// The distinct vertices of `triangles`, sorted.
+std::vector<std::size_t> vertices_of(const Soup& soup, const std::vector<std::size_t>& triangles) {
+  std::vector<std::size_t> verts;
+  for (std::size_t t : triangles)
+    for (std::size_t v : soup.triangles[t]) verts.push_back(v);
+  std::sort(verts.begin(), verts.end());
+  verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+  return verts;
+}
+
+// `triangles` joined where they share a vertex (within one of the file's objects if by_object),
+// in the order of each group's first triangle.
+std::vector<std::vector<std::size_t>> joined(const Soup& soup, const std::vector<std::size_t>& triangles,
+                                             bool by_object) {
+  std::vector<std::size_t> parent(triangles.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> first_with;  // (object, vertex) -> index
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+    for (std::size_t v : soup.triangles[triangles[i]]) {
+      const auto [it, added] = first_with.emplace(std::make_pair(by_object ? soup.group[triangles[i]] : 0, v), i);
+      if (!added) parent[root(parent, i)] = root(parent, it->second);
+    }
+  std::map<std::size_t, std::size_t> group_of_root;
+  std::vector<std::vector<std::size_t>> out;
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    const auto [it, added] = group_of_root.emplace(root(parent, i), out.size());
+    if (added) out.emplace_back();
+    out[it->second].push_back(triangles[i]);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<Solid> read_mesh(const std::string& path, const MeshOptions& opt) {
@@ -297,22 +329,25 @@ std::vector<Solid> parse_mesh(const std::string& bytes, const std::string& path,
     return soup.line[t] > 0 ? "the face at line " + std::to_string(soup.line[t]) : "triangle " + std::to_string(t);
   };
 
-  // Pieces: triangles joined through shared vertices, within one of the file's objects (touching
-  // convex parts exported as objects of their own stay apart).
-  std::vector<std::size_t> parent(soup.triangles.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  std::map<std::pair<std::size_t, std::size_t>, std::size_t> first_with;  // (object, vertex) -> triangle
-  for (std::size_t t = 0; t < soup.triangles.size(); ++t)
-    for (std::size_t v : soup.triangles[t]) {
-      const auto [it, added] = first_with.emplace(std::make_pair(soup.group[t], v), t);
-      if (!added) parent[root(parent, t)] = root(parent, it->second);
-    }
-  std::map<std::size_t, std::size_t> piece_of_root;  // in the order of the pieces' first triangles
+  // Pieces: triangles joined through shared vertices. A piece that is not convex but spans several
+  // of the file's objects (OBJ o/g, ASCII STL solid blocks) is split into them: convex parts that
+  // touch, exported as objects of their own. (A convex piece stays whole whatever its objects; one
+  // too large or unclean to test, as below, is split too.)
+  std::vector<std::size_t> all(soup.triangles.size());
+  std::iota(all.begin(), all.end(), 0);
   std::vector<std::vector<std::size_t>> faces;
-  for (std::size_t t = 0; t < soup.triangles.size(); ++t) {
-    const auto [it, added] = piece_of_root.emplace(root(parent, t), faces.size());
-    if (added) faces.emplace_back();
-    faces[it->second].push_back(t);
+  for (auto& piece : joined(soup, all, false)) {
+    bool split = false;
+    if (std::any_of(piece.begin(), piece.end(), [&](std::size_t t) { return soup.group[t] != soup.group[piece.front()]; })) {
+      const std::vector<std::size_t> verts = vertices_of(soup, piece);
+      split = verts.size() > opt.max_piece_vertices || piece.size() > 8 * std::max<std::size_t>(verts.size(), 4) ||
+              bulging_face(soup, verts, piece);
+    }
+    if (!split) {
+      faces.push_back(std::move(piece));
+      continue;
+    }
+    for (auto& part : joined(soup, piece, true)) faces.push_back(std::move(part));
   }
   if (faces.size() > opt.max_pieces)
     throw InputError(path, 0, "the mesh has " + std::to_string(faces.size()) + " separate pieces; at most " +
@@ -320,11 +355,7 @@ std::vector<Solid> parse_mesh(const std::string& bytes, const std::string& path,
 
   std::vector<Solid> out;
   for (std::size_t k = 0; k < faces.size(); ++k) {
-    std::vector<std::size_t> verts;
-    for (std::size_t t : faces[k])
-      for (std::size_t v : soup.triangles[t]) verts.push_back(v);
-    std::sort(verts.begin(), verts.end());
-    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+    const std::vector<std::size_t> verts = vertices_of(soup, faces[k]);
     const std::string piece = "piece " + std::to_string(k + 1) + " of " + std::to_string(faces.size()) + " (from " +
                               where(faces[k].front()) + ")";
     if (verts.size() > opt.max_piece_vertices)

@@ -6,19 +6,8 @@
 
 namespace cmdp {
 
-namespace {
-
-PlanArtifact complete_plan(const std::string& plan_file) {
-  PlanArtifact a = read_plan_file(plan_file);
-  if (!a.complete)
-    throw InputError(plan_file, 0, "this plan is unfinished: run 'cmdp plan --resume " + plan_file + "' first");
-  return a;
-}
-
-}  // namespace
-
 PlanRuntime::PlanRuntime(const std::string& plan_file)
-    : artifact_(complete_plan(plan_file)),
+    : artifact_(read_complete_plan(plan_file)),
       engine_(make_engine(artifact_.scene, artifact_.engine, plan_file)),
       controller_(make_executor(artifact_.scene, *engine_, *artifact_.plan)),
       supervisor_(artifact_.scene, *controller_, artifact_.scene.step_budget) {}
@@ -30,10 +19,7 @@ Decision PlanRuntime::decide(const Pose& pose) {
   return supervisor_.decide(pose);
 }
 
-void PlanRuntime::set_step_budget(int steps) {
-  if (steps < 0) throw InputError("runtime", 0, "the step budget must not be negative, got " + std::to_string(steps));
-  supervisor_ = Supervisor(artifact_.scene, *controller_, steps);
-}
+void PlanRuntime::set_step_budget(int steps) { supervisor_.set_step_budget(steps); }
 
 Twist PlanRuntime::act(const Pose& pose) {
   check_pose(artifact_.scene, pose, "runtime", 0, "the measured pose");

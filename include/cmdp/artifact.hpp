@@ -58,6 +58,8 @@ void write_partial_plan_file(const std::string& path, const Scene& scene, const 
                              const PlanOptions& options, const Plan& plan);
 // Reads and validates a plan file; any problem is an InputError naming the file and what is wrong.
 PlanArtifact read_plan_file(const std::string& path);
+// The same for a plan file whose build is complete, or an InputError saying how to finish it.
+PlanArtifact read_complete_plan(const std::string& path);
 
 // The chunk journal of a partial plan at `plan_path`: PLAN_PATH.parts/chunk-NNNNNN.h5.
 class ChunkDirectory : public RowJournal {

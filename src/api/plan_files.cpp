@@ -33,15 +33,6 @@ void check_plan_target(const std::string& path) {
                          path + ".parts to start over");
 }
 
-PlanArtifact read_complete_plan(const std::string& path) {
-  PlanArtifact a = read_plan_file(path);
-  if (!a.complete)
-    throw InputError(path, 0,
-                     "this plan is unfinished (its transition build was interrupted): run 'cmdp plan --resume " + path +
-                         "' first");
-  return a;
-}
-
 Provenance provenance(int threads) {
   Provenance p;
   p.cmdp_version = CMDP_VERSION;

@@ -37,10 +37,7 @@ PlanSummary summarize(const cmdp::Scene& scene, const cmdp::Plan& p) {
   s.start_episodes = p.sarsa.start_episodes;
   s.start_successes = p.sarsa.start_successes;
   s.learning_curve = p.sarsa.curve;
-  if (cmdp::builds_transitions(p.method)) {
-    s.reach = cmdp::goal_reach(p.mdp, p.solution, scene.start);
-    s.warnings = cmdp::reach_warnings(s.reach);
-  }
+  if (cmdp::builds_transitions(p.method)) s.reach = cmdp::goal_reach(p.mdp, p.solution, scene.start);
   return s;
 }
 
@@ -149,8 +146,8 @@ json to_json(const RunReport& r) {
                    {"plan_s", p.timing.plan_s}};
   if (r.plan && cmdp::builds_transitions(r.method))
     out["solve"] = {{"status", cmdp::to_string(p.status)}, {"iterations", p.iterations}, {"residual", p.residual}};
-  if (r.plan && cmdp::builds_transitions(r.method)) out["reach"] = cmdp::to_json(p.reach);
-  if (r.plan) out["warnings"] = p.warnings;
+  if (r.plan && p.reach) out["reach"] = cmdp::to_json(*p.reach);
+  if (r.plan) out["warnings"] = p.warnings();
   if (r.evaluation) {
     const cmdp::Evaluation& ev = r.evaluation->result;
     out["timing"]["evaluate_s"] = r.evaluation->seconds;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "cmdp/artifact.hpp"
+#include "cmdp/error.hpp"
 #include "cmdp/eval/perturbation.hpp"
 #include "cmdp/parameters.hpp"
 #include "io/plan_layout.hpp"
@@ -218,6 +219,15 @@ PlanArtifact read_plan_file(const std::string& path) {
     f.fail("the stored transitions_digest does not match the stored arrays (the file was altered)");
   p.tree = std::make_unique<KdTree>(m.states, a.scene.space);
   set_executor_options(a.scene, a.options, p);
+  return a;
+}
+
+PlanArtifact read_complete_plan(const std::string& path) {
+  PlanArtifact a = read_plan_file(path);
+  if (!a.complete)
+    throw InputError(path, 0,
+                     "this plan is unfinished (its transition build was interrupted): run 'cmdp plan --resume " + path +
+                         "' first");
   return a;
 }
 

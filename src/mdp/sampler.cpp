@@ -1,6 +1,7 @@
 #include "cmdp/mdp/sampler.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +13,8 @@ namespace cmdp {
 namespace {
 constexpr std::uint64_t kWorkspaceStream = 0;
 constexpr std::uint64_t kGoalStreamBase = 1000;  // + goal region index
+// The later phases of a tight goal region's states (add_goal_states), + goal region index.
+constexpr std::uint64_t kGoalCoreStreamBase = std::uint64_t{1} << 32, kGoalNearStreamBase = std::uint64_t{1} << 33;
 }  // namespace
 
 Pose random_pose(const StateSpace& space, const Region& r, std::uint64_t seed, std::uint64_t stream_id,
@@ -110,22 +113,26 @@ void add_goal_states(const Scene& scene, const SamplerOptions& opt, SimPool& sim
       if (r.ok && region.contains(r.pose)) return r.pose;
       return std::nullopt;
     };
+    std::uint64_t tried = 0, used = 0;
+    // Up to `count` states from `draw(c)` (candidate c of this region's phase), settled.
+    const auto collect = [&](std::size_t count, std::uint64_t max_candidates, const std::function<Pose(std::uint64_t)>& draw) {
+      auto states = collect_samples(
+          count, max_candidates, opt.threads, [&](std::uint64_t c, int w) { return settled(draw(c), w); }, progress, &used,
+          nullptr, opt.cluster, nullptr, true);
+      tried += used;
+      return states;
+    };
     // 1. Uniform over the region: enough where it leaves room (the built-in scenes need at most 1245
     //    candidates for 50 states, peg_in_hole_3d); a sliver of valid poses moves on to 3 sooner.
-    std::uint64_t tried = 0, used = 0;
-    std::vector<Pose> found = collect_samples(
-        n, 50 * n + 1000, opt.threads,
-        [&](std::uint64_t c, int w) { return settled(random_pose(*scene.space, region, opt.seed, kGoalStreamBase + g, c), w); },
-        progress, &used, nullptr, opt.cluster, nullptr, true);
-    tried += used;
+    std::vector<Pose> found = collect(n, 50 * n + 1000, [&](std::uint64_t c) {
+      return random_pose(*scene.space, region, opt.seed, kGoalStreamBase + g, c);
+    });
     // 2. About its centre, where a hole's valid poses are (x, y and the tilts near the axis).
     if (found.empty()) {
       const Region core = shrunk(region, 0.1);
-      found = collect_samples(
-          n, 50 * n + 1000, opt.threads,
-          [&](std::uint64_t c, int w) { return settled(random_pose(*scene.space, core, opt.seed, kGoalStreamBase + 500 + g, c), w); },
-          progress, &used, nullptr, opt.cluster, nullptr, true);
-      tried += used;
+      found = collect(n, 50 * n + 1000, [&](std::uint64_t c) {
+        return random_pose(*scene.space, core, opt.seed, kGoalCoreStreamBase + g, c);
+      });
     }
     if (found.empty())
       throw InputError(scene.source, line,
@@ -135,16 +142,12 @@ void add_goal_states(const Scene& scene, const SamplerOptions& opt, SimPool& sim
     // 3. About the valid states found: a sliver of the region (a tight clearance) fills up.
     if (found.size() < n) {
       const std::size_t seeds = found.size();
-      const std::vector<Pose> more = collect_samples(
-          n - seeds, 1000 * n + 10000, opt.threads,
-          [&](std::uint64_t c, int w) {
-            CounterRng rng(opt.seed, Stream::Sampling, kGoalStreamBase + 1000 + g, c);
-            Pose p = found[c % seeds];
-            for (int i = 0; i < region.dim; ++i) p[i] += 0.05 * region.axis[i].width() * (2.0 * rng.uniform() - 1.0);
-            return settled(p, w);
-          },
-          progress, &used, nullptr, opt.cluster, nullptr, true);
-      tried += used;
+      const std::vector<Pose> more = collect(n - seeds, 1000 * n + 10000, [&](std::uint64_t c) {
+        CounterRng rng(opt.seed, Stream::Sampling, kGoalNearStreamBase + g, c);
+        Pose p = found[c % seeds];
+        for (int i = 0; i < region.dim; ++i) p[i] += 0.05 * region.axis[i].width() * (2.0 * rng.uniform() - 1.0);
+        return p;
+      });
       found.insert(found.end(), more.begin(), more.end());
       if (found.size() < n)
         throw InputError(scene.source, line,

@@ -1,7 +1,8 @@
 #include "cmdp/policy/supervisor.hpp"
 
 #include <cstdio>
-#include <stdexcept>
+
+#include "cmdp/error.hpp"
 
 namespace cmdp {
 
@@ -18,8 +19,13 @@ const char* to_string(DecisionStatus s) {
 }
 
 Supervisor::Supervisor(const Scene& scene, Controller& controller, int step_budget)
-    : scene_(&scene), controller_(&controller), budget_(step_budget) {
-  if (step_budget < 0) throw std::invalid_argument("the step budget must not be negative");
+    : scene_(&scene), controller_(&controller) {
+  set_step_budget(step_budget);
+}
+
+void Supervisor::set_step_budget(int steps) {
+  if (steps < 0) throw InputError("runtime", 0, "the step budget must not be negative, got " + std::to_string(steps));
+  budget_ = steps;
 }
 
 void Supervisor::reset() {

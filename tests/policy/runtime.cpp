@@ -137,7 +137,10 @@ TEST(Runtime, DecisionsSayWhetherToGoOn) {
   EXPECT_NE(far.reason.find("x = 5 is outside the plan's workspace [-1.7, 1.7]"), std::string::npos) << far.reason;
   for (const Decision& d : {in_goal, far})
     for (int i = 0; i < 3; ++i) EXPECT_EQ(d.command[i], 0.0);
-  runtime.set_step_budget(2);
+  runtime.set_step_budget(2);  // the one decision that acted above counts
+  EXPECT_EQ(runtime.decide(Pose{0.3, 2.3, 0.1}).status, DecisionStatus::Acting);
+  EXPECT_EQ(runtime.decide(Pose{0.3, 2.2, 0.1}).status, DecisionStatus::BudgetSpent);
+  runtime.reset();
   EXPECT_EQ(runtime.decide(Pose{0.3, 2.3, 0.1}).status, DecisionStatus::Acting);
   EXPECT_EQ(runtime.decide(Pose{0.3, 2.2, 0.1}).status, DecisionStatus::Acting);
   EXPECT_EQ(runtime.decide(Pose{0.3, 2.1, 0.1}).status, DecisionStatus::BudgetSpent);
@@ -166,7 +169,9 @@ TEST(Runtime, DecisionsSayWhetherToGoOn) {
     std::string word;
     in >> v[0] >> v[1] >> v[2] >> word;
     status.push_back(word);
-    if (word != "acting") EXPECT_TRUE(v[0] == 0 && v[1] == 0 && v[2] == 0) << line;
+    if (word != "acting") {
+      EXPECT_TRUE(v[0] == 0 && v[1] == 0 && v[2] == 0) << line;
+    }
   }
   EXPECT_EQ(status, (std::vector<std::string>{"acting", "budget_spent", "reached", "outside", "acting", "stopped"}))
       << out;

@@ -222,12 +222,18 @@ def test_describe_is_what_cmdp_info_prints_key_by_key(tmp_path, composite_file):
     assert run_cli("info", tmp_path / "biased.h5", "--json")["noise"] == plan.describe()["noise"] == scene.noise
 
 
-def test_a_plan_without_a_way_into_the_goal_warns():
+def test_a_plan_without_a_way_into_the_goal_warns(tmp_path):
     lidded = cmdp.Scene("tests/data/lidded_hole.yaml")
     with pytest.warns(cmdp.PlanWarning, match="states in the start region has a way into the goal"):
         plan = cmdp.plan(lidded, "full", samples=1500)
     assert len(plan.warnings) == 1 and plan.warnings[0] in plan.report()["warnings"]
     assert plan.describe()["reach"]["start_reaching"] == 0
+    plan.save(str(tmp_path / "lidded.h5"))
+    for again in (cmdp.Plan.load, cmdp.resume):  # once each, as cmdp info prints it
+        with warnings.catch_warnings(record=True) as seen:
+            warnings.simplefilter("always")
+            again(str(tmp_path / "lidded.h5"))
+        assert [str(w.message) for w in seen if w.category is cmdp.PlanWarning] == plan.warnings
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # a sound plan warns of nothing
         assert cmdp.plan(cmdp.Scene("peg_in_hole"), "full", samples=1500).warnings == []
@@ -248,5 +254,5 @@ def test_decisions_say_whether_to_go_on(composite):
     assert outside["status"] == "outside" and "x = 5 is outside" in outside["reason"]
     controller.stop()
     assert controller.decide([0.3, 2.3, 0.1])["status"] == "stopped"
-    with pytest.raises(ValueError, match="step_budget must not be negative"):
+    with pytest.raises(ValueError, match="step budget must not be negative"):
         cmdp.Controller(composite, step_budget=-1)

@@ -213,7 +213,8 @@ std::string obj_box(double x0, double y0, int base) {
 }  // namespace
 
 // Four unit boxes in a 2 x 2 square, touching along edges and sharing corners: as objects of their
-// own ('o', 'g', ASCII STL solids) four convex pieces; as one object one concave piece, refused.
+// own ('o', 'g', ASCII STL solids) four convex pieces; as one object one concave piece, refused. A
+// convex box whose faces are in two groups stays one piece.
 TEST(Mesh, TouchingConvexPartsExportedAsObjectsStayApart) {
   const double at[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
   std::string objects, one;
@@ -255,4 +256,12 @@ TEST(Mesh, TouchingConvexPartsExportedAsObjectsStayApart) {
   }
   write(temp("two_boxes.stl"), stl);
   EXPECT_EQ(read_mesh(temp("two_boxes.stl")).size(), 2u);
+
+  std::string box = obj_box(0, 0, 0);
+  box.insert(box.find("f "), "g sides\n");
+  box.insert(box.rfind("f "), "g top\n");
+  write(temp("grouped_box.obj"), box);
+  const auto grouped = read_mesh(temp("grouped_box.obj"));
+  ASSERT_EQ(grouped.size(), 1u);
+  EXPECT_EQ(grouped[0].size(), 8u);
 }

@@ -20,8 +20,6 @@ void check_output_directory(const std::string& path);
 // The same, and an InputError if a new plan cannot be written to `path`: not a regular file, or an
 // unfinished build there (resume it or delete it).
 void check_plan_target(const std::string& path);
-// A plan file whose build is complete, or an InputError saying how to finish it.
-PlanArtifact read_complete_plan(const std::string& path);
 // This build's version and revision, for plan files.
 Provenance provenance(int threads);
 

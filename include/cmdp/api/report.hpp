@@ -36,9 +36,10 @@ struct PlanSummary {
   // SARSA:
   std::uint64_t episodes = 0, learning_successes = 0, start_episodes = 0, start_successes = 0;
   std::vector<LearningBlock> learning_curve;
-  // MDP plans: whether their states have a way into the goal, and what to tell the user if not.
-  GoalReach reach;
-  std::vector<std::string> warnings;
+  // MDP plans: whether their states have a way into the goal (none for SARSA).
+  std::optional<GoalReach> reach;
+  // What to tell the user if not (reach_warnings), [] otherwise.
+  std::vector<std::string> warnings() const { return reach ? reach_warnings(*reach) : std::vector<std::string>{}; }
 };
 PlanSummary summarize(const Scene& scene, const Plan& plan);
 

@@ -25,7 +25,7 @@ struct Decision {
 class Supervisor {
  public:
   // step_budget: decisions that act before the budget is spent (0: no budget); the scene's
-  // task.step_budget is what the plan's evaluation measured.
+  // task.step_budget is what the plan's evaluation measured. A negative budget is an InputError.
   Supervisor(const Scene& scene, Controller& controller, int step_budget);
 
   Decision decide(const Pose& pose);
@@ -34,6 +34,7 @@ class Supervisor {
   static constexpr int kStuckWindow = 10;
   static constexpr double kStuckShare = 0.1;
   void stop() { stopped_ = true; }
+  void set_step_budget(int steps);  // from now on (the decisions already made count)
   void reset();  // a new execution: the executor's too
   int steps() const { return steps_; }
   int step_budget() const { return budget_; }
@@ -42,7 +43,7 @@ class Supervisor {
   bool stuck(const Pose& pose) const;
   const Scene* scene_;
   Controller* controller_;
-  int budget_;
+  int budget_ = 0;
   int steps_ = 0;
   bool stopped_ = false;
   std::deque<Pose> recent_;  // the poses of the last acting decisions, at most kStuckWindow + 1
