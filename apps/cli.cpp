@@ -75,8 +75,8 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
 
   auto* simulate = app.add_subcommand("simulate", "propagate one pose under a constant noisy command");
   simulate->add_option("--scene", sim.scene, "scene file or built-in name")->required();
-  simulate->add_option("--pose", sim.pose, "start pose: SE2 X,Y,THETA; SE3 X,Y,Z,RX,RY,RZ (RX,RY,RZ a rotation vector, radians)")->required();
-  simulate->add_option("--command", sim.command, "commanded twist: SE2 VX,VY,OMEGA; SE3 VX,VY,VZ,WX,WY,WZ (unit norm in the paper)")->required();
+  simulate->add_option("--pose", sim.pose, "start pose in the scene's units: SE2 X,Y,THETA; SE3 X,Y,Z,RX,RY,RZ (RX,RY,RZ a rotation vector, radians)")->required();
+  simulate->add_option("--command", sim.command, "commanded twist in units of a unit command (physics.speed; rotation speed / scale rad/s): SE2 VX,VY,OMEGA; SE3 VX,VY,VZ,WX,WY,WZ (unit norm in the paper)")->required();
   simulate->add_option("--steps", sim.steps, "number of steps of length dt")->capture_default_str();
   simulate->add_option("--seed", sim.seed, "noise seed")->capture_default_str()->check(CLI::NonNegativeNumber);
   sigma_opt = simulate->add_option("--sigma", sim.sigma, "override the scene's noise sigma (all axes)");

@@ -169,6 +169,19 @@ int cmd_info(const InfoArgs& a) {
   for (const auto& [name, value] : out["parameters"].items())
     params += (params.empty() ? "" : " ") + name + "=" + (value.is_string() ? value.get<std::string>() : value.dump());
   std::printf("parameters %s\n", params.c_str());
+  const cmdp::SceneUnits& u = art.scene.units;
+  std::printf("units %s, scale %g%s (%s); a unit command moves %g%s/s and turns %g rad/s; dt %g s\n",
+              u.length.c_str(), u.scale, u.suffix().c_str(), u.scale_given ? "the scene's" : "the body's largest side",
+              u.speed, u.suffix().c_str(), u.angular_speed(), u.seconds(art.scene.physics.dt));
+  if (out.contains("parameter_lengths")) {
+    std::string lengths;
+    for (const auto& [name, value] : out["parameter_lengths"].items()) {
+      char v[48];
+      std::snprintf(v, sizeof v, "%g%s", value.get<double>(), u.suffix().c_str());
+      lengths += (lengths.empty() ? "" : " ") + name + "=" + v;
+    }
+    std::printf("planning lengths (parameters x scale) %s\n", lengths.c_str());
+  }
   std::string engine_text = art.engine.name;
   for (const auto& [name, value] : art.engine.parameters) {
     char v[32];

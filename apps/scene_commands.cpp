@@ -10,6 +10,7 @@
 
 #include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
+#include "cmdp/api/report.hpp"
 #include "cmdp/noise.hpp"
 #include "cmdp/rng.hpp"
 #include "cmdp/scene.hpp"
@@ -84,6 +85,7 @@ int cmd_simulate(const SimulateArgs& a) {
   cmdp::Simulator& sim = *simulator;
   cmdp::Pose pose;
   for (int i = 0; i < space.dim(); ++i) pose[i] = p[i];
+  pose = cmdp::pose_to_planner(scene, pose);  // --pose and the table in the scene's units
   cmdp::check_pose(scene, pose, "cmdp", 0, "--pose");
   cmdp::Twist command;
   for (int i = 0; i < space.twist_dim(); ++i) command[i] = c[i];
@@ -92,10 +94,11 @@ int cmd_simulate(const SimulateArgs& a) {
   auto record = [&](int k, bool engine) {
     json row;
     row["step"] = k;
-    for (int i = 0; i < scene.space->dim(); ++i) row[scene.space->axis_name(i)] = pose[i];
+    const cmdp::Pose shown = cmdp::pose_to_scene(scene, pose);
+    for (int i = 0; i < scene.space->dim(); ++i) row[scene.space->axis_name(i)] = shown[i];
     row["valid"] = sim.is_valid(pose);
     row["in_contact"] = sim.in_contact(pose);
-    row["clearance"] = sim.clearance(pose);
+    row["clearance"] = scene.units.to_scene(sim.clearance(pose));
     row["engine"] = engine;
     row["goal"] = scene.goal_index(pose) >= 0 ? json(scene.goals[scene.goal_index(pose)].name) : json(nullptr);
     steps.push_back(row);
@@ -115,7 +118,8 @@ int cmd_simulate(const SimulateArgs& a) {
     json out;
     out["scene"] = scene.name;
     out["seed"] = a.seed;
-    out["dt"] = scene.physics.dt;
+    out["dt"] = scene.units.seconds(scene.physics.dt);
+    out["units"] = cmdp::units_json(scene);
     out["sigma"] = scene.noise.sigma;
     json cmd = json::array();
     for (int i = 0; i < scene.space->twist_dim(); ++i) cmd.push_back(command[i]);

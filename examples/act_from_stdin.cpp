@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
       if (in.fail() || (in >> rest) || !finite)
         throw cmdp::InputError("stdin", static_cast<int>(n),
                                "expected " + std::to_string(dim) + " finite numbers (a pose), got '" + line + "'");
-      cmdp::check_pose(runtime.scene(), pose, "stdin", static_cast<int>(n), "the pose");
+      cmdp::check_pose(runtime.scene(), cmdp::pose_to_planner(runtime.scene(), pose), "stdin", static_cast<int>(n), "the pose");
       const cmdp::Decision d = runtime.decide(pose);
       for (int i = 0; i < twist_dim; ++i) std::printf(i ? " %.17g" : "%.17g", d.command[i]);
       std::printf(" %s%s%s\n", cmdp::to_string(d.status), d.reason.empty() ? "" : " ", d.reason.c_str());

@@ -61,6 +61,18 @@ inline cmdp::Pose to_pose(const cmdp::Scene& scene, py::handle obj, const char* 
   return p;
 }
 
+// A pose in the scene's own units (what a robot measures: the Controller's), in planner units, checked.
+inline cmdp::Pose to_planner_pose(const cmdp::Scene& scene, py::handle obj, const char* what = "pose") {
+  const cmdp::StateSpace& space = *scene.space;
+  const Doubles a = as_doubles(obj, what);
+  const double* d = numbers(a, space.dim(), std::string(what) + " (" + names_of(space, false) + ")");
+  cmdp::Pose p;
+  for (int i = 0; i < space.dim(); ++i) p[i] = d[i];
+  p = cmdp::pose_to_planner(scene, p);
+  cmdp::check_pose(scene, p, "cmdp", 0, what);
+  return p;
+}
+
 inline cmdp::Twist to_twist(const cmdp::StateSpace& space, py::handle obj, const char* what = "command") {
   const Doubles a = as_doubles(obj, what);
   const double* d = numbers(a, space.twist_dim(), std::string(what) + " (" + names_of(space, true) + ")");

@@ -312,7 +312,8 @@ void bind_plans(py::module_& m) {
         "Finishes an interrupted build (as cmdp plan --resume) and returns the plan; a complete file is loaded.");
 
   py::class_<PyController>(m, "Controller",
-      "The executor of a plan for a control loop: a measured pose in, a unit command out.")
+      "The executor of a plan for a control loop: a measured pose in, a twist out, both in the scene's units "
+      "(as cmdp_act: translation in its units per second at physics.speed, rotation in rad/s).")
       .def(py::init([](std::shared_ptr<PyPlan> plan, const py::object& step_budget) {
         auto c = cmdp::make_executor(plan->art.scene, *plan->engine, plan->plan());
         const int budget = step_budget.is_none() ? plan->art.scene.step_budget : step_budget.cast<int>();
@@ -321,23 +322,24 @@ void bind_plans(py::module_& m) {
       }), "plan"_a, py::kw_only(), "step_budget"_a = py::none(),
          "step_budget: decisions that act per execution (decide(); default the scene's task.step_budget, 0 none).")
       .def("reset", [](PyController& c, py::handle pose) {
-        if (!pose.is_none()) to_pose(c.plan->art.scene, pose);  // checked like act's
+        if (!pose.is_none()) to_planner_pose(c.plan->art.scene, pose);  // checked like act's
         c.supervisor->reset();
       }, "pose"_a = py::none(),
          "A new execution (forgets a feedback flight in progress, decide()'s step count and stop); a pose given "
          "is checked like act's.")
       .def("decide", [](PyController& c, py::handle pose) {
-        const cmdp::Decision d = c.supervisor->decide(to_pose(c.plan->art.scene, pose));
-        return py::dict("command"_a = from_twist(*c.plan->art.scene.space, d.command),
+        const cmdp::Scene& scene = c.plan->art.scene;
+        const cmdp::Decision d = c.supervisor->decide(to_planner_pose(scene, pose));
+        return py::dict("command"_a = from_twist(*scene.space, cmdp::twist_to_scene(scene, d.command)),
                         "status"_a = cmdp::to_string(d.status), "reason"_a = d.reason);
       }, "pose"_a,
          "The decision at `pose` (as cmdp_act's lines): {'command': twist, 'status': 'acting' | 'reached' | "
          "'outside' | 'stuck' | 'budget_spent' | 'stopped', 'reason': text}; a zero command for every status but acting.")
       .def("stop", [](PyController& c) { c.supervisor->stop(); }, "decide() gives 'stopped' until reset().")
       .def("act", [](PyController& c, py::handle pose) {
-        const cmdp::StateSpace& sp = *c.plan->art.scene.space;
-        return from_twist(sp, c.controller->act(to_pose(c.plan->art.scene, pose)));
-      }, "pose"_a, "The command for the body measured at `pose` (unit twist, for the plan's dt).")
+        const cmdp::Scene& scene = c.plan->art.scene;
+        return from_twist(*scene.space, cmdp::twist_to_scene(scene, c.controller->act(to_planner_pose(scene, pose))));
+      }, "pose"_a, "The command for the body measured at `pose`, in the scene's units per second (the plan's dt).")
       .def_property_readonly("searches", [](const PyController& c) { return c.controller->searches(); },
                              "Feedback-target searches so far (composite plans).");
 }

@@ -43,6 +43,10 @@ void bind_scene(py::module_& m) {
         for (const auto& g : s.goals) out.append(region_dict(*s.space, g));
         return out;
       })
+      .def_property_readonly("units", [](const cmdp::Scene& s) { return json_to_python(cmdp::units_json(s)); },
+                             "The scene's units: length, scale, speed and angular_speed of a unit command, dt_s. Scene, "
+                             "Simulator and Plan arrays are in planner units (lengths over the scale); Controller takes "
+                             "and gives the scene's units.")
       .def_property_readonly("friction", [](const cmdp::Scene& s) { return s.physics.friction; })
       .def_property_readonly("dt", [](const cmdp::Scene& s) { return s.physics.dt; })
       .def_property_readonly("substeps", [](const cmdp::Scene& s) { return s.physics.substeps; })

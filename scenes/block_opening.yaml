@@ -3,6 +3,7 @@
 # be squared up on the way in. 40-step budget, as for peg_in_hole.
 name: block_opening
 description: a tilted 0.8 x 0.5 block into a 0.85 wide, 0.6 deep opening
+scale: 1.0   # its sizes were tuned at this scale (the body's largest side, 0.8, would be the default)
 body:
   - [[-0.4, -0.5], [0.4, -0.5], [0.4, 0.0], [-0.4, 0.0]]
 obstacles:

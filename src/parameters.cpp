@@ -152,8 +152,19 @@ bool Parameter::applies_to(Method m) const {
   return false;
 }
 
+// The planning lengths: multiples of the scene's scale (planner units, cmdp/scene.hpp SceneUnits).
+bool is_planning_length(const std::string& name) {
+  return name == "decimate_radius" || name == "far_radius" || name == "occlusion_radius" ||
+         name == "max_option_distance" || name == "refine_radius";
+}
+
 const std::vector<Parameter>& parameters() {
-  static const std::vector<Parameter> registry = make_registry();
+  static const std::vector<Parameter> registry = [] {
+    std::vector<Parameter> r = make_registry();
+    for (Parameter& p : r)
+      if (is_planning_length(p.name)) p.length = true, p.help += " (in scales: a multiple of the scene's scale)";
+    return r;
+  }();
   return registry;
 }
 

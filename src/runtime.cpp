@@ -14,16 +14,21 @@ PlanRuntime::PlanRuntime(const std::string& plan_file)
 
 void PlanRuntime::reset() { supervisor_.reset(); }
 
+// The scene's units in and out: the executor works in planner units (cmdp/scene.hpp SceneUnits).
+Pose PlanRuntime::planner_pose(const Pose& measured) const {
+  const Pose p = pose_to_planner(artifact_.scene, measured);
+  check_pose(artifact_.scene, p, "runtime", 0, "the measured pose");
+  return p;
+}
+
 Decision PlanRuntime::decide(const Pose& pose) {
-  check_pose(artifact_.scene, pose, "runtime", 0, "the measured pose");
-  return supervisor_.decide(pose);
+  Decision d = supervisor_.decide(planner_pose(pose));
+  d.command = twist_to_scene(artifact_.scene, d.command);
+  return d;
 }
 
 void PlanRuntime::set_step_budget(int steps) { supervisor_.set_step_budget(steps); }
 
-Twist PlanRuntime::act(const Pose& pose) {
-  check_pose(artifact_.scene, pose, "runtime", 0, "the measured pose");
-  return controller_->act(pose);
-}
+Twist PlanRuntime::act(const Pose& pose) { return twist_to_scene(artifact_.scene, controller_->act(planner_pose(pose))); }
 
 }  // namespace cmdp

@@ -22,6 +22,7 @@ class PlaneSpace final : public cmdp::StateSpace {
   std::string name() const override { return "r2"; }
   int dim() const override { return 2; }
   int twist_dim() const override { return 2; }
+  int length_axes() const override { return 2; }
   const char* axis_name(int i) const override { return i == 0 ? "x" : "y"; }
   const char* twist_name(int i) const override { return i == 0 ? "vx" : "vy"; }
   double distance(const cmdp::Pose& a, const cmdp::Pose& b) const override { return std::hypot(a[0] - b[0], a[1] - b[1]); }

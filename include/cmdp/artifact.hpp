@@ -18,8 +18,9 @@ namespace cmdp {
 // 2: refinement (parameters, /refined, refine_s); 3: assign_k; 4: the engine in /engine (name and its
 // definition's parameters; before, Box2D's options were among /parameters); 5: robust plans (the
 // world spread as /scene's "robust" attribute, /persistence; rows may sum below 1). Version 4 files
-// are read too (they hold no robust plan).
-constexpr int kArtifactFormatVersion = 5;
+// are read too (they hold no robust plan). 6: scenes with units and a scale (cmdp/scene.hpp
+// SceneUnits; files 4 and 5 are read with scale 1, what their scenes were planned at).
+constexpr int kArtifactFormatVersion = 6;
 
 struct Provenance {
   std::string cmdp_version;
@@ -39,7 +40,7 @@ struct PlanArtifact {
   bool complete = false;
   Provenance provenance;
   std::string digest;          // transitions_digest of the stored MDP (complete files)
-  int format_version = kArtifactFormatVersion;  // the file's (4 or 5)
+  int format_version = kArtifactFormatVersion;  // the file's (4 to 6)
 };
 
 // SHA-256 (hex) of the states, actions, option targets and CSR arrays: equal for equal transition

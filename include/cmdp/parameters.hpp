@@ -25,6 +25,7 @@ struct Parameter {
   ParamType type = ParamType::Real;
   double lo = 0.0, hi = 0.0;     // inclusive bounds (numbers)
   std::vector<std::string> choices;  // ParamType::Choice
+  bool length = false;  // a planning length: in planner units, a multiple of the scene's scale
   // Raw access to the field (set_parameter checks first).
   ParamValue (*get)(const PlanOptions&) = nullptr;
   void (*put)(PlanOptions&, const ParamValue&) = nullptr;

@@ -24,9 +24,11 @@ class PlanRuntime final : public Controller {
   // A new execution: a composite plan forgets the feedback flight it was flying (and decide()'s
   // step count and stop are cleared).
   void reset() override;
-  // The command (the unit twist of the plan's action, or the feedback law towards a target) for the
-  // body measured at `pose`, in the scene's coordinates (SE2: x, y, theta of the grasp pivot; SE3:
-  // x, y, z and the rotation vector rx, ry, rz of the orientation).
+  // The command (the plan's action, or the feedback law towards a target) for the body measured at
+  // `pose`, in the scene's coordinates and units (SE2: x, y, theta of the grasp pivot; SE3: x, y, z
+  // and the rotation vector rx, ry, rz of the orientation). The twist is in the scene's units per
+  // second: a unit command's translation at physics.speed, its rotation at speed / scale rad/s
+  // (SceneUnits; for a unitless scene of scale 1 and speed 1, the unit command itself).
   Twist act(const Pose& pose) override;
   // The same with whether to go on (policy/supervisor.hpp): a zero command where the pose is in the
   // goal, outside the plan's workspace, stuck, past the step budget or after stop(). The budget is the
@@ -45,6 +47,8 @@ class PlanRuntime final : public Controller {
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<Controller> controller_;
   Supervisor supervisor_;
+
+  Pose planner_pose(const Pose& measured) const;  // checked against the scene's coordinate limits
 };
 
 }  // namespace cmdp

@@ -15,9 +15,31 @@
 
 namespace cmdp {
 
+// A scene's units (docs/scene-format.md "Units and scale"). cmdp plans in planner units: the
+// file's lengths over the scene's scale, and a time in which a unit command moves the body one
+// scale. A part drawn in metres, millimetres or any multiple is then the same task, and every
+// constant of the engines and the planner (skins, radii, limits, the planning lengths) is a
+// fraction of the part. A Scene holds planner units; SceneUnits converts what comes in and goes
+// out (a robot's poses and twists, lengths in messages and reports).
+struct SceneUnits {
+  std::string length = "unitless";  // what the file's lengths are in: m, mm or unitless
+  double scale = 1.0;        // the scale in the file's units: `scale:`, or the body's largest side
+  bool scale_given = false;  // the file says `scale:`
+  double speed = 1.0;        // file units per second of a unit translation command (physics.speed)
+  double clearance = 0.0;    // the task's smallest clearance (`clearance:`), planner units; 0: not said
+
+  double to_scene(double planner_length) const { return planner_length * scale; }
+  double to_planner(double length) const { return length / scale; }
+  double seconds(double planner_time) const { return planner_time * scale / speed; }
+  double angular_speed() const { return speed / scale; }  // rad/s of a unit rotation command
+  // "m", "mm" or "" (unitless), for printing after a number.
+  std::string suffix() const { return length == "unitless" ? "" : " " + length; }
+};
+const std::vector<std::string>& length_units();  // m, mm, unitless
+
 struct PhysicsSpec {
   double friction = 0.5;  // Coulomb coefficient between body and obstacles
-  double dt = 0.1;        // duration of one MDP step
+  double dt = 0.1;        // duration of one MDP step (planner time: SceneUnits::seconds gives the file's)
   int substeps = 10;      // minimum engine steps per dt (more are taken when the motion needs them)
 };
 
@@ -37,6 +59,7 @@ struct Scene {
   std::string description;
   std::string source;  // file name used in messages
   std::string text;    // the YAML text as given, kept for provenance
+  SceneUnits units;    // every length and time below is in planner units
   SpacePtr space = std::make_shared<Se2Space>(0.5);  // SE2 with the metric weight w of (x, y, w * theta)
   // The body (its frame, origin the grasp pivot) and the obstacles (world frame), as the space
   // holds them (space/parts.hpp): polygons for SE2, solids for SE3.
@@ -86,8 +109,17 @@ double coordinate_limit(const Scene& scene, int axis);
 // InputError(source, line, ...) naming `what` if a coordinate of `pose` is not finite or beyond the limit.
 void check_pose(const Scene& scene, const Pose& pose, const std::string& source, int line, const std::string& what);
 
+// Poses and twists between the file's units and planner units (lengths over the scale; a twist's
+// translation in file units per second, its rotation in rad/s, SceneUnits::speed for a unit command).
+Pose pose_to_scene(const Scene& scene, const Pose& planner);
+Pose pose_to_planner(const Scene& scene, const Pose& in_file_units);
+Twist twist_to_scene(const Scene& scene, const Twist& command);
+Twist twist_to_planner(const Scene& scene, const Twist& per_second);
+
 // Parse and validate YAML text. Throws InputError naming `source`, the line and the problem.
-Scene parse_scene(const std::string& text, const std::string& source);
+// The scale is the file's `scale:`, else `scale_if_unsaid` if positive (plan files from before
+// scales, format 4 and 5: 1), else the body's largest side.
+Scene parse_scene(const std::string& text, const std::string& source, double scale_if_unsaid = 0.0);
 // A path to a YAML file, or the name of a built-in scene.
 Scene load_scene(const std::string& name_or_path);
 

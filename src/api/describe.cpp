@@ -12,8 +12,10 @@
 namespace cmdp {
 namespace {
 
-// "x0,x1,y0,y1,t0,t1" (lo, hi per axis of the space) -> a region, or false if `text` is not that.
-bool parse_region(const StateSpace& space, const std::string& text, Region& out) {
+// "x0,x1,y0,y1,t0,t1" (lo, hi per axis of the space, lengths in the scene's units) -> a region in
+// planner units, or false if `text` is not that.
+bool parse_region(const Scene& scene, const std::string& text, Region& out) {
+  const StateSpace& space = *scene.space;
   std::vector<double> v;
   std::stringstream ss(text);
   std::string item;
@@ -28,7 +30,10 @@ bool parse_region(const StateSpace& space, const std::string& text, Region& out)
   }
   if (v.size() != 2 * static_cast<std::size_t>(space.dim())) return false;
   out = space.region("custom");
-  for (int i = 0; i < space.dim(); ++i) out.axis[i] = {v[2 * i], v[2 * i + 1]};
+  for (int i = 0; i < space.dim(); ++i) {
+    const double k = i < space.length_axes() ? scene.units.scale : 1.0;
+    out.axis[i] = {v[2 * i] / k, v[2 * i + 1] / k};
+  }
   return true;
 }
 
@@ -49,6 +54,7 @@ json describe_plan(const PlanArtifact& art, const std::string& file) {
   out["method"] = to_string(p.method);
   out["scene"] = art.scene.name;
   out["scene_source"] = art.scene.source;
+  out["units"] = units_json(art.scene);
   json goals = json::array();
   for (const auto& g : art.scene.goals)
     goals.push_back(region_json(*art.scene.space, g));
@@ -64,6 +70,8 @@ json describe_plan(const PlanArtifact& art, const std::string& file) {
   out["num_primitive_actions"] = m.actions.size();
   const PlanOptions& o = art.options;
   out["parameters"] = parameters_json(o, p.method);
+  if (const json lengths = parameter_lengths_json(o, p.method, art.scene.units); !lengths.empty())
+    out["parameter_lengths"] = lengths;  // the same in the scene's units
   json engine = {{"name", art.engine.name}};
   for (const auto& [name, value] : art.engine.parameters) engine[name] = value;
   out["engine"] = engine;
@@ -110,8 +118,8 @@ json resolve_plan(PlanArtifact& art, const std::string& goal_text, int threads) 
   Mdp& m = plan.mdp;
   // The goal: a region of the scene file by name, or six numbers.
   Region goal;
-  if (!parse_region(*art.scene.space, goal_text, goal)) {
-    const Scene original = parse_scene(art.scene.text, art.scene.source);
+  if (!parse_region(art.scene, goal_text, goal)) {
+    const Scene original = parse_scene(art.scene.text, art.scene.source, art.scene.units.scale);
     std::string names;
     bool found = false;
     for (const auto& g : original.goals) {

@@ -209,6 +209,27 @@ json parameters_json(const PlanOptions& o, Method method) {
   return out;
 }
 
+json parameter_lengths_json(const PlanOptions& o, Method method, const SceneUnits& units) {
+  json out = json::object();
+  for (const Parameter& p : parameters())
+    if (p.applies_to(method) && p.length) {
+      const ParamValue v = p.get(o);
+      if (const double* d = std::get_if<double>(&v)) out[p.name] = units.to_scene(*d);
+    }
+  return out;
+}
+
+json units_json(const Scene& s) {
+  json out = {{"length", s.units.length},
+              {"scale", s.units.scale},
+              {"scale_from", s.units.scale_given ? "scene" : "body"},
+              {"speed", s.units.speed},
+              {"angular_speed", s.units.angular_speed()},
+              {"dt_s", s.units.seconds(s.physics.dt)}};
+  if (s.units.clearance > 0) out["clearance"] = s.units.to_scene(s.units.clearance);
+  return out;
+}
+
 json region_json(const StateSpace& space, const Region& r) {
   json out = {{"name", r.name}};
   for (int i = 0; i < space.dim(); ++i) out[space.axis_name(i)] = {r.axis[i].lo, r.axis[i].hi};

@@ -100,7 +100,7 @@ PlanArtifact read_plan_file(const std::string& path) {
   if (!f.has("/", "format") || f.get_string("/", "format") != kFormat)
     f.fail("an HDF5 file but not a cmdp plan (no format = \"cmdp-plan\" attribute on /)");
   const std::int64_t version = f.get_int("/", "format_version");
-  if (version != kArtifactFormatVersion && version != 4)
+  if (version < 4 || version > kArtifactFormatVersion)
     f.fail("format version " + std::to_string(version) + " is not supported (this cmdp reads version " +
            std::to_string(kArtifactFormatVersion) + ")");
 
@@ -113,7 +113,8 @@ PlanArtifact read_plan_file(const std::string& path) {
     f.fail("method '" + method_name + "' is not one that writes plan files (full, composite)");
   const std::string scene_source = f.get_string("/scene", "source");
   try {
-    a.scene = parse_scene(f.read_text("/scene/text"), scene_source);
+    // Before format 6 a scene had no scale: its lengths were the planner's (scale 1).
+    a.scene = parse_scene(f.read_text("/scene/text"), scene_source, version < 6 ? 1.0 : 0.0);
   } catch (const InputError& e) {
     f.fail(std::string("the stored scene does not parse: ") + e.what());
   }

@@ -19,9 +19,10 @@ Polygon polygon(const Reader& rd, const YAML::Node& n, const std::string& path) 
   for (size_t i = 0; i < n.size(); ++i) {
     const std::string vp = path + "[" + std::to_string(i) + "]";
     if (!n[i].IsSequence() || n[i].size() != 2) rd.fail(n[i], "'" + vp + "' must be a vertex [x, y]");
-    p.push_back({rd.number(n[i][0], vp + "[0]"), rd.number(n[i][1], vp + "[1]")});
+    p.push_back({rd.length(n[i][0], vp + "[0]"), rd.length(n[i][1], vp + "[1]")});
   }
-  if (auto why = polygon_problem(p)) rd.fail(n, "polygon '" + path + "' " + *why);
+  if (rd.surveying()) return p;
+  if (auto why = polygon_problem(p)) rd.fail(n, "polygon '" + path + "' " + *why + rd.scale_note());
   return counter_clockwise(p);
 }
 

@@ -32,9 +32,21 @@ constexpr std::size_t kMaxSolidPoints = 1000;
 constexpr std::size_t kMaxSceneBytes = 16u << 20;
 
 // Reads YAML nodes into typed values; every failure names the file, the line and the key path.
+// Lengths (length(), length_interval(), point(), a region's length axes) are read in the file's
+// units and returned in planner units (the file's lengths over its scale, cmdp/scene.hpp
+// SceneUnits); their limits (kMaxLength, a solid's thinnest) hold in planner units and are said
+// in the file's.
 class Reader {
  public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
+  explicit Reader(std::string source, double scale = 1.0) : source_(std::move(source)), scale_(scale) {}
+  // A reader of lengths as they are, without their limits or a solid's thinnest: what measures the
+  // body before its scale is known (parse_scene reads the scene again with the scale).
+  static Reader survey(std::string source) {
+    Reader r(std::move(source));
+    r.max_length_ = 1e300;
+    r.min_size_ = 0.0;
+    return r;
+  }
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& what) const {
     const YAML::Mark m = at.Mark();
@@ -110,9 +122,18 @@ class Reader {
     return iv;
   }
 
+  // A length in the file's units, within +-max_length() planner units, in planner units.
+  double length(const YAML::Node& n, const std::string& path) const {
+    return to_planner(number(n, path, -max_length_ * scale_, max_length_ * scale_));
+  }
+  Interval length_interval(const YAML::Node& n, const std::string& path) const {
+    const Interval iv = interval(n, path, max_length_ * scale_);
+    return {to_planner(iv.lo), to_planner(iv.hi)};
+  }
+
   Vec3 point(const YAML::Node& n, const std::string& path) const {
     if (!n.IsSequence() || n.size() != 3) fail(n, "'" + path + "' must be a point [x, y, z]");
-    return {number(n[0], path + "[0]"), number(n[1], path + "[1]"), number(n[2], path + "[2]")};
+    return {length(n[0], path + "[0]"), length(n[1], path + "[1]"), length(n[2], path + "[2]")};
   }
 
   // A box over the space's coordinates, each read by its axis name.
@@ -122,16 +143,41 @@ class Reader {
     if (named) keys.push_back("name");
     check_keys(n, path, keys);
     Region r = space.region("");
-    for (int a = 0; a < space.dim(); ++a)
-      r.axis[a] = interval(require(n, space.axis_name(a), path), path + "." + space.axis_name(a), space.coordinate_limit(a));
+    for (int a = 0; a < space.dim(); ++a) {
+      const YAML::Node v = require(n, space.axis_name(a), path);
+      const std::string at = path + "." + space.axis_name(a);
+      r.axis[a] = a < space.length_axes() ? length_interval(v, at) : interval(v, at, space.coordinate_limit(a));
+    }
     if (named && n["name"]) r.name = text(n["name"], path + ".name");
     return r;
   }
 
   const std::string& source() const { return source_; }
+  double to_planner(double length) const { return length / scale_; }
+  double scale() const { return scale_; }
+  double max_length() const { return max_length_; }
+  double min_size() const { return min_size_; }  // a solid's thinnest, planner units
+  bool surveying() const { return min_size_ == 0.0; }
+  // What a message giving planner-unit lengths adds when the scale is not 1.
+  std::string scale_note() const {
+    if (scale_ == 1.0) return "";
+    std::ostringstream os;
+    os << " (lengths in units of the scene's scale, " << scale_ << ")";
+    return os.str();
+  }
+  // A planner-unit length as the file says it ("0.01", or "0.0002 (0.01 of the scale)").
+  std::string in_file_units(double planner_length) const {
+    std::ostringstream os;
+    os << planner_length * scale_;
+    if (scale_ != 1.0) os << " (" << planner_length << " of the scale)";
+    return os.str();
+  }
 
  private:
   std::string source_;
+  double scale_ = 1.0;  // the file's units per planner unit
+  double max_length_ = kMaxLength;
+  double min_size_ = 0.01;  // what Bullet's skins leave room for
 };
 
 }  // namespace cmdp

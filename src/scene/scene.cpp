@@ -20,6 +20,39 @@ namespace cmdp {
 
 double coordinate_limit(const Scene& scene, int axis) { return scene.space->coordinate_limit(axis); }
 
+const std::vector<std::string>& length_units() {
+  static const std::vector<std::string> units = {"m", "mm", "unitless"};
+  return units;
+}
+
+Pose pose_to_scene(const Scene& scene, const Pose& planner) {
+  Pose p = planner;
+  for (int a = 0; a < scene.space->length_axes(); ++a) p[a] = scene.units.to_scene(planner[a]);
+  return p;
+}
+
+Pose pose_to_planner(const Scene& scene, const Pose& in_file_units) {
+  Pose p = in_file_units;
+  for (int a = 0; a < scene.space->length_axes(); ++a) p[a] = scene.units.to_planner(in_file_units[a]);
+  return p;
+}
+
+// A unit command moves the body `speed` file units per second and turns it speed / scale rad/s:
+// one scale per planner time unit, and a radian per planner time unit.
+Twist twist_to_scene(const Scene& scene, const Twist& command) {
+  Twist t = command;
+  const int n = scene.space->twist_dim(), lengths = scene.space->length_axes();
+  for (int a = 0; a < n; ++a) t[a] = command[a] * (a < lengths ? scene.units.speed : scene.units.angular_speed());
+  return t;
+}
+
+Twist twist_to_planner(const Scene& scene, const Twist& per_second) {
+  Twist t = per_second;
+  const int n = scene.space->twist_dim(), lengths = scene.space->length_axes();
+  for (int a = 0; a < n; ++a) t[a] = per_second[a] / (a < lengths ? scene.units.speed : scene.units.angular_speed());
+  return t;
+}
+
 void check_pose(const Scene& scene, const Pose& pose, const std::string& source, int line, const std::string& what) {
   for (int i = 0; i < scene.space->dim(); ++i) {
     const double limit = coordinate_limit(scene, i);
@@ -57,7 +90,39 @@ bool collides(const Scene& scene, const Pose& pose) { return scene.space->collid
 
 namespace {
 
+bool is_shift(const std::string& spread_key) { return spread_key.rfind("shift", 0) == 0; }  // a length
+
 bool inside(const Interval& inner, const Interval& outer) { return outer.lo <= inner.lo && inner.hi <= outer.hi; }
+
+// The body's largest side (of its bounding box over every piece): a scene's scale when it names
+// none. Read once without the limits that depend on it; 1 if the body cannot be read (the scene's
+// own reading then says why, at its line).
+double body_scale(const SceneSpace& space, const YAML::Node& root, const std::string& source) {
+  try {
+    YAML::Node body_only = YAML::Clone(root);
+    body_only["obstacles"] = YAML::Node(YAML::NodeType::Sequence);
+    Scene probe;
+    probe.space = space.make(1.0);
+    space.read_parts(Reader::survey(source), body_only, probe);
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    const auto extend = [&](int a, double v) { lo[a] = std::min(lo[a], v), hi[a] = std::max(hi[a], v); };
+    int axes = 0;
+    if (const auto* planar = std::get_if<PlanarParts>(&probe.parts)) {
+      axes = 2;
+      for (const Polygon& p : planar->body)
+        for (const Vec2& v : p) extend(0, v.x), extend(1, v.y);
+    } else if (const auto* solid = std::get_if<SolidParts>(&probe.parts)) {
+      axes = 3;
+      for (const Solid& p : solid->body)
+        for (const Vec3& v : p) extend(0, v.x), extend(1, v.y), extend(2, v.z);
+    }
+    double side = 0.0;
+    for (int a = 0; a < axes; ++a) side = std::max(side, hi[a] - lo[a]);
+    return std::isfinite(side) && side > 0 ? side : 1.0;
+  } catch (const InputError&) {
+    return 1.0;
+  }
+}
 
 // About how many vertices one pose's collision test visits: each body shape against every obstacle.
 double collision_cost(const SceneGeometry& parts) {
@@ -110,7 +175,7 @@ void check_region(const Reader& rd, const Scene& s, const YAML::Node& node, cons
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& source) {
+Scene parse_scene(const std::string& text, const std::string& source, double scale_if_unsaid) {
   if (text.size() > kMaxSceneBytes)
     throw InputError(source, 0, "the scene file is " + std::to_string(text.size() >> 20) + " MB; at most " +
                                     std::to_string(kMaxSceneBytes >> 20) + " MB are read");
@@ -120,12 +185,12 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   } catch (const YAML::ParserException& e) {
     throw InputError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "YAML syntax: " + e.msg);
   }
-  const Reader rd(source);
+  Reader rd(source);  // lengths as they are, until the scale is known
   if (!root.IsDefined() || root.IsNull()) throw InputError(source, 1, "the scene file is empty (see docs/scene-format.md)");
   if (!root.IsMap()) rd.fail(root, "a scene file must be a YAML mapping (see docs/scene-format.md)");
   rd.check_keys(root, "scene",
-                {"name", "description", "space", "engine", "body", "obstacles", "workspace", "goals", "start", "physics", "noise", "robust", "localize",
-                 "task", "plan"});
+                {"name", "description", "space", "units", "scale", "clearance", "engine", "body", "obstacles", "workspace",
+                 "goals", "start", "physics", "noise", "robust", "localize", "task", "plan"});
 
   Scene s;
   s.source = source;
@@ -143,7 +208,26 @@ Scene parse_scene(const std::string& text, const std::string& source) {
       rd.fail(root["space"], "'space' must be " + names + ", got '" + name + "'");
     }
   }
+  // Units and scale before anything with a length: from here on the reader converts them.
+  if (root["units"]) {
+    s.units.length = rd.text(root["units"], "units");
+    const auto& known = length_units();
+    if (std::find(known.begin(), known.end(), s.units.length) == known.end())
+      rd.fail(root["units"], "'units' must be m, mm or unitless, got '" + s.units.length + "'");
+  }
+  if (root["scale"]) {
+    s.units.scale = rd.number(root["scale"], "scale", 0, 1e9);
+    if (!(s.units.scale > 0)) rd.fail(root["scale"], "'scale' must be positive (a length: the part's size)");
+    s.units.scale_given = true;
+  } else {
+    s.units.scale = scale_if_unsaid > 0 ? scale_if_unsaid : body_scale(*space, root, source);
+  }
+  rd = Reader(source, s.units.scale);
   space->read_parts(rd, root, s);
+  if (root["clearance"]) {
+    s.units.clearance = rd.length(root["clearance"], "clearance");
+    if (!(s.units.clearance > 0)) rd.fail(root["clearance"], "'clearance' must be positive (the play per side)");
+  }
   if (root["engine"]) {
     s.engine = rd.text(root["engine"], "engine");
     s.engine_line = root["engine"].Mark().line + 1;
@@ -159,7 +243,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   }
   double angular_weight = 0.5;
   if (ws["angular_weight"]) {
-    angular_weight = rd.number(ws["angular_weight"], "workspace.angular_weight", -kMaxLength, kMaxLength);
+    angular_weight = rd.length(ws["angular_weight"], "workspace.angular_weight");
     if (!(angular_weight > 0) || !std::isfinite(angular_weight))
       rd.fail(ws["angular_weight"], "'workspace.angular_weight' must be positive");
   }
@@ -168,15 +252,26 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   s.workspace = s.space->region("workspace");
   for (int a = 0; a < s.space->dim(); ++a) {
     const std::string axis = s.space->axis_name(a);
-    s.workspace.axis[a] = rd.interval(rd.require(ws, axis, "workspace"), "workspace." + axis, s.space->coordinate_limit(a));
+    const YAML::Node n = rd.require(ws, axis, "workspace");
+    s.workspace.axis[a] = a < s.space->length_axes() ? rd.length_interval(n, "workspace." + axis)
+                                                     : rd.interval(n, "workspace." + axis, s.space->coordinate_limit(a));
   }
 
   const YAML::Node phys = rd.require(root, "physics", "scene");
-  rd.check_keys(phys, "physics", {"friction", "dt", "substeps"});
+  rd.check_keys(phys, "physics", {"friction", "dt", "speed", "substeps"});
   s.physics.friction = rd.number(rd.require(phys, "friction", "physics"), "physics.friction", -kMaxFriction, kMaxFriction);
   if (s.physics.friction < 0) rd.fail(phys["friction"], "'physics.friction' must not be negative");
-  s.physics.dt = rd.number(rd.require(phys, "dt", "physics"), "physics.dt", -kMaxDt, kMaxDt);
-  if (s.physics.dt <= 0) rd.fail(phys["dt"], "'physics.dt' must be positive");
+  if (phys["speed"]) {  // a length per second
+    s.units.speed = rd.number(phys["speed"], "physics.speed", 0, 1e9);
+    if (!(s.units.speed > 0)) rd.fail(phys["speed"], "'physics.speed' must be positive (the scene's units per second)");
+  }
+  {  // seconds in the file; in planner time, at most kMaxDt (a step of ten scales)
+    const YAML::Node dt = rd.require(phys, "dt", "physics");
+    const double seconds_per_unit = s.units.scale / s.units.speed;
+    const double seconds = rd.number(dt, "physics.dt", -kMaxDt * seconds_per_unit, kMaxDt * seconds_per_unit);
+    if (seconds <= 0) rd.fail(dt, "'physics.dt' must be positive");
+    s.physics.dt = seconds / seconds_per_unit;
+  }
   if (phys["substeps"]) {
     s.physics.substeps = rd.integer(phys["substeps"], "physics.substeps");
     if (s.physics.substeps < 1 || s.physics.substeps > 10000)
@@ -225,7 +320,8 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     if (model == "contact_gaussian") {
       s.noise.contact_sigma = read_sigma(rd.require(noise, "contact_sigma", "noise"), "noise.contact_sigma");
       if (noise["contact_distance"]) {
-        s.noise.contact_distance = rd.number(noise["contact_distance"], "noise.contact_distance", 0, kMaxLength);
+        s.noise.contact_distance = rd.length(noise["contact_distance"], "noise.contact_distance");
+        if (s.noise.contact_distance < 0) rd.fail(noise["contact_distance"], "'noise.contact_distance' must not be negative");
       }
     }
   }
@@ -237,7 +333,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     for (const std::string& key : world_spread_keys()) {
       const YAML::Node n = robust[key];
       if (!n) continue;
-      const Interval range = rd.interval(n, "robust." + key, kMaxLength);
+      const Interval range = is_shift(key) ? rd.length_interval(n, "robust." + key) : rd.interval(n, "robust." + key, kMaxLength);
       if (const auto why = world_range_problem(key, range)) rd.fail(n, "'robust." + key + "' " + *why);
       spread_range(s.robust, key) = range;
     }
@@ -250,11 +346,11 @@ Scene parse_scene(const std::string& text, const std::string& source) {
     for (const std::string& key : localization_keys()) {
       const YAML::Node n = localize[key];
       if (!n || key == "step") continue;
-      const Interval range = rd.interval(n, "localize." + key, kMaxLength);
+      const Interval range = is_shift(key) ? rd.length_interval(n, "localize." + key) : rd.interval(n, "localize." + key, kMaxLength);
       if (const auto why = world_range_problem(key, range)) rd.fail(n, "'localize." + key + "' " + *why);
       spread_range(s.localize.fixture, key) = range;
     }
-    if (localize["step"]) s.localize.step = rd.number(localize["step"], "localize.step", 1e-9, 1000);
+    if (localize["step"]) s.localize.step = rd.to_planner(rd.number(localize["step"], "localize.step", 1e-9 * rd.scale(), 1000 * rd.scale()));
     if (s.localize.empty()) rd.fail(localize, "'localize' needs a range to search: shift_x, shift_y or rotate");
   }
 

@@ -14,28 +14,46 @@ namespace {
 std::vector<Solid> mesh(const Reader& rd, const YAML::Node& n, const std::string& at);
 
 // Why the convex hull of `s` is no solid (fewer than four points not all on one plane, with a
-// thickness of at least 0.01 -- what Bullet's margins leave room for), or nothing.
-std::optional<std::string> solid_problem(const Solid& s) {
+// thickness of at least rd.min_size() -- what Bullet's margins leave room for), or nothing.
+std::optional<std::string> solid_problem(const Reader& rd, const Solid& s) {
+  if (rd.surveying()) return std::nullopt;
   if (s.size() < 4) return "needs at least four points";
+  const double least = rd.min_size();
   // The farthest point from the first, the farthest from their line, the farthest from their plane.
   std::size_t i1 = 0, i2 = 0;
   for (std::size_t i = 0; i < s.size(); ++i)
     if (dot(sub(s[i], s[0]), sub(s[i], s[0])) > dot(sub(s[i1], s[0]), sub(s[i1], s[0]))) i1 = i;
   const Vec3 u = sub(s[i1], s[0]);
   const double len = std::sqrt(dot(u, u));
-  if (len < 0.01) return "is smaller than 0.01 across";
+  if (len <= 0 || len < least) return "is smaller than " + rd.in_file_units(least) + " across";
   double best = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const Vec3 c = cross(u, sub(s[i], s[0]));
     if (dot(c, c) > best) best = dot(c, c), i2 = i;
   }
-  if (std::sqrt(best) / len < 0.01) return "lies on a line (thinner than 0.01)";
+  if (std::sqrt(best) / len <= 0 || std::sqrt(best) / len < least)
+    return "lies on a line (thinner than " + rd.in_file_units(least) + ")";
   const Vec3 nrm = cross(u, sub(s[i2], s[0]));
   const double nn = std::sqrt(dot(nrm, nrm));
   best = 0;
   for (const Vec3& v : s) best = std::max(best, std::abs(dot(nrm, sub(v, s[0]))) / nn);
-  if (best < 0.01) return "lies in a plane (thinner than 0.01)";
+  if (best <= 0 || best < least) return "lies in a plane (thinner than " + rd.in_file_units(least) + ")";
   return std::nullopt;
+}
+
+// A point or a length in the file's units (the solids are read in them, so that a plan file's copy
+// of the scene holds them as written; read_solid_parts converts), within the limits the reader
+// holds in planner units.
+double file_length(const Reader& rd, const YAML::Node& n, const std::string& path) {
+  return rd.number(n, path, -rd.max_length() * rd.scale(), rd.max_length() * rd.scale());
+}
+Vec3 file_point(const Reader& rd, const YAML::Node& n, const std::string& path) {
+  if (!n.IsSequence() || n.size() != 3) rd.fail(n, "'" + path + "' must be a point [x, y, z]");
+  return {file_length(rd, n[0], path + "[0]"), file_length(rd, n[1], path + "[1]"), file_length(rd, n[2], path + "[2]")};
+}
+Solid to_planner(const Reader& rd, Solid s) {
+  for (Vec3& v : s) v = {rd.to_planner(v.x), rd.to_planner(v.y), rd.to_planner(v.z)};
+  return s;
 }
 
 // An SE3 solid: {box: {min: [x, y, z], max: [x, y, z]}}, {hull: [[x, y, z], ...]} (the convex hull of
@@ -52,26 +70,27 @@ Solid solid(const Reader& rd, const YAML::Node& n, const std::string& path) {
   Solid out;
   if (kind == "box") {
     rd.check_keys(body, at, {"min", "max"});
-    const Vec3 lo = rd.point(rd.require(body, "min", at), at + ".min"), hi = rd.point(rd.require(body, "max", at), at + ".max");
+    const Vec3 lo = file_point(rd, rd.require(body, "min", at), at + ".min"),
+               hi = file_point(rd, rd.require(body, "max", at), at + ".max");
     if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z)) rd.fail(body, "'" + at + "' needs min < max on every axis");
     for (int k = 0; k < 8; ++k) out.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
   } else if (kind == "hull") {
     if (!body.IsSequence()) rd.fail(body, "'" + at + "' must be a list of points [x, y, z]");
     if (body.size() > kMaxSolidPoints)
       rd.fail(body, "'" + at + "' has " + std::to_string(body.size()) + " points; at most " + std::to_string(kMaxSolidPoints));
-    for (std::size_t i = 0; i < body.size(); ++i) out.push_back(rd.point(body[i], at + "[" + std::to_string(i) + "]"));
+    for (std::size_t i = 0; i < body.size(); ++i) out.push_back(file_point(rd, body[i], at + "[" + std::to_string(i) + "]"));
   } else if (kind == "prism") {
     rd.check_keys(body, at, {"sides", "radius", "z", "center"});
     const int sides = rd.integer(rd.require(body, "sides", at), at + ".sides");
     if (sides < 3 || sides > 64) rd.fail(body["sides"], "'" + at + ".sides' must be from 3 to 64");
-    const double r = rd.number(rd.require(body, "radius", at), at + ".radius");
+    const double r = file_length(rd, rd.require(body, "radius", at), at + ".radius");
     if (!(r > 0)) rd.fail(body["radius"], "'" + at + ".radius' must be positive");
-    const Interval z = rd.interval(rd.require(body, "z", at), at + ".z", kMaxLength);
+    const Interval z = rd.interval(rd.require(body, "z", at), at + ".z", rd.max_length() * rd.scale());
     Vec2 c;
     if (body["center"]) {
       const YAML::Node cn = body["center"];
       if (!cn.IsSequence() || cn.size() != 2) rd.fail(cn, "'" + at + ".center' must be a point [x, y]");
-      c = {rd.number(cn[0], at + ".center[0]"), rd.number(cn[1], at + ".center[1]")};
+      c = {file_length(rd, cn[0], at + ".center[0]"), file_length(rd, cn[1], at + ".center[1]")};
     }
     for (int k = 0; k < sides; ++k) {
       const double a = 2 * M_PI * k / sides;
@@ -80,7 +99,7 @@ Solid solid(const Reader& rd, const YAML::Node& n, const std::string& path) {
   } else {
     rd.fail(n, "'" + path + "': unknown solid '" + kind + "' (box, hull, prism, mesh)");
   }
-  if (auto why = solid_problem(out)) rd.fail(n, "solid '" + path + "' " + *why);
+  if (auto why = solid_problem(rd, to_planner(rd, out))) rd.fail(n, "solid '" + path + "' " + *why);
   return out;
 }
 
@@ -113,7 +132,7 @@ std::vector<Solid> mesh(const Reader& rd, const YAML::Node& n, const std::string
     mo.scale = rd.number(n["scale"], at + ".scale");
     if (!(mo.scale > 0)) rd.fail(n["scale"], "'" + at + ".scale' must be positive");
   }
-  if (n["offset"]) mo.offset = rd.point(n["offset"], at + ".offset");
+  if (n["offset"]) mo.offset = file_point(rd, n["offset"], at + ".offset");
   mo.max_piece_vertices = kMaxSolidPoints;
   mo.max_pieces = kMaxPolygons;
   std::filesystem::path where(file);
@@ -128,11 +147,11 @@ std::vector<Solid> mesh(const Reader& rd, const YAML::Node& n, const std::string
     rd.fail(n, "'" + at + "': " + e.file() + (e.line() > 0 ? ":" + std::to_string(e.line()) : "") + ": " + e.reason());
   }
   for (std::size_t k = 0; k < pieces.size(); ++k) {
-    for (const Vec3& v : pieces[k])
-      if (std::abs(v.x) > kMaxLength || std::abs(v.y) > kMaxLength || std::abs(v.z) > kMaxLength)
+    for (const Vec3& v : to_planner(rd, pieces[k]))
+      if (std::abs(v.x) > rd.max_length() || std::abs(v.y) > rd.max_length() || std::abs(v.z) > rd.max_length())
         rd.fail(n, "'" + at + "': piece " + std::to_string(k + 1) + " of " + path + " reaches beyond +-" +
-                    std::to_string(static_cast<int>(kMaxLength)) + " once scaled and offset");
-    if (auto why = solid_problem(pieces[k]))
+                    rd.in_file_units(rd.max_length()) + " once scaled and offset");
+    if (auto why = solid_problem(rd, to_planner(rd, pieces[k])))
       rd.fail(n, "'" + at + "': piece " + std::to_string(k + 1) + " of " + path + " " + *why);
   }
   return pieces;
@@ -164,13 +183,13 @@ YAML::Node hulls(const std::vector<Solid>& solids) {
   return list;
 }
 
-// The scene's text with every list that names a mesh file written out as the hulls of its solids,
-// so that a plan file holds its scene whole (and reads the same solids, bit for bit) where the mesh
-// files are not.
-std::string with_meshes_read(const YAML::Node& root, const Scene& s, const std::string& source) {
+// The scene's text with every list that names a mesh file written out as the hulls of its solids
+// (in the file's units, as read), so that a plan file holds its scene whole (and reads the same
+// solids, bit for bit) where the mesh files are not.
+std::string with_meshes_read(const YAML::Node& root, const SolidParts& as_read, const std::string& source) {
   YAML::Node copy = YAML::Clone(root);
-  if (uses_mesh(root["body"])) copy["body"] = hulls(s.solids().body);
-  if (uses_mesh(root["obstacles"])) copy["obstacles"] = hulls(s.solids().obstacles);
+  if (uses_mesh(root["body"])) copy["body"] = hulls(as_read.body);
+  if (uses_mesh(root["obstacles"])) copy["obstacles"] = hulls(as_read.obstacles);
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << copy;
@@ -179,11 +198,14 @@ std::string with_meshes_read(const YAML::Node& root, const Scene& s, const std::
 }  // namespace
 
 void read_solid_parts(const Reader& rd, const YAML::Node& root, Scene& s) {
+  SolidParts as_read;
+  as_read.body = solids(rd, rd.require(root, "body", "scene"), "body", false);
+  as_read.obstacles = solids(rd, rd.require(root, "obstacles", "scene"), "obstacles", true);
+  if (uses_mesh(root["body"]) || uses_mesh(root["obstacles"])) s.text = with_meshes_read(root, as_read, rd.source());
   SolidParts parts;
-  parts.body = solids(rd, rd.require(root, "body", "scene"), "body", false);
-  parts.obstacles = solids(rd, rd.require(root, "obstacles", "scene"), "obstacles", true);
+  for (const Solid& b : as_read.body) parts.body.push_back(to_planner(rd, b));
+  for (const Solid& o : as_read.obstacles) parts.obstacles.push_back(to_planner(rd, o));
   s.parts = std::move(parts);
-  if (uses_mesh(root["body"]) || uses_mesh(root["obstacles"])) s.text = with_meshes_read(root, s, rd.source());
 }
 
 }  // namespace cmdp

@@ -31,6 +31,7 @@ struct Bench {
 // SE2: a 0.4 x 0.2 box grasped at its centre over a floor whose top is y = 0.
 constexpr const char* kPlanarBench = R"(
 name: floor_se2
+scale: 1   # the poses below are in these lengths (planner units)
 body: [[[-0.2, -0.1], [0.2, -0.1], [0.2, 0.1], [-0.2, 0.1]]]
 obstacles: [[[-5, -1], [5, -1], [5, 0], [-5, 0]]]
 workspace: {x: [-3, 3], y: [-0.5, 3], theta: [-1, 1]}
@@ -43,6 +44,7 @@ physics: {friction: 0.5, dt: 0.1, substeps: 10}
 constexpr const char* kSolidBench = R"(
 name: floor_se3
 space: se3
+scale: 1
 body: [{box: {min: [-0.1, -0.1, -0.2], max: [0.1, 0.1, 0.0]}}]
 obstacles: [{box: {min: [-5, -5, -1], max: [5, 5, 0]}}]
 workspace: {x: [-3, 3], y: [-3, 3], z: [-0.5, 3], rx: [-1, 1], ry: [-1, 1], rz: [-1, 1]}

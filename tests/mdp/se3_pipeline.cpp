@@ -37,12 +37,15 @@ TEST(Se3Pipeline, SceneFormatReadsSolids) {
   EXPECT_EQ(s.space->name(), "se3");
   ASSERT_EQ(s.solids().body.size(), 2u);
   EXPECT_EQ(s.solids().body[0].size(), 32u);  // 16 sides, two ends
-  EXPECT_NEAR(s.solids().body[0][0].x, 0.2, 1e-15);
+  // No scale said: the body's largest side (0.9 in z: the prism's 0.8 and the hull's 0.1) is the
+  // scale, and the scene is held in lengths over it.
+  EXPECT_DOUBLE_EQ(s.units.scale, 0.9);
+  EXPECT_NEAR(s.solids().body[0][0].x, 0.2 / 0.9, 1e-15);
   EXPECT_EQ(s.solids().obstacles.at(0).size(), 8u);
   EXPECT_TRUE(std::holds_alternative<SolidParts>(s.parts));
   EXPECT_EQ(s.noise.sigma.size(), 6u);
   EXPECT_DOUBLE_EQ(s.noise.sigma[3], 0.05);
-  EXPECT_NEAR(s.body_radius(), std::hypot(0.2, 0.8), 1e-12);
+  EXPECT_NEAR(s.body_radius(), std::hypot(0.2, 0.8) / 0.9, 1e-12);
   const Scene peg = load_scene("peg_in_hole_3d");
   EXPECT_EQ(peg.solids().obstacles.size(), 5u);
   EXPECT_EQ(peg.space->dim(), 6);

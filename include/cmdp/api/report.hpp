@@ -85,6 +85,11 @@ json to_json(const GoalReach& reach);
 json to_json(const Localization& localization, std::size_t candidates);
 // {name: value} for every parameter of the method, as the reports print them.
 json parameters_json(const PlanOptions& options, Method method);
+// The planning lengths of parameters_json in the scene's own units (value x scale).
+json parameter_lengths_json(const PlanOptions& options, Method method, const SceneUnits& units);
+// The scene's units: length unit, scale, speed of a unit command (translation, rotation), dt in
+// seconds, the clearance if said.
+json units_json(const Scene& scene);
 // {"name": ..., axis: [lo, hi], ...} over the space's axes.
 json region_json(const StateSpace& space, const Region& region);
 // {"model": ..., "sigma": [...]} and what the model takes besides (nu, contact_sigma and

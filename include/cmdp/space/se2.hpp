@@ -21,6 +21,7 @@ class Se2Space final : public StateSpace {
   std::string name() const override { return "se2"; }
   int dim() const override { return 3; }
   int twist_dim() const override { return 3; }
+  int length_axes() const override { return 2; }
   const char* axis_name(int i) const override;
   const char* twist_name(int i) const override;
   double distance(const Pose& a, const Pose& b) const override;

@@ -54,6 +54,7 @@ class Se3Space final : public StateSpace {
   std::string name() const override { return "se3"; }
   int dim() const override { return 6; }
   int twist_dim() const override { return 6; }
+  int length_axes() const override { return 3; }
   const char* axis_name(int i) const override;
   const char* twist_name(int i) const override;
   double distance(const Pose& a, const Pose& b) const override;

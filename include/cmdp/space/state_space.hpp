@@ -30,6 +30,9 @@ class StateSpace {
   virtual int twist_dim() const = 0;     // components of a Twist
   virtual const char* axis_name(int i) const = 0;   // coordinate i, as in scene files ("theta")
   virtual const char* twist_name(int i) const = 0;  // component i ("omega")
+  // Coordinates 0 .. length_axes() - 1 (and the twist's first as many components) are lengths
+  // (translations); the rest are angles (radians) -- what a scene's units convert.
+  virtual int length_axes() const = 0;
 
   // Planning metric and its KD-tree embedding: distance(a, b) = |embed(a) - embed(b)|.
   virtual double distance(const Pose& a, const Pose& b) const = 0;

@@ -1,7 +1,7 @@
 # expect: 4 polygon 'body[0]' is too small for Box2D
 name: bad
 body:
-  - [[0.0, 0.0], [0.01, 0.0], [0.01, 0.01], [0.0, 0.01]]
+  - [[0.0, 0.0], [1.0, 0.0], [1.0, 0.01], [0.0, 0.01]]   # 0.01 thick: 1% of the body's size
 obstacles:
   - [[-2.6, -1.2], [-0.28, -1.2], [-0.28, 0.0], [-2.6, 0.0]]
 workspace:
