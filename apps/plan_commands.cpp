@@ -176,6 +176,7 @@ int cmd_info(const InfoArgs& a) {
   if (out.contains("parameter_lengths")) {
     std::string lengths;
     for (const auto& [name, value] : out["parameter_lengths"].items()) {
+      if (value.get<double>() == 0.0) continue;  // 0: chosen by the planner (decimate_radius)
       char v[48];
       std::snprintf(v, sizeof v, "%g%s", value.get<double>(), u.suffix().c_str());
       lengths += (lengths.empty() ? "" : " ") + name + "=" + v;
@@ -190,7 +191,7 @@ int cmd_info(const InfoArgs& a) {
   }
   std::printf("engine %s\n", engine_text.c_str());
   for (const auto& g : art.scene.goals)
-    std::printf("goal %s: %s\n", g.name.c_str(), region_text(*art.scene.space, g).c_str());
+    std::printf("goal %s: %s\n", g.name.c_str(), region_text(*art.scene.space, cmdp::region_to_scene(art.scene, g)).c_str());
   std::printf("noise %s\n", out["noise"].dump().c_str());
   if (!art.scene.robust.empty()) std::printf("robust %s\n", out["robust"].dump().c_str());
   if (out.contains("localize")) std::printf("localize %s\n", out["localize"].dump().c_str());

@@ -132,8 +132,8 @@ int cmd_simulate(const SimulateArgs& a) {
     std::printf(" %6s %8s %10s %6s\n", "valid", "contact", "clearance", "engine");
     for (const auto& r : steps) {
       std::printf("%4d", r["step"].get<int>());
-      for (int i = 0; i < space.dim(); ++i) std::printf(" %10.5f", r[space.axis_name(i)].get<double>());
-      std::printf(" %6s %8s %10.5f %6s\n", r["valid"].get<bool>() ? "yes" : "no", r["in_contact"].get<bool>() ? "yes" : "no",
+      for (int i = 0; i < space.dim(); ++i) std::printf(" %10.6g", r[space.axis_name(i)].get<double>());
+      std::printf(" %6s %8s %10.4g %6s\n", r["valid"].get<bool>() ? "yes" : "no", r["in_contact"].get<bool>() ? "yes" : "no",
                   r["clearance"].get<double>(), r["engine"].get<bool>() ? "yes" : "no");
     }
   }

@@ -48,8 +48,10 @@ struct LoadedPlan {
     const auto sim = make_engine(world)->make_simulator();
     const auto noise = make_noise_model(world);
     std::vector<Pose> path;
+    const auto executor = make_executor(scene, *engine, *plan);  // the runtime's, in planner units (scale 1 here)
     for (std::uint64_t trial = 0; rollout_poses.size() < 10000; ++trial) {
-      rollout(world, *noise, *runtime, *sim, 0, trial, &path);
+      executor->reset();
+      rollout(world, *noise, *executor, *sim, 0, trial, &path);
       rollout_poses.insert(rollout_poses.end(), path.begin(), path.end());
       rollouts.push_back(path);
     }

@@ -11,7 +11,7 @@ foreach(folder IN LISTS CMDP_TEST_FOLDERS)
   set(target cmdp_tests_${folder})
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE cmdp::cmdp GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
-    box2d::box2d Eigen3::Eigen PkgConfig::CAIRO PkgConfig::HDF5 GIF::GIF)
+    box2d::box2d Eigen3::Eigen PkgConfig::CAIRO PkgConfig::HDF5 GIF::GIF yaml-cpp)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   # The Box2D engine tests reach its private header (src/engines/box2d), and Box2D itself.
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})

@@ -15,7 +15,9 @@
 
 namespace cmdp {
 
-class PlanRuntime final : public Controller {
+// The robot's side of a plan: poses and twists in the scene's own units (not a Controller, whose
+// poses are the planner's).
+class PlanRuntime final {
  public:
   // A complete plan file; InputError naming the file for anything else (not HDF5, not a plan, an
   // unfinished build, a damaged array).
@@ -23,20 +25,20 @@ class PlanRuntime final : public Controller {
 
   // A new execution: a composite plan forgets the feedback flight it was flying (and decide()'s
   // step count and stop are cleared).
-  void reset() override;
+  void reset();
   // The command (the plan's action, or the feedback law towards a target) for the body measured at
   // `pose`, in the scene's coordinates and units (SE2: x, y, theta of the grasp pivot; SE3: x, y, z
   // and the rotation vector rx, ry, rz of the orientation). The twist is in the scene's units per
   // second: a unit command's translation at physics.speed, its rotation at speed / scale rad/s
   // (SceneUnits; for a unitless scene of scale 1 and speed 1, the unit command itself).
-  Twist act(const Pose& pose) override;
+  Twist act(const Pose& pose);
   // The same with whether to go on (policy/supervisor.hpp): a zero command where the pose is in the
   // goal, outside the plan's workspace, stuck, past the step budget or after stop(). The budget is the
   // scene's task.step_budget (what `cmdp evaluate` measured) unless set (0: none).
   Decision decide(const Pose& pose);
   void stop() { supervisor_.stop(); }
   void set_step_budget(int steps);
-  std::uint64_t searches() const override { return controller_->searches(); }
+  std::uint64_t searches() const { return controller_->searches(); }
 
   const Scene& scene() const { return artifact_.scene; }
   const Plan& plan() const { return *artifact_.plan; }

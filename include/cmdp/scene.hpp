@@ -114,6 +114,7 @@ void check_pose(const Scene& scene, const Pose& pose, const std::string& source,
 Pose pose_to_scene(const Scene& scene, const Pose& planner);
 Pose pose_to_planner(const Scene& scene, const Pose& in_file_units);
 Twist twist_to_scene(const Scene& scene, const Twist& command);
+Region region_to_scene(const Scene& scene, const Region& planner);
 Twist twist_to_planner(const Scene& scene, const Twist& per_second);
 
 // Parse and validate YAML text. Throws InputError naming `source`, the line and the problem.

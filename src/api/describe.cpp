@@ -57,7 +57,7 @@ json describe_plan(const PlanArtifact& art, const std::string& file) {
   out["units"] = units_json(art.scene);
   json goals = json::array();
   for (const auto& g : art.scene.goals)
-    goals.push_back(region_json(*art.scene.space, g));
+    goals.push_back(region_json(*art.scene.space, region_to_scene(art.scene, g)));  // the scene's units
   out["goals"] = goals;
   out["noise"] = noise_json(art.scene.noise);
   if (!art.scene.robust.empty()) out["robust"] = to_json(art.scene.robust);
@@ -164,7 +164,7 @@ json resolve_plan(PlanArtifact& art, const std::string& goal_text, int threads) 
   plan.timing.sampling_s = sampling;
   plan.timing.transitions_s = transitions;
   plan.timing.plan_s = original_plan_s - original_solve_s + plan.timing.solve_s;
-  return {{"goal", region_json(*art.scene.space, goal)},
+  return {{"goal", region_json(*art.scene.space, region_to_scene(art.scene, goal))},
           {"goal_states", inside},
           {"dead_end_states", dead},
           {"solve", {{"status", to_string(plan.solution.status)}, {"iterations", plan.solution.iterations}}},

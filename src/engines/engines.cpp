@@ -24,6 +24,7 @@ const std::vector<EngineEntry>& engine_registry() {
        [](const Scene& scene, const EngineOptions& o) {
          BulletDef def;
          def.analytic_free_space = o.analytic_free_space;
+         def.margin = bullet_margin_for(scene);
          return make_bullet_engine(scene, def);
        },
        [](const Scene& scene, const EngineInfo& info, const std::string& source) {

@@ -37,6 +37,13 @@ Pose pose_to_planner(const Scene& scene, const Pose& in_file_units) {
   return p;
 }
 
+Region region_to_scene(const Scene& scene, const Region& planner) {
+  Region r = planner;
+  for (int a = 0; a < scene.space->length_axes(); ++a)
+    r.axis[a] = {scene.units.to_scene(planner.axis[a].lo), scene.units.to_scene(planner.axis[a].hi)};
+  return r;
+}
+
 // A unit command moves the body `speed` file units per second and turns it speed / scale rad/s:
 // one scale per planner time unit, and a radian per planner time unit.
 Twist twist_to_scene(const Scene& scene, const Twist& command) {

@@ -110,7 +110,7 @@ void animate_rollout(const std::string& file, const Scene& scene, const std::vec
       viz::draw_regions(cr, a, scene);
       body_at(cr, k, a);
       cairo_restore(cr);
-      viz::frame(cr, a, "x (scene units)", "y (scene units)");
+      viz::frame(cr, viz::in_scene_units(a, scene), viz::length_label(scene, "x"), viz::length_label(scene, "y"));
     };
   }
   std::vector<GifByteType> row(static_cast<std::size_t>(opt.width));

@@ -116,6 +116,16 @@ double nice_step(double span) {
 }
 }  // namespace
 
+Axes in_scene_units(Axes a, const Scene& scene, bool y_is_length) {
+  a.x_unit = scene.units.scale;
+  if (y_is_length) a.y_unit = scene.units.scale;
+  return a;
+}
+
+std::string length_label(const Scene& scene, const std::string& axis) {
+  return axis + " (" + (scene.units.length == "unitless" ? std::string("scene units") : scene.units.length) + ")";
+}
+
 void frame(cairo_t* cr, const Axes& a, const std::string& xlabel, const std::string& ylabel, double xstep, double ystep,
            const std::vector<Tick>* xticks) {
   cairo_set_source_rgb(cr, 0, 0, 0);
@@ -126,7 +136,7 @@ void frame(cairo_t* cr, const Axes& a, const std::string& xlabel, const std::str
   if (xstep <= 0) xstep = nice_step(a.x1 - a.x0);
   if (ystep <= 0) ystep = nice_step(a.y1 - a.y0);
   std::vector<Tick> regular;
-  for (double x = std::ceil(a.x0 / xstep - 1e-9) * xstep; x <= a.x1 + 1e-9; x += xstep) regular.push_back({x, number(x)});
+  for (double x = std::ceil(a.x0 / xstep - 1e-9) * xstep; x <= a.x1 + 1e-9; x += xstep) regular.push_back({x, number(x * a.x_unit)});
   for (const Tick& t : xticks ? *xticks : regular) {
     cairo_move_to(cr, a.px(t.at), a.bottom);
     cairo_line_to(cr, a.px(t.at), a.bottom + 5);
@@ -137,7 +147,7 @@ void frame(cairo_t* cr, const Axes& a, const std::string& xlabel, const std::str
     cairo_move_to(cr, a.left, a.py(y));
     cairo_line_to(cr, a.left - 5, a.py(y));
     cairo_stroke(cr);
-    text(cr, a.left - 8, a.py(y) + 4, number(y), 1.0);
+    text(cr, a.left - 8, a.py(y) + 4, number(y * a.y_unit), 1.0);
   }
   text(cr, (a.left + a.right) / 2, a.bottom + 38, xlabel, 0.5);
   cairo_save(cr);

@@ -44,6 +44,7 @@ class Canvas {
 struct Axes {
   double left = 0, top = 0, right = 0, bottom = 0;  // pixels
   double x0 = 0, x1 = 1, y0 = 0, y1 = 1;            // data
+  double x_unit = 1, y_unit = 1;  // a tick's label is its data value times these (planner -> the scene's units)
   double px(double x) const { return left + (x - x0) / (x1 - x0) * (right - left); }
   double py(double y) const { return bottom - (y - y0) / (y1 - y0) * (bottom - top); }
   PlotFrame frame() const { return {left, top, right, bottom, x0, x1, y0, y1}; }
@@ -52,6 +53,10 @@ struct Axes {
 Axes equal_aspect(double left, double top, double right, double bottom, const Interval& x, const Interval& y);
 // Axes showing x across and y up at `scale` pixels per data unit, their top left at (left, top).
 Axes scaled_axes(double left, double top, double scale, const Interval& x, const Interval& y);
+// The axes labelled in the scene's units: lengths (x, and y if y_is_length) times its scale.
+Axes in_scene_units(Axes a, const Scene& scene, bool y_is_length = true);
+// "x (m)", or "x (scene units)" for a unitless scene.
+std::string length_label(const Scene& scene, const std::string& axis);
 // The part of the plane a scene's pictures show: the workspace, extended down by the body's reach.
 Region scene_extent(const Scene& scene);
 

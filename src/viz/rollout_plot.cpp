@@ -81,7 +81,7 @@ PlotFrame plot_rollout(const std::string& file, const Scene& scene, const std::v
     cairo_fill(cr);
   }
   cairo_restore(cr);
-  viz::frame(cr, a, "x (scene units)", "y (scene units)");
+  viz::frame(cr, viz::in_scene_units(a, scene), viz::length_label(scene, "x"), viz::length_label(scene, "y"));
   viz::title(c, opt.title);
   viz::legend(cr, a.right + 20, a.top + 20, kLegend);
   cairo_set_source_rgb(cr, 0, 0, 0);

@@ -144,7 +144,7 @@ PlotFrame plot_value(const std::string& file, const Scene& scene, const Mdp& mdp
   }
   cairo_restore(cr);
 
-  viz::frame(cr, a, xy ? "x (scene units)" : "x (scene units)", xy ? "y (scene units)" : "theta (rad)");
+  viz::frame(cr, viz::in_scene_units(a, scene, xy), viz::length_label(scene, "x"), xy ? viz::length_label(scene, "y") : "theta (rad)");
   viz::title(c, opt.title);
   const double bx = a.right + 30;
   viz::colour_bar(cr, bx, a.top + 10, std::min(a.bottom, a.top + 260), vmax, "value");

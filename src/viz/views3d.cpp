@@ -132,7 +132,7 @@ void draw_views(cairo_t* cr, const Sheet& sheet, const Scene& scene, const std::
     draw_fixture(cr, view, scene);
     draw(view);
     cairo_restore(cr);
-    frame(cr, view);
+    frame(cr, view, scene);
   }
 }
 
@@ -165,8 +165,8 @@ void draw_point(cairo_t* cr, const View& view, const Pose& pose, double radius) 
   cairo_fill(cr);
 }
 
-void frame(cairo_t* cr, const View& view) {
-  viz::frame(cr, view.a, std::string(axis_letter(view.u)) + " (scene units)", std::string(axis_letter(view.v)) + " (scene units)");
+void frame(cairo_t* cr, const View& view, const Scene& scene) {
+  viz::frame(cr, in_scene_units(view.a, scene), length_label(scene, axis_letter(view.u)), length_label(scene, axis_letter(view.v)));
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_font_size(cr, 12);
   text(cr, view.a.left, view.a.top - 7, view.label);

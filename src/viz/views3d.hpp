@@ -42,7 +42,7 @@ void draw_body(cairo_t* cr, const View& view, const Scene& scene, const Pose& po
 void draw_trace(cairo_t* cr, const View& view, const std::vector<Pose>& path);
 void draw_point(cairo_t* cr, const View& view, const Pose& pose, double radius);
 // The view's frame, ticks, axis labels and its name above it.
-void frame(cairo_t* cr, const View& view);
+void frame(cairo_t* cr, const View& view, const Scene& scene);  // labelled in the scene's units
 // Every view of the sheet: the fixture, then draw(view), clipped to the view's box; then its frame.
 void draw_views(cairo_t* cr, const Sheet& sheet, const Scene& scene, const std::function<void(const View&)>& draw);
 

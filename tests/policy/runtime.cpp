@@ -17,6 +17,7 @@
 #include "cmdp/error.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/noise.hpp"
+#include "scaled_scene.hpp"
 #include "test_support.hpp"
 
 using namespace cmdp;
@@ -33,7 +34,59 @@ std::string small_composite_plan_file(const std::string& name) {
   return file;
 }
 
+// The runtime as the simulator's controller: planner poses out to it in the scene's units, its
+// twists back to unit commands.
+struct RuntimeInTheLoop final : Controller {
+  explicit RuntimeInTheLoop(PlanRuntime& r) : runtime(r) {}
+  PlanRuntime& runtime;
+  void reset() override { runtime.reset(); }
+  Twist act(const Pose& pose) override {
+    return twist_to_planner(runtime.scene(), runtime.act(pose_to_scene(runtime.scene(), pose)));
+  }
+};
+
 }  // namespace
+
+// peg_in_hole drawn in metres at a hundredth of its size, moved at 0.01 m/s with the same dt (the
+// same task): the runtime takes poses in metres and answers in m/s and rad/s -- the executor's unit
+// commands times the speed and, for the rotation, speed / scale = 1 rad/s.
+TEST(Runtime, SpeaksTheScenesUnits) {
+  YAML::Node root;
+  for (const BuiltinScene& b : builtin_scenes())
+    if (std::string(b.name) == "peg_in_hole") root = YAML::Load(cmdp_test::scaled_scene(b.text, 0.01));
+  root["units"] = "m";
+  root["physics"]["dt"] = 0.1;
+  root["physics"]["speed"] = 0.01;
+  YAML::Emitter text;
+  text.SetDoublePrecision(17);
+  text << root;
+  const Scene scene = parse_scene(text.c_str(), "peg_in_metres.yaml");
+  ASSERT_EQ(scene.units.length, "m");
+  ASSERT_DOUBLE_EQ(scene.units.scale, 0.01);
+  const auto engine = make_engine(scene);
+  const PlanOptions po = cmdp_test::plan_options(600, 0);
+  const auto plan = make_plan(scene, *engine, po, Method::Composite);
+  const std::string file = (std::filesystem::temp_directory_path() / "cmdp_runtime_metres.h5").string();
+  write_plan_file(file, scene, engine->info(), po, *plan, {});
+  PlanRuntime runtime(file);
+  EXPECT_DOUBLE_EQ(runtime.scene().units.scale, 0.01);
+  EXPECT_NEAR(scene.physics.dt, 0.1, 1e-12);  // planner time: a step of 0.1 scale, as the original's
+  auto executor = make_executor(scene, *engine, *plan);
+  const Pose above{0.003, 0.022, 0.1};  // metres: 0.3 scales right of the hole, 2.2 above the plate
+  const Pose planner = pose_to_planner(scene, above);
+  EXPECT_NEAR(planner[0], 0.3, 1e-12);
+  const Twist unit = executor->act(planner), out = runtime.act(above);
+  EXPECT_DOUBLE_EQ(out[0], unit[0] * 0.01);
+  EXPECT_DOUBLE_EQ(out[1], unit[1] * 0.01);
+  EXPECT_DOUBLE_EQ(out[2], unit[2] * 1.0);
+  // In the goal, in metres: reached; a pose 5 m away is outside, said in metres.
+  runtime.reset();
+  EXPECT_EQ(runtime.decide(Pose{0.0, 0.001, 0.0}).status, DecisionStatus::Reached);
+  const Decision far = runtime.decide(Pose{5.0, 0.01, 0.0});
+  EXPECT_EQ(far.status, DecisionStatus::Outside);
+  EXPECT_EQ(far.command[0], 0.0);
+  std::filesystem::remove(file);
+}
 
 TEST(Runtime, GivesTheCommandsEvaluateExecutes) {
   const std::string file = small_composite_plan_file("evaluate");
@@ -43,11 +96,12 @@ TEST(Runtime, GivesTheCommandsEvaluateExecutes) {
   const Evaluation ev =
       evaluate(art.scene, *engine, [&] { return make_executor(art.scene, *engine, *art.plan); }, eo, nullptr);
   PlanRuntime runtime(file);
+  RuntimeInTheLoop in_loop(runtime);
   const auto sim = engine->make_simulator();
   const auto noise = make_noise_model(art.scene);
   for (int trial = 0; trial < eo.trials; ++trial) {
     std::vector<Pose> path;
-    const TrialResult r = rollout(art.scene, *noise, runtime, *sim, eo.seed, static_cast<std::uint64_t>(trial), &path);
+    const TrialResult r = rollout(art.scene, *noise, in_loop, *sim, eo.seed, static_cast<std::uint64_t>(trial), &path);
     EXPECT_EQ(r.success, ev.results[trial].success) << trial;
     EXPECT_EQ(r.steps, ev.results[trial].steps) << trial;
     if (trial != 0) continue;
@@ -208,7 +262,8 @@ TEST(Runtime, AStuckBodyIsToldAndAMovingOneIsNot) {
   for (int trial = 0; trial < 40; ++trial) {
     std::vector<Pose> path;
     runtime.reset();
-    const TrialResult r = rollout(art.scene, *noise, runtime, *sim, 3, static_cast<std::uint64_t>(trial), &path);
+    RuntimeInTheLoop in_loop(runtime);
+    const TrialResult r = rollout(art.scene, *noise, in_loop, *sim, 3, static_cast<std::uint64_t>(trial), &path);
     if (!r.success) continue;
     ++successes;
     runtime.reset();

@@ -176,3 +176,30 @@ def test_an_se3_scene_simulates_six_axes():
     assert sim.clearance([0.0, 0.0, 2.0, 0, 0, 0]) == pytest.approx(1.0 - 0.002, abs=1e-3)  # GJK: within 4e-4
     with pytest.raises(ValueError, match="rx must be a finite number within"):
         sim.propagate([0, 0, 2, 2.0, 0, 0], [0, 0, -1, 0, 0, 0])
+
+
+def test_a_scene_in_metres_says_its_units(tmp_path):
+    """peg_in_hole drawn in metres at a hundredth of its size and moved at 0.01 m/s: scale 0.01 (the
+    body's largest side), the same planner dt, a unit rotation command at 1 rad/s."""
+    import yaml
+
+    d = yaml.safe_load(open("scenes/peg_in_hole.yaml"))
+    k = 0.01
+    d["units"] = "m"
+    d["body"] = [[[x * k, y * k] for x, y in p] for p in d["body"]]
+    d["obstacles"] = [[[x * k, y * k] for x, y in p] for p in d["obstacles"]]
+    for region in [d["workspace"], d["start"], *d["goals"].values()]:
+        region["x"] = [v * k for v in region["x"]]
+        region["y"] = [v * k for v in region["y"]]
+    d["workspace"]["angular_weight"] *= k
+    d["physics"]["speed"] = k
+    path = tmp_path / "peg_in_metres.yaml"
+    path.write_text(yaml.safe_dump(d))
+    s = cmdp.Scene(str(path))
+    assert s.units["length"] == "m" and s.units["scale_from"] == "body"
+    assert s.units["scale"] == pytest.approx(0.01)
+    assert s.units["speed"] == pytest.approx(0.01) and s.units["angular_speed"] == pytest.approx(1.0)
+    assert s.units["dt_s"] == pytest.approx(0.1) and s.dt == pytest.approx(0.1)
+    # Scene arrays are planner units: the same numbers as the original's.
+    original = cmdp.Scene("peg_in_hole")
+    assert np.allclose(s.goals[0]["lo"], original.goals[0]["lo"], atol=1e-12)

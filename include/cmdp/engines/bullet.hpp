@@ -18,6 +18,11 @@ struct BulletDef {
   double margin = 0.001;       // each shape's skin (Bullet's default 0.04 would round every box)
 };
 
+// The skin for `scene` (planner units, so a thousandth of the scale at most): 0.001, or a twentieth
+// of the task's clearance where that is below 0.02 -- the skins then take a tenth of the play. The
+// clearance is the scene's `clearance:`, else the gap measured at the first goal region's centre.
+double bullet_margin_for(const Scene& scene);
+
 // The engine for an SE3 `scene` (copied); std::invalid_argument for a scene of another space.
 std::unique_ptr<Engine> make_bullet_engine(const Scene& scene, const BulletDef& def = {});
 // The same from what a plan file recorded (EngineInfo with name "bullet"); InputError naming

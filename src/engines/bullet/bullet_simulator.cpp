@@ -292,6 +292,20 @@ class BulletEngine final : public Engine {
 
 }  // namespace
 
+double bullet_margin_for(const Scene& scene) {
+  const double standard = BulletDef{}.margin;
+  double gap = scene.units.clearance;
+  if (!(gap > 0) && !scene.goals.empty()) {
+    BulletDef def;
+    def.analytic_free_space = false;
+    const BulletSimulator probe(compile(scene, def));
+    Pose centre;
+    for (int a = 0; a < 6; ++a) centre[a] = 0.5 * (scene.goals[0].axis[a].lo + scene.goals[0].axis[a].hi);
+    gap = probe.clearance(centre) + 2.0 * def.margin;  // the true shapes' gap
+  }
+  return gap > 0 && gap < 20 * standard ? gap / 20 : standard;
+}
+
 std::unique_ptr<Engine> make_bullet_engine(const Scene& scene, const BulletDef& def) {
   return std::make_unique<BulletEngine>(compile(scene, def));
 }
