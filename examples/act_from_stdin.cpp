@@ -1,6 +1,9 @@
 // A robot's control loop, reduced to its interface with a plan: `cmdp_act PLAN [--budget N]` reads
-// one measured pose per line from stdin ("x y theta" for SE2, "x y z rx ry rz" for SE3) and answers
-// each with the decision (PlanRuntime::decide), flushed at once: the command ("vx vy omega", SE3
+// one measured pose per line from stdin ("x y theta" for SE2, "x y z rx ry rz" for SE3, in the scene's
+// units; a line "t x y theta" leads with the measurement's time in seconds, for a loop at any rate:
+// a new plan step once dt has passed, the step's command held until then) and answers
+// each with the decision (PlanRuntime::decide), flushed at once: the command in the scene's units per
+// second ("vx vy omega", SE3
 // "vx vy vz wx wy wz"), then the status -- acting, reached, outside, stuck, budget_spent or stopped --
 // and for every status but acting its reason. An empty line starts a new execution
 // (PlanRuntime::reset), a line "stop" stops it (zero commands until the next empty line).
@@ -13,6 +16,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cmdp/error.hpp"
 #include "cmdp/runtime.hpp"
@@ -45,16 +49,30 @@ int main(int argc, char** argv) {
         continue;
       }
       std::istringstream in(line);
-      cmdp::Pose pose;
-      for (int i = 0; i < dim; ++i) in >> pose[i];
-      std::string rest;
-      bool finite = true;
-      for (int i = 0; i < dim; ++i) finite = finite && std::isfinite(pose[i]);
-      if (in.fail() || (in >> rest) || !finite)
+      std::vector<double> numbers;
+      for (std::string word; in >> word;) {
+        char* end = nullptr;
+        const double v = std::strtod(word.c_str(), &end);
+        if (*end != '\0' || !std::isfinite(v) || numbers.size() > static_cast<std::size_t>(dim)) {
+          numbers.clear();
+          break;
+        }
+        numbers.push_back(v);
+      }
+      const bool timed = numbers.size() == static_cast<std::size_t>(dim) + 1;
+      if (numbers.size() != static_cast<std::size_t>(dim) && !timed)
         throw cmdp::InputError("stdin", static_cast<int>(n),
-                               "expected " + std::to_string(dim) + " finite numbers (a pose), got '" + line + "'");
+                               "expected " + std::to_string(dim) + " finite numbers (a pose), or " + std::to_string(dim + 1) +
+                                   " (the time in seconds, then the pose), got '" + line + "'");
+      cmdp::Pose pose;
+      for (int i = 0; i < dim; ++i) pose[i] = numbers[static_cast<std::size_t>(i + (timed ? 1 : 0))];
       cmdp::check_pose(runtime.scene(), cmdp::pose_to_planner(runtime.scene(), pose), "stdin", static_cast<int>(n), "the pose");
-      const cmdp::Decision d = runtime.decide(pose);
+      cmdp::Decision d;
+      try {
+        d = timed ? runtime.decide(pose, numbers[0]) : runtime.decide(pose);
+      } catch (const cmdp::InputError& e) {  // said at the line
+        throw cmdp::InputError("stdin", static_cast<int>(n), e.reason());
+      }
       for (int i = 0; i < twist_dim; ++i) std::printf(i ? " %.17g" : "%.17g", d.command[i]);
       std::printf(" %s%s%s\n", cmdp::to_string(d.status), d.reason.empty() ? "" : " ", d.reason.c_str());
       std::fflush(stdout);

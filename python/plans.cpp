@@ -327,14 +327,18 @@ void bind_plans(py::module_& m) {
       }, "pose"_a = py::none(),
          "A new execution (forgets a feedback flight in progress, decide()'s step count and stop); a pose given "
          "is checked like act's.")
-      .def("decide", [](PyController& c, py::handle pose) {
+      .def("decide", [](PyController& c, py::handle pose, const py::object& t) {
         const cmdp::Scene& scene = c.plan->art.scene;
-        const cmdp::Decision d = c.supervisor->decide(to_planner_pose(scene, pose));
+        const cmdp::Pose p = to_planner_pose(scene, pose);
+        const cmdp::Decision d = t.is_none() ? c.supervisor->decide(p)
+                                             : c.supervisor->decide_at(p, scene.units.planner_time(t.cast<double>()));
         return py::dict("command"_a = from_twist(*scene.space, cmdp::twist_to_scene(scene, d.command)),
-                        "status"_a = cmdp::to_string(d.status), "reason"_a = d.reason);
-      }, "pose"_a,
+                        "status"_a = cmdp::to_string(d.status), "reason"_a = d.reason, "step"_a = d.step);
+      }, "pose"_a, "t"_a = py::none(),
          "The decision at `pose` (as cmdp_act's lines): {'command': twist, 'status': 'acting' | 'reached' | "
-         "'outside' | 'stuck' | 'budget_spent' | 'stopped', 'reason': text}; a zero command for every status but acting.")
+         "'outside' | 'stuck' | 'budget_spent' | 'stopped', 'reason': text, 'step': the plan step}; a zero command for every "
+         "status but acting. With t (seconds, not decreasing) at any loop rate: a new plan step once the plan's dt has "
+         "passed, the step's command held until then.")
       .def("stop", [](PyController& c) { c.supervisor->stop(); }, "decide() gives 'stopped' until reset().")
       .def("act", [](PyController& c, py::handle pose) {
         const cmdp::Scene& scene = c.plan->art.scene;

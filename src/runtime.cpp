@@ -27,6 +27,12 @@ Decision PlanRuntime::decide(const Pose& pose) {
   return d;
 }
 
+Decision PlanRuntime::decide(const Pose& pose, double seconds) {
+  Decision d = supervisor_.decide_at(planner_pose(pose), artifact_.scene.units.planner_time(seconds));
+  d.command = twist_to_scene(artifact_.scene, d.command);
+  return d;
+}
+
 void PlanRuntime::set_step_budget(int steps) { supervisor_.set_step_budget(steps); }
 
 Twist PlanRuntime::act(const Pose& pose) { return twist_to_scene(artifact_.scene, controller_->act(planner_pose(pose))); }

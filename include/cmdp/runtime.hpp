@@ -36,6 +36,11 @@ class PlanRuntime final {
   // goal, outside the plan's workspace, stuck, past the step budget or after stop(). The budget is the
   // scene's task.step_budget (what `cmdp evaluate` measured) unless set (0: none).
   Decision decide(const Pose& pose);
+  // The same at any loop rate: `seconds` is when the pose was measured (a steady clock, not
+  // decreasing). A new plan step begins once the plan's dt has passed since the last began; until
+  // then the step's command is held (Supervisor::decide_at). Reached, outside and stopped are told at
+  // every measurement.
+  Decision decide(const Pose& pose, double seconds);
   void stop() { supervisor_.stop(); }
   void set_step_budget(int steps);
   std::uint64_t searches() const { return controller_->searches(); }

@@ -31,6 +31,7 @@ struct SceneUnits {
   double to_scene(double planner_length) const { return planner_length * scale; }
   double to_planner(double length) const { return length / scale; }
   double seconds(double planner_time) const { return planner_time * scale / speed; }
+  double planner_time(double seconds) const { return seconds * speed / scale; }
   double angular_speed() const { return speed / scale; }  // rad/s of a unit rotation command
   // "m", "mm" or "" (unitless), for printing after a number.
   std::string suffix() const { return length == "unitless" ? "" : " " + length; }

@@ -1,5 +1,6 @@
 #include "cmdp/policy/supervisor.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "cmdp/error.hpp"
@@ -32,11 +33,40 @@ void Supervisor::reset() {
   steps_ = 0;
   stopped_ = false;
   recent_.clear();
+  timed_ = false;
+  held_ = Decision{};
   controller_->reset();
 }
 
 Decision Supervisor::decide(const Pose& pose) {
   Decision d;
+  return halted(pose, d) ? d : step(pose);
+}
+
+Decision Supervisor::decide_at(const Pose& pose, double t) {
+  if (!std::isfinite(t)) throw InputError("runtime", 0, "the measurement time must be a finite number");
+  if (timed_ && t < step_began_)
+    throw InputError("runtime", 0, "measurement times must not decrease (" + std::to_string(t) + " after a step begun at " +
+                                       std::to_string(step_began_) + ")");
+  Decision d;
+  d.step = steps_;
+  if (halted(pose, d)) return d;
+  // Within a step (a millionth of dt's slack: times summed from a loop's period round down).
+  if (timed_ && held_.status == DecisionStatus::Acting && t < step_began_ + scene_->physics.dt * (1 - 1e-6)) return held_;
+  held_ = step(pose);
+  timed_ = true;
+  step_began_ = t;
+  return held_;
+}
+
+// In the scene's units, for a reason's text.
+namespace {
+double shown(const Scene& scene, int axis, double planner) {
+  return axis < scene.space->length_axes() ? scene.units.to_scene(planner) : planner;
+}
+}  // namespace
+
+bool Supervisor::halted(const Pose& pose, Decision& d) const {
   const StateSpace& space = *scene_->space;
   if (stopped_) {
     d.status = DecisionStatus::Stopped;
@@ -51,19 +81,31 @@ Decision Supervisor::decide(const Pose& pose) {
     const Interval& w = scene_->workspace.axis[i];
     char text[160];
     std::snprintf(text, sizeof text, "%s = %.6g is outside the plan's workspace [%.6g, %.6g]: the plan has no states there",
-                  space.axis_name(i), pose[i], w.lo, w.hi);
+                  space.axis_name(i), shown(*scene_, i, pose[i]), shown(*scene_, i, w.lo), shown(*scene_, i, w.hi));
     d.reason = text;
-  } else if (stuck(pose)) {
+  } else {
+    return false;
+  }
+  return true;
+}
+
+Decision Supervisor::step(const Pose& pose) {
+  Decision d;
+  d.step = steps_;
+  const StateSpace& space = *scene_->space;
+  if (stuck(pose)) {
     d.status = DecisionStatus::Stuck;
     char text[160];
-    std::snprintf(text, sizeof text, "the body moved %.3g in its last %d steps (a step moves it up to %.3g)",
-                  space.distance(recent_.front(), pose), kStuckWindow, scene_->physics.dt);
+    std::snprintf(text, sizeof text, "the body moved %.3g%s in its last %d steps (a step moves it up to %.3g%s)",
+                  scene_->units.to_scene(space.distance(recent_.front(), pose)), scene_->units.suffix().c_str(),
+                  kStuckWindow, scene_->units.to_scene(scene_->physics.dt), scene_->units.suffix().c_str());
     d.reason = text;
   } else if (budget_ > 0 && steps_ >= budget_) {
     d.status = DecisionStatus::BudgetSpent;
     d.reason = "the step budget of " + std::to_string(budget_) + " decisions is spent";
   } else {
     ++steps_;
+    d.step = steps_;
     d.command = controller_->act(pose);
     recent_.push_back(pose);
     if (recent_.size() > static_cast<std::size_t>(kStuckWindow)) recent_.pop_front();

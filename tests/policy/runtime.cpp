@@ -17,6 +17,7 @@
 #include "cmdp/error.hpp"
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/noise.hpp"
+#include "loop_rate.hpp"
 #include "scaled_scene.hpp"
 #include "test_support.hpp"
 
@@ -272,5 +273,41 @@ TEST(Runtime, AStuckBodyIsToldAndAMovingOneIsNot) {
     EXPECT_EQ(runtime.decide(path.back()).status, DecisionStatus::Reached) << trial;
   }
   EXPECT_GT(successes, 20);
+  std::filesystem::remove(file);
+}
+
+// Time, not calls (issue 34): the same trials measured at 1, 10 and 100 times the plan's rate, each
+// measurement with its time, reach the goal as often as the plan does (within the 95% interval of
+// rate 1), and rate 1 is evaluate()'s trials exactly. The SE3 plan's: tests/slow/loop_rate_3d.cpp.
+TEST(Runtime, AnyLoopRateKeepsThePlansSuccess) {
+  const std::string file = small_composite_plan_file("rate");
+  const PlanArtifact art = read_plan_file(file);
+  const auto engine = make_engine(art.scene, art.engine, file);
+  constexpr int kTrials = 60;
+  const Evaluation ev = evaluate(art.scene, *engine, [&] { return make_executor(art.scene, *engine, *art.plan); },
+                                 cmdp_test::trials(kTrials, 3), nullptr);
+  PlanRuntime runtime(file);
+  const cmdp_test::LoopResult one = cmdp_test::run_loop(runtime, *engine, kTrials, 1, 3);
+  EXPECT_EQ(one.successes, ev.successes);
+  for (int rate : {10, 100}) {
+    const cmdp_test::LoopResult r = cmdp_test::run_loop(runtime, *engine, kTrials, rate, 3);
+    std::printf("rate %dx: %d of %d (1x: %d), %ld measurements, %ld plan steps (1x: %ld)\n", rate, r.successes, kTrials,
+                one.successes, r.measurements, r.plan_steps, one.plan_steps);
+    EXPECT_GE(r.successes / double(kTrials), ev.ci_lo) << rate << "x";
+    EXPECT_LE(r.successes / double(kTrials), ev.ci_hi) << rate << "x";
+    EXPECT_GT(r.measurements, 5L * one.measurements) << "the loop measured at " << rate << "x";
+    // Plan steps of dt, not one per measurement (a goal reached mid-step ends a trial sooner).
+    EXPECT_NEAR(static_cast<double>(r.plan_steps), static_cast<double>(one.plan_steps), 0.1 * one.plan_steps) << rate << "x";
+  }
+  // Times that go back are refused; a stop is told at once, mid-step.
+  runtime.reset();
+  const Pose above{0.3, 2.2, 0.0};
+  (void)runtime.decide(above, 1.0);
+  EXPECT_THROW(runtime.decide(above, 0.5), InputError);
+  runtime.reset();
+  EXPECT_EQ(runtime.decide(above, 0.0).step, 1);
+  EXPECT_EQ(runtime.decide(above, 0.05).step, 1);  // half a step: held
+  runtime.stop();
+  EXPECT_EQ(runtime.decide(above, 0.06).status, DecisionStatus::Stopped);
   std::filesystem::remove(file);
 }

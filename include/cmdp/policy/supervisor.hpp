@@ -20,6 +20,7 @@ struct Decision {
   Twist command;  // zero unless acting
   DecisionStatus status = DecisionStatus::Acting;
   std::string reason;  // why not acting ("" when acting)
+  int step = 0;        // the plan step the command belongs to (1, 2, ...; 0 before the first)
 };
 
 class Supervisor {
@@ -28,7 +29,14 @@ class Supervisor {
   // task.step_budget is what the plan's evaluation measured. A negative budget is an InputError.
   Supervisor(const Scene& scene, Controller& controller, int step_budget);
 
+  // One plan step per call: the executor's command for `pose`, or why not.
   Decision decide(const Pose& pose);
+  // The decision for `pose` measured at time t (planner time, not decreasing; InputError if it
+  // does or is not finite), whatever the loop's rate: a new plan step begins when dt has passed
+  // since the last began (the first call begins one), and until then the step's command is held.
+  // Stopped, reached and outside are checked at every measurement, stuck and the budget at each
+  // step, so the plan's steps, flights and stuck test keep their dt.
+  Decision decide_at(const Pose& pose, double t);
   // Stuck: the last kStuckWindow acting decisions moved the body less than kStuckShare of what one
   // unit command moves it in a step (dt in the space's metric): a tenth of a step in ten.
   static constexpr int kStuckWindow = 10;
@@ -41,12 +49,18 @@ class Supervisor {
 
  private:
   bool stuck(const Pose& pose) const;
+  // Stopped, reached or outside: d's status and reason set, true.
+  bool halted(const Pose& pose, Decision& d) const;
+  Decision step(const Pose& pose);
   const Scene* scene_;
   Controller* controller_;
   int budget_ = 0;
   int steps_ = 0;
   bool stopped_ = false;
   std::deque<Pose> recent_;  // the poses of the last acting decisions, at most kStuckWindow + 1
+  bool timed_ = false;        // decide_at has begun a step
+  double step_began_ = 0.0;   // when (planner time)
+  Decision held_;             // that step's decision
 };
 
 }  // namespace cmdp
