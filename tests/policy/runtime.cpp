@@ -169,7 +169,7 @@ TEST(Runtime, TheExampleLoopAnswersPosesOnStdin) {
   EXPECT_EQ(out, expected.str());
   const std::string bad = run("0.3 2.3 0.1\\n0.3 x 0.1\\n", code);
   EXPECT_EQ(code, 2);
-  EXPECT_NE(bad.find("stdin:2: error: expected 3 finite numbers (a pose), got '0.3 x 0.1'"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("stdin:2: error: expected 3 finite numbers (a pose), or 4 (the time in seconds, then the pose), got '0.3 x 0.1'"), std::string::npos) << bad;
   const std::string far = run("0.5 0.05 1e200\n", code);
   EXPECT_EQ(code, 2);
   EXPECT_NE(far.find("stdin:1: error: the pose: theta must be a finite number within +-100"), std::string::npos) << far;

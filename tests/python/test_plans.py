@@ -249,10 +249,22 @@ def test_decisions_say_whether_to_go_on(composite):
     assert spent["status"] == "budget_spent" and not np.any(spent["command"])
     controller.reset()
     reached = controller.decide([0.0, 0.5, 0.0])
-    assert reached == {"command": reached["command"], "status": "reached", "reason": "in goal region 'inserted'"}
+    assert reached == {"command": reached["command"], "status": "reached", "reason": "in goal region 'inserted'",
+                       "step": 0}
     outside = controller.decide([5.0, 1.0, 0.0])
     assert outside["status"] == "outside" and "x = 5 is outside" in outside["reason"]
     controller.stop()
     assert controller.decide([0.3, 2.3, 0.1])["status"] == "stopped"
     with pytest.raises(ValueError, match="step budget must not be negative"):
         cmdp.Controller(composite, step_budget=-1)
+
+
+def test_a_loop_at_ten_times_the_plans_rate_holds_each_step(composite):
+    """Decisions with their time: a new plan step once dt (0.1 s) has passed, the command held until then."""
+    controller = cmdp.Controller(composite)
+    first = controller.decide([0.3, 2.3, 0.1], t=0.0)
+    held = controller.decide([0.3, 2.29, 0.1], t=0.05)
+    assert first["step"] == held["step"] == 1 and np.array_equal(first["command"], held["command"])
+    assert controller.decide([0.3, 2.28, 0.1], t=0.1)["step"] == 2
+    with pytest.raises(ValueError, match="must not decrease"):
+        controller.decide([0.3, 2.28, 0.1], t=0.01)
