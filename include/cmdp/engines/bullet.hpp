@@ -16,12 +16,16 @@ struct BulletDef {
   bool analytic_free_space = true;
   int solver_iterations = 50;  // sequential-impulse iterations per substep (Bullet's default: 10)
   double margin = 0.001;       // each shape's skin (Bullet's default 0.04 would round every box)
+  // No substep moves a point farther: a first contact sinks in by about its square (docs/engines-3d.md).
+  double max_substep_motion = 0.01;
 };
 
-// The skin for `scene` (planner units, so a thousandth of the scale at most): 0.001, or a twentieth
-// of the task's clearance where that is below 0.02 -- the skins then take a tenth of the play. The
-// clearance is the scene's `clearance:`, else the gap measured at the first goal region's centre.
-double bullet_margin_for(const Scene& scene);
+// The definition for `scene` (planner units, so fractions of its scale): the skin 0.001 and substeps
+// of at most 0.01, or where the task's clearance c is below 0.02, a skin of c / 20 (the skins take
+// a tenth of the play) and substeps of at most c / 2 (a first contact then sinks in by a few
+// hundredths of c). c is the scene's `clearance:`, else the gap measured at the first goal region's
+// centre.
+BulletDef bullet_def_for(const Scene& scene);
 
 // The engine for an SE3 `scene` (copied); std::invalid_argument for a scene of another space.
 std::unique_ptr<Engine> make_bullet_engine(const Scene& scene, const BulletDef& def = {});

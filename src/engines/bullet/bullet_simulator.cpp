@@ -41,8 +41,9 @@ std::shared_ptr<const BulletModel> compile(const Scene& scene, const BulletDef& 
   if (!std::holds_alternative<SolidParts>(scene.parts) || scene.space->dim() != 6)
     throw std::invalid_argument("the Bullet engine simulates SE3 scenes (solids)");
   if (scene.solids().body.empty()) throw std::invalid_argument("the Bullet engine needs the body's solids");
-  if (!(def.solver_iterations >= 1 && def.solver_iterations <= 1000) || !(def.margin > 0.0 && def.margin <= 0.01))
-    throw std::invalid_argument("Bullet: solver_iterations from 1 to 1000, margin in (0, 0.01]");
+  if (!(def.solver_iterations >= 1 && def.solver_iterations <= 1000) || !(def.margin > 0.0 && def.margin <= 0.01) ||
+      !(def.max_substep_motion >= 1e-5 && def.max_substep_motion <= 0.01))
+    throw std::invalid_argument("Bullet: solver_iterations from 1 to 1000, margin in (0, 0.01], max_substep_motion in [1e-5, 0.01]");
   auto m = std::make_shared<BulletModel>();
   m->scene = scene;
   m->def = def;
@@ -237,8 +238,9 @@ class BulletSimulator final : public Simulator {
     solver_.reset();
     for (auto& o : obstacles_) world_.addRigidBody(o.get());
     world_.addRigidBody(body_.get());
-    // At least the scene's substeps, and no substep moving any point by more than 0.01.
-    const int n = std::max(m_->scene.physics.substeps, static_cast<int>(std::ceil(sweep(v, dt) / 0.01 - 1e-9)));
+    // At least the scene's substeps, and no substep moving any point by more than max_substep_motion.
+    const int n = std::max(m_->scene.physics.substeps,
+                           static_cast<int>(std::ceil(sweep(v, dt) / m_->def.max_substep_motion - 1e-9)));
     const double h = dt / n;
     const btVector3 vp(v[0], v[1], v[2]), w(v[3], v[4], v[5]);
     const btVector3 com_local(m_->com.x, m_->com.y, m_->com.z);
@@ -282,7 +284,8 @@ class BulletEngine final : public Engine {
     return {"bullet",
             {{"analytic_free_space", m_->def.analytic_free_space ? 1.0 : 0.0},
              {"solver_iterations", static_cast<double>(m_->def.solver_iterations)},
-             {"margin", m_->def.margin}}};
+             {"margin", m_->def.margin},
+             {"max_substep_motion", m_->def.max_substep_motion}}};
   }
   bool analytic_free_space() const override { return m_->def.analytic_free_space; }
 
@@ -292,8 +295,8 @@ class BulletEngine final : public Engine {
 
 }  // namespace
 
-double bullet_margin_for(const Scene& scene) {
-  const double standard = BulletDef{}.margin;
+BulletDef bullet_def_for(const Scene& scene) {
+  BulletDef out;
   double gap = scene.units.clearance;
   if (!(gap > 0) && !scene.goals.empty()) {
     BulletDef def;
@@ -303,7 +306,11 @@ double bullet_margin_for(const Scene& scene) {
     for (int a = 0; a < 6; ++a) centre[a] = 0.5 * (scene.goals[0].axis[a].lo + scene.goals[0].axis[a].hi);
     gap = probe.clearance(centre) + 2.0 * def.margin;  // the true shapes' gap
   }
-  return gap > 0 && gap < 20 * standard ? gap / 20 : standard;
+  if (gap > 0 && gap < 0.02) {
+    out.margin = gap / 20;
+    out.max_substep_motion = gap / 2;
+  }
+  return out;
 }
 
 std::unique_ptr<Engine> make_bullet_engine(const Scene& scene, const BulletDef& def) {
@@ -318,6 +325,7 @@ std::unique_ptr<Engine> make_bullet_engine(const Scene& scene, const EngineInfo&
     else if (name == "solver_iterations" && value >= 1 && value <= 1000 && value == std::floor(value))
       def.solver_iterations = static_cast<int>(value);
     else if (name == "margin" && value > 0.0 && value <= 0.01) def.margin = value;
+    else if (name == "max_substep_motion" && value >= 1e-5 && value <= 0.01) def.max_substep_motion = value;
     else throw InputError(source, 0, "bullet engine parameter '" + name + "' is unknown or out of range");
   }
   return make_bullet_engine(scene, def);
