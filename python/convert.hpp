@@ -51,24 +51,26 @@ inline std::string names_of(const cmdp::StateSpace& space, bool twist) {
   return out;
 }
 
-inline cmdp::Pose to_pose(const cmdp::Scene& scene, py::handle obj, const char* what = "pose") {
+// A pose's numbers as given (one per axis of the scene's space), unchecked.
+inline cmdp::Pose read_pose(const cmdp::Scene& scene, py::handle obj, const char* what) {
   const cmdp::StateSpace& space = *scene.space;
   const Doubles a = as_doubles(obj, what);
   const double* d = numbers(a, space.dim(), std::string(what) + " (" + names_of(space, false) + ")");
   cmdp::Pose p;
   for (int i = 0; i < space.dim(); ++i) p[i] = d[i];
+  return p;
+}
+
+// A pose in planner units (Scene, Simulator, Plan), checked against the scene's limits.
+inline cmdp::Pose to_pose(const cmdp::Scene& scene, py::handle obj, const char* what = "pose") {
+  const cmdp::Pose p = read_pose(scene, obj, what);
   cmdp::check_pose(scene, p, "cmdp", 0, what);
   return p;
 }
 
 // A pose in the scene's own units (what a robot measures: the Controller's), in planner units, checked.
 inline cmdp::Pose to_planner_pose(const cmdp::Scene& scene, py::handle obj, const char* what = "pose") {
-  const cmdp::StateSpace& space = *scene.space;
-  const Doubles a = as_doubles(obj, what);
-  const double* d = numbers(a, space.dim(), std::string(what) + " (" + names_of(space, false) + ")");
-  cmdp::Pose p;
-  for (int i = 0; i < space.dim(); ++i) p[i] = d[i];
-  p = cmdp::pose_to_planner(scene, p);
+  const cmdp::Pose p = cmdp::pose_to_planner(scene, read_pose(scene, obj, what));
   cmdp::check_pose(scene, p, "cmdp", 0, what);
   return p;
 }
