@@ -66,11 +66,10 @@ int main(int argc, char** argv) {
                                    " (the time in seconds, then the pose), got '" + line + "'");
       cmdp::Pose pose;
       for (int i = 0; i < dim; ++i) pose[i] = numbers[static_cast<std::size_t>(i + (timed ? 1 : 0))];
-      cmdp::check_pose(runtime.scene(), cmdp::pose_to_planner(runtime.scene(), pose), "stdin", static_cast<int>(n), "the pose");
       cmdp::Decision d;
       try {
         d = timed ? runtime.decide(pose, numbers[0]) : runtime.decide(pose);
-      } catch (const cmdp::InputError& e) {  // said at the line
+      } catch (const cmdp::InputError& e) {  // said at the line (a pose beyond the limits, a time going back)
         throw cmdp::InputError("stdin", static_cast<int>(n), e.reason());
       }
       for (int i = 0; i < twist_dim; ++i) std::printf(i ? " %.17g" : "%.17g", d.command[i]);

@@ -107,7 +107,8 @@ bool collides(const Scene& scene, const Pose& pose);
 // coordinate_limit). Scenes are held to it, and so are poses given from outside (the command line,
 // Python, a robot's measurements).
 double coordinate_limit(const Scene& scene, int axis);
-// InputError(source, line, ...) naming `what` if a coordinate of `pose` is not finite or beyond the limit.
+// InputError(source, line, ...) naming `what` if a coordinate of `pose` (planner units) is not finite or
+// beyond the limit (said in the scene's units).
 void check_pose(const Scene& scene, const Pose& pose, const std::string& source, int line, const std::string& what);
 
 // Poses and twists between the file's units and planner units (lengths over the scale; a twist's

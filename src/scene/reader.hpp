@@ -43,6 +43,7 @@ class Reader {
   // body before its scale is known (parse_scene reads the scene again with the scale).
   static Reader survey(std::string source) {
     Reader r(std::move(source));
+    r.surveying_ = true;
     r.max_length_ = 1e300;
     r.min_size_ = 0.0;
     return r;
@@ -131,11 +132,6 @@ class Reader {
     return {to_planner(iv.lo), to_planner(iv.hi)};
   }
 
-  Vec3 point(const YAML::Node& n, const std::string& path) const {
-    if (!n.IsSequence() || n.size() != 3) fail(n, "'" + path + "' must be a point [x, y, z]");
-    return {length(n[0], path + "[0]"), length(n[1], path + "[1]"), length(n[2], path + "[2]")};
-  }
-
   // A box over the space's coordinates, each read by its axis name.
   Region region(const StateSpace& space, const YAML::Node& n, const std::string& path, bool named) const {
     std::vector<std::string> keys;
@@ -157,7 +153,7 @@ class Reader {
   double scale() const { return scale_; }
   double max_length() const { return max_length_; }
   double min_size() const { return min_size_; }  // a solid's thinnest, planner units
-  bool surveying() const { return min_size_ == 0.0; }
+  bool surveying() const { return surveying_; }
   // What a message giving planner-unit lengths adds when the scale is not 1.
   std::string scale_note() const {
     if (scale_ == 1.0) return "";
@@ -178,6 +174,7 @@ class Reader {
   double scale_ = 1.0;  // the file's units per planner unit
   double max_length_ = kMaxLength;
   double min_size_ = 0.01;  // what Bullet's skins leave room for
+  bool surveying_ = false;
 };
 
 }  // namespace cmdp

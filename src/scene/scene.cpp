@@ -25,38 +25,44 @@ const std::vector<std::string>& length_units() {
   return units;
 }
 
+namespace {
+// What a planner-unit coordinate (pose) or component (twist) is multiplied by in the file's units:
+// lengths by the scale; a twist's translation by the speed, its rotation by speed / scale rad/s (a
+// unit command moves the body one scale, and turns it a radian, per planner time unit).
+double pose_unit(const Scene& scene, int axis) { return axis < scene.space->length_axes() ? scene.units.scale : 1.0; }
+double twist_unit(const Scene& scene, int axis) {
+  return axis < scene.space->length_axes() ? scene.units.speed : scene.units.angular_speed();
+}
+}  // namespace
+
 Pose pose_to_scene(const Scene& scene, const Pose& planner) {
   Pose p = planner;
-  for (int a = 0; a < scene.space->length_axes(); ++a) p[a] = scene.units.to_scene(planner[a]);
+  for (int a = 0; a < scene.space->dim(); ++a) p[a] = planner[a] * pose_unit(scene, a);
   return p;
 }
 
 Pose pose_to_planner(const Scene& scene, const Pose& in_file_units) {
   Pose p = in_file_units;
-  for (int a = 0; a < scene.space->length_axes(); ++a) p[a] = scene.units.to_planner(in_file_units[a]);
+  for (int a = 0; a < scene.space->dim(); ++a) p[a] = in_file_units[a] / pose_unit(scene, a);
   return p;
 }
 
 Region region_to_scene(const Scene& scene, const Region& planner) {
   Region r = planner;
-  for (int a = 0; a < scene.space->length_axes(); ++a)
-    r.axis[a] = {scene.units.to_scene(planner.axis[a].lo), scene.units.to_scene(planner.axis[a].hi)};
+  for (int a = 0; a < scene.space->dim(); ++a)
+    r.axis[a] = {planner.axis[a].lo * pose_unit(scene, a), planner.axis[a].hi * pose_unit(scene, a)};
   return r;
 }
 
-// A unit command moves the body `speed` file units per second and turns it speed / scale rad/s:
-// one scale per planner time unit, and a radian per planner time unit.
 Twist twist_to_scene(const Scene& scene, const Twist& command) {
   Twist t = command;
-  const int n = scene.space->twist_dim(), lengths = scene.space->length_axes();
-  for (int a = 0; a < n; ++a) t[a] = command[a] * (a < lengths ? scene.units.speed : scene.units.angular_speed());
+  for (int a = 0; a < scene.space->twist_dim(); ++a) t[a] = command[a] * twist_unit(scene, a);
   return t;
 }
 
 Twist twist_to_planner(const Scene& scene, const Twist& per_second) {
   Twist t = per_second;
-  const int n = scene.space->twist_dim(), lengths = scene.space->length_axes();
-  for (int a = 0; a < n; ++a) t[a] = per_second[a] / (a < lengths ? scene.units.speed : scene.units.angular_speed());
+  for (int a = 0; a < scene.space->twist_dim(); ++a) t[a] = per_second[a] / twist_unit(scene, a);
   return t;
 }
 
@@ -65,7 +71,7 @@ void check_pose(const Scene& scene, const Pose& pose, const std::string& source,
     const double limit = coordinate_limit(scene, i);
     if (!std::isfinite(pose[i]) || std::abs(pose[i]) > limit) {
       char b[64];
-      std::snprintf(b, sizeof b, "%g", limit);
+      std::snprintf(b, sizeof b, "%g", limit * pose_unit(scene, i));  // said in the scene's units
       throw InputError(source, line, what + ": " + scene.space->axis_name(i) + " must be a finite number within +-" + b);
     }
   }

@@ -172,7 +172,7 @@ TEST(Runtime, TheExampleLoopAnswersPosesOnStdin) {
   EXPECT_NE(bad.find("stdin:2: error: expected 3 finite numbers (a pose), or 4 (the time in seconds, then the pose), got '0.3 x 0.1'"), std::string::npos) << bad;
   const std::string far = run("0.5 0.05 1e200\n", code);
   EXPECT_EQ(code, 2);
-  EXPECT_NE(far.find("stdin:1: error: the pose: theta must be a finite number within +-100"), std::string::npos) << far;
+  EXPECT_NE(far.find("stdin:1: error: the measured pose: theta must be a finite number within +-100"), std::string::npos) << far;
   EXPECT_THROW(runtime.act(Pose{2000.0, 1.0, 0.0}), InputError);
   std::filesystem::remove(file);
 }
