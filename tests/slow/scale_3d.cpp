@@ -2,7 +2,8 @@
 // and its copies scaled by k -- every length, dt and the angular weight -- plan to the same success.
 // In CI: peg_in_hole_3d at small sizes, k = 0.001 and 50. The study (CMDP_SCALE_STUDY=1): both SE3
 // scenes at their own sizes, k in {0.001, 0.02, 50}, 100 trials each -- 100 of 100 for every copy of
-// both (2026-12-20; 45 minutes on 2 cores for round_peg_3d, 12 for peg_in_hole_3d).
+// both (2026-12-20, on 2 cores shared with other work: 45 minutes for round_peg_3d, 12 for
+// peg_in_hole_3d).
 #include <gtest/gtest.h>
 
 #include <cstdio>
