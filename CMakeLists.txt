@@ -84,6 +84,7 @@ add_library(cmdp_core STATIC
   src/mdp/feedback_option.cpp
   src/mdp/composite_transitions.cpp
   src/mdp/row_builder.cpp
+  src/mdp/entry_states.cpp
   src/mdp/refinement.cpp
   src/mdp/persistence.cpp
   src/policy/composite_executor.cpp

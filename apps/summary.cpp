@@ -38,6 +38,12 @@ void print_summary(const RunReport& r) {
         std::printf("refinement: states added per round %s (%.1f s of the transitions%s)\n", added.c_str(), t.refine_s,
                     p.persistence_failures.empty() ? "" : ", persistence rounds included");
       }
+      if (!p.entry.empty()) {
+        std::string added;
+        for (std::uint64_t n : p.entry) added += (added.empty() ? "" : ", ") + std::to_string(n);
+        std::printf("the plan had no way in, or its rollouts mostly failed: grown where the goal is entered, states "
+                    "added per round %s\n", added.c_str());
+      }
     }
     print_robust(r);
     if (r.method == cmdp::Method::Sarsa)

@@ -113,6 +113,10 @@ std::vector<Parameter> make_registry() {
             CMDP_FIELD(composite.refine_trials)),
       entry("refine_radius", "--refine-radius", "a visited pose farther than this from every state is added", {C},
             1e-4, 10, CMDP_FIELD(composite.refine_radius)),
+      entry("entry_rounds", "--entry-rounds",
+            "rounds of states found backwards from the goal, where it is entered, when the plan has no way in or its "
+            "refinement rollouts mostly fail (0: off)",
+            {C}, 0, 20, CMDP_FIELD(composite.entry_rounds)),
       entry("budget", "--budget", "simulator calls to learn from (0: as many as the full MDP's transitions)", {S}, 0,
             1e15, CMDP_FIELD(sarsa.budget)),
       entry("alpha", "--alpha", "learning rate", {S}, 0, 1, CMDP_FIELD(sarsa.alpha)),

@@ -12,6 +12,8 @@
 #include "cmdp/cluster.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/mdp/actions.hpp"
+#include "cmdp/mdp/entry_states.hpp"
+#include "cmdp/mdp/goal_reach.hpp"
 #include "cmdp/mdp/persistence.hpp"
 #include "cmdp/mdp/refinement.hpp"
 #include "cmdp/mdp/sampler.hpp"
@@ -198,37 +200,23 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
   sum_cost(plan, built);
   std::vector<StateRows> rows = std::move(built.rows);
   plan.refined.clear();
+  plan.entry.clear();
   plan.persistence_failures.clear();
   plan.persistence_trapped.clear();
   const auto t0 = std::chrono::steady_clock::now();
-  for (int round = 1; round <= cp.refine_rounds; ++round) {
-    assemble(plan.mdp, rows, /*keep=*/true);
-    solve_plan(scene, opt, plan, run);
-    RefinementOptions ro;
-    ro.trials = cp.refine_trials;
-    ro.radius = cp.refine_radius;
-    ro.contact_depth = to.flight.contact_depth;
-    ro.seed = opt.seed;
-    ro.round = static_cast<std::size_t>(round);
-    ro.cluster = run.cluster;
-    const auto t_rollouts = std::chrono::steady_clock::now();
-    const RefinementRound found =
-        refinement_poses(scene, noise, [&] { return make_executor(scene, engine, plan, /*localize=*/false); }, *plan.tree,
-                         sims, ro);
-    plan.timing.rollouts_s += seconds_since(t_rollouts);
-    const std::vector<Pose>& added = found.added;
-    plan.stats.calls += found.stats.calls;  // deterministic, so a resume counts them alike
-    plan.stats.engine_calls += found.stats.engine_calls;
-    plan.refined.push_back(added.size());
-    if (added.empty()) break;
+  // `added` joins the cloud as stage `stage` of the build: its rows simulated, every stored
+  // outcome assigned again.
+  std::size_t stage = 0;
+  bool solved = false;  // plan.solution is of the rows as they are
+  const auto add_states = [&](const std::vector<Pose>& added, const std::string& label) {
     const std::size_t old_states = plan.mdp.num_states();
     plan.tree.reset();
     plan.mdp.states.insert(plan.mdp.states.end(), added.begin(), added.end());
     plan.mdp.goal.resize(plan.mdp.num_states(), -1);
     plan.tree = std::make_unique<KdTree>(plan.mdp.states, scene.space);
     build.first_state = old_states;
-    build.stage = static_cast<std::size_t>(round);
-    Progress bar("refinement " + std::to_string(round), added.size(), run.progress);
+    build.stage = ++stage;
+    Progress bar(label, added.size(), run.progress);
     build.progress = &bar;
     t_rows = std::chrono::steady_clock::now();
     built = build_composite_rows(scene, noise, plan.mdp, *plan.tree, to, sims, build);
@@ -241,6 +229,73 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     });
     plan.timing.rows_s += seconds_since(t_rows);
     std::move(built.rows.begin(), built.rows.end(), std::back_inserter(rows));
+    solved = false;
+  };
+  // Refinement: `rounds` rounds of rollouts of the solved policy, each adding what they visit.
+  std::size_t refinement_round = 0;
+  RefinementRound last;  // the latest rollouts of the policy
+  bool stale = false;    // states were added since
+  // Rollouts of the solved policy (on planning's own seeds), with the poses they visit that no
+  // state stands for.
+  const auto roll_out = [&] {
+    assemble(plan.mdp, rows, /*keep=*/true);
+    solve_plan(scene, opt, plan, run);
+    solved = true;
+    RefinementOptions ro;
+    ro.trials = cp.refine_trials;
+    ro.radius = cp.refine_radius;
+    ro.contact_depth = to.flight.contact_depth;
+    ro.seed = opt.seed;
+    ro.round = ++refinement_round;
+    ro.cluster = run.cluster;
+    const auto t_rollouts = std::chrono::steady_clock::now();
+    last = refinement_poses(scene, noise, [&] { return make_executor(scene, engine, plan, /*localize=*/false); },
+                            *plan.tree, sims, ro);
+    plan.timing.rollouts_s += seconds_since(t_rollouts);
+    plan.stats.calls += last.stats.calls;  // deterministic, so a resume counts them alike
+    plan.stats.engine_calls += last.stats.engine_calls;
+    stale = false;
+  };
+  const auto refine = [&](int rounds) {
+    for (int round = 1; round <= rounds; ++round) {
+      roll_out();
+      plan.refined.push_back(last.added.size());
+      if (last.added.empty()) break;
+      add_states(last.added, "refinement " + std::to_string(refinement_round));
+      stale = true;
+    }
+  };
+  refine(cp.refine_rounds);
+  // A plan without a way in, or whose rollouts mostly fail, grows where the goal is entered (then
+  // is refined again). Rollouts made before the latest states were added are made again.
+  const auto mostly_failing = [&] { return last.trials > 0 && 2 * last.successes < last.trials; };
+  for (int round = 1; round <= cp.entry_rounds; ++round) {
+    if (stale && mostly_failing()) {
+      roll_out();
+    } else if (!solved) {
+      assemble(plan.mdp, rows, /*keep=*/true);
+      solve_plan(scene, opt, plan, run);
+      solved = true;
+    }
+    const bool failing = !reach_warnings(goal_reach(plan.mdp, plan.solution, scene.start)).empty() || mostly_failing();
+    if (!failing) break;
+    EntryOptions eo;
+    eo.max_steps = scene.step_budget;
+    eo.radius = cp.refine_radius;
+    eo.contact_depth = to.flight.contact_depth;
+    eo.seed = opt.seed;
+    eo.round = static_cast<std::size_t>(round);
+    eo.cluster = run.cluster;
+    const auto t_flights = std::chrono::steady_clock::now();
+    const EntryRound found = entry_poses(scene, noise, plan.mdp, *plan.tree, sims, eo);
+    plan.timing.rollouts_s += seconds_since(t_flights);
+    plan.stats.calls += found.stats.calls;
+    plan.stats.engine_calls += found.stats.engine_calls;
+    plan.entry.push_back(found.added.size());
+    if (found.added.empty()) break;
+    add_states(found.added, "entry " + std::to_string(round));
+    stale = true;
+    refine(cp.refine_rounds);
   }
   if (!scene.robust.empty()) {
     assemble(plan.mdp, rows, /*keep=*/true);

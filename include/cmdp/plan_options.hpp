@@ -52,6 +52,7 @@ struct CompositeParams {
   int refine_rounds = 2;              // policy-driven refinement rounds (mdp/refinement.hpp); 0: none
   int refine_trials = 200;            // rollouts per round
   double refine_radius = 0.02;        // visited poses farther than this from every state are added
+  int entry_rounds = 2;               // rounds of states where the goal is entered, for a plan without a way in (mdp/entry_states.hpp)
 };
 
 // SARSA's own parameters; states come from PlanOptions::samples (uniform, as the full MDP's). The

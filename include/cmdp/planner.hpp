@@ -61,6 +61,7 @@ struct Plan {
   CompositeStats composite;
   std::uint64_t accepted_coerced = 0, accepted_probe = 0, decimated = 0;
   std::vector<std::uint64_t> refined;  // states added by each refinement round (they follow the sampled ones)
+  std::vector<std::uint64_t> entry;    // states added by each entry round (mdp/entry_states.hpp), among them
   // A robust composite plan's persistence rounds (mdp/persistence.hpp): per round, the rollouts
   // that failed and the rows scaled.
   std::vector<std::uint64_t> persistence_failures, persistence_trapped;

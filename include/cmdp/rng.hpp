@@ -22,6 +22,7 @@ enum class Stream : std::uint64_t {
   OptionWorlds = 10,  // ... and of an option's flight
   Persistence = 11,   // ... and the rollouts that look for its traps (mdp/persistence.hpp)
   Localization = 12,  // the localizing executor's simulated outcomes (policy/localizing_executor.hpp)
+  Entry = 13,         // the flights out of the goal that find where it is entered (mdp/entry_states.hpp)
 };
 
 class CounterRng {

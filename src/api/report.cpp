@@ -30,6 +30,7 @@ PlanSummary summarize(const cmdp::Scene& scene, const cmdp::Plan& p) {
   s.accepted_probe = p.accepted_probe;
   s.decimated = p.decimated;
   s.refined = p.refined;
+  s.entry = p.entry;
   s.persistence_failures = p.persistence_failures;
   s.persistence_trapped = p.persistence_trapped;
   s.episodes = p.sarsa.episodes;
@@ -133,6 +134,7 @@ json to_json(const RunReport& r) {
                         {"decimated", p.decimated},
                         {"dropped_rows", p.dropped_rows},
                         {"refined_states", p.refined},
+                        {"entry_states", p.entry},
                         {"refine_s", p.timing.refine_s}};
     if (!p.persistence_failures.empty())
       out["composite"]["persistence"] = {{"failed_rollouts", p.persistence_failures},

@@ -20,6 +20,11 @@ PlanOptions read_parameters(const h5::File& f) {
   for (const Parameter& p : parameters()) {
     if (!p.in_plan_file()) continue;
     const char* name = p.name.c_str();
+    // Files from before entry rounds existed were planned without them.
+    if (p.name == "entry_rounds" && !f.has("/parameters", name)) {
+      set_parameter(o, p, std::int64_t{0});
+      continue;
+    }
     try {
       switch (p.type) {
         case ParamType::Flag: {
@@ -201,6 +206,7 @@ PlanArtifact read_plan_file(const std::string& path) {
   if (f.has("/provenance", "rows_s")) p.timing.rows_s = f.get_double("/provenance", "rows_s");
   if (f.has("/provenance", "rollouts_s")) p.timing.rollouts_s = f.get_double("/provenance", "rollouts_s");
   f.read("/refined", p.refined);
+  if (f.exists("/entry")) f.read("/entry", p.entry);
   if (f.exists("/persistence/failures")) {
     f.read("/persistence/failures", p.persistence_failures);
     f.read("/persistence/trapped_rows", p.persistence_trapped);
@@ -209,7 +215,8 @@ PlanArtifact read_plan_file(const std::string& path) {
   }
   std::uint64_t refined = 0;
   for (std::uint64_t n : p.refined) refined += n;
-  if (refined > m.states.size()) f.fail("/refined counts more added states than /states holds");
+  for (std::uint64_t n : p.entry) refined += n;
+  if (refined > m.states.size()) f.fail("/refined and /entry count more added states than /states holds");
   p.timing.solve_s = f.get_double("/provenance", "solve_s");
   p.timing.plan_s = f.get_double("/provenance", "plan_s");
   p.stats = {f.get_uint("/provenance", "sim_calls"), f.get_uint("/provenance", "engine_calls")};

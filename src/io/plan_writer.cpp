@@ -122,6 +122,7 @@ void write_plan_file(const std::string& path, const Scene& scene, const EngineIn
     f.write("/solution/value", plan.solution.value);
     f.write("/solution/policy", plan.solution.policy);
     f.write("/refined", plan.refined);
+    if (!plan.entry.empty()) f.write("/entry", plan.entry);
     if (!plan.persistence_failures.empty()) {
       f.write("/persistence/failures", plan.persistence_failures);
       f.write("/persistence/trapped_rows", plan.persistence_trapped);

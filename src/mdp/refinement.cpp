@@ -23,8 +23,8 @@ RefinementRound refinement_poses(const Scene& scene, const NoiseModel& noise, co
         Simulator& sim = sims[worker];
         const SimStats before = sim.stats();
         std::vector<Pose> path;
-        rollout(scene, noise, *controllers[worker], sim, opt.seed, (opt.round << 32) | i, &path, Stream::Refinement,
-                /*robust=*/true);
+        const TrialResult result = rollout(scene, noise, *controllers[worker], sim, opt.seed, (opt.round << 32) | i,
+                                           &path, Stream::Refinement, /*robust=*/true);
         std::vector<Pose> unseen;
         for (const Pose& p : path) {
           if (scene.goal_index(p) >= 0 || sim.clearance(p) > opt.contact_depth) continue;
@@ -34,15 +34,18 @@ RefinementRound refinement_poses(const Scene& scene, const NoiseModel& noise, co
         }
         out.push_back(static_cast<double>(sim.stats().calls - before.calls));
         out.push_back(static_cast<double>(sim.stats().engine_calls - before.engine_calls));
+        out.push_back(result.success ? 1.0 : 0.0);
         for (const Pose& p : unseen)
           for (int k = 0; k < dim; ++k) out.push_back(p[k]);
       });
   RefinementRound round;
+  round.trials = trials;
   std::vector<Pose> unseen;  // in trial and step order
   for (std::size_t i = 0; i < trials; ++i) {
     round.stats.calls += static_cast<std::uint64_t>(found[i][0]);
     round.stats.engine_calls += static_cast<std::uint64_t>(found[i][1]);
-    for (std::size_t j = 2; j + static_cast<std::size_t>(dim) <= found[i].size(); j += static_cast<std::size_t>(dim)) {
+    round.successes += found[i][2] > 0.5 ? 1 : 0;
+    for (std::size_t j = 3; j + static_cast<std::size_t>(dim) <= found[i].size(); j += static_cast<std::size_t>(dim)) {
       Pose p;
       for (int k = 0; k < dim; ++k) p[k] = found[i][j + static_cast<std::size_t>(k)];
       unseen.push_back(p);

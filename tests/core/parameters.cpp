@@ -125,6 +125,7 @@ TEST(Parameters, EveryPlanFileParameterRoundTripsThroughThePlanFile) {
   o.composite.refine_rounds = 1;
   o.composite.refine_trials = 33;
   o.composite.refine_radius = 0.03;
+  o.composite.entry_rounds = 3;
   const PlanOptions defaults;
   std::size_t changed = 0;
   for (const Parameter& p : parameters())

@@ -291,6 +291,44 @@ TEST(Artifact, BuildInterruptedDuringRefinementResumes) {
   EXPECT_EQ(partial.plan->solution.value, whole->solution.value);
 }
 
+// The deep hole with few contact samples grows where the goal is entered (tests/mdp/entry_states.cpp):
+// its entry round is stage 3 of the build, after two refinement rounds.
+TEST(Artifact, BuildInterruptedDuringAnEntryRoundResumes) {
+  const cmdp::Scene scene = cmdp::load_scene(std::string(CMDP_TEST_DATA_DIR) + "/deep_hole.yaml");
+  const std::string path = scratch("entering.h5").string();
+  fs::remove_all(path + ".parts");
+  cmdp::PlanOptions opt = cmdp_test::plan_options(30, 0, 2);
+  opt.chunk_states = 64;
+  auto plan = cmdp::sample_plan(scene, *cmdp::make_engine(scene), opt, cmdp::Method::Composite);
+  cmdp::write_partial_plan_file(path, scene, kBox2D, opt, *plan);
+  const cmdp::BuildInterrupted stopped = build_until_stopped(scene, opt, *plan, path, 1, /*stage=*/3);
+  EXPECT_EQ(stopped.stage, 3u);
+  EXPECT_LT(stopped.saved_chunks, stopped.total_chunks);
+  cmdp::PlanArtifact partial = cmdp::read_plan_file(path);
+  ASSERT_FALSE(partial.complete);
+  cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, kBox2D, partial.options));
+  cmdp::finish_plan(partial.scene, *cmdp::make_engine(partial.scene, partial.engine, path), partial.options,
+                    *partial.plan, cmdp_test::journalled(&dir, nullptr, 1));
+
+  const auto whole = cmdp::plan_composite(scene, *cmdp::make_engine(scene), opt);
+  ASSERT_EQ(whole->entry.size(), 1u);
+  EXPECT_EQ(partial.plan->entry, whole->entry);
+  EXPECT_EQ(partial.plan->refined, whole->refined);
+  EXPECT_EQ(cmdp::transitions_digest(partial.plan->mdp), cmdp::transitions_digest(whole->mdp));
+  EXPECT_EQ(partial.plan->stats.calls, whole->stats.calls);
+  const std::string file = scratch("entered.h5").string();
+  cmdp::write_plan_file(file, scene, kBox2D, opt, *whole, test_provenance());
+  EXPECT_EQ(cmdp::read_plan_file(file).plan->entry, whole->entry);
+}
+
+// Plan files from before entry rounds were planned without them.
+TEST(Artifact, AFileWithoutEntryRoundsReadsAsPlannedWithout) {
+  const std::string path = damaged_copy(
+      "no_entry.h5", [](hid_t f) { H5Adelete_by_name(f, "/parameters", "entry_rounds", H5P_DEFAULT); });
+  EXPECT_EQ(cmdp::read_plan_file(path).options.composite.entry_rounds, 0);
+  EXPECT_EQ(cmdp::read_plan_file(composite_plan().path).options.composite.entry_rounds, 2);
+}
+
 TEST(Artifact, ChunksOfAnotherBuildAreRefused) {
   const cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
   const std::string path = scratch("foreign.h5").string();

@@ -31,7 +31,7 @@ struct PlanSummary {
   // Composite:
   std::size_t surface_points = 0, dropped_rows = 0;
   std::uint64_t accepted_coerced = 0, accepted_probe = 0, decimated = 0;
-  std::vector<std::uint64_t> refined;
+  std::vector<std::uint64_t> refined, entry;
   std::vector<std::uint64_t> persistence_failures, persistence_trapped;
   // SARSA:
   std::uint64_t episodes = 0, learning_successes = 0, start_episodes = 0, start_successes = 0;

@@ -32,6 +32,7 @@ struct RefinementOptions {
 
 struct RefinementRound {
   std::vector<Pose> added;  // the poses to add
+  std::size_t trials = 0, successes = 0;  // the rollouts, and those that reached the goal
   SimStats stats;           // simulator calls of the rollouts, on every process
 };
 
