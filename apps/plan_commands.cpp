@@ -205,6 +205,13 @@ int cmd_info(const InfoArgs& a) {
   }
   std::printf("%zu options, %zu rows, %zu transitions; value iteration %s after %d iterations\n", m.option_target.size(),
               m.num_rows(), m.num_outcomes(), cmdp::to_string(p.solution.status), p.solution.iterations);
+  if (out.contains("refined_states") && !out["refined_states"].empty())
+    std::printf("refinement: states added per round %s; its rollouts reached the goal in %s of %s\n",
+                out["refined_states"].dump().c_str(), out["refine_successes"].dump().c_str(),
+                out["parameters"]["refine_trials"].dump().c_str());
+  if (out.contains("entry_states") && !out["entry_states"].empty())
+    std::printf("grown where the goal is entered (its rollouts failed): states added per round %s\n",
+                out["entry_states"].dump().c_str());
   std::printf("planned in %.1f s with %d threads (%.2fM simulator calls, %.2fM in %s), cmdp %s, revision %s\n",
               p.timing.plan_s, art.provenance.threads, p.stats.calls / 1e6, p.stats.engine_calls / 1e6,
               art.engine.name.c_str(),

@@ -35,8 +35,12 @@ void print_summary(const RunReport& r) {
       if (!p.refined.empty()) {
         std::string added;
         for (std::uint64_t n : p.refined) added += (added.empty() ? "" : ", ") + std::to_string(n);
-        std::printf("refinement: states added per round %s (%.1f s of the transitions%s)\n", added.c_str(), t.refine_s,
-                    p.persistence_failures.empty() ? "" : ", persistence rounds included");
+        std::string reached;
+        for (std::uint64_t n : p.refine_successes) reached += (reached.empty() ? "" : ", ") + std::to_string(n);
+        std::printf("refinement: states added per round %s (%.1f s of the transitions%s); its rollouts reached the goal "
+                    "in %s of %llu\n",
+                    added.c_str(), t.refine_s, p.persistence_failures.empty() ? "" : ", persistence rounds included",
+                    reached.c_str(), static_cast<unsigned long long>(p.refine_trials));
       }
       if (!p.entry.empty()) {
         std::string added;
@@ -112,7 +116,7 @@ void print_warnings(const std::vector<std::string>& warnings) {
 }
 
 void print_warnings(const RunReport& r) {
-  if (r.plan) print_warnings(r.plan->warnings());
+  if (r.plan) print_warnings(r.plan->warnings);
 }
 
 }  // namespace cmdp_app

@@ -17,8 +17,7 @@
 namespace cmdp_py {
 
 std::vector<std::string> PyPlan::warnings() const {
-  if (!cmdp::builds_transitions(plan().method)) return {};
-  return cmdp::reach_warnings(cmdp::goal_reach(mdp(), plan().solution, art.scene.start));
+  return cmdp::plan_warnings(art.scene, plan());
 }
 
 namespace {

@@ -201,13 +201,14 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
   std::vector<StateRows> rows = std::move(built.rows);
   plan.refined.clear();
   plan.entry.clear();
+  plan.refine_successes.clear();
+  plan.refine_trials = static_cast<std::uint64_t>(cp.refine_trials);
   plan.persistence_failures.clear();
   plan.persistence_trapped.clear();
   const auto t0 = std::chrono::steady_clock::now();
   // `added` joins the cloud as stage `stage` of the build: its rows simulated, every stored
   // outcome assigned again.
   std::size_t stage = 0;
-  bool solved = false;  // plan.solution is of the rows as they are
   const auto add_states = [&](const std::vector<Pose>& added, const std::string& label) {
     const std::size_t old_states = plan.mdp.num_states();
     plan.tree.reset();
@@ -229,7 +230,6 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     });
     plan.timing.rows_s += seconds_since(t_rows);
     std::move(built.rows.begin(), built.rows.end(), std::back_inserter(rows));
-    solved = false;
   };
   // Refinement: `rounds` rounds of rollouts of the solved policy, each adding what they visit.
   std::size_t refinement_round = 0;
@@ -240,7 +240,6 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
   const auto roll_out = [&] {
     assemble(plan.mdp, rows, /*keep=*/true);
     solve_plan(scene, opt, plan, run);
-    solved = true;
     RefinementOptions ro;
     ro.trials = cp.refine_trials;
     ro.radius = cp.refine_radius;
@@ -256,46 +255,62 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     plan.stats.engine_calls += last.stats.engine_calls;
     stale = false;
   };
-  const auto refine = [&](int rounds) {
-    for (int round = 1; round <= rounds; ++round) {
-      roll_out();
-      plan.refined.push_back(last.added.size());
-      if (last.added.empty()) break;
-      add_states(last.added, "refinement " + std::to_string(refinement_round));
-      stale = true;
-    }
+  // A plan without a way in, or whose rollouts mostly fail, grows where the goal is entered: the
+  // entry states join the round's additions (cp.entry_rounds times at most).
+  // A refinement round grows when nearly all its rollouts fail (an early round's policy may well
+  // fail half of them and be refined to success: block_opening's first round does); after the
+  // last round, a policy that fails most of them grows too.
+  int entries = 0;
+  const auto failing_share = [&](double share) {
+    return last.trials > 0 && static_cast<double>(last.successes) < share * static_cast<double>(last.trials);
   };
-  refine(cp.refine_rounds);
-  // A plan without a way in, or whose rollouts mostly fail, grows where the goal is entered (then
-  // is refined again). Rollouts made before the latest states were added are made again.
-  const auto mostly_failing = [&] { return last.trials > 0 && 2 * last.successes < last.trials; };
-  for (int round = 1; round <= cp.entry_rounds; ++round) {
-    if (stale && mostly_failing()) {
-      roll_out();
-    } else if (!solved) {
-      assemble(plan.mdp, rows, /*keep=*/true);
-      solve_plan(scene, opt, plan, run);
-      solved = true;
-    }
-    const bool failing = !reach_warnings(goal_reach(plan.mdp, plan.solution, scene.start)).empty() || mostly_failing();
-    if (!failing) break;
+  const auto mostly_failing = [&] { return failing_share(0.5); };
+  const auto grow_if_failing = [&](std::vector<Pose>& added, double share) {
+    if (entries >= cp.entry_rounds) return;
+    if (reach_warnings(goal_reach(plan.mdp, plan.solution, scene.start)).empty() && !failing_share(share)) return;
     EntryOptions eo;
     eo.max_steps = scene.step_budget;
     eo.radius = cp.refine_radius;
     eo.contact_depth = to.flight.contact_depth;
     eo.seed = opt.seed;
-    eo.round = static_cast<std::size_t>(round);
+    eo.round = static_cast<std::size_t>(++entries);
     eo.cluster = run.cluster;
     const auto t_flights = std::chrono::steady_clock::now();
     const EntryRound found = entry_poses(scene, noise, plan.mdp, *plan.tree, sims, eo);
     plan.timing.rollouts_s += seconds_since(t_flights);
     plan.stats.calls += found.stats.calls;
     plan.stats.engine_calls += found.stats.engine_calls;
-    plan.entry.push_back(found.added.size());
-    if (found.added.empty()) break;
-    add_states(found.added, "entry " + std::to_string(round));
-    stale = true;
+    const std::size_t before = added.size();
+    added.insert(added.end(), found.added.begin(), found.added.end());
+    added = kept_apart(*scene.space, added, cp.refine_radius);  // the round's own poses come first and stay
+    plan.entry.push_back(added.size() - before);
+  };
+  const auto refine = [&](int rounds) {
+    for (int round = 1; round <= rounds; ++round) {
+      roll_out();
+      plan.refined.push_back(last.added.size());
+      plan.refine_successes.push_back(last.successes);
+      std::vector<Pose> added = last.added;
+      grow_if_failing(added, round < rounds ? 0.1 : 0.5);
+      if (added.empty()) break;
+      add_states(added, "refinement " + std::to_string(refinement_round));
+      stale = true;
+    }
+  };
+  refine(cp.refine_rounds);
+  if (cp.refine_rounds == 0) {  // no rollouts: a plan without a way in grows
+    assemble(plan.mdp, rows, /*keep=*/true);
+    solve_plan(scene, opt, plan, run);
+    std::vector<Pose> added;
+    grow_if_failing(added, 0.5);
+    if (!added.empty()) add_states(added, "entry");
+  }
+  // Rollouts that mostly failed before the last states were added: refined again, growing where
+  // they still fail.
+  while (entries < cp.entry_rounds && stale && mostly_failing()) {
+    const int before = entries;
     refine(cp.refine_rounds);
+    if (entries == before) break;
   }
   if (!scene.robust.empty()) {
     assemble(plan.mdp, rows, /*keep=*/true);
@@ -372,6 +387,20 @@ void solve_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, const Ru
   plan.timing.solve_s = seconds_since(t0);
   plan.timing.plan_s = plan.timing.sampling_s + plan.timing.transitions_s + plan.timing.solve_s;
   set_executor_options(scene, opt, plan);
+}
+
+std::vector<std::string> plan_warnings(const Scene& scene, const Plan& plan) {
+  if (!builds_transitions(plan.method)) return {};
+  std::vector<std::string> out = reach_warnings(goal_reach(plan.mdp, plan.solution, scene.start));
+  if (!out.empty() || plan.refine_successes.empty() || plan.refine_trials == 0) return out;
+  const std::uint64_t reached = plan.refine_successes.back(), trials = plan.refine_trials;
+  if (2 * reached < trials)
+    out.push_back("the plan's own rollouts in its last refinement round (planning's seeds) reached the goal in only " +
+                  std::to_string(reached) + " of " + std::to_string(trials) +
+                  ": expect most trials to fail. More contact samples (--samples), refinement rounds (--refine) or "
+                  "entry rounds (--entry-rounds) may help; a gap narrower than the engine's contact skins cannot be "
+                  "entered at all (docs/scene-format.md, Skin)");
+  return out;
 }
 
 void set_executor_options(const Scene& scene, const PlanOptions& opt, Plan& plan) {

@@ -62,6 +62,10 @@ struct Plan {
   std::uint64_t accepted_coerced = 0, accepted_probe = 0, decimated = 0;
   std::vector<std::uint64_t> refined;  // states added by each refinement round (they follow the sampled ones)
   std::vector<std::uint64_t> entry;    // states added by each entry round (mdp/entry_states.hpp), among them
+  // Of each refinement round's refine_trials rollouts (planning's own seeds), those that reached
+  // the goal: the plan's own estimate of its success, a round behind its last states.
+  std::vector<std::uint64_t> refine_successes;
+  std::uint64_t refine_trials = 0;
   // A robust composite plan's persistence rounds (mdp/persistence.hpp): per round, the rollouts
   // that failed and the rows scaled.
   std::vector<std::uint64_t> persistence_failures, persistence_trapped;
@@ -86,6 +90,9 @@ void finish_plan(const Scene& scene, const Engine& engine, const PlanOptions& op
                  const RunSettings& run = {});
 // warm: start value iteration from plan.solution's values (SolveOptions::initial).
 void solve_plan(const Scene& scene, const PlanOptions& opt, Plan& plan, const RunSettings& run = {}, bool warm = false);
+// What the user must be told about a plan, each a sentence (empty when nothing): no way into the
+// goal (mdp/goal_reach.hpp), or a last refinement round whose rollouts mostly failed.
+std::vector<std::string> plan_warnings(const Scene& scene, const Plan& plan);
 // The composite executor's settings follow from the scene and the options (done by solve_plan).
 void set_executor_options(const Scene& scene, const PlanOptions& opt, Plan& plan);
 

@@ -85,13 +85,18 @@ json describe_plan(const PlanArtifact& art, const std::string& file) {
     out["num_rows"] = m.num_rows();
     out["num_transitions"] = m.num_outcomes();
     out["num_surface_points"] = p.composite.surface_points;
+    if (p.method == Method::Composite) {
+      out["refined_states"] = p.refined;  // per refinement round
+      out["entry_states"] = p.entry;      // per round that grew where the goal is entered
+      out["refine_successes"] = p.refine_successes;  // of each round's refine_trials rollouts
+    }
     out["solve"] = {{"status", to_string(p.solution.status)},
                     {"iterations", p.solution.iterations},
                     {"residual", p.solution.residual}};
     if (builds_transitions(p.method)) {
       const GoalReach reach = goal_reach(m, p.solution, art.scene.start);
       out["reach"] = to_json(reach);
-      out["warnings"] = reach_warnings(reach);
+      out["warnings"] = plan_warnings(art.scene, p);
     }
     out["provenance"] = {{"cmdp_version", art.provenance.cmdp_version},
                          {"git_revision", art.provenance.git_revision},

@@ -31,6 +31,9 @@ PlanSummary summarize(const cmdp::Scene& scene, const cmdp::Plan& p) {
   s.decimated = p.decimated;
   s.refined = p.refined;
   s.entry = p.entry;
+  s.refine_successes = p.refine_successes;
+  s.refine_trials = p.refine_trials;
+  s.warnings = cmdp::plan_warnings(scene, p);
   s.persistence_failures = p.persistence_failures;
   s.persistence_trapped = p.persistence_trapped;
   s.episodes = p.sarsa.episodes;
@@ -135,6 +138,8 @@ json to_json(const RunReport& r) {
                         {"dropped_rows", p.dropped_rows},
                         {"refined_states", p.refined},
                         {"entry_states", p.entry},
+                        {"refine_successes", p.refine_successes},
+                        {"refine_trials", p.refine_trials},
                         {"refine_s", p.timing.refine_s}};
     if (!p.persistence_failures.empty())
       out["composite"]["persistence"] = {{"failed_rollouts", p.persistence_failures},
@@ -149,7 +154,7 @@ json to_json(const RunReport& r) {
   if (r.plan && cmdp::builds_transitions(r.method))
     out["solve"] = {{"status", cmdp::to_string(p.status)}, {"iterations", p.iterations}, {"residual", p.residual}};
   if (r.plan && p.reach) out["reach"] = cmdp::to_json(*p.reach);
-  if (r.plan) out["warnings"] = p.warnings();
+  if (r.plan) out["warnings"] = p.warnings;
   if (r.evaluation) {
     const cmdp::Evaluation& ev = r.evaluation->result;
     out["timing"]["evaluate_s"] = r.evaluation->seconds;

@@ -207,6 +207,13 @@ PlanArtifact read_plan_file(const std::string& path) {
   if (f.has("/provenance", "rollouts_s")) p.timing.rollouts_s = f.get_double("/provenance", "rollouts_s");
   f.read("/refined", p.refined);
   if (f.exists("/entry")) f.read("/entry", p.entry);
+  if (f.exists("/refine_successes")) {
+    f.read("/refine_successes", p.refine_successes);
+    p.refine_trials = static_cast<std::uint64_t>(a.options.composite.refine_trials);
+    if (p.refine_successes.size() != p.refined.size()) f.fail("/refine_successes and /refined differ in length");
+    for (std::uint64_t n : p.refine_successes)
+      if (n > p.refine_trials) f.fail("/refine_successes counts more successes than refine_trials rollouts");
+  }
   if (f.exists("/persistence/failures")) {
     f.read("/persistence/failures", p.persistence_failures);
     f.read("/persistence/trapped_rows", p.persistence_trapped);

@@ -123,6 +123,7 @@ void write_plan_file(const std::string& path, const Scene& scene, const EngineIn
     f.write("/solution/policy", plan.solution.policy);
     f.write("/refined", plan.refined);
     if (!plan.entry.empty()) f.write("/entry", plan.entry);
+    if (!plan.refine_successes.empty()) f.write("/refine_successes", plan.refine_successes);
     if (!plan.persistence_failures.empty()) {
       f.write("/persistence/failures", plan.persistence_failures);
       f.write("/persistence/trapped_rows", plan.persistence_trapped);

@@ -38,8 +38,9 @@ struct PlanSummary {
   std::vector<LearningBlock> learning_curve;
   // MDP plans: whether their states have a way into the goal (none for SARSA).
   std::optional<GoalReach> reach;
-  // What to tell the user if not (reach_warnings), [] otherwise.
-  std::vector<std::string> warnings() const { return reach ? reach_warnings(*reach) : std::vector<std::string>{}; }
+  std::vector<std::string> warnings;  // plan_warnings: what to tell the user, [] when nothing
+  std::vector<std::uint64_t> refine_successes;
+  std::uint64_t refine_trials = 0;
 };
 PlanSummary summarize(const Scene& scene, const Plan& plan);
 
