@@ -81,3 +81,22 @@ TEST(EntryStates, APlanWhoseRolloutsFailGrowsWhereTheGoalIsEntered) {
   const auto again = plan_composite(scene, *engine, sparse(2), cmdp_test::threads(1));
   EXPECT_EQ(transitions_digest(again->mdp), transitions_digest(grown->mdp));
 }
+
+// A hole narrower than Box2D's skins cannot be entered (docs/scene-format.md, Skin): no growth
+// helps, and the plan says so.
+TEST(EntryStates, APlanWhoseOwnRolloutsFailSaysSo) {
+  const Scene scene = load_scene(std::string(CMDP_TEST_DATA_DIR) + "/tight_hole.yaml");
+  const auto engine = make_engine(scene);
+  const auto plan = plan_composite(scene, *engine, cmdp_test::plan_options(300, 0, 2), cmdp_test::threads(2));
+  ASSERT_EQ(plan->refine_successes.size(), plan->refined.size());
+  EXPECT_EQ(plan->refine_trials, 200u);
+  EXPECT_EQ(plan->refine_successes.back(), 0u);
+  EXPECT_FALSE(plan->entry.empty());
+  const std::vector<std::string> warnings = plan_warnings(scene, *plan);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("reached the goal in only 0 of 200"), std::string::npos) << warnings[0];
+  EXPECT_TRUE(plan_warnings(load_scene("peg_in_hole"),
+                            *plan_composite(load_scene("peg_in_hole"), *make_engine(load_scene("peg_in_hole")),
+                                            cmdp_test::plan_options(600, 0), cmdp_test::threads(2)))
+                  .empty());
+}

@@ -239,6 +239,15 @@ def test_a_plan_without_a_way_into_the_goal_warns(tmp_path):
         assert cmdp.plan(cmdp.Scene("peg_in_hole"), "full", samples=1500).warnings == []
 
 
+def test_a_plan_whose_own_rollouts_fail_warns():
+    """A hole under Box2D's skins cannot be entered: the plan grows, fails its rollouts and says so."""
+    with pytest.warns(cmdp.PlanWarning, match="reached the goal in only 0 of 200"):
+        plan = cmdp.plan(cmdp.Scene("tests/data/tight_hole.yaml"), "composite", samples=300)
+    report = plan.report()
+    assert report["composite"]["refine_successes"][-1] == 0 and report["composite"]["entry_states"]
+    assert plan.warnings == report["warnings"] == plan.describe()["warnings"]
+
+
 def test_decisions_say_whether_to_go_on(composite):
     """A decision, not just a twist (cmdp_act's lines): each status, a zero command for all but acting."""
     controller = cmdp.Controller(composite, step_budget=2)
