@@ -234,6 +234,22 @@ cmdp::BuildInterrupted build_until_stopped(const cmdp::Scene& scene, const cmdp:
   return cmdp::BuildInterrupted(0, 0, stage);
 }
 
+// The partial plan file at `path` read back and its build finished from its journal, on one thread
+// (another thread count than the interrupted build's).
+struct Resumed {
+  cmdp::PlanArtifact art;
+  std::size_t loaded = 0;  // chunks the journal gave
+};
+Resumed resume_on_one_thread(const std::string& path) {
+  Resumed r{cmdp::read_plan_file(path)};
+  EXPECT_FALSE(r.art.complete);
+  cmdp::ChunkDirectory dir(path, cmdp::build_tag(*r.art.plan, kBox2D, r.art.options));
+  cmdp::finish_plan(r.art.scene, *cmdp::make_engine(r.art.scene, r.art.engine, path), r.art.options, *r.art.plan,
+                    cmdp_test::journalled(&dir, nullptr, 1));
+  r.loaded = dir.loaded();
+  return r;
+}
+
 TEST(Artifact, InterruptedAndResumedBuildHasTheSameDigest) {
   const cmdp::Scene scene = cmdp::load_scene("peg_in_hole");
   const std::string path = scratch("resumed.h5").string();
@@ -245,12 +261,9 @@ TEST(Artifact, InterruptedAndResumedBuildHasTheSameDigest) {
   EXPECT_EQ(stopped.stage, 0u);
   EXPECT_GE(stopped.saved_chunks, 3u);
   EXPECT_LT(stopped.saved_chunks, stopped.total_chunks);
-  cmdp::PlanArtifact partial = cmdp::read_plan_file(path);
-  ASSERT_FALSE(partial.complete);
-  cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, kBox2D, partial.options));
-  cmdp::finish_plan(partial.scene, *cmdp::make_engine(partial.scene, partial.engine, path), partial.options,
-                    *partial.plan, cmdp_test::journalled(&dir, nullptr, 1));  // resumed on another thread count
-  EXPECT_EQ(dir.loaded(), stopped.saved_chunks);  // the saved chunks were loaded, not simulated again
+  const Resumed resumed = resume_on_one_thread(path);
+  const cmdp::PlanArtifact& partial = resumed.art;
+  EXPECT_EQ(resumed.loaded, stopped.saved_chunks);  // the saved chunks were loaded, not simulated again
 
   const auto whole = cmdp::plan_composite(scene, *cmdp::make_engine(scene), opt);
   EXPECT_EQ(cmdp::transitions_digest(partial.plan->mdp), cmdp::transitions_digest(whole->mdp));
@@ -274,13 +287,10 @@ TEST(Artifact, BuildInterruptedDuringRefinementResumes) {
   EXPECT_EQ(stopped.stage, 1u);
   EXPECT_GE(stopped.saved_chunks, 1u);
   EXPECT_LT(stopped.saved_chunks, stopped.total_chunks);
-  cmdp::PlanArtifact partial = cmdp::read_plan_file(path);
-  ASSERT_FALSE(partial.complete);
-  ASSERT_EQ(partial.plan->mdp.num_states(), sampled);  // the partial file holds the sampled states
-  cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, kBox2D, partial.options));
-  cmdp::finish_plan(partial.scene, *cmdp::make_engine(partial.scene, partial.engine, path), partial.options,
-                    *partial.plan, cmdp_test::journalled(&dir, nullptr, 1));  // resumed on another thread count
-  EXPECT_EQ(dir.loaded(), (sampled + opt.chunk_states - 1) / opt.chunk_states + stopped.saved_chunks);
+  ASSERT_EQ(cmdp::read_plan_file(path).plan->mdp.num_states(), sampled);  // the partial file holds the sampled states
+  const Resumed resumed = resume_on_one_thread(path);
+  const cmdp::PlanArtifact& partial = resumed.art;
+  EXPECT_EQ(resumed.loaded, (sampled + opt.chunk_states - 1) / opt.chunk_states + stopped.saved_chunks);
 
   const auto whole = cmdp::plan_composite(scene, *cmdp::make_engine(scene), opt);
   ASSERT_EQ(whole->refined.size(), 2u);
@@ -305,11 +315,8 @@ TEST(Artifact, BuildInterruptedDuringAnEntryRoundResumes) {
   const cmdp::BuildInterrupted stopped = build_until_stopped(scene, opt, *plan, path, 1, /*stage=*/1);
   EXPECT_EQ(stopped.stage, 1u);
   EXPECT_LT(stopped.saved_chunks, stopped.total_chunks);
-  cmdp::PlanArtifact partial = cmdp::read_plan_file(path);
-  ASSERT_FALSE(partial.complete);
-  cmdp::ChunkDirectory dir(path, cmdp::build_tag(*partial.plan, kBox2D, partial.options));
-  cmdp::finish_plan(partial.scene, *cmdp::make_engine(partial.scene, partial.engine, path), partial.options,
-                    *partial.plan, cmdp_test::journalled(&dir, nullptr, 1));
+  const Resumed resumed = resume_on_one_thread(path);
+  const cmdp::PlanArtifact& partial = resumed.art;
 
   const auto whole = cmdp::plan_composite(scene, *cmdp::make_engine(scene), opt);
   ASSERT_EQ(whole->entry.size(), 1u);
