@@ -12,7 +12,7 @@ const std::vector<EngineEntry>& engine_registry() {
       // (its skins, 0.01 per shape, overlap; the true shapes stay apart).
       {"box2d", "se2", "Box2D 2.4.1: planar polygons, exact Coulomb friction", {1e-4, 5e-4, 0.012},
        [](const Scene& scene, const EngineOptions& o) {
-         Box2DDef def;
+         Box2DDef def = box2d_def_for(scene);
          def.analytic_free_space = o.analytic_free_space;
          return make_box2d_engine(scene, def);
        },

@@ -1,7 +1,10 @@
 # A 0.5 x 1.6 peg that must go at least 0.7 into a 1.5-deep hole with 0.025 of play per side (SE2).
 # With few contact samples (30) and no entry states the hole has no states of its own and every
 # trial fails; the plan grown where the goal is entered succeeds (tests/mdp/entry_states.cpp).
+# Its scale is 1 (not the body's largest side, 1.6), so that its play per side, 0.0275, leaves Box2D at
+# its length factor 1 (at scale 1.6 the play is 0.017 scales, and Box2D runs 4.7 times finer).
 name: deep_hole
+scale: 1.0
 description: a 0.5 x 1.6 peg at least 0.7 into a 0.555 wide, 1.5 deep hole
 body:
   - [[-0.25, -1.6], [0.25, -1.6], [0.25, 0.0], [-0.25, 0.0]]

@@ -1,7 +1,8 @@
-# peg_in_hole with 0.008 of play per side: under Box2D's skins (0.01 per shape), so the hole cannot
-# be entered (docs/scene-format.md, Skin) and every plan for it fails -- and says so.
+# peg_in_hole with 0.008 of play per side (1.6% of the width): under Box2D's skins at the parts' size
+# (0.01 per shape), which would close the hole; cmdp runs Box2D at a length factor of 10 here
+# (box2d_def_for), and it plans (tests/engines, tests/mdp/entry_states.cpp).
 name: tight_hole
-description: peg_in_hole with 0.008 of play per side, closed by Box2D's skins
+description: peg_in_hole with 0.008 of play per side
 body:
   - [[-0.25, -1.0], [0.25, -1.0], [0.25, 0.0], [-0.25, 0.0]]
 obstacles:

@@ -6,6 +6,7 @@
 #include <box2d/b2_world.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -343,12 +344,65 @@ TEST(Box2DEngine, RemadeFromWhatAPlanFileRecords) {
   EngineInfo bad = info;
   bad.parameters[1].second = 0.5;
   refused(bad, "velocity_iterations = 0.5");
-  bad = info;
-  bad.parameters.pop_back();
-  refused(bad, "position_iterations is missing");  // no silent default
+  const auto without = [&](const std::string& name) {
+    EngineInfo out = info;
+    out.parameters.erase(std::remove_if(out.parameters.begin(), out.parameters.end(),
+                                        [&](const auto& p) { return p.first == name; }),
+                         out.parameters.end());
+    return out;
+  };
+  refused(without("position_iterations"), "position_iterations is missing");  // no silent default
+  // Files from before length factors were planned at 1.
+  EXPECT_EQ(make_box2d_engine(scene, without("length_factor"), "plan.h5")->info().parameters, info.parameters);
   bad = info;
   bad.parameters.emplace_back("gravity", 1.0);
   refused(bad, "unknown");
+}
+
+// A hole with 0.008 of play per side is narrower than Box2D's skins at the parts' size (0.01 per
+// shape): the aligned peg stops on its mouth. At the length factor box2d_def_for chooses (0.08 / 0.008)
+// the skins are a tenth as thick against the parts, and the peg goes in without penetrating.
+TEST(Box2DEngine, ATightHoleIsSimulatedAtAFinerLength) {
+  for (const char* name : {"peg_in_hole", "narrow_corridor", "block_opening"})
+    EXPECT_EQ(box2d_def_for(load_scene(name)).length_factor, 1.0) << name;
+  const Scene tight = load_scene(std::string(CMDP_TEST_DATA_DIR) + "/tight_hole.yaml");
+  const Box2DDef fine = box2d_def_for(tight);
+  EXPECT_NEAR(fine.length_factor, 10.0, 1e-3);  // the gap measured in floats
+  const auto pushed_down = [&](const Box2DDef& def) {
+    auto sim = make_box2d_engine(tight, def)->make_simulator();
+    Pose p{0.0, 1.1, 0.0};
+    for (int i = 0; i < 6; ++i) p = sim->propagate(p, Twist{0.0, -1.0, 0.0}, Twist{}, tight.physics.dt);
+    return p;
+  };
+  EXPECT_GT(pushed_down(Box2DDef{})[kY], 1.0);           // on the mouth
+  EXPECT_NEAR(pushed_down(fine)[kY], 0.5, 1e-6);          // 0.5 into the hole, free motion
+  Box2DDef engine_only = fine;
+  engine_only.analytic_free_space = false;
+  EXPECT_NEAR(pushed_down(engine_only)[kY], 0.5, 1e-4);   // the engine agrees
+  // Lengths come out in planner units whatever the factor: the true gap, and the skins' share.
+  const Box2DSimulator coarse(tight), finer(tight, fine);
+  const Pose centred{0.0, 0.5, 0.0};
+  EXPECT_NEAR(finer.signed_distance(centred), coarse.signed_distance(centred), 1e-6);
+  EXPECT_NEAR(finer.signed_distance(centred), 0.008, 1e-6);
+  EXPECT_NEAR(finer.clearance(centred), 0.008 - 0.002, 1e-6);
+  // Noisy pushes sideways and down inside the hole: contact, never deeper than a tenth of the play.
+  auto sim = make_box2d_engine(tight, fine)->make_simulator();
+  double deepest = 0.0;
+  int touching = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    CounterRng rng(7, Stream::Simulate, static_cast<std::uint64_t>(trial));
+    Pose p{0.0, 0.7, 0.0};
+    for (int step = 0; step < 10; ++step) {
+      const Twist u{rng.uniform() < 0.5 ? -1.0 : 1.0, -0.5, 0.3 * (2.0 * rng.uniform() - 1.0)};
+      p = sim->propagate(p, u, Twist{0.1 * rng.normal(), 0.1 * rng.normal(), 0.1 * rng.normal()}, tight.physics.dt);
+      deepest = std::min(deepest, finer.signed_distance(p));
+      touching += finer.clearance(p) <= 0.0 ? 1 : 0;
+    }
+  }
+  std::printf("tight hole, length factor 10: %d of 200 steps touching, deepest penetration %.2g (play 0.008)\n",
+              touching, -deepest);
+  EXPECT_GT(touching, 50);
+  EXPECT_GT(deepest, -0.0008);
 }
 
 // Box2D aborts on values a float cannot hold; the engine refuses them with an exception instead.

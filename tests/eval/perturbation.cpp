@@ -117,7 +117,9 @@ TEST(Perturbation, TheControllerKeepsItsBeliefInAChangedWorld) {
   const auto factory = [&] { return std::make_unique<WaypointController>(wp); };
   const EvalOptions opt = cmdp_test::trials(300, 0);
   const Evaluation nominal = evaluate(scene, *engine, factory, opt, nullptr);
-  for (const char* item : {"shift=0.05,0", "body_scale=1.05", "sigma=0.8"}) {
+  // (A body 1.1 times as large leaves 0.0025 of play per side; at 1.05, 0.015, Box2D at its finer
+  // length factor finds it about as easy as the nominal 0.0275.)
+  for (const char* item : {"shift=0.05,0", "body_scale=1.1", "sigma=0.8"}) {
     const Scene world = perturbed(scene, parse_perturbation({item}));
     const Evaluation e = evaluate(world, *make_engine(world), factory, opt, nullptr);
     EXPECT_LT(e.success_rate, nominal.ci_lo) << item << ": " << e.successes << " vs " << nominal.successes;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "cmdp/artifact.hpp"
+#include "cmdp/engines/box2d.hpp"
 #include "cmdp/mdp/entry_states.hpp"
 #include "cmdp/noise.hpp"
 #include "test_support.hpp"
@@ -82,11 +83,11 @@ TEST(EntryStates, APlanWhoseRolloutsFailGrowsWhereTheGoalIsEntered) {
   EXPECT_EQ(transitions_digest(again->mdp), transitions_digest(grown->mdp));
 }
 
-// A hole narrower than Box2D's skins cannot be entered (docs/scene-format.md, Skin): no growth
-// helps, and the plan says so.
+// A hole narrower than Box2D's skins cannot be entered (docs/scene-format.md, Skin): at the length
+// factor 1 (not the one box2d_def_for chooses for it) no growth helps, and the plan says so.
 TEST(EntryStates, APlanWhoseOwnRolloutsFailSaysSo) {
   const Scene scene = load_scene(std::string(CMDP_TEST_DATA_DIR) + "/tight_hole.yaml");
-  const auto engine = make_engine(scene);
+  const auto engine = make_box2d_engine(scene, Box2DDef{});
   const auto plan = plan_composite(scene, *engine, cmdp_test::plan_options(300, 0, 2), cmdp_test::threads(2));
   ASSERT_EQ(plan->refine_successes.size(), plan->refined.size());
   EXPECT_EQ(plan->refine_trials, 200u);

@@ -240,12 +240,17 @@ def test_a_plan_without_a_way_into_the_goal_warns(tmp_path):
 
 
 def test_a_plan_whose_own_rollouts_fail_warns():
-    """A hole under Box2D's skins cannot be entered: the plan grows, fails its rollouts and says so."""
-    with pytest.warns(cmdp.PlanWarning, match="reached the goal in only 0 of 200"):
-        plan = cmdp.plan(cmdp.Scene("tests/data/tight_hole.yaml"), "composite", samples=300)
+    """The deep hole with 30 contact samples and no entry states: its rollouts fail, and it says so."""
+    deep = cmdp.Scene("tests/data/deep_hole.yaml")
+    with pytest.warns(cmdp.PlanWarning, match="reached the goal in only"):
+        plan = cmdp.plan(deep, "composite", samples=30, entry_rounds=0)
     report = plan.report()
-    assert report["composite"]["refine_successes"][-1] == 0 and report["composite"]["entry_states"]
+    assert 2 * report["composite"]["refine_successes"][-1] < 200 and report["composite"]["entry_states"] == []
     assert plan.warnings == report["warnings"] == plan.describe()["warnings"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # grown where the goal is entered, it succeeds and warns of nothing
+        grown = cmdp.plan(deep, "composite", samples=30)
+    assert grown.report()["composite"]["entry_states"] and grown.warnings == []
 
 
 def test_decisions_say_whether_to_go_on(composite):

@@ -15,7 +15,16 @@ struct Box2DDef {
   bool analytic_free_space = true;
   int velocity_iterations = 8;
   int position_iterations = 3;
+  // Box2D metres per planner unit. Box2D's skins (0.01 per shape), slop and substep limit are
+  // metres: a factor k makes them k times finer against the parts (and the engine's calls about k
+  // times longer in contact), so that a tight hole stays open (box2d_def_for).
+  double length_factor = 1.0;
 };
+
+// The definition for `scene`: where the task's clearance c (`clearance:`, else the true gap at the
+// first goal region's centre) is under 0.02 planner units, a length factor of 0.08 / c (the skins'
+// sum a quarter of the play), up to 1000; otherwise the defaults.
+Box2DDef box2d_def_for(const Scene& scene);
 
 // The engine for `scene` (copied: the engine does not refer to it afterwards).
 std::unique_ptr<Engine> make_box2d_engine(const Scene& scene, const Box2DDef& def = {});

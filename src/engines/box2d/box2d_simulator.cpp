@@ -54,9 +54,29 @@ b2PolygonShape make_shape(const Polygon& p) {
 
 double box2d_polygon_skin() { return b2_polygonRadius; }
 
+Box2DDef box2d_def_for(const Scene& scene) {
+  Box2DDef out;
+  double gap = scene.units.clearance;
+  if (!(gap > 0) && !scene.goals.empty()) {
+    const Box2DSimulator probe(scene);
+    Pose centre;
+    for (int a = 0; a < 3; ++a) centre[a] = scene.goals[0].axis[a].mid();
+    gap = probe.signed_distance(centre);  // the true shapes' gap
+  }
+  if (gap > 0 && gap < 0.02) out.length_factor = std::min(1000.0, 0.08 / gap);
+  return out;
+}
+
 Box2DEngine::Box2DEngine(const Scene& scene, const Box2DDef& def) : scene_(scene), def_(def) {
   if (!std::holds_alternative<PlanarParts>(scene.parts) || scene.space->dim() != 3)
     throw std::invalid_argument("the Box2D engine simulates SE2 scenes (polygons in the plane)");
+  if (!(def.length_factor >= 1.0 && def.length_factor <= 1000.0))
+    throw std::invalid_argument("the Box2D engine's length factor must be from 1 to 1000");
+  const double k = def.length_factor;
+  parts_ = std::get<PlanarParts>(scene.parts);
+  for (auto* polygons : {&parts_.body, &parts_.obstacles})
+    for (Polygon& polygon : *polygons)
+      for (Vec2& v : polygon) v = {v.x * k, v.y * k};
   double mass = 0.0;
   for (const auto& p : parts().body) {
     body_shapes_.push_back(make_shape(p));
@@ -69,7 +89,7 @@ Box2DEngine::Box2DEngine(const Scene& scene, const Box2DDef& def) : scene_(scene
   local_com_x_ /= mass;
   local_com_y_ /= mass;
   for (const auto& p : parts().obstacles) obstacle_shapes_.push_back(make_shape(p));
-  body_radius_ = scene_.body_radius();
+  body_radius_ = scene_.body_radius() * k;
 }
 
 std::unique_ptr<Simulator> Box2DEngine::make_simulator() const { return std::make_unique<Box2DSimulator>(*this); }
@@ -82,6 +102,7 @@ void visit_def(Def& def, Visitor&& v) {
   v("analytic_free_space", def.analytic_free_space);
   v("velocity_iterations", def.velocity_iterations);
   v("position_iterations", def.position_iterations);
+  v("length_factor", def.length_factor);
 }
 }  // namespace
 
@@ -106,10 +127,13 @@ std::unique_ptr<Engine> make_box2d_engine(const Scene& scene, const EngineInfo& 
     const std::string what = std::string("box2d engine parameter ") + name;
     const auto it = std::find_if(info.parameters.begin(), info.parameters.end(),
                                  [&](const auto& p) { return p.first == name; });
+    if (it == info.parameters.end() && std::string(name) == "length_factor") return;  // older files: 1
     if (it == info.parameters.end()) throw InputError(source, 0, what + " is missing");
     const double v = it->second;
-    const bool ok = std::is_same_v<Field, bool> ? (v == 0.0 || v == 1.0)
-                                                : (std::isfinite(v) && v == std::floor(v) && v >= 1 && v <= 1000);
+    const bool whole = std::is_same_v<Field, int>;
+    const bool ok = std::is_same_v<Field, bool>
+                        ? (v == 0.0 || v == 1.0)
+                        : (std::isfinite(v) && (!whole || v == std::floor(v)) && v >= 1 && v <= 1000);
     if (!ok) throw InputError(source, 0, what + " = " + std::to_string(v) + " is out of range");
     field = static_cast<Field>(v);
     ++found;
@@ -121,15 +145,19 @@ std::unique_ptr<Engine> make_box2d_engine(const Scene& scene, const EngineInfo& 
 }
 
 Box2DSimulator::Box2DSimulator(const Box2DEngine& engine)
-    : engine_(engine), scene_(engine_.scene()), parts_(engine_.parts()), friction_(static_cast<float>(scene_.physics.friction)) {
+    : engine_(engine),
+      k_(engine_.def().length_factor),
+      scene_(engine_.scene()),
+      parts_(engine_.parts()),
+      friction_(static_cast<float>(scene_.physics.friction)) {
   placed_.resize(parts_.body.size());
 }
 
 void Box2DSimulator::set_world(const World& world) {
   moved_ = world.fixture.has_value();
   const Pose f = world.fixture.value_or(Pose{});
-  fixture_x_ = f[kX];
-  fixture_y_ = f[kY];
+  fixture_x_ = f[kX] * k_;
+  fixture_y_ = f[kY] * k_;
   fixture_angle_ = f[kTheta];
   fixture_cos_ = std::cos(fixture_angle_);
   fixture_sin_ = std::sin(fixture_angle_);
@@ -149,10 +177,16 @@ Pose Box2DSimulator::from_scene(const Pose& p) const {
 }
 
 double Box2DSimulator::sweep(const Twist& v, double dt) const {
+  return sweep_in_metres(Twist{v[kX] * k_, v[kY] * k_, v[kTheta]}, dt) / k_;
+}
+
+double Box2DSimulator::sweep_in_metres(const Twist& v, double dt) const {
   return (std::hypot(v[kX], v[kY]) + engine_.body_radius() * std::abs(v[kTheta])) * dt;
 }
 
-double Box2DSimulator::signed_distance(const Pose& pose) const { return signed_distance(pose, nullptr); }
+double Box2DSimulator::signed_distance(const Pose& pose) const {
+  return signed_distance(to_metres(pose), nullptr) / k_;
+}
 
 double Box2DSimulator::signed_distance(const Pose& pose, std::vector<double>* pair_separation) const {
   for (size_t i = 0; i < placed_.size(); ++i) place_into(parts_.body[i], pose, placed_[i]);
@@ -187,7 +221,10 @@ double Box2DSimulator::signed_distance(const Pose& pose, std::vector<double>* pa
   return best;
 }
 
-bool Box2DSimulator::is_valid(const Pose& pose) const { return is_valid_in_scene(moved_ ? to_scene(pose) : pose); }
+bool Box2DSimulator::is_valid(const Pose& pose) const {
+  const Pose p = to_metres(pose);
+  return is_valid_in_scene(moved_ ? to_scene(p) : p);
+}
 
 bool Box2DSimulator::is_valid_in_scene(const Pose& pose) const {
   for (size_t i = 0; i < placed_.size(); ++i) {
@@ -199,7 +236,8 @@ bool Box2DSimulator::is_valid_in_scene(const Pose& pose) const {
 }
 
 double Box2DSimulator::clearance(const Pose& pose) const {
-  return signed_distance(moved_ ? to_scene(pose) : pose) - 2.0 * b2_polygonRadius;
+  const Pose p = to_metres(pose);
+  return (signed_distance(moved_ ? to_scene(p) : p, nullptr) - 2.0 * b2_polygonRadius) / k_;
 }
 
 
@@ -217,15 +255,17 @@ void require_finite(const Pose& pose, const Twist& v, double dt) {
 }
 }  // namespace
 
-Pose Box2DSimulator::propagate(const Pose& pose, const Twist& command, const Twist& noise, double dt) {
+Pose Box2DSimulator::propagate(const Pose& planner_pose, const Twist& command, const Twist& noise, double dt) {
   ++stats_.calls;
-  const Twist v = command + noise;
-  require_finite(pose, v, dt);
-  if (!moved_) return propagate_in_scene(pose, v, dt);
+  const Twist u = command + noise;
+  require_finite(planner_pose, u, dt);
+  const Pose pose = to_metres(planner_pose);
+  const Twist v{u[kX] * k_, u[kY] * k_, u[kTheta]};
+  if (!moved_) return from_metres(propagate_in_scene(pose, v, dt));
   Twist turned = v;  // the pivot's velocity in the scene's frame
   turned[kX] = fixture_cos_ * v[kX] + fixture_sin_ * v[kY];
   turned[kY] = -fixture_sin_ * v[kX] + fixture_cos_ * v[kY];
-  return from_scene(propagate_in_scene(to_scene(pose), turned, dt));
+  return from_metres(from_scene(propagate_in_scene(to_scene(pose), turned, dt)));
 }
 
 Pose Box2DSimulator::propagate_in_scene(const Pose& pose, const Twist& v, double dt) {
@@ -244,7 +284,7 @@ std::pair<double, double> Box2DSimulator::centre_of_mass(double x, double y, dou
 
 int Box2DSimulator::substeps(const Twist& v, double dt) const {
   const int min_steps = static_cast<int>(std::ceil(scene_.physics.substeps * dt / scene_.physics.dt - 1e-9));
-  return std::max({1, min_steps, static_cast<int>(std::ceil(sweep(v, dt) / kMaxSubstepMotion))});
+  return std::max({1, min_steps, static_cast<int>(std::ceil(sweep_in_metres(v, dt) / kMaxSubstepMotion))});
 }
 
 // Box2D's position solver evaluates the separation of a manifold point (built at the start of a
@@ -270,7 +310,7 @@ static double end_separation(const b2Manifold& m, int q, const b2Transform& xfA,
 // first violation ends the check (tests/engines/box2d_simulator.cpp compares with the engine).
 bool Box2DSimulator::contact_motion_is_free(const Pose& pose, const Twist& v, double dt) {
   // The pose's separations were remembered with its clearance (free_motion_is_clear ran first).
-  const double reach = sweep(v, dt) + 2.0 * b2_polygonRadius + kAnalyticMargin;
+  const double reach = sweep_in_metres(v, dt) + 2.0 * b2_polygonRadius + kAnalyticMargin;
   near_.clear();
   const std::size_t obstacles = engine_.obstacle_shapes().size();
   for (std::size_t j = 0; j < obstacles; ++j)
@@ -327,7 +367,7 @@ bool Box2DSimulator::free_motion_is_clear(const Pose& pose, const Twist& v, doub
     memo_pose_ = pose;
     memo_clearance_ = signed_distance(pose, &memo_separation_) - 2.0 * b2_polygonRadius;
   }
-  const double L = sweep(v, dt);
+  const double L = sweep_in_metres(v, dt);
   if (memo_clearance_ > L + kAnalyticMargin) return true;
   if (memo_clearance_ <= 0.0) return false;
   constexpr int kIntervals = 4;
@@ -335,7 +375,7 @@ bool Box2DSimulator::free_motion_is_clear(const Pose& pose, const Twist& v, doub
   for (int k = 1; k <= kIntervals; ++k) {
     const double t = dt * k / kIntervals;
     const double c =  // in the scene's frame, as everything here
-        signed_distance({pose[kX] + v[kX] * t, pose[kY] + v[kY] * t, pose[kTheta] + v[kTheta] * t}) -
+        signed_distance({pose[kX] + v[kX] * t, pose[kY] + v[kY] * t, pose[kTheta] + v[kTheta] * t}, nullptr) -
         2.0 * b2_polygonRadius;
     if (previous + c <= L / kIntervals + kAnalyticMargin) return false;
     previous = c;
@@ -343,11 +383,11 @@ bool Box2DSimulator::free_motion_is_clear(const Pose& pose, const Twist& v, doub
   return true;
 }
 
-CoerceResult Box2DSimulator::coerce(const Pose& pose, int max_iterations) {
-  require_finite(pose, Twist{}, scene_.physics.dt);
-  if (!moved_) return coerce_in_scene(pose, max_iterations);
-  CoerceResult r = coerce_in_scene(to_scene(pose), max_iterations);
-  r.pose = from_scene(r.pose);
+CoerceResult Box2DSimulator::coerce(const Pose& planner_pose, int max_iterations) {
+  require_finite(planner_pose, Twist{}, scene_.physics.dt);
+  const Pose pose = to_metres(planner_pose);
+  CoerceResult r = coerce_in_scene(moved_ ? to_scene(pose) : pose, max_iterations);
+  r.pose = from_metres(moved_ ? from_scene(r.pose) : r.pose);
   return r;
 }
 

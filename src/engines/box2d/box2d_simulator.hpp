@@ -24,7 +24,7 @@ class Box2DEngine final : public Engine {
   bool analytic_free_space() const override { return def_.analytic_free_space; }
 
   const Scene& scene() const { return scene_; }
-  const PlanarParts& parts() const { return std::get<PlanarParts>(scene_.parts); }  // checked when made
+  const PlanarParts& parts() const { return parts_; }  // in Box2D's metres (def().length_factor)
   const Box2DDef& def() const { return def_; }
   const std::vector<b2PolygonShape>& body_shapes() const { return body_shapes_; }
   const std::vector<b2PolygonShape>& obstacle_shapes() const { return obstacle_shapes_; }
@@ -35,6 +35,7 @@ class Box2DEngine final : public Engine {
  private:
   Scene scene_;
   Box2DDef def_;
+  PlanarParts parts_;  // the scene's polygons in Box2D's metres
   std::vector<b2PolygonShape> body_shapes_;
   std::vector<b2PolygonShape> obstacle_shapes_;
   double local_com_x_ = 0.0, local_com_y_ = 0.0;  // body centre of mass in the body frame
@@ -59,6 +60,10 @@ class Box2DSimulator final : public Simulator {
   double signed_distance(const Pose& pose) const;
 
  private:
+  // Everything below is in Box2D's metres: poses and twists convert where they come in and go out.
+  Pose to_metres(const Pose& p) const { return {p[0] * k_, p[1] * k_, p[2]}; }
+  Pose from_metres(const Pose& p) const { return {p[0] / k_, p[1] / k_, p[2]}; }
+  double sweep_in_metres(const Twist& v, double dt) const;
   // The same in the scene's frame, where the shapes are: a moved fixture is the body moved back.
   Pose propagate_in_scene(const Pose& pose, const Twist& v, double dt);
   bool is_valid_in_scene(const Pose& pose) const;
@@ -76,6 +81,7 @@ class Box2DSimulator final : public Simulator {
   std::pair<double, double> centre_of_mass(double x, double y, double angle) const;
 
   const Box2DEngine engine_;  // a copy (shapes and scene): cheap, made once per thread
+  const double k_;            // its length factor
   const Scene& scene_;        // engine_'s
   const PlanarParts& parts_;  // its polygons
   // The world set (set_world): the fixture's placement (cos, sin of its angle) and the friction.
