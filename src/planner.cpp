@@ -398,8 +398,9 @@ std::vector<std::string> plan_warnings(const Scene& scene, const Plan& plan) {
     out.push_back("the plan's own rollouts in its last refinement round (planning's seeds) reached the goal in only " +
                   std::to_string(reached) + " of " + std::to_string(trials) +
                   ": expect most trials to fail. More contact samples (--samples), refinement rounds (--refine) or "
-                  "entry rounds (--entry-rounds) may help; a gap narrower than the engine's contact skins cannot be "
-                  "entered at all (docs/scene-format.md, Skin)");
+                  "entry rounds (--entry-rounds) may help; where the task's play is finer than the gap at the goal "
+                  "region's centre, say it in the scene (clearance:, docs/scene-format.md) so that the engine's skins "
+                  "are sized to it");
   return out;
 }
 
