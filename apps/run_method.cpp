@@ -84,8 +84,9 @@ RunReport run_method(const cmdp::Scene& scene, RunArgs a) {
   print_warnings(report);
   if (!plan) report.waypoint = waypoint;
   report.perturbation = perturbation;
-  // The controller believes `scene`; the trials run in `world` (the same scene unless perturbed).
-  const auto world_engine = perturbation ? cmdp::make_engine(world, a.engine) : nullptr;
+  // The controller believes `scene`; the trials run in `world` (the same scene unless perturbed), in
+  // the plan's engine as it was set for the plan (as cmdp evaluate runs a plan file's).
+  const auto world_engine = perturbation ? cmdp::make_engine(world, engine->info(), "cmdp run") : nullptr;
   add_evaluation(report, world, world_engine ? *world_engine : *engine, factory, plan.get(), eval_args(a));
   report.plan_file = a.output;
   if (!a.learning_plot.empty()) {

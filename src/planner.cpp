@@ -257,9 +257,9 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
   };
   // A plan without a way in, or whose rollouts mostly fail, grows where the goal is entered: the
   // entry states join the round's additions (cp.entry_rounds times at most).
-  // A refinement round grows when nearly all its rollouts fail (an early round's policy may well
-  // fail half of them and be refined to success: block_opening's first round does); after the
-  // last round, a policy that fails most of them grows too.
+  // A refinement round after the first grows when nearly all its rollouts fail, the last round when
+  // most do. (The first round's policy is the unrefined cloud's: in SE3 it fails all 200 rollouts
+  // even where refinement alone reaches 100%, peg_in_hole_3d; block_opening's fails half.)
   int entries = 0;
   const auto failing_share = [&](double share) {
     return last.trials > 0 && static_cast<double>(last.successes) < share * static_cast<double>(last.trials);
@@ -291,7 +291,7 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
       plan.refined.push_back(last.added.size());
       plan.refine_successes.push_back(last.successes);
       std::vector<Pose> added = last.added;
-      grow_if_failing(added, round < rounds ? 0.1 : 0.5);
+      if (round > 1 || rounds == 1) grow_if_failing(added, round < rounds ? 0.1 : 0.5);
       if (added.empty()) break;
       add_states(added, "refinement " + std::to_string(refinement_round));
       stale = true;

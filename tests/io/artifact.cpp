@@ -302,8 +302,8 @@ TEST(Artifact, BuildInterruptedDuringRefinementResumes) {
 }
 
 // The deep hole with few contact samples grows where the goal is entered (tests/mdp/entry_states.cpp):
-// nearly all of its first refinement round's rollouts fail, so that round (stage 1 of the build) adds
-// the entry states beside its own.
+// most of its second (and last) refinement round's rollouts fail, so that round (stage 2 of the build)
+// adds the entry states beside its own.
 TEST(Artifact, BuildInterruptedDuringAnEntryRoundResumes) {
   const cmdp::Scene scene = cmdp::load_scene(std::string(CMDP_TEST_DATA_DIR) + "/deep_hole.yaml");
   const std::string path = scratch("entering.h5").string();
@@ -312,8 +312,8 @@ TEST(Artifact, BuildInterruptedDuringAnEntryRoundResumes) {
   opt.chunk_states = 64;
   auto plan = cmdp::sample_plan(scene, *cmdp::make_engine(scene), opt, cmdp::Method::Composite);
   cmdp::write_partial_plan_file(path, scene, kBox2D, opt, *plan);
-  const cmdp::BuildInterrupted stopped = build_until_stopped(scene, opt, *plan, path, 1, /*stage=*/1);
-  EXPECT_EQ(stopped.stage, 1u);
+  const cmdp::BuildInterrupted stopped = build_until_stopped(scene, opt, *plan, path, 1, /*stage=*/2);
+  EXPECT_EQ(stopped.stage, 2u);
   EXPECT_LT(stopped.saved_chunks, stopped.total_chunks);
   const Resumed resumed = resume_on_one_thread(path);
   const cmdp::PlanArtifact& partial = resumed.art;
