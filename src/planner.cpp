@@ -257,17 +257,16 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
   };
   // A plan without a way in, or whose rollouts mostly fail, grows where the goal is entered: the
   // entry states join the round's additions (cp.entry_rounds times at most).
-  // A refinement round after the first grows when nearly all its rollouts fail, the last round when
-  // most do. (The first round's policy is the unrefined cloud's: in SE3 it fails all 200 rollouts
-  // even where refinement alone reaches 100%, peg_in_hole_3d; block_opening's fails half.)
+  // A refinement round grows when none of its rollouts reach the goal, the last round when most fail.
+  // Not the first round: the unrefined cloud's policy fails all 200 rollouts in SE3 even where
+  // refinement alone reaches 100% (peg_in_hole_3d); nor a round with a few successes (a square peg
+  // with 5% of play: 2 of 200 in the second round, 200 of 200 in the fourth, without growth).
   int entries = 0;
-  const auto failing_share = [&](double share) {
-    return last.trials > 0 && static_cast<double>(last.successes) < share * static_cast<double>(last.trials);
-  };
-  const auto mostly_failing = [&] { return failing_share(0.5); };
-  const auto grow_if_failing = [&](std::vector<Pose>& added, double share) {
+  const auto mostly_failing = [&] { return last.trials > 0 && 2 * last.successes < last.trials; };
+  const auto grow_if_failing = [&](std::vector<Pose>& added, bool last_round) {
     if (entries >= cp.entry_rounds) return;
-    if (reach_warnings(goal_reach(plan.mdp, plan.solution, scene.start)).empty() && !failing_share(share)) return;
+    const bool failing = last_round ? mostly_failing() : (last.trials > 0 && last.successes == 0);
+    if (reach_warnings(goal_reach(plan.mdp, plan.solution, scene.start)).empty() && !failing) return;
     EntryOptions eo;
     eo.max_steps = scene.step_budget;
     eo.radius = cp.refine_radius;
@@ -291,7 +290,7 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
       plan.refined.push_back(last.added.size());
       plan.refine_successes.push_back(last.successes);
       std::vector<Pose> added = last.added;
-      if (round > 1 || rounds == 1) grow_if_failing(added, round < rounds ? 0.1 : 0.5);
+      if (refinement_round > 1 || rounds == 1) grow_if_failing(added, round == rounds);
       if (added.empty()) break;
       add_states(added, "refinement " + std::to_string(refinement_round));
       stale = true;
@@ -302,7 +301,7 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     assemble(plan.mdp, rows, /*keep=*/true);
     solve_plan(scene, opt, plan, run);
     std::vector<Pose> added;
-    grow_if_failing(added, 0.5);
+    grow_if_failing(added, true);
     if (!added.empty()) add_states(added, "entry");
   }
   // Rollouts that mostly failed before the last states were added: refined again, growing where
