@@ -257,7 +257,8 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
   };
   // A plan without a way in, or whose rollouts mostly fail, grows where the goal is entered: the
   // entry states join the round's additions (cp.entry_rounds times at most).
-  // A refinement round grows when none of its rollouts reach the goal, the last round when most fail.
+  // A refinement round grows when none of its rollouts reach the goal, the last round when most fail
+  // or the plan has no way in.
   // Not the first round: the unrefined cloud's policy fails all 200 rollouts in SE3 even where
   // refinement alone reaches 100% (peg_in_hole_3d); nor a round with a few successes (a square peg
   // with 5% of play: 2 of 200 in the second round, 200 of 200 in the fourth, without growth).
@@ -265,8 +266,12 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
   const auto mostly_failing = [&] { return last.trials > 0 && 2 * last.successes < last.trials; };
   const auto grow_if_failing = [&](std::vector<Pose>& added, bool last_round) {
     if (entries >= cp.entry_rounds) return;
-    const bool failing = last_round ? mostly_failing() : (last.trials > 0 && last.successes == 0);
-    if (reach_warnings(goal_reach(plan.mdp, plan.solution, scene.start)).empty() && !failing) return;
+    // (A round's cloud may have no way in yet and be given one by the next round's states: the 5%
+    // peg's second round has none, its fourth round's rollouts all reach the goal.)
+    const bool failing =
+        last_round ? mostly_failing() || !reach_warnings(goal_reach(plan.mdp, plan.solution, scene.start)).empty()
+                   : last.trials > 0 && last.successes == 0;
+    if (!failing) return;
     EntryOptions eo;
     eo.max_steps = scene.step_budget;
     eo.radius = cp.refine_radius;
