@@ -18,6 +18,7 @@ TEST(LoopRate3d, AnyLoopRateKeepsThePlansSuccess) {
   const auto engine = make_engine(scene);
   PlanOptions po = cmdp_test::plan_options(300, 0, 2);
   po.samples_per_action = 4;
+  po.composite.entry_rounds = 0;  // the sizes of its figures, planned before plans grew (their test: tests/mdp/entry_states.cpp)
   const auto plan = make_plan(scene, *engine, po, Method::Composite, cmdp_test::threads(2));
   const std::string file = (std::filesystem::temp_directory_path() / "cmdp_loop_rate_3d.h5").string();
   write_plan_file(file, scene, engine->info(), po, *plan, {});

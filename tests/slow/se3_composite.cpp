@@ -20,6 +20,7 @@ TEST(Se3Pipeline, CompositePlansAreDeterministicAndStoredWhole) {
   o.samples_per_action = 2;
   o.composite.refine_rounds = 1;
   o.composite.refine_trials = 50;
+  o.composite.entry_rounds = 0;  // a small plan at fixed sizes (growth's own tests: tests/mdp/entry_states.cpp)
   RunSettings one, two;
   one.threads = 1;
   two.threads = 2;
