@@ -41,6 +41,15 @@ class Cluster {
 
 // share_items and share_rows on `cluster`, or in this process alone (null, or one rank).
 std::vector<std::vector<double>> share_items(Cluster* cluster, std::size_t n, int threads, const ItemFn& fn);
+
+// An item's findings as share_items carries them: first the simulator calls it made (kCallValues
+// values: since `before` on `sim`), then the caller's own values, such as poses (dim coordinates each).
+constexpr std::size_t kCallValues = 2;
+void put_calls(std::vector<double>& item, const Simulator& sim, const SimStats& before);
+void add_calls(const std::vector<double>& item, SimStats& total);
+void put_poses(std::vector<double>& item, const std::vector<Pose>& poses, int dim);
+// The poses from value `from` to the item's end, appended to `to`.
+void take_poses(const std::vector<double>& item, std::size_t from, int dim, std::vector<Pose>& to);
 void share_rows(Cluster* cluster, std::vector<StateRows>& rows, std::size_t n, int threads, const RowsFn& fn);
 
 }  // namespace cmdp

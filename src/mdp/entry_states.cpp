@@ -32,20 +32,13 @@ EntryRound entry_poses(const Scene& scene, const NoiseModel& noise, const Mdp& m
           tree.nearest(p, &d);
           if (d > opt.radius) passed.push_back(p);
         }
-        out.push_back(static_cast<double>(sim.stats().calls - before.calls));
-        out.push_back(static_cast<double>(sim.stats().engine_calls - before.engine_calls));
-        for (const Pose& q : passed)
-          for (int k = 0; k < dim; ++k) out.push_back(q[k]);
+        put_calls(out, sim, before);
+        put_poses(out, passed, dim);
       });
   std::vector<Pose> passed;  // in flight and step order
   for (const std::vector<double>& f : found) {
-    round.stats.calls += static_cast<std::uint64_t>(f[0]);
-    round.stats.engine_calls += static_cast<std::uint64_t>(f[1]);
-    for (std::size_t j = 2; j + static_cast<std::size_t>(dim) <= f.size(); j += static_cast<std::size_t>(dim)) {
-      Pose q;
-      for (int k = 0; k < dim; ++k) q[k] = f[j + static_cast<std::size_t>(k)];
-      passed.push_back(q);
-    }
+    add_calls(f, round.stats);
+    take_poses(f, kCallValues, dim, passed);
   }
   round.added = kept_apart(*scene.space, passed, opt.radius);
   return round;

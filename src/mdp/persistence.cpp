@@ -23,8 +23,7 @@ PersistenceRound find_traps(const Scene& scene, const NoiseModel& noise, const E
                                 nullptr, Stream::Persistence, /*robust=*/true)
                             .success;
         executors[worker]->log_decisions(nullptr);
-        out.push_back(static_cast<double>(sims[worker].stats().calls - before.calls));
-        out.push_back(static_cast<double>(sims[worker].stats().engine_calls - before.engine_calls));
+        put_calls(out, sims[worker], before);
         out.push_back(ok ? 0.0 : 1.0);
         for (std::int64_t r : d) out.push_back(static_cast<double>(r));  // rows are far below 2^53
       });
@@ -32,10 +31,9 @@ PersistenceRound find_traps(const Scene& scene, const NoiseModel& noise, const E
   std::vector<std::vector<std::int64_t>> decided(trials);
   std::vector<char> failed(trials, 0);
   for (std::size_t i = 0; i < trials; ++i) {
-    out.stats.calls += static_cast<std::uint64_t>(found[i][0]);
-    out.stats.engine_calls += static_cast<std::uint64_t>(found[i][1]);
-    failed[i] = found[i][2] != 0.0;
-    for (std::size_t j = 3; j < found[i].size(); ++j) decided[i].push_back(static_cast<std::int64_t>(found[i][j]));
+    add_calls(found[i], out.stats);
+    failed[i] = found[i][kCallValues] != 0.0;
+    for (std::size_t j = kCallValues + 1; j < found[i].size(); ++j) decided[i].push_back(static_cast<std::int64_t>(found[i][j]));
   }
   // Counted in trial order: the same for any thread count.
   std::map<std::int64_t, TrappedRow> rows;

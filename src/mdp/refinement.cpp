@@ -32,24 +32,17 @@ RefinementRound refinement_poses(const Scene& scene, const NoiseModel& noise, co
           tree.nearest(p, &d);
           if (d > opt.radius) unseen.push_back(p);
         }
-        out.push_back(static_cast<double>(sim.stats().calls - before.calls));
-        out.push_back(static_cast<double>(sim.stats().engine_calls - before.engine_calls));
+        put_calls(out, sim, before);
         out.push_back(result.success ? 1.0 : 0.0);
-        for (const Pose& p : unseen)
-          for (int k = 0; k < dim; ++k) out.push_back(p[k]);
+        put_poses(out, unseen, dim);
       });
   RefinementRound round;
   round.trials = trials;
   std::vector<Pose> unseen;  // in trial and step order
   for (std::size_t i = 0; i < trials; ++i) {
-    round.stats.calls += static_cast<std::uint64_t>(found[i][0]);
-    round.stats.engine_calls += static_cast<std::uint64_t>(found[i][1]);
-    round.successes += found[i][2] > 0.5 ? 1 : 0;
-    for (std::size_t j = 3; j + static_cast<std::size_t>(dim) <= found[i].size(); j += static_cast<std::size_t>(dim)) {
-      Pose p;
-      for (int k = 0; k < dim; ++k) p[k] = found[i][j + static_cast<std::size_t>(k)];
-      unseen.push_back(p);
-    }
+    add_calls(found[i], round.stats);
+    round.successes += found[i][kCallValues] > 0.5 ? 1 : 0;
+    take_poses(found[i], kCallValues + 1, dim, unseen);
   }
   // Then, in order, keep those farther than radius from the ones kept before them.
   round.added = kept_apart(*scene.space, unseen, opt.radius);

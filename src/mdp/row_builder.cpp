@@ -103,6 +103,30 @@ std::vector<std::vector<double>> share_items(Cluster* cluster, std::size_t n, in
   return out;
 }
 
+void put_calls(std::vector<double>& item, const Simulator& sim, const SimStats& before) {
+  item.push_back(static_cast<double>(sim.stats().calls - before.calls));  // exact: far below 2^53
+  item.push_back(static_cast<double>(sim.stats().engine_calls - before.engine_calls));
+}
+
+void add_calls(const std::vector<double>& item, SimStats& total) {
+  total.calls += static_cast<std::uint64_t>(item[0]);
+  total.engine_calls += static_cast<std::uint64_t>(item[1]);
+}
+
+void put_poses(std::vector<double>& item, const std::vector<Pose>& poses, int dim) {
+  for (const Pose& p : poses)
+    for (int k = 0; k < dim; ++k) item.push_back(p[k]);
+}
+
+void take_poses(const std::vector<double>& item, std::size_t from, int dim, std::vector<Pose>& to) {
+  const auto d = static_cast<std::size_t>(dim);
+  for (std::size_t j = from; j + d <= item.size(); j += d) {
+    Pose p;
+    for (std::size_t k = 0; k < d; ++k) p[static_cast<int>(k)] = item[j + k];
+    to.push_back(p);
+  }
+}
+
 void share_rows(Cluster* cluster, std::vector<StateRows>& rows, std::size_t n, int threads, const RowsFn& fn) {
   if (cluster && cluster->size() > 1) return cluster->share_rows(rows, n, threads, fn);
   parallel_for(n, std::max(1, threads), [&](std::size_t i, int worker) { fn(i, worker, rows[i]); }, 64);
