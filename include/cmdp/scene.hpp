@@ -133,4 +133,15 @@ struct BuiltinScene {
 };
 const std::vector<BuiltinScene>& builtin_scenes();
 
+// The task's clearance, which sizes an engine's contact where it is tight: the scene's `clearance:`
+// (planner units), else the true shapes' gap at the first goal region's centre as `gap_at` measures
+// it (an engine's own probe); 0 when neither says. Engines below kTightClearance follow it
+// (box2d_def_for, bullet_def_for).
+constexpr double kTightClearance = 0.02;
+template <class GapAt>
+double task_clearance(const Scene& scene, GapAt&& gap_at) {
+  if (scene.units.clearance > 0) return scene.units.clearance;
+  return scene.goals.empty() ? 0.0 : gap_at(scene.goals[0].center());
+}
+
 }  // namespace cmdp

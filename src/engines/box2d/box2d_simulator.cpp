@@ -56,14 +56,8 @@ double box2d_polygon_skin() { return b2_polygonRadius; }
 
 Box2DDef box2d_def_for(const Scene& scene) {
   Box2DDef out;
-  double gap = scene.units.clearance;
-  if (!(gap > 0) && !scene.goals.empty()) {
-    const Box2DSimulator probe(scene);
-    Pose centre;
-    for (int a = 0; a < 3; ++a) centre[a] = scene.goals[0].axis[a].mid();
-    gap = probe.signed_distance(centre);  // the true shapes' gap
-  }
-  if (gap > 0 && gap < 0.02) out.length_factor = std::min(1000.0, 0.08 / gap);
+  const double gap = task_clearance(scene, [&](const Pose& p) { return Box2DSimulator(scene).signed_distance(p); });
+  if (gap > 0 && gap < kTightClearance) out.length_factor = std::min(1000.0, 4 * kTightClearance / gap);
   return out;
 }
 

@@ -297,16 +297,12 @@ class BulletEngine final : public Engine {
 
 BulletDef bullet_def_for(const Scene& scene) {
   BulletDef out;
-  double gap = scene.units.clearance;
-  if (!(gap > 0) && !scene.goals.empty()) {
+  const double gap = task_clearance(scene, [&](const Pose& p) {
     BulletDef def;
     def.analytic_free_space = false;
-    const BulletSimulator probe(compile(scene, def));
-    Pose centre;
-    for (int a = 0; a < 6; ++a) centre[a] = 0.5 * (scene.goals[0].axis[a].lo + scene.goals[0].axis[a].hi);
-    gap = probe.clearance(centre) + 2.0 * def.margin;  // the true shapes' gap
-  }
-  if (gap > 0 && gap < 0.02) {
+    return BulletSimulator(compile(scene, def)).clearance(p) + 2.0 * def.margin;  // the true shapes' gap
+  });
+  if (gap > 0 && gap < kTightClearance) {
     out.margin = gap / 20;
     out.max_substep_motion = gap / 2;
   }
