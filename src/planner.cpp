@@ -27,6 +27,10 @@
 
 namespace cmdp {
 namespace {
+// Fewer than half of a round's rollouts reached the goal: the plan grows (build_composite) and warns
+// (plan_warnings) on it.
+bool mostly_failed(std::uint64_t successes, std::uint64_t trials) { return 2 * successes < trials; }
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -255,19 +259,16 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     plan.stats.engine_calls += last.stats.engine_calls;
     stale = false;
   };
-  // A plan without a way in, or whose rollouts mostly fail, grows where the goal is entered: the
-  // entry states join the round's additions (cp.entry_rounds times at most).
-  // A refinement round grows when none of its rollouts reach the goal, the last round when most fail
-  // or the plan has no way in.
-  // Not the first round: the unrefined cloud's policy fails all 200 rollouts in SE3 even where
-  // refinement alone reaches 100% (peg_in_hole_3d); nor a round with a few successes (a square peg
-  // with 5% of play: 2 of 200 in the second round, 200 of 200 in the fourth, without growth).
+  // Where refinement is not working, the plan grows where the goal is entered: the entry states join
+  // a round's additions (cp.entry_rounds times at most) when none of its rollouts reach the goal, or,
+  // in the last round, when most fail or the plan has no way in. Not in the first round (the
+  // unrefined cloud's policy fails all 200 rollouts in SE3 even where refinement alone reaches 100%:
+  // peg_in_hole_3d), nor earlier at a few successes or a cloud without a way in yet (the square peg
+  // with 5% of play: 2 of 200 and no way in in the second round, 200 of 200 in the fourth).
   int entries = 0;
-  const auto mostly_failing = [&] { return last.trials > 0 && 2 * last.successes < last.trials; };
+  const auto mostly_failing = [&] { return last.trials > 0 && mostly_failed(last.successes, last.trials); };
   const auto grow_if_failing = [&](std::vector<Pose>& added, bool last_round) {
     if (entries >= cp.entry_rounds) return;
-    // (A round's cloud may have no way in yet and be given one by the next round's states: the 5%
-    // peg's second round has none, its fourth round's rollouts all reach the goal.)
     const bool failing =
         last_round ? mostly_failing() || !reach_warnings(goal_reach(plan.mdp, plan.solution, scene.start)).empty()
                    : last.trials > 0 && last.successes == 0;
@@ -302,7 +303,7 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     }
   };
   refine(cp.refine_rounds);
-  if (cp.refine_rounds == 0) {  // no rollouts: a plan without a way in grows
+  if (cp.refine_rounds == 0 && cp.entry_rounds > 0) {  // no rollouts: a plan without a way in grows
     assemble(plan.mdp, rows, /*keep=*/true);
     solve_plan(scene, opt, plan, run);
     std::vector<Pose> added;
@@ -398,7 +399,7 @@ std::vector<std::string> plan_warnings(const Scene& scene, const Plan& plan) {
   std::vector<std::string> out = reach_warnings(goal_reach(plan.mdp, plan.solution, scene.start));
   if (!out.empty() || plan.refine_successes.empty() || plan.refine_trials == 0) return out;
   const std::uint64_t reached = plan.refine_successes.back(), trials = plan.refine_trials;
-  if (2 * reached < trials)
+  if (mostly_failed(reached, trials))
     out.push_back("the plan's own rollouts in its last refinement round (planning's seeds) reached the goal in only " +
                   std::to_string(reached) + " of " + std::to_string(trials) +
                   ": expect most trials to fail. More contact samples (--samples), refinement rounds (--refine) or "

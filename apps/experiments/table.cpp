@@ -59,6 +59,7 @@ int run_table(const TableArgs& a) {
     else if (row.samples && !scene_sized) r.plan.samples = row.samples;
     if (row.as_paper && row.method == Method::Composite) {
       r.plan.composite.refine_rounds = 0;
+      r.plan.composite.entry_rounds = 0;  // nor states grown where the goal is entered (ours too)
       r.plan.composite.assign_k = 1;
     }
     if (row.as_paper && row.method == Method::Sarsa) r.plan.sarsa = cmdp::plain_sarsa(r.plan.sarsa);
