@@ -60,6 +60,13 @@ Parameter entry(std::string name, std::string flag, std::string help, std::vecto
   return p;
 }
 
+// A parameter first recorded by plan-file format `format`; older files were planned at `before`.
+Parameter since(int format, ParamValue before, Parameter p) {
+  p.since_format = format;
+  p.before = std::move(before);
+  return p;
+}
+
 std::vector<Parameter> make_registry() {
   // The order is the plan file's and the build tag's (io/plan_writer.cpp): new entries go at the end.
   return {
@@ -113,10 +120,11 @@ std::vector<Parameter> make_registry() {
             CMDP_FIELD(composite.refine_trials)),
       entry("refine_radius", "--refine-radius", "a visited pose farther than this from every state is added", {C},
             1e-4, 10, CMDP_FIELD(composite.refine_radius)),
-      entry("entry_rounds", "--entry-rounds",
-            "rounds of states found backwards from the goal, where it is entered, when the plan has no way in or its "
-            "refinement rollouts mostly fail (0: off)",
-            {C}, 0, 20, CMDP_FIELD(composite.entry_rounds)),
+      since(7, std::int64_t{0},
+            entry("entry_rounds", "--entry-rounds",
+                  "rounds of states found backwards from the goal, where it is entered, when the plan has no way in "
+                  "or its refinement rollouts fail (0: off)",
+                  {C}, 0, 20, CMDP_FIELD(composite.entry_rounds))),
       entry("budget", "--budget", "simulator calls to learn from (0: as many as the full MDP's transitions)", {S}, 0,
             1e15, CMDP_FIELD(sarsa.budget)),
       entry("alpha", "--alpha", "learning rate", {S}, 0, 1, CMDP_FIELD(sarsa.alpha)),

@@ -19,8 +19,10 @@ namespace cmdp {
 // definition's parameters; before, Box2D's options were among /parameters); 5: robust plans (the
 // world spread as /scene's "robust" attribute, /persistence; rows may sum below 1). Version 4 files
 // are read too (they hold no robust plan). 6: scenes with units and a scale (cmdp/scene.hpp
-// SceneUnits; files 4 and 5 are read with scale 1, what their scenes were planned at).
-constexpr int kArtifactFormatVersion = 6;
+// SceneUnits; files 4 and 5 are read with scale 1, what their scenes were planned at). 7: entry
+// rounds (the entry_rounds parameter, /entry, /refine_successes; older files were planned without:
+// entry_rounds 0) and Box2D's length_factor in /engine (older files: 1).
+constexpr int kArtifactFormatVersion = 7;
 
 struct Provenance {
   std::string cmdp_version;
@@ -40,7 +42,7 @@ struct PlanArtifact {
   bool complete = false;
   Provenance provenance;
   std::string digest;          // transitions_digest of the stored MDP (complete files)
-  int format_version = kArtifactFormatVersion;  // the file's (4 to 6)
+  int format_version = kArtifactFormatVersion;  // the file's (4 to 7)
 };
 
 // SHA-256 (hex) of the states, actions, option targets and CSR arrays: equal for equal transition

@@ -26,6 +26,9 @@ struct Parameter {
   double lo = 0.0, hi = 0.0;     // inclusive bounds (numbers)
   std::vector<std::string> choices;  // ParamType::Choice
   bool length = false;  // a planning length: in planner units, a multiple of the scene's scale
+  // The plan-file format that first records it, and what files of earlier formats were planned at.
+  int since_format = 0;
+  ParamValue before{};
   // Raw access to the field (set_parameter checks first).
   ParamValue (*get)(const PlanOptions&) = nullptr;
   void (*put)(PlanOptions&, const ParamValue&) = nullptr;

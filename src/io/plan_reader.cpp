@@ -15,14 +15,13 @@ using namespace plan_layout;
 namespace {
 
 // Each value checked against the registry as it is read: a damaged file fails naming the parameter.
-PlanOptions read_parameters(const h5::File& f) {
+PlanOptions read_parameters(const h5::File& f, std::int64_t version) {
   PlanOptions o;
   for (const Parameter& p : parameters()) {
     if (!p.in_plan_file()) continue;
     const char* name = p.name.c_str();
-    // Files from before entry rounds existed were planned without them.
-    if (p.name == "entry_rounds" && !f.has("/parameters", name)) {
-      set_parameter(o, p, std::int64_t{0});
+    if (version < p.since_format) {  // not in files of this format: what they were planned at
+      set_parameter(o, p, p.before);
       continue;
     }
     try {
@@ -149,7 +148,7 @@ PlanArtifact read_plan_file(const std::string& path) {
     }
   }
   a.scene.goals = read_goals(f, *a.scene.space);
-  a.options = read_parameters(f);
+  a.options = read_parameters(f, version);
   a.engine = read_engine(f);
 
   a.plan = std::make_unique<Plan>();

@@ -329,12 +329,17 @@ TEST(Artifact, BuildInterruptedDuringAnEntryRoundResumes) {
   EXPECT_EQ(cmdp::read_plan_file(file).plan->entry, whole->entry);
 }
 
-// Plan files from before entry rounds were planned without them.
+// Plan files from before entry rounds (format 6 and older) were planned without them; a format 7
+// file must say.
 TEST(Artifact, AFileWithoutEntryRoundsReadsAsPlannedWithout) {
-  const std::string path = damaged_copy(
-      "no_entry.h5", [](hid_t f) { H5Adelete_by_name(f, "/parameters", "entry_rounds", H5P_DEFAULT); });
-  EXPECT_EQ(cmdp::read_plan_file(path).options.composite.entry_rounds, 0);
+  const auto without_entry_rounds = [](hid_t f) { H5Adelete_by_name(f, "/parameters", "entry_rounds", H5P_DEFAULT); };
+  const std::string older = damaged_copy("format6.h5", [&](hid_t f) {
+    without_entry_rounds(f);
+    set_int_attribute(f, "/", "format_version", 6);
+  });
+  EXPECT_EQ(cmdp::read_plan_file(older).options.composite.entry_rounds, 0);
   EXPECT_EQ(cmdp::read_plan_file(composite_plan().path).options.composite.entry_rounds, 2);
+  EXPECT_THROW(cmdp::read_plan_file(damaged_copy("no_entry.h5", without_entry_rounds)), cmdp::InputError);
 }
 
 TEST(Artifact, ChunksOfAnotherBuildAreRefused) {

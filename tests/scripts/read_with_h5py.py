@@ -14,7 +14,7 @@ except ImportError as e:  # pragma: no cover
 path = sys.argv[1]
 with h5py.File(path, "r") as f:
     assert f.attrs["format"].decode() == "cmdp-plan", f.attrs["format"]
-    assert int(f.attrs["format_version"]) == 6
+    assert int(f.attrs["format_version"]) == 7
     assert f["engine"].attrs["name"].decode() == "box2d", f["engine"].attrs["name"]
     assert float(f["engine"].attrs["analytic_free_space"]) == 1.0
     assert int(f.attrs["complete"]) == 1
