@@ -59,8 +59,10 @@ for signal in INT TERM KILL; do
 done
 
 # SE3: peg_in_hole_3d at a small size, stopped by SIGINT after two chunks.
+# (No entry rounds: grown, this tiny plan is 8454 states and 83 s instead of 314 and 3 s; a build
+# interrupted in a growing round resumes in tests/io/artifact.cpp.)
 se3=(plan --scene peg_in_hole_3d --method composite --samples 60 --sims 2 --option-samples 2 --refine 1
-  --refine-trials 10 --seed 3 --chunk-states 8 --quiet)
+  --refine-trials 10 --entry-rounds 0 --seed 3 --chunk-states 8 --quiet)
 "$cmdp" "${se3[@]}" --threads 1 -o "$work/se3-whole.h5"
 reference=$(digest "$work/se3-whole.h5")
 plan="$work/se3-stopped.h5"

@@ -47,8 +47,10 @@ same_plan full --scene peg_in_hole --method full --samples 2000 --sims 4 --seed 
 same_plan composite --scene peg_in_hole --method composite --samples 800 --sims 4 --seed 5 --refine 1 --refine-trials 40
 same_plan robust --scene peg_in_hole --method composite --samples 500 --sims 4 --seed 5 --refine 1 --refine-trials 20 \
   --robust shift_x=-0.05,0.05 --robust friction=0.1,2.5
+# (The SE3 plan without entry rounds: grown, it is 8454 states and 83 s instead of 314 and 3 s; the
+# SE2 composite plan grows, across the ranks too.)
 same_plan se3 --scene peg_in_hole_3d --method composite --samples 60 --sims 2 --option-samples 2 --refine 1 \
-  --refine-trials 10 --seed 3
+  --refine-trials 10 --entry-rounds 0 --seed 3
 
 # A worker rank killed mid-build.
 args=(plan --scene peg_in_hole --method composite --samples 1500 --sims 6 --seed 3 --chunk-states 16 --quiet)
