@@ -91,6 +91,8 @@ add_library(cmdp_core STATIC
   src/policy/localizing_executor.cpp
   src/policy/mdp_policy.cpp
   src/policy/supervisor.cpp
+  src/policy/robot_frames.cpp
+  src/policy/robot_loop.cpp
   src/baselines/waypoint.cpp
   src/baselines/sarsa.cpp
   src/eval/evaluate.cpp

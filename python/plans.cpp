@@ -160,6 +160,47 @@ std::shared_ptr<PyPlan> resume_plan(const std::string& path, int threads, const 
 
 }  // namespace
 
+namespace {
+
+// A measured pose: one number per axis, not checked for finiteness (RobotLoop makes that a fault).
+cmdp::Pose measured_pose(const cmdp::Scene& scene, py::handle obj) {
+  const cmdp::StateSpace& space = *scene.space;
+  const Doubles a = as_doubles(obj, "pose");
+  if (a.ndim() != 1 || a.shape(0) != space.dim())
+    throw cmdp::InputError("cmdp", 0, "pose (" + names_of(space, false) + ") must be " + std::to_string(space.dim()) + " numbers");
+  cmdp::Pose p;
+  for (int i = 0; i < space.dim(); ++i) p[i] = a.data()[i];
+  return p;
+}
+
+cmdp::SafetyLimits safety_limits(const py::object& obj) {
+  cmdp::SafetyLimits l;
+  for (const auto& [key, value] : obj.cast<py::dict>()) {
+    const std::string k = py::str(key);
+    if (k == "box") {
+      for (py::handle axis : value) {
+        const Doubles a = as_doubles(axis, "limits['box']");
+        if (a.ndim() != 1 || a.shape(0) != 2) throw cmdp::InputError("cmdp", 0, "limits['box'] must be (lo, hi) pairs");
+        l.box.push_back({a.data()[0], a.data()[1]});
+      }
+    } else {
+      double* field = k == "max_speed" ? &l.max_speed
+                      : k == "max_angular_speed" ? &l.max_angular_speed
+                      : k == "watchdog" ? &l.watchdog
+                      : k == "max_jump" ? &l.max_jump
+                      : k == "max_jump_angle" ? &l.max_jump_angle
+                      : nullptr;
+      if (!field)
+        throw cmdp::InputError("cmdp", 0, "limits has no '" + k + "' (box, max_speed, max_angular_speed, watchdog, "
+                                          "max_jump, max_jump_angle)");
+      *field = value.cast<double>();
+    }
+  }
+  return l;
+}
+
+}  // namespace
+
 void bind_plans(py::module_& m) {
   g_plan_warning = PyErr_NewException("cmdp.PlanWarning", PyExc_UserWarning, nullptr);
   m.attr("PlanWarning") = py::handle(g_plan_warning);
@@ -311,38 +352,56 @@ void bind_plans(py::module_& m) {
         "Finishes an interrupted build (as cmdp plan --resume) and returns the plan; a complete file is loaded.");
 
   py::class_<PyController>(m, "Controller",
-      "The executor of a plan for a control loop: a measured pose in, a twist out, both in the scene's units "
-      "(as cmdp_act: translation in its units per second at physics.speed, rotation in rad/s).")
-      .def(py::init([](std::shared_ptr<PyPlan> plan, const py::object& step_budget) {
-        auto c = cmdp::make_executor(plan->art.scene, *plan->engine, plan->plan());
-        const int budget = step_budget.is_none() ? plan->art.scene.step_budget : step_budget.cast<int>();
-        auto s = std::make_unique<cmdp::Supervisor>(plan->art.scene, *c, budget);
-        return PyController{std::move(plan), std::move(c), std::move(s)};
-      }), "plan"_a, py::kw_only(), "step_budget"_a = py::none(),
-         "step_budget: decisions that act per execution (decide(); default the scene's task.step_budget, 0 none).")
+      "The executor of a plan for a control loop (cmdp/policy/robot_loop.hpp): the tool measured in the robot's "
+      "base frame in, the tool's twist out, both in the scene's units (as cmdp_act: translation in its units per "
+      "second at physics.speed, rotation in rad/s), with safety limits on every decision.")
+      .def(py::init([](std::shared_ptr<PyPlan> plan, const py::object& step_budget, const py::object& scene_in_base,
+                       const py::object& pivot_in_tool, const std::string& twist_in, const py::object& limits) {
+        const cmdp::Scene& scene = plan->art.scene;
+        auto c = cmdp::make_executor(scene, *plan->engine, plan->plan());
+        const int budget = step_budget.is_none() ? scene.step_budget : step_budget.cast<int>();
+        auto loop = std::make_unique<cmdp::RobotLoop>(scene, *c, budget);
+        cmdp::RobotFrames frames;
+        if (!scene_in_base.is_none()) frames.scene_in_base = read_pose(scene, scene_in_base, "scene_in_base");
+        if (!pivot_in_tool.is_none()) frames.pivot_in_tool = read_pose(scene, pivot_in_tool, "pivot_in_tool");
+        if (twist_in != "base" && twist_in != "tool")
+          throw cmdp::InputError("cmdp", 0, "twist_in must be 'base' or 'tool', got '" + twist_in + "'");
+        frames.twist_in = twist_in == "tool" ? cmdp::TwistAxes::Tool : cmdp::TwistAxes::Base;
+        loop->set_frames(frames);
+        if (!limits.is_none()) loop->set_limits(safety_limits(limits));
+        return PyController{std::move(plan), std::move(c), std::move(loop)};
+      }), "plan"_a, py::kw_only(), "step_budget"_a = py::none(), "scene_in_base"_a = py::none(),
+         "pivot_in_tool"_a = py::none(), "twist_in"_a = "base", "limits"_a = py::none(),
+         "step_budget: decisions that act per execution (decide(); default the scene's task.step_budget, 0 none). "
+         "scene_in_base: the scene's frame in the robot's base frame, pivot_in_tool: the grasp pivot in the tool frame "
+         "(poses in the scene's units; default: the same frame); twist_in: 'base' or 'tool', the axes of the tool's "
+         "twist. limits: {'box': [(lo, hi), ...] per length axis (the tool's position, base frame), 'max_speed', "
+         "'max_angular_speed' (rad/s), 'watchdog' (s between timed measurements), 'max_jump', 'max_jump_angle' "
+         "(rad, between measurements)}; a broken limit is status 'fault' until reset().")
       .def("reset", [](PyController& c, py::handle pose) {
-        if (!pose.is_none()) to_planner_pose(c.plan->art.scene, pose);  // checked like act's
-        c.supervisor->reset();
+        if (!pose.is_none()) to_pose(c.plan->art.scene, pose);  // checked like act's
+        c.loop->reset();
       }, "pose"_a = py::none(),
-         "A new execution (forgets a feedback flight in progress, decide()'s step count and stop); a pose given "
-         "is checked like act's.")
+         "A new execution (forgets a feedback flight in progress, decide()'s step count, stop and fault); a pose "
+         "given is checked like act's.")
       .def("decide", [](PyController& c, py::handle pose, const py::object& t) {
         const cmdp::Scene& scene = c.plan->art.scene;
-        const cmdp::Pose p = to_planner_pose(scene, pose);
-        const cmdp::Decision d = t.is_none() ? c.supervisor->decide(p)
-                                             : c.supervisor->decide_at(p, scene.units.planner_time(t.cast<double>()));
-        return py::dict("command"_a = from_twist(*scene.space, cmdp::twist_to_scene(scene, d.command)),
-                        "status"_a = cmdp::to_string(d.status), "reason"_a = d.reason, "step"_a = d.step);
+        const cmdp::Pose p = measured_pose(scene, pose);
+        const cmdp::Decision d = t.is_none() ? c.loop->decide(p) : c.loop->decide(p, t.cast<double>());
+        return py::dict("command"_a = from_twist(*scene.space, d.command), "status"_a = cmdp::to_string(d.status),
+                        "reason"_a = d.reason, "step"_a = d.step);
       }, "pose"_a, "t"_a = py::none(),
-         "The decision at `pose` (as cmdp_act's lines): {'command': twist, 'status': 'acting' | 'reached' | "
-         "'outside' | 'stuck' | 'budget_spent' | 'stopped', 'reason': text, 'step': the plan step}; a zero command for every "
-         "status but acting. With t (seconds, not decreasing) at any loop rate: a new plan step once the plan's dt has "
-         "passed, the step's command held until then.")
-      .def("stop", [](PyController& c) { c.supervisor->stop(); }, "decide() gives 'stopped' until reset().")
+         "The decision for the tool measured at `pose` (as cmdp_act's lines): {'command': twist, 'status': 'acting' | "
+         "'reached' | 'outside' | 'stuck' | 'budget_spent' | 'stopped' | 'fault', 'reason': text, 'step': the plan "
+         "step}; a zero command for every status but acting. With t (seconds, not decreasing) at any loop rate: a new "
+         "plan step once the plan's dt has passed, the step's command held until then. A measurement that is not "
+         "finite, or goes back in time, is a fault, not an exception.")
+      .def("stop", [](PyController& c) { c.loop->stop(); }, "decide() gives 'stopped' until reset().")
       .def("act", [](PyController& c, py::handle pose) {
         const cmdp::Scene& scene = c.plan->art.scene;
-        return from_twist(*scene.space, cmdp::twist_to_scene(scene, c.controller->act(to_planner_pose(scene, pose))));
-      }, "pose"_a, "The command for the body measured at `pose`, in the scene's units per second (the plan's dt).")
+        return from_twist(*scene.space, c.loop->act(read_pose(scene, pose, "pose")));
+      }, "pose"_a, "The command for the tool measured at `pose`, in the scene's units per second (the plan's dt); no "
+                   "status and no limits (a robot calls decide()).")
       .def_property_readonly("searches", [](const PyController& c) { return c.controller->searches(); },
                              "Feedback-target searches so far (composite plans).");
 }

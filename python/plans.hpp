@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "cmdp/policy/supervisor.hpp"
+#include "cmdp/policy/robot_loop.hpp"
 #include "cmdp/artifact.hpp"
 #include "cmdp/engines/engines.hpp"
 #include "cmdp/policy/controller.hpp"
@@ -27,7 +27,7 @@ struct PyPlan {
 struct PyController {
   std::shared_ptr<PyPlan> plan;
   std::unique_ptr<cmdp::Controller> controller;
-  std::unique_ptr<cmdp::Supervisor> supervisor;  // decide(): over `controller`, the plan's scene
+  std::unique_ptr<cmdp::RobotLoop> loop;  // over `controller`: the robot's frames, units and limits
 };
 
 // cmdp.Plan, cmdp.plan, cmdp.resume, cmdp.Controller; cmdp.PlanWarning.

@@ -10,39 +10,46 @@
 #include "cmdp/artifact.hpp"
 #include "cmdp/engine/simulator.hpp"
 #include "cmdp/policy/controller.hpp"
-#include "cmdp/policy/supervisor.hpp"
+#include "cmdp/policy/robot_loop.hpp"
 #include "cmdp/pose.hpp"
 
 namespace cmdp {
 
-// The robot's side of a plan: poses and twists in the scene's own units (not a Controller, whose
-// poses are the planner's).
+// The robot's side of a plan: poses and twists in the scene's own units and the robot's frames, with
+// safety limits on every decision (RobotLoop, policy/robot_loop.hpp). Not a Controller, whose poses
+// are the planner's.
 class PlanRuntime final {
  public:
   // A complete plan file; InputError naming the file for anything else (not HDF5, not a plan, an
   // unfinished build, a damaged array).
   explicit PlanRuntime(const std::string& plan_file);
 
-  // A new execution: a composite plan forgets the feedback flight it was flying (and decide()'s
-  // step count and stop are cleared).
-  void reset();
-  // The command (the plan's action, or the feedback law towards a target) for the body measured at
-  // `pose`, in the scene's coordinates and units (SE2: x, y, theta of the grasp pivot; SE3: x, y, z
-  // and the rotation vector rx, ry, rz of the orientation). The twist is in the scene's units per
-  // second: a unit command's translation at physics.speed, its rotation at speed / scale rad/s
-  // (SceneUnits; for a unitless scene of scale 1 and speed 1, the unit command itself).
-  Twist act(const Pose& pose);
+  // A new execution: a composite plan forgets the feedback flight it was flying, decide()'s step
+  // count, stop and fault are cleared.
+  void reset() { loop_.reset(); }
+  // The command (the plan's action, or the feedback law towards a target) for the tool measured at
+  // `pose`, in the robot's base frame and the scene's units (SE2: x, y, theta; SE3: x, y, z and the
+  // rotation vector rx, ry, rz of the orientation); with the default frames, the grasp pivot in the
+  // scene's frame. The twist is the tool's, in the scene's units per second: a unit command's
+  // translation at physics.speed, its rotation at speed / scale rad/s (SceneUnits; for a unitless
+  // scene of scale 1 and speed 1 and the default frames, the unit command itself). No status and no
+  // limits: a robot calls decide(). InputError for a pose not finite or beyond the scene's limits.
+  Twist act(const Pose& pose) { return loop_.act(pose); }
   // The same with whether to go on (policy/supervisor.hpp): a zero command where the pose is in the
-  // goal, outside the plan's workspace, stuck, past the step budget or after stop(). The budget is the
+  // goal, outside the plan's workspace, stuck, past the step budget, after stop(), or at a fault (a
+  // safety limit broken, a measurement not finite: policy/robot_loop.hpp). The budget is the
   // scene's task.step_budget (what `cmdp evaluate` measured) unless set (0: none).
-  Decision decide(const Pose& pose);
+  Decision decide(const Pose& pose) { return loop_.decide(pose); }
   // The same at any loop rate: `seconds` is when the pose was measured (a steady clock, not
   // decreasing). A new plan step begins once the plan's dt has passed since the last began; until
-  // then the step's command is held (Supervisor::decide_at). Reached, outside and stopped are told at
-  // every measurement.
-  Decision decide(const Pose& pose, double seconds);
-  void stop() { supervisor_.stop(); }
-  void set_step_budget(int steps);
+  // then the step's command is held (Supervisor::decide_at). Reached, outside, stopped and faults
+  // are told at every measurement.
+  Decision decide(const Pose& pose, double seconds) { return loop_.decide(pose, seconds); }
+  void stop() { loop_.stop(); }
+  void set_step_budget(int steps) { loop_.set_step_budget(steps); }
+  // The robot's frames and limits (policy/robot_frames.hpp, robot_loop.hpp), in the scene's units.
+  void set_frames(const RobotFrames& frames) { loop_.set_frames(frames); }
+  void set_limits(const SafetyLimits& limits) { loop_.set_limits(limits); }
   std::uint64_t searches() const { return controller_->searches(); }
 
   const Scene& scene() const { return artifact_.scene; }
@@ -53,9 +60,7 @@ class PlanRuntime final {
   PlanArtifact artifact_;
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<Controller> controller_;
-  Supervisor supervisor_;
-
-  Pose planner_pose(const Pose& measured) const;  // checked against the scene's coordinate limits
+  RobotLoop loop_;
 };
 
 }  // namespace cmdp

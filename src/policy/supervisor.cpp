@@ -15,6 +15,7 @@ const char* to_string(DecisionStatus s) {
     case DecisionStatus::Stuck: return "stuck";
     case DecisionStatus::BudgetSpent: return "budget_spent";
     case DecisionStatus::Stopped: return "stopped";
+    case DecisionStatus::Fault: return "fault";
   }
   return "acting";
 }

@@ -169,10 +169,13 @@ TEST(Runtime, TheExampleLoopAnswersPosesOnStdin) {
   EXPECT_EQ(out, expected.str());
   const std::string bad = run("0.3 2.3 0.1\\n0.3 x 0.1\\n", code);
   EXPECT_EQ(code, 2);
-  EXPECT_NE(bad.find("stdin:2: error: expected 3 finite numbers (a pose), or 4 (the time in seconds, then the pose), got '0.3 x 0.1'"), std::string::npos) << bad;
-  const std::string far = run("0.5 0.05 1e200\n", code);
-  EXPECT_EQ(code, 2);
-  EXPECT_NE(far.find("stdin:1: error: the measured pose: theta must be a finite number within +-100"), std::string::npos) << far;
+  EXPECT_NE(bad.find("stdin:2: error: expected 3 numbers (a pose), or 4 (the time in seconds, then the pose), got '0.3 x 0.1'"), std::string::npos) << bad;
+  // A measurement beyond the scene's limits, or not finite, is a fault told on its line, not an exit.
+  const std::string far = run("0.5 0.05 1e200\n0.3 2.3 0.1\n\n0.3 nan 0.1\n", code);
+  EXPECT_EQ(code, 0);
+  EXPECT_EQ(far, "0 0 0 fault the measured pose: theta must be a finite number within +-100\n"
+                 "0 0 0 fault the measured pose: theta must be a finite number within +-100\n"
+                 "0 0 0 fault the measured pose is not finite: y = nan\n") << far;
   EXPECT_THROW(runtime.act(Pose{2000.0, 1.0, 0.0}), InputError);
   std::filesystem::remove(file);
 }
@@ -299,15 +302,93 @@ TEST(Runtime, AnyLoopRateKeepsThePlansSuccess) {
     // Plan steps of dt, not one per measurement (a goal reached mid-step ends a trial sooner).
     EXPECT_NEAR(static_cast<double>(r.plan_steps), static_cast<double>(one.plan_steps), 0.1 * one.plan_steps) << rate << "x";
   }
-  // Times that go back are refused; a stop is told at once, mid-step.
+  // A time that goes back is a fault; a stop is told at once, mid-step.
   runtime.reset();
   const Pose above{0.3, 2.2, 0.0};
   (void)runtime.decide(above, 1.0);
-  EXPECT_THROW(runtime.decide(above, 0.5), InputError);
+  const Decision back = runtime.decide(above, 0.5);
+  EXPECT_EQ(back.status, DecisionStatus::Fault);
+  EXPECT_EQ(back.reason, "measurement times must not decrease: 0.5 s after 1 s");
   runtime.reset();
   EXPECT_EQ(runtime.decide(above, 0.0).step, 1);
   EXPECT_EQ(runtime.decide(above, 0.05).step, 1);  // half a step: held
   runtime.stop();
   EXPECT_EQ(runtime.decide(above, 0.06).status, DecisionStatus::Stopped);
+  std::filesystem::remove(file);
+}
+
+// The robot's frames and limits over a real plan: the tool measured in a base frame where the scene
+// is shifted and turned, the pivot ahead of the tool, gets the decision the plain runtime gives at
+// the pivot, its twist carried to the tool (policy/robot_frames.hpp); a speed limit under the plan's
+// unit command is a fault; the same through cmdp_act's options.
+TEST(Runtime, TheRobotsFramesAndLimits) {
+  const std::string file = small_composite_plan_file("frames");
+  PlanRuntime plain(file), robot(file);
+  RobotFrames frames;
+  frames.scene_in_base = {0.4, -1.0, 0.3};
+  frames.pivot_in_tool = {0.0, -0.1, 0.05};
+  robot.set_frames(frames);
+  const StateSpace& space = *robot.scene().space;
+  for (const Pose& pivot : {Pose{0.3, 2.3, 0.1}, Pose{0.2, 1.6, 0.0}, Pose{-0.4, 1.1, -0.2}}) {
+    // The tool pose that puts the pivot there (the frames inverted by hand).
+    const double c = std::cos(frames.scene_in_base[2]), s = std::sin(frames.scene_in_base[2]);
+    const double th = pivot[2] - frames.pivot_in_tool[2];  // the tool's angle in the scene
+    const double tx = pivot[0] - (std::cos(th) * frames.pivot_in_tool[0] - std::sin(th) * frames.pivot_in_tool[1]);
+    const double ty = pivot[1] - (std::sin(th) * frames.pivot_in_tool[0] + std::cos(th) * frames.pivot_in_tool[1]);
+    const Pose tool{frames.scene_in_base[0] + c * tx - s * ty, frames.scene_in_base[1] + s * tx + c * ty,
+                    th + frames.scene_in_base[2]};
+    const Pose back = pivot_in_scene(space, frames, tool);
+    for (int i = 0; i < 3; ++i) ASSERT_NEAR(back[i], pivot[i], 1e-12);
+    plain.reset();
+    robot.reset();
+    const Decision a = plain.decide(back), b = robot.decide(tool);
+    EXPECT_EQ(a.status, b.status);
+    const Twist expected = tool_twist(space, frames, tool, a.command);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(b.command[i], expected[i]) << i;
+  }
+  SafetyLimits slow;
+  slow.max_speed = 0.5;  // a unit command moves the pivot at 1
+  plain.set_limits(slow);
+  plain.reset();
+  const Decision d = plain.decide(Pose{0.3, 2.3, 0.1});
+  EXPECT_EQ(d.status, DecisionStatus::Fault);
+  EXPECT_EQ(d.reason.rfind("the command's speed ", 0), 0u) << d.reason;
+
+  const auto act = [&](const std::string& input, const std::string& options, int& code) {
+    const std::string cmd = "printf '" + input + "' | " + std::string(CMDP_ACT_EXE) + " " + file + " " + options + " 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    std::string out;
+    char buf[4096];
+    std::size_t n;
+    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
+    const int status = pclose(pipe);
+    code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return out;
+  };
+  int code = -1;
+  const std::string limited = act("0 0.3 2.3 0.1\\n0.5 0.3 2.2 0.1\\n", "--max-speed 2 --watchdog 0.2", code);
+  EXPECT_EQ(code, 0);
+  EXPECT_NE(limited.find(" acting\n0 0 0 fault no measurement for 0.5 s (the watchdog allows 0.2 s)\n"), std::string::npos)
+      << limited;
+  const std::string framed = act("1 2 0.5\\n", "--scene-in-base 0.4,-1,0.3 --pivot-in-tool 0,-0.1,0.05 --twist-in tool", code);
+  EXPECT_EQ(code, 0);
+  robot.reset();
+  frames.twist_in = TwistAxes::Tool;
+  robot.set_frames(frames);
+  const Twist u = robot.act(Pose{1.0, 2.0, 0.5});
+  char line[160];
+  std::snprintf(line, sizeof line, "%.17g %.17g %.17g acting\n", u[0], u[1], u[2]);
+  EXPECT_EQ(framed, line);
+  for (const auto& [options, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--max-speed -1", "max_speed must be a finite number, 0 or more"},
+           {"--box 0,1", "the safety box needs one [lo, hi] per length axis (2), got 1"},
+           {"--twist-in wrist", "--twist-in takes base or tool, got 'wrist'"},
+           {"--scene-in-base 1,2", "--scene-in-base takes a pose of 3 numbers, got '1,2'"},
+           {"--speed 1", "unknown option '--speed'"},
+           {"--watchdog", "--watchdog needs a value"}}) {
+    const std::string out = act("", options, code);
+    EXPECT_EQ(code, 2) << options;
+    EXPECT_NE(out.find("cmdp_act: error: " + message), std::string::npos) << options << ": " << out;
+  }
   std::filesystem::remove(file);
 }

@@ -1,5 +1,6 @@
 """Plans in Python against the CLI: the same digests both ways, arrays, evaluation, resolve,
 the controller reproducing cmdp evaluate bit for bit, errors, interruption and resume."""
+import math
 import warnings
 
 import numpy as np
@@ -273,6 +274,29 @@ def test_decisions_say_whether_to_go_on(composite):
         cmdp.Controller(composite, step_budget=-1)
 
 
+def test_the_robots_frames_and_limits(composite):
+    """The tool measured in the robot's base frame, its twist out; a broken limit or a NaN is a fault."""
+    plain = cmdp.Controller(composite)
+    shifted = cmdp.Controller(composite, scene_in_base=[1.0, -2.0, 0.0])  # the scene 1 along x, -2 along y
+    a = plain.decide([0.3, 2.3, 0.1])
+    b = shifted.decide([1.3, 0.3, 0.1])
+    assert b["status"] == "acting" and np.allclose(a["command"], b["command"], atol=1e-12)
+    limited = cmdp.Controller(composite, limits={"max_speed": 0.5, "box": [(-1, 1), (0, 3)]})
+    slow = limited.decide([0.3, 2.3, 0.1])
+    assert slow["status"] == "fault" and slow["reason"].startswith("the command's speed") and not np.any(slow["command"])
+    limited.reset()
+    assert "outside the safety box" in limited.decide([1.5, 2.3, 0.1])["reason"]
+    limited.reset()
+    nan = limited.decide([0.3, math.nan, 0.1])
+    assert nan["status"] == "fault" and nan["reason"] == "the measured pose is not finite: y = nan"
+    with pytest.raises(ValueError, match="limits has no 'speed'"):
+        cmdp.Controller(composite, limits={"speed": 1})
+    with pytest.raises(ValueError, match="max_jump must be a finite number, 0 or more"):
+        cmdp.Controller(composite, limits={"max_jump": -1})
+    with pytest.raises(ValueError, match="twist_in must be 'base' or 'tool'"):
+        cmdp.Controller(composite, twist_in="wrist")
+
+
 def test_a_loop_at_ten_times_the_plans_rate_holds_each_step(composite):
     """Decisions with their time: a new plan step once dt (0.1 s) has passed, the command held until then."""
     controller = cmdp.Controller(composite)
@@ -280,5 +304,8 @@ def test_a_loop_at_ten_times_the_plans_rate_holds_each_step(composite):
     held = controller.decide([0.3, 2.29, 0.1], t=0.05)
     assert first["step"] == held["step"] == 1 and np.array_equal(first["command"], held["command"])
     assert controller.decide([0.3, 2.28, 0.1], t=0.1)["step"] == 2
-    with pytest.raises(ValueError, match="must not decrease"):
-        controller.decide([0.3, 2.28, 0.1], t=0.01)
+    back = controller.decide([0.3, 2.28, 0.1], t=0.01)  # a fault, latched until reset()
+    assert back["status"] == "fault" and "must not decrease" in back["reason"]
+    assert controller.decide([0.3, 2.28, 0.1], t=0.2)["status"] == "fault"
+    controller.reset()
+    assert controller.decide([0.3, 2.28, 0.1], t=0.01)["status"] == "acting"

@@ -12,8 +12,9 @@
 
 namespace cmdp {
 
-enum class DecisionStatus { Acting, Reached, Outside, Stuck, BudgetSpent, Stopped };
-// acting, reached, outside, stuck, budget_spent, stopped
+// Fault: a safety limit or a bad measurement (policy/robot_loop.hpp), until reset().
+enum class DecisionStatus { Acting, Reached, Outside, Stuck, BudgetSpent, Stopped, Fault };
+// acting, reached, outside, stuck, budget_spent, stopped, fault
 const char* to_string(DecisionStatus status);
 
 struct Decision {
