@@ -206,6 +206,9 @@ set_target_properties(cmdp_app PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUI
 add_executable(cmdp_act examples/act_from_stdin.cpp)
 target_link_libraries(cmdp_act PRIVATE cmdp_runtime)
 target_compile_options(cmdp_act PRIVATE -Wall -Wextra -Wpedantic)
+add_executable(cmdp_closed_loop examples/closed_loop.cpp)
+target_link_libraries(cmdp_closed_loop PRIVATE cmdp_runtime)
+target_compile_options(cmdp_closed_loop PRIVATE -Wall -Wextra -Wpedantic)
 
 # Distributed transition builds over MPI (docs/cluster.md): Debian's Open MPI. Only the CLI links
 # it, and it initialises MPI only when an MPI launcher started it.
@@ -267,7 +270,7 @@ endif()
 include(CMakePackageConfigHelpers)
 install(TARGETS cmdp cmdp_core cmdp_box2d cmdp_bullet cmdp_engines cmdp_io cmdp_runtime cmdp_viz cmdp_api EXPORT cmdpTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS cmdp_cli cmdp_act RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS cmdp_cli cmdp_act cmdp_closed_loop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/cmdp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cmdp/scenes)
 install(EXPORT cmdpTargets NAMESPACE cmdp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cmdp)

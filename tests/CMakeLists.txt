@@ -20,8 +20,9 @@ foreach(folder IN LISTS CMDP_TEST_FOLDERS)
     CMDP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CMDP_EXE="$<TARGET_FILE:cmdp_cli>"
     CMDP_ACT_EXE="$<TARGET_FILE:cmdp_act>"
+    CMDP_CLOSED_LOOP_EXE="$<TARGET_FILE:cmdp_closed_loop>"
     CMDP_SHARED_PLAN_DIR="${CMAKE_CURRENT_BINARY_DIR}/shared_plans")
-  add_dependencies(${target} cmdp_cli cmdp_act)
+  add_dependencies(${target} cmdp_cli cmdp_act cmdp_closed_loop)
   if(NOT folder STREQUAL slow)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
   endif()

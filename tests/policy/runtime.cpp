@@ -392,3 +392,30 @@ TEST(Runtime, TheRobotsFramesAndLimits) {
   }
   std::filesystem::remove(file);
 }
+
+// examples/closed_loop.cpp: the loop in C++ against the plan's own engine at 50 Hz (five measurements
+// per plan step), with limits, reaching the goal as the plan does; a bad option exits 2.
+TEST(Runtime, TheClosedLoopExampleReachesTheGoal) {
+  const std::string file = small_composite_plan_file("closed_loop");
+  const auto run = [&](const std::string& options, int& code) {
+    FILE* pipe = popen((std::string(CMDP_CLOSED_LOOP_EXE) + " " + file + " " + options + " 2>&1").c_str(), "r");
+    std::string out;
+    char buf[4096];
+    std::size_t n;
+    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
+    const int status = pclose(pipe);
+    code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return out;
+  };
+  int code = -1;
+  const std::string out = run("--rate 50 --trials 10", code);
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_NE(out.find("measured at 50 Hz (5 per plan step)"), std::string::npos) << out;
+  int reached = -1, trials = -1;
+  ASSERT_EQ(std::sscanf(out.substr(out.find("reached the goal in ")).c_str(), "reached the goal in %d of %d", &reached, &trials), 2);
+  EXPECT_EQ(trials, 10);
+  EXPECT_GE(reached, 8) << out;
+  EXPECT_EQ(run("--rate -3", code).find("cmdp_closed_loop: error: --rate takes a positive number, got '-3'"), 0u);
+  EXPECT_EQ(code, 2);
+  std::filesystem::remove(file);
+}
