@@ -1,4 +1,4 @@
-// Decision latency of a plan in a control loop (issue 15): PlanRuntime::act on the default
+// Decision latency of a plan in a control loop (issues 15, 34): PlanRuntime::act on the default
 // peg_in_hole composite plan (planned once when the benchmark starts, written to a temporary plan
 // file and loaded as a robot would), at every state of the plan and at the poses of evaluation
 // rollouts (10000 of them), each asked after reset(): a decision from scratch, the feedback-target
@@ -7,8 +7,13 @@
 // Counters: p50, p99 and max in microseconds, over one pass of all poses per iteration.
 // Localizing: the same plan with a localize block (shift_x +-0.05, 21 candidates; issue 19) along
 // rollouts in a world whose hole is 0.05 off, as a loop asks: every decision after the first
-// simulates the last step in each candidate's world.
-// Run: build/bench/cmdp_bench --benchmark_filter=Runtime
+// scores the measurement against the last step simulated in each candidate's world. The runtime
+// simulates on its own thread while the robot moves (Controller::run_ahead): each decision is timed
+// after settle(), as a robot's dt of motion would leave it; "Inline" is the executor simulating in
+// act() (as evaluate() runs it), the cost a loop would otherwise pay.
+// SE3 ("3d"): peg_in_hole_3d planned at 150 contact samples, one refinement round (about a minute),
+// or the plan file CMDP_BENCH_PLAN_3D names; localizing with shift_x +-0.02 in a world 0.02 off.
+// Run: build/bench/cmdp_bench --benchmark_filter='Runtime|Localizing'
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -29,17 +34,36 @@ using namespace cmdp;
 
 struct LoadedPlan {
   std::unique_ptr<PlanRuntime> runtime;
+  std::unique_ptr<Controller> inline_executor;  // the runtime's executor without run_ahead (planner units)
   std::vector<Pose> state_poses, rollout_poses;
   std::vector<std::vector<Pose>> rollouts;  // the trials the rollout poses come from, in order
-  explicit LoadedPlan(bool localized) {
-    Scene scene = load_scene("peg_in_hole");
+  // `shift`: the localize block's half-range and the world's offset (0: no localize block).
+  LoadedPlan(const std::string& scene_name, double shift, std::size_t poses) {
+    Scene scene = load_scene(scene_name);
     const auto engine = make_engine(scene);
-    const PlanOptions po = default_options(Method::Composite);
-    RunSettings run;
-    run.threads = 2;
-    const auto plan = make_plan(scene, *engine, po, Method::Composite, run);
-    const Scene world = localized ? perturbed(scene, parse_perturbation({"shift=0.05,0"})) : scene;
-    if (localized) scene.localize = parse_localization({"shift_x=-0.05,0.05"});
+    const bool se3 = scene.space->dim() == 6;
+    const char* given = se3 ? std::getenv("CMDP_BENCH_PLAN_3D") : nullptr;
+    std::unique_ptr<Plan> plan;
+    PlanOptions po = default_options(Method::Composite);
+    if (given) {
+      PlanArtifact art = read_complete_plan(given);
+      scene = art.scene;
+      po = art.options;
+      plan = std::move(art.plan);
+    } else {
+      if (se3) {
+        po.samples = 150;
+        po.samples_per_action = 4;
+        po.composite.refine_rounds = 1;
+        po.composite.entry_rounds = 0;
+      }
+      RunSettings run;
+      run.threads = 2;
+      plan = make_plan(scene, *engine, po, Method::Composite, run);
+    }
+    const std::string by = std::to_string(shift);
+    const Scene world = shift > 0 ? perturbed(scene, parse_perturbation({"shift=" + by + ",0"})) : scene;
+    if (shift > 0) scene.localize = parse_localization({"shift_x=-" + by + "," + by});
     const std::string file = (std::filesystem::temp_directory_path() / "cmdp_bench_runtime.h5").string();
     write_plan_file(file, scene, engine->info(), po, *plan, {});
     runtime = std::make_unique<PlanRuntime>(file);
@@ -48,24 +72,35 @@ struct LoadedPlan {
     const auto sim = make_engine(world)->make_simulator();
     const auto noise = make_noise_model(world);
     std::vector<Pose> path;
-    const auto executor = make_executor(scene, *engine, *plan);  // the runtime's, in planner units (scale 1 here)
-    for (std::uint64_t trial = 0; rollout_poses.size() < 10000; ++trial) {
+    const auto executor = make_executor(scene, *engine, *plan, false);  // the plain one, for the rollouts
+    inline_executor = make_executor(runtime->scene(), *engine, runtime->plan());
+    for (std::uint64_t trial = 0; rollout_poses.size() < poses; ++trial) {
       executor->reset();
       rollout(world, *noise, *executor, *sim, 0, trial, &path);
       rollout_poses.insert(rollout_poses.end(), path.begin(), path.end());
       rollouts.push_back(path);
     }
-    rollout_poses.resize(10000);
+    rollout_poses.resize(poses);
   }
 };
 
 LoadedPlan& loaded() {
-  static LoadedPlan p(false);
+  static LoadedPlan p("peg_in_hole", 0.0, 10000);
   return p;
 }
 
 LoadedPlan& localizing() {
-  static LoadedPlan p(true);
+  static LoadedPlan p("peg_in_hole", 0.05, 10000);
+  return p;
+}
+
+LoadedPlan& loaded_3d() {
+  static LoadedPlan p("peg_in_hole_3d", 0.0, 4000);
+  return p;
+}
+
+LoadedPlan& localizing_3d() {
+  static LoadedPlan p("peg_in_hole_3d", 0.02, 400);
   return p;
 }
 
@@ -100,6 +135,8 @@ void run_from_scratch(benchmark::State& state, const std::vector<Pose>& poses) {
 void BM_RuntimeActAtStates(benchmark::State& state) { run_from_scratch(state, loaded().state_poses); }
 void BM_RuntimeActAtRolloutPoses(benchmark::State& state) { run_from_scratch(state, loaded().rollout_poses); }
 
+// The rollouts' poses as a loop asks them, in the scene's units; settle() between decisions (the
+// robot's motion) is not timed.
 void along_rollouts(benchmark::State& state, LoadedPlan& loaded) {
   PlanRuntime& runtime = *loaded.runtime;
   std::vector<double> us;
@@ -107,7 +144,29 @@ void along_rollouts(benchmark::State& state, LoadedPlan& loaded) {
     us.clear();
     for (const std::vector<Pose>& path : loaded.rollouts) {
       runtime.reset();
-      for (std::size_t k = 0; k + 1 < path.size(); ++k) us.push_back(timed_act(runtime, path[k]));
+      for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+        us.push_back(timed_act(runtime, pose_to_scene(runtime.scene(), path[k])));
+        runtime.settle();
+      }
+    }
+  }
+  report(state, us);
+}
+
+// The localizing executor simulating in act(), as evaluate() runs it.
+void inline_along_rollouts(benchmark::State& state, LoadedPlan& loaded) {
+  Controller& executor = *loaded.inline_executor;
+  std::vector<double> us;
+  for (auto _ : state) {
+    us.clear();
+    for (const std::vector<Pose>& path : loaded.rollouts) {
+      executor.reset();
+      for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const Twist u = executor.act(path[k]);
+        benchmark::DoNotOptimize(u);
+        us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+      }
     }
   }
   report(state, us);
@@ -115,6 +174,10 @@ void along_rollouts(benchmark::State& state, LoadedPlan& loaded) {
 
 void BM_RuntimeActAlongRollouts(benchmark::State& state) { along_rollouts(state, loaded()); }
 void BM_LocalizingActAlongRollouts(benchmark::State& state) { along_rollouts(state, localizing()); }
+void BM_LocalizingInlineAlongRollouts(benchmark::State& state) { inline_along_rollouts(state, localizing()); }
+void BM_Runtime3dActAlongRollouts(benchmark::State& state) { along_rollouts(state, loaded_3d()); }
+void BM_Localizing3dActAlongRollouts(benchmark::State& state) { along_rollouts(state, localizing_3d()); }
+void BM_Localizing3dInlineAlongRollouts(benchmark::State& state) { inline_along_rollouts(state, localizing_3d()); }
 
 }  // namespace
 
@@ -122,3 +185,7 @@ BENCHMARK(BM_RuntimeActAtStates)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_RuntimeActAtRolloutPoses)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_RuntimeActAlongRollouts)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_LocalizingActAlongRollouts)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_LocalizingInlineAlongRollouts)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Runtime3dActAlongRollouts)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Localizing3dActAlongRollouts)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Localizing3dInlineAlongRollouts)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -51,6 +51,10 @@ class PlanRuntime final {
   void set_frames(const RobotFrames& frames) { loop_.set_frames(frames); }
   void set_limits(const SafetyLimits& limits) { loop_.set_limits(limits); }
   std::uint64_t searches() const { return controller_->searches(); }
+  // Waits for the work the executor does while the robot moves (a localizing plan's simulations of
+  // the step just commanded, on a thread of its own: Controller::run_ahead); the next decision then
+  // only scores the measurement. A loop need not call it: a decision waits for what it needs.
+  void settle() { controller_->settle(); }
 
   const Scene& scene() const { return artifact_.scene; }
   const Plan& plan() const { return *artifact_.plan; }

@@ -2,10 +2,71 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <functional>
 #include <limits>
+#include <mutex>
+#include <thread>
 #include <utility>
 
 namespace cmdp {
+
+// One thread that runs one job at a time: post() hands it over, wait() returns when it is done
+// (rethrowing what it threw).
+class LocalizingExecutor::Worker {
+ public:
+  Worker() : thread_([this] { loop(); }) {}
+  ~Worker() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      quit_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+  void post(std::function<void()> job) {
+    wait();
+    std::lock_guard<std::mutex> lock(m_);
+    job_ = std::move(job);
+    busy_ = true;
+    cv_.notify_all();
+  }
+  void wait() {
+    std::unique_lock<std::mutex> lock(m_);
+    cv_.wait(lock, [this] { return !busy_; });
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  }
+
+ private:
+  void loop() {
+    std::unique_lock<std::mutex> lock(m_);
+    for (;;) {
+      cv_.wait(lock, [this] { return quit_ || job_; });
+      if (quit_) return;
+      std::function<void()> job = std::move(job_);
+      job_ = nullptr;
+      lock.unlock();
+      try {
+        job();
+      } catch (...) {
+        lock.lock();
+        error_ = std::current_exception();
+        lock.unlock();
+      }
+      lock.lock();
+      busy_ = false;
+      cv_.notify_all();
+    }
+  }
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::function<void()> job_;
+  bool busy_ = false, quit_ = false;
+  std::exception_ptr error_;
+  std::thread thread_;  // last: started once the rest is made
+};
+
 namespace {
 
 // How far apart two fixtures are as the body feels them: a turn counts by the body's radius.
@@ -43,7 +104,22 @@ LocalizingExecutor::LocalizingExecutor(const Scene& scene, const Engine& engine,
   reset();
 }
 
+LocalizingExecutor::~LocalizingExecutor() = default;
+
+void LocalizingExecutor::run_ahead(bool on) {
+  settle();
+  pending_ = false;
+  if (on && !worker_) worker_ = std::make_unique<Worker>();
+  if (!on) worker_.reset();
+}
+
+void LocalizingExecutor::settle() {
+  if (worker_) worker_->wait();
+}
+
 void LocalizingExecutor::reset() {
+  settle();
+  pending_ = false;
   inner_->reset();
   log_w_.assign(candidates_.size(), 0.0);
   current_ = nominal_;
@@ -51,8 +127,7 @@ void LocalizingExecutor::reset() {
   updates_ = 0;
 }
 
-void LocalizingExecutor::update(const Pose& measured) {
-  const StateSpace& space = *scene_.space;
+void LocalizingExecutor::simulate() {
   // The same noise and nuisance (friction, noise size from the plan's robust spread) for every
   // candidate: only where the fixture is differs.
   Twist draws[kOutcomes];
@@ -64,20 +139,43 @@ void LocalizingExecutor::update(const Pose& measured) {
     for (int i = 0; i < kMaxCoords; ++i) draws[k][i] *= w.noise_scale;
     friction[k] = w.friction;
   }
+  outcomes_.resize(candidates_.size() * kOutcomes);
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    if (!simulate_[i]) continue;
+    // sim_ is this executor's alone: each call below sets the world it runs in.
+    World world = candidates_[i].world;
+    for (int k = 0; k < kOutcomes; ++k) {
+      world.friction = friction[k];
+      sim_->set_world(world);
+      outcomes_[i * kOutcomes + static_cast<std::size_t>(k)] = sim_->propagate(last_pose_, last_command_, draws[k], scene_.physics.dt);
+    }
+  }
+}
+
+void LocalizingExecutor::update(const Pose& measured) {
+  const StateSpace& space = *scene_.space;
+  if (pending_) worker_->wait();  // it simulated every candidate not dropped; sim_ is free again
+  // A body overlapping a candidate's fixture rules it out, unsimulated.
+  std::vector<char> valid(candidates_.size(), 0);
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    if (!std::isfinite(log_w_[i])) continue;  // dropped
+    sim_->set_world(candidates_[i].world);
+    valid[i] = sim_->is_valid(measured);
+  }
+  if (pending_) {
+    pending_ = false;
+  } else {
+    simulate_ = valid;
+    simulate();
+  }
   ++updates_;
   const double inv2h2 = 1.0 / (2.0 * kernel_ * kernel_);
   double top = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
-    if (!std::isfinite(log_w_[i])) continue;  // dropped
-    // sim_ is this executor's alone: each call below sets the world it runs in.
-    World world = candidates_[i].world;
-    sim_->set_world(world);
+    if (!std::isfinite(log_w_[i])) continue;
     double mean = 0.0;
-    const bool valid = sim_->is_valid(measured);  // a body overlapping this fixture rules it out
-    for (int k = 0; valid && k < kOutcomes; ++k) {
-      world.friction = friction[k];
-      sim_->set_world(world);
-      const double d = space.distance(sim_->propagate(last_pose_, last_command_, draws[k], scene_.physics.dt), measured);
+    for (int k = 0; valid[i] && k < kOutcomes; ++k) {
+      const double d = space.distance(outcomes_[i * kOutcomes + static_cast<std::size_t>(k)], measured);
       mean += std::exp(-d * d * inv2h2) / kOutcomes;
     }
     log_w_[i] += std::log(mean + kFloor);
@@ -99,6 +197,12 @@ Twist LocalizingExecutor::act(const Pose& pose) {
   last_pose_ = pose;
   last_command_ = u;
   has_last_ = true;
+  if (worker_) {  // the next update's outcomes, while the robot moves: every candidate not dropped
+    simulate_.assign(candidates_.size(), 0);
+    for (std::size_t i = 0; i < candidates_.size(); ++i) simulate_[i] = std::isfinite(log_w_[i]);
+    pending_ = true;
+    worker_->post([this] { simulate(); });
+  }
   return u;
 }
 

@@ -10,7 +10,9 @@
 namespace cmdp {
 
 RobotLoop::RobotLoop(const Scene& scene, Controller& controller, int step_budget)
-    : scene_(&scene), controller_(&controller), supervisor_(scene, controller, step_budget) {}
+    : scene_(&scene), controller_(&controller), supervisor_(scene, controller, step_budget) {
+  controller.run_ahead(true);  // a robot moves for dt between decisions: the executor's work for the next one goes then
+}
 
 namespace {
 

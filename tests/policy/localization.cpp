@@ -12,6 +12,7 @@
 #include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/eval/perturbation.hpp"
+#include "cmdp/noise.hpp"
 #include "test_support.hpp"
 
 using namespace cmdp;
@@ -210,6 +211,33 @@ TEST(LocalizingExecutor, FindsAMovedHoleByTouch) {
   for (std::size_t i = 0; i < one.results.size(); ++i) {
     EXPECT_EQ(one.results[i].success, found.results[i].success) << i;
     EXPECT_EQ(one.results[i].steps, found.results[i].steps) << i;
+  }
+  // Run ahead (a robot's loop: the step's simulations on the executor's own thread while the robot
+  // moves): the same trials, and along one trial the same command bits.
+  EvalOptions eo = cmdp_test::trials(150, 0);
+  eo.threads = 2;
+  const Evaluation ahead = evaluate(world, *world_engine, [&] {
+    auto c = make_executor(scene, *engine, *plan);
+    c->run_ahead(true);
+    return c;
+  }, eo, nullptr);
+  for (std::size_t i = 0; i < ahead.results.size(); ++i) {
+    EXPECT_EQ(ahead.results[i].success, found.results[i].success) << i;
+    EXPECT_EQ(ahead.results[i].steps, found.results[i].steps) << i;
+  }
+  {
+    const auto sim = world_engine->make_simulator();
+    const auto noise = make_noise_model(world);
+    auto sync = make_executor(scene, *engine, *plan), early = make_executor(scene, *engine, *plan);
+    early->run_ahead(true);
+    std::vector<Pose> path;
+    rollout(world, *noise, *sync, *sim, 0, 3, &path);
+    sync->reset();
+    early->reset();
+    for (const Pose& p : path) {
+      const Twist a = sync->act(p), b = early->act(p);
+      for (int i = 0; i < 3; ++i) ASSERT_EQ(a[i], b[i]);
+    }
   }
   const Evaluation home = run(scene, nominal, *engine, 2), home_plain = run(nominal, nominal, *engine, 2);
   EXPECT_GE(home.success_rate, home_plain.success_rate - 0.02) << home.successes << " vs " << home_plain.successes;

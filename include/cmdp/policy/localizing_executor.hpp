@@ -35,9 +35,14 @@ class LocalizingExecutor final : public Controller {
   // `inner` acts in the scene's frame; `scene` must outlive this (the plan's, with its localize block).
   LocalizingExecutor(const Scene& scene, const Engine& engine, std::unique_ptr<Controller> inner);
 
+  ~LocalizingExecutor() override;
   void reset() override;
   Twist act(const Pose& pose) override;
   std::uint64_t searches() const override { return inner_->searches(); }
+  // Ahead: the K outcomes of each candidate for the step just commanded are simulated on a worker
+  // thread while the robot moves, and act() scores the measurement against them (Controller).
+  void run_ahead(bool on) override;
+  void settle() override;
 
   const std::vector<FixtureCandidate>& candidates() const { return candidates_; }
   // The current estimate's index into candidates(), and each candidate's log-likelihood relative to
@@ -48,7 +53,10 @@ class LocalizingExecutor final : public Controller {
   std::uint64_t updates() const { return updates_; }
 
  private:
+  class Worker;
   void update(const Pose& measured);
+  // The K outcomes of the last step in each candidate's world that `simulate_[i]` says.
+  void simulate();
 
   const Scene& scene_;
   std::unique_ptr<Controller> inner_;
@@ -63,6 +71,10 @@ class LocalizingExecutor final : public Controller {
   Pose last_pose_;
   Twist last_command_;
   std::uint64_t updates_ = 0;
+  std::vector<Pose> outcomes_;   // candidate i's outcome k at i * kOutcomes + k
+  std::vector<char> simulate_;   // which candidates simulate() runs
+  std::unique_ptr<Worker> worker_;  // run_ahead's (null: in act)
+  bool pending_ = false;            // the worker holds this step's outcomes, or is making them
 };
 
 }  // namespace cmdp
