@@ -131,7 +131,7 @@ add_library(cmdp_io STATIC src/io/plan_reader.cpp src/io/plan_writer.cpp src/io/
 target_link_libraries(cmdp_io PUBLIC cmdp_core PRIVATE PkgConfig::HDF5 OpenSSL::Crypto)
 
 # What a robot's control loop links (include/cmdp/runtime.hpp): no pictures.
-add_library(cmdp_runtime STATIC src/runtime.cpp)
+add_library(cmdp_runtime STATIC src/runtime.cpp src/act_lines.cpp)
 target_link_libraries(cmdp_runtime PUBLIC cmdp_core cmdp_engines cmdp_io)
 
 add_library(cmdp_viz STATIC
@@ -250,12 +250,18 @@ if(CMDP_BUILD_PYTHON)
 endif()
 
 if(CMDP_FUZZ)
-  foreach(target fuzz_scene fuzz_scene_plan fuzz_plan_file fuzz_cli fuzz_mesh)
+  foreach(target fuzz_scene fuzz_scene_plan fuzz_plan_file fuzz_cli fuzz_mesh fuzz_act)
     add_executable(${target} fuzz/${target}.cpp)
     target_link_libraries(${target} PRIVATE cmdp::cmdp)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
   target_link_libraries(fuzz_cli PRIVATE cmdp_app)
+endif()
+# cmdp_act's fuzz target replayed over its corpus by ctest in the ordinary build (the libFuzzer
+# build explores further: scripts/fuzz.sh).
+if(CMDP_BUILD_TESTS AND NOT CMDP_FUZZ)
+  add_executable(fuzz_act_replay fuzz/fuzz_act.cpp fuzz/replay_main.cpp)
+  target_link_libraries(fuzz_act_replay PRIVATE cmdp_runtime)
 endif()
 
 if(CMDP_BUILD_TESTS)

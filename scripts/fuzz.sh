@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # libFuzzer (clang-14): the scene loader, the scene loader followed by a tiny plan and evaluation,
-# the plan-file reader, the command-line parser and the mesh reader, each for SECONDS (default 60) from the seed
+# the plan-file reader, the command-line parser, the mesh reader and cmdp_act's lines, each for SECONDS (default 60) from the seed
 # corpora in fuzz/corpus/ (plus the built-in and the bad scenes), with a fixed libFuzzer seed so that
 # a CI run is reproducible (explore further with more SECONDS, or another -seed by hand). A crash,
 # hang, leak or sanitizer report fails; its input is left in build-asan/fuzz/crashes/ to be added to
@@ -16,7 +16,7 @@ seconds=${1:-60}
 timeout=${CMDP_FUZZ_TIMEOUT:-20}
 CXX=clang++-14 cmake -S . -B build-asan $(generator build-asan) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
   -DCMDP_FUZZ=ON -DCMDP_SANITIZE=address,undefined -DCMDP_BUILD_BENCHMARKS=OFF -DCMDP_BUILD_PYTHON=OFF >/dev/null
-cmake --build build-asan -j"$(nproc)" --target fuzz_scene fuzz_scene_plan fuzz_plan_file fuzz_cli fuzz_mesh
+cmake --build build-asan -j"$(nproc)" --target fuzz_scene fuzz_scene_plan fuzz_plan_file fuzz_cli fuzz_mesh fuzz_act
 mkdir -p build-asan/fuzz/crashes
 # allocator_may_return_null: a damaged HDF5 header can make the library ask for petabytes; like
 # glibc, ASan then returns null and HDF5 reports the file as damaged.
@@ -47,6 +47,9 @@ run fuzz_scene_plan fuzz/corpus/scene "$plan_seeds" & p1=$!
 run fuzz_cli fuzz/corpus/cli & p2=$!
 wait "$p1" || failed=1
 wait "$p2" || failed=1
-run fuzz_mesh fuzz/corpus/mesh || failed=1
+run fuzz_mesh fuzz/corpus/mesh & p1=$!
+run fuzz_act fuzz/corpus/act & p2=$!
+wait "$p1" || failed=1
+wait "$p2" || failed=1
 [ "$failed" -eq 0 ] || { echo "fuzzing: crashes in build-asan/fuzz/crashes/" >&2; exit 1; }
 echo "fuzzing: no crashes"

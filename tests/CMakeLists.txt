@@ -62,3 +62,8 @@ if(TARGET cmdp_python)
   set_tests_properties(Python.Module PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} LABELS python
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;CMDP_CLI=$<TARGET_FILE:cmdp_cli>")
 endif()
+
+# cmdp_act's fuzz target over its seed corpus (fuzz/corpus/act), in this build.
+file(GLOB CMDP_ACT_SEEDS ${PROJECT_SOURCE_DIR}/fuzz/corpus/act/*)
+add_test(NAME Fuzz.ActCorpusReplays COMMAND fuzz_act_replay ${CMDP_ACT_SEEDS})
+set_tests_properties(Fuzz.ActCorpusReplays PROPERTIES LABELS policy)

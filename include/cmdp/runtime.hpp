@@ -50,6 +50,8 @@ class PlanRuntime final {
   // The robot's frames and limits (policy/robot_frames.hpp, robot_loop.hpp), in the scene's units.
   void set_frames(const RobotFrames& frames) { loop_.set_frames(frames); }
   void set_limits(const SafetyLimits& limits) { loop_.set_limits(limits); }
+  const RobotFrames& frames() const { return loop_.frames(); }
+  const SafetyLimits& limits() const { return loop_.limits(); }
   std::uint64_t searches() const { return controller_->searches(); }
   // Waits for the work the executor does while the robot moves (a localizing plan's simulations of
   // the step just commanded, on a thread of its own: Controller::run_ahead); the next decision then

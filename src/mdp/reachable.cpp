@@ -14,10 +14,11 @@ struct Cone {
   double cosine;         // of its half-angle
 };
 
-// The cones accepted so far, for the question "does one of them hide direction u?". With a 3D
-// embedding (SE2) the narrow cones are filed by their axis in grids over [-1, 1]^3: a cone hides u
-// only if u is within its chord 2 sin(half-angle / 2) = sqrt(2 (1 - cosine)) of the axis, so a cone
-// whose chord is at most a grid's cell size can only hide directions in the 27 cells around its own.
+// The cones accepted so far, for the question "does one of them hide direction u?". The narrow cones
+// are filed by their axis's first three coordinates in grids over [-1, 1]^3: a cone hides u only if
+// u is within its chord 2 sin(half-angle / 2) = sqrt(2 (1 - cosine)) of the axis, and then so are
+// their first three coordinates (all of SE2's embedding; SE3's position part), so a cone whose chord
+// is at most a grid's cell size can only hide directions in the 27 cells around its own.
 // Each cone goes to the finest grid that allows it (the far states' narrow cones to the fine one),
 // wider ones (the near states') to a list. The answer is the same as asking every cone; the
 // executor's search from free space asks thousands of directions against hundreds of cones.
@@ -61,8 +62,7 @@ class ConeSet {
  public:
   explicit ConeSet(int n) : n_(n) {}
   ~ConeSet() {
-    if (N == 3)
-      for (ConeGrid& g : grids()) g.clear();
+    for (ConeGrid& g : grids()) g.clear();
   }
 
   bool hides(const double* u) const {
@@ -74,9 +74,8 @@ class ConeSet {
     };
     for (std::uint32_t c : wide_)
       if (covers(c)) return true;
-    if (N == 3)
-      for (const ConeGrid& g : grids())
-        if (g.any_near(u, covers)) return true;
+    for (const ConeGrid& g : grids())
+      if (g.any_near(u, covers)) return true;
     return false;
   }
 
@@ -84,12 +83,11 @@ class ConeSet {
     const auto index = static_cast<std::uint32_t>(cones_.size());
     cones_.push_back(cone);
     const double chord2 = 2.0 * (1.0 - cone.cosine);
-    if (N == 3)
-      for (ConeGrid& g : grids())  // finest first
-        if (chord2 <= g.cell_size() * g.cell_size()) {
-          g.add(cone.u, index);
-          return;
-        }
+    for (ConeGrid& g : grids())  // finest first
+      if (chord2 <= g.cell_size() * g.cell_size()) {
+        g.add(cone.u, index);
+        return;
+      }
     wide_.push_back(index);
   }
 
