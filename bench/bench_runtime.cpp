@@ -135,41 +135,39 @@ void run_from_scratch(benchmark::State& state, const std::vector<Pose>& poses) {
 void BM_RuntimeActAtStates(benchmark::State& state) { run_from_scratch(state, loaded().state_poses); }
 void BM_RuntimeActAtRolloutPoses(benchmark::State& state) { run_from_scratch(state, loaded().rollout_poses); }
 
-// The rollouts' poses as a loop asks them, in the scene's units; settle() between decisions (the
-// robot's motion) is not timed.
-void along_rollouts(benchmark::State& state, LoadedPlan& loaded) {
-  PlanRuntime& runtime = *loaded.runtime;
+// The rollouts' poses in order, reset() at each trial's start; `act(pose)` (planner units) timed.
+template <class Reset, class Act>
+void time_along_rollouts(benchmark::State& state, const LoadedPlan& loaded, Reset reset, Act act) {
   std::vector<double> us;
   for (auto _ : state) {
     us.clear();
     for (const std::vector<Pose>& path : loaded.rollouts) {
-      runtime.reset();
-      for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-        us.push_back(timed_act(runtime, pose_to_scene(runtime.scene(), path[k])));
-        runtime.settle();
-      }
+      reset();
+      for (std::size_t k = 0; k + 1 < path.size(); ++k) us.push_back(act(path[k]));
     }
   }
   report(state, us);
 }
 
+// As a loop asks, in the scene's units; settle() between decisions (the robot's motion) untimed.
+void along_rollouts(benchmark::State& state, LoadedPlan& loaded) {
+  PlanRuntime& runtime = *loaded.runtime;
+  time_along_rollouts(state, loaded, [&] { runtime.reset(); }, [&](const Pose& p) {
+    const double us = timed_act(runtime, pose_to_scene(runtime.scene(), p));
+    runtime.settle();
+    return us;
+  });
+}
+
 // The localizing executor simulating in act(), as evaluate() runs it.
 void inline_along_rollouts(benchmark::State& state, LoadedPlan& loaded) {
   Controller& executor = *loaded.inline_executor;
-  std::vector<double> us;
-  for (auto _ : state) {
-    us.clear();
-    for (const std::vector<Pose>& path : loaded.rollouts) {
-      executor.reset();
-      for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const Twist u = executor.act(path[k]);
-        benchmark::DoNotOptimize(u);
-        us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-      }
-    }
-  }
-  report(state, us);
+  time_along_rollouts(state, loaded, [&] { executor.reset(); }, [&](const Pose& p) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Twist u = executor.act(p);
+    benchmark::DoNotOptimize(u);
+    return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  });
 }
 
 void BM_RuntimeActAlongRollouts(benchmark::State& state) { along_rollouts(state, loaded()); }

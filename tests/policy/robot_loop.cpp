@@ -120,14 +120,8 @@ TEST(RobotLoop, EveryLimitStopsWithAFaultUntilReset) {
   Scripted controller;
   controller.next = {0.6, 0.0, 0.0};
   RobotLoop loop(scene, controller, 0);
-  SafetyLimits limits;
-  limits.box = {{-1.0, 1.0}, {0.0, 2.5}};
-  limits.max_speed = 1.0;
-  limits.max_angular_speed = 0.5;
-  limits.watchdog = 0.3;
-  limits.max_jump = 0.2;
-  limits.max_jump_angle = 0.1;
-  loop.set_limits(limits);
+  // box, max_speed, max_angular_speed, watchdog, max_jump, max_jump_angle
+  loop.set_limits({{{-1.0, 1.0}, {0.0, 2.5}}, 1.0, 0.5, 0.3, 0.2, 0.1});
   const double nan = std::numeric_limits<double>::quiet_NaN();
   struct Case {
     const char* what;
@@ -187,13 +181,7 @@ TEST(RobotLoop, NoCommandOutsideTheLimitsInAMillionAdversarialDecisions) {
   const Scene scene = peg_scene();
   Scripted controller;
   RobotLoop loop(scene, controller, 40);
-  SafetyLimits limits;
-  limits.box = {{-1.5, 1.5}, {-0.2, 2.8}};
-  limits.max_speed = 0.8;
-  limits.max_angular_speed = 0.6;
-  limits.watchdog = 0.25;
-  limits.max_jump = 0.3;
-  limits.max_jump_angle = 0.3;
+  const SafetyLimits limits{{{-1.5, 1.5}, {-0.2, 2.8}}, 0.8, 0.6, 0.25, 0.3, 0.3};  // as above
   loop.set_limits(limits);
   RobotFrames frames;
   frames.scene_in_base = {0.1, -0.2, 0.05};

@@ -35,6 +35,18 @@ std::string small_composite_plan_file(const std::string& name) {
   return file;
 }
 
+// `command` run by the shell, its stdout and stderr; `code` its exit status.
+std::string shell(const std::string& command, int& code) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
+  const int status = pclose(pipe);
+  code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
 // The runtime as the simulator's controller: planner poses out to it in the scene's units, its
 // twists back to unit commands.
 struct RuntimeInTheLoop final : Controller {
@@ -144,15 +156,7 @@ TEST(Runtime, RefusesWhatIsNotACompletePlan) {
 TEST(Runtime, TheExampleLoopAnswersPosesOnStdin) {
   const std::string file = small_composite_plan_file("example");
   const auto run = [&](const std::string& input, int& code) {
-    const std::string cmd = "printf '" + input + "' | " + std::string(CMDP_ACT_EXE) + " " + file + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    std::string out;
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-    const int status = pclose(pipe);
-    code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return out;
+    return shell("printf '" + input + "' | " + std::string(CMDP_ACT_EXE) + " " + file, code);
   };
   int code = -1;
   const std::string out = run("0.3 2.3 0.1\\n0.2 1.6 0\\n\\n0.3 2.3 0.1\\n", code);
@@ -211,14 +215,10 @@ TEST(Runtime, DecisionsSayWhetherToGoOn) {
   EXPECT_THROW(runtime.set_step_budget(-1), InputError);
 
   // The same through cmdp_act: --budget 1, a goal pose, an outside pose, a stop line, a reset.
-  const std::string cmd = "printf '0.3 2.3 0.1\\n0.3 2.2 0.1\\n0 0.5 0\\n5 1 0\\n\\n0.3 2.3 0.1\\nstop\\n0.3 2.2 0.1\\n' | " +
-                          std::string(CMDP_ACT_EXE) + " " + file + " --budget 1 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-  ASSERT_EQ(pclose(pipe), 0) << out;
+  int code = -1;
+  const std::string out = shell("printf '0.3 2.3 0.1\\n0.3 2.2 0.1\\n0 0.5 0\\n5 1 0\\n\\n0.3 2.3 0.1\\nstop\\n0.3 2.2 0.1\\n' | " +
+                                    std::string(CMDP_ACT_EXE) + " " + file + " --budget 1", code);
+  ASSERT_EQ(code, 0) << out;
   std::istringstream lines(out);
   std::vector<std::string> status;
   for (std::string line; std::getline(lines, line);) {
@@ -233,13 +233,9 @@ TEST(Runtime, DecisionsSayWhetherToGoOn) {
   }
   EXPECT_EQ(status, (std::vector<std::string>{"acting", "budget_spent", "reached", "outside", "acting", "stopped"}))
       << out;
-  const std::string usage = "printf '' | " + std::string(CMDP_ACT_EXE) + " " + file + " --budget x 2>&1";
-  pipe = popen(usage.c_str(), "r");
-  out.clear();
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-  const int code = pclose(pipe);
-  EXPECT_EQ(WEXITSTATUS(code), 2);
-  EXPECT_NE(out.find("--budget takes a number of steps"), std::string::npos) << out;
+  const std::string usage = shell("printf '' | " + std::string(CMDP_ACT_EXE) + " " + file + " --budget x", code);
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(usage.find("--budget takes a number of steps"), std::string::npos) << usage;
   std::filesystem::remove(file);
 }
 
@@ -355,15 +351,7 @@ TEST(Runtime, TheRobotsFramesAndLimits) {
   EXPECT_EQ(d.reason.rfind("the command's speed ", 0), 0u) << d.reason;
 
   const auto act = [&](const std::string& input, const std::string& options, int& code) {
-    const std::string cmd = "printf '" + input + "' | " + std::string(CMDP_ACT_EXE) + " " + file + " " + options + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    std::string out;
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-    const int status = pclose(pipe);
-    code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return out;
+    return shell("printf '" + input + "' | " + std::string(CMDP_ACT_EXE) + " " + file + " " + options, code);
   };
   int code = -1;
   const std::string limited = act("0 0.3 2.3 0.1\\n0.5 0.3 2.2 0.1\\n", "--max-speed 2 --watchdog 0.2", code);
@@ -398,14 +386,7 @@ TEST(Runtime, TheRobotsFramesAndLimits) {
 TEST(Runtime, TheClosedLoopExampleReachesTheGoal) {
   const std::string file = small_composite_plan_file("closed_loop");
   const auto run = [&](const std::string& options, int& code) {
-    FILE* pipe = popen((std::string(CMDP_CLOSED_LOOP_EXE) + " " + file + " " + options + " 2>&1").c_str(), "r");
-    std::string out;
-    char buf[4096];
-    std::size_t n;
-    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-    const int status = pclose(pipe);
-    code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return out;
+    return shell(std::string(CMDP_CLOSED_LOOP_EXE) + " " + file + " " + options, code);
   };
   int code = -1;
   const std::string out = run("--rate 50 --trials 10", code);
