@@ -31,7 +31,5 @@ start: {name: above_surface, x: [-1.5, 1.5], y: [-1.5, 1.5], z: [2.0, 2.6], rx: 
 physics: {friction: 0.5, dt: 0.1, substeps: 5}
 noise: {model: gaussian, sigma: 0.167}
 task: {gamma: 0.98, step_budget: 40}
-# The composite MDP's sizes for this scene (docs/se3.md): 500 contact samples, 4 outcomes per action
-# and four refinement rounds: 100.0% of 500 trials, plan about 2 minutes on 2 cores. More samples
-# did worse with two rounds (1000: 88%, 2000: 55.5%); more rounds are what six dimensions need.
-plan: {composite: {samples: 500, samples_per_action: 4, refine_rounds: 4}}
+# No plan block: SE3 scenes plan at the space's sizes (500 contact samples, 4 outcomes per action,
+# four refinement rounds; space/se3.hpp, docs/se3.md): 100.0% of 500 trials, plan about 2 minutes.

@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "cmdp/error.hpp"
+#include "cmdp/method.hpp"
 #include "cmdp/noise.hpp"
 #include "scene/plan_block.hpp"
 #include "scene/reader.hpp"
@@ -380,6 +381,9 @@ Scene parse_scene(const std::string& text, const std::string& source, double sca
     }
   }
 
+  // The space's own sizes first, then the scene's plan block over them.
+  for (const StateSpace::PlanDefault& d : s.space->plan_defaults())
+    s.plan_defaults.push_back({*parse_method(d.method), d.name, d.value});
   if (const YAML::Node plan = root["plan"]) read_plan_defaults(rd, plan, s);
 
   const YAML::Node goals = rd.require(root, "goals", "scene");

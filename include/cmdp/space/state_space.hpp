@@ -68,6 +68,15 @@ class StateSpace {
   virtual double coordinate_limit(int axis) const;
   // The engine (engines/engines.hpp) a scene of this space runs on unless it names another; none.
   virtual std::string default_engine() const { return ""; }
+  // Planning parameters a scene of this space plans at unless its plan block (or the command line,
+  // or Python's arguments) sets them: method, registry name and value as a plan block writes them.
+  // None: the library's defaults (the paper's, for SE2).
+  struct PlanDefault {
+    const char* method;
+    const char* name;
+    const char* value;
+  };
+  virtual std::vector<PlanDefault> plan_defaults() const { return {}; }
   // How the pictures (viz/plots.hpp) show a pose of this space: not at all, in the plane (x, y and
   // the heading), or as three orthographic views of solids.
   enum class Drawing { None, Plane, Views3d };
