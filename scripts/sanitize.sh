@@ -3,7 +3,8 @@
 # - build-asan/: AddressSanitizer + UndefinedBehaviorSanitizer (and libFuzzer's coverage, so that
 #   scripts/fuzz.sh fuzzes the same build): every test but the slow ones (ctest -LE slow), and a
 #   small end-to-end plan and evaluation from the command line;
-# - build-tsan/: ThreadSanitizer: the threaded transition builds, sampling and evaluations.
+# - build-tsan/: ThreadSanitizer: the threaded transition builds, sampling and evaluations, the
+#   localizing executor's worker thread, the robot loop.
 # Any report fails (the sanitizers stop at the first). Run after scripts/setup.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,5 +30,5 @@ CXX=clang++-14 cmake -S . -B build-tsan $(generator build-tsan) -DCMAKE_BUILD_TY
   -DCMDP_SANITIZE=thread -DCMDP_BUILD_BENCHMARKS=OFF -DCMDP_BUILD_PYTHON=OFF -DCMDP_MPI=OFF >/dev/null
 cmake --build build-tsan -j"$jobs"
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
-ctest --test-dir build-tsan -j"$jobs" --output-on-failure -R 'ForOneAndTwoThreads|AnyThreadCount|GoldenDigest\.OneThread|^Sampler\.|^ContactSampler\.|Artifact\.InterruptedAndResumedBuildHasTheSameDigest|EngineProperties\.CallsAreBitIdentical'
+ctest --test-dir build-tsan -j"$jobs" --output-on-failure -R 'ForOneAndTwoThreads|AnyThreadCount|GoldenDigest\.OneThread|^Sampler\.|^ContactSampler\.|Artifact\.InterruptedAndResumedBuildHasTheSameDigest|EngineProperties\.CallsAreBitIdentical|RunningAheadGivesTheSameCommands|RobotLoop\.'
 echo "sanitizers: no reports"

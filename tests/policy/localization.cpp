@@ -212,33 +212,6 @@ TEST(LocalizingExecutor, FindsAMovedHoleByTouch) {
     EXPECT_EQ(one.results[i].success, found.results[i].success) << i;
     EXPECT_EQ(one.results[i].steps, found.results[i].steps) << i;
   }
-  // Run ahead (a robot's loop: the step's simulations on the executor's own thread while the robot
-  // moves): the same trials, and along one trial the same command bits.
-  EvalOptions eo = cmdp_test::trials(150, 0);
-  eo.threads = 2;
-  const Evaluation ahead = evaluate(world, *world_engine, [&] {
-    auto c = make_executor(scene, *engine, *plan);
-    c->run_ahead(true);
-    return c;
-  }, eo, nullptr);
-  for (std::size_t i = 0; i < ahead.results.size(); ++i) {
-    EXPECT_EQ(ahead.results[i].success, found.results[i].success) << i;
-    EXPECT_EQ(ahead.results[i].steps, found.results[i].steps) << i;
-  }
-  {
-    const auto sim = world_engine->make_simulator();
-    const auto noise = make_noise_model(world);
-    auto sync = make_executor(scene, *engine, *plan), early = make_executor(scene, *engine, *plan);
-    early->run_ahead(true);
-    std::vector<Pose> path;
-    rollout(world, *noise, *sync, *sim, 0, 3, &path);
-    sync->reset();
-    early->reset();
-    for (const Pose& p : path) {
-      const Twist a = sync->act(p), b = early->act(p);
-      for (int i = 0; i < 3; ++i) ASSERT_EQ(a[i], b[i]);
-    }
-  }
   const Evaluation home = run(scene, nominal, *engine, 2), home_plain = run(nominal, nominal, *engine, 2);
   EXPECT_GE(home.success_rate, home_plain.success_rate - 0.02) << home.successes << " vs " << home_plain.successes;
 
@@ -247,4 +220,45 @@ TEST(LocalizingExecutor, FindsAMovedHoleByTouch) {
   const PlanArtifact back = read_plan_file(file);
   EXPECT_EQ(back.scene.localize.text(), scene.localize.text());
   std::filesystem::remove(file);
+}
+
+// Running ahead (a robot's loop: the step's simulations on the executor's own thread while the robot
+// moves, Controller::run_ahead) gives the same trials as simulating in act(), and along a trial the
+// same command bits. Run under ThreadSanitizer too (scripts/sanitize.sh).
+TEST(LocalizingExecutor, RunningAheadGivesTheSameCommands) {
+  const Scene nominal = load_scene("peg_in_hole");
+  const Scene scene = localized("peg_in_hole", {"shift_x=-0.05,0.05", "step=0.01"});
+  const auto engine = make_engine(nominal);
+  const auto plan = make_plan(nominal, *engine, cmdp_test::plan_options(800, 0), Method::Composite);
+  const Scene world = perturbed(nominal, parse_perturbation({"shift=0.05,0"}));
+  const auto world_engine = make_engine(world);
+  EvalOptions eo = cmdp_test::trials(16, 0);
+  eo.threads = 2;
+  const auto run = [&](bool ahead) {
+    return evaluate(world, *world_engine, [&] {
+      auto c = make_executor(scene, *engine, *plan);
+      c->run_ahead(ahead);
+      return c;
+    }, eo, nullptr);
+  };
+  const Evaluation inline_ = run(false), ahead = run(true);
+  for (std::size_t i = 0; i < ahead.results.size(); ++i) {
+    EXPECT_EQ(ahead.results[i].success, inline_.results[i].success) << i;
+    EXPECT_EQ(ahead.results[i].steps, inline_.results[i].steps) << i;
+  }
+  const auto sim = world_engine->make_simulator();
+  const auto noise = make_noise_model(world);
+  auto sync = make_executor(scene, *engine, *plan), early = make_executor(scene, *engine, *plan);
+  early->run_ahead(true);
+  std::vector<Pose> path;
+  rollout(world, *noise, *sync, *sim, 0, 3, &path);
+  sync->reset();
+  early->reset();
+  for (const Pose& p : path) {
+    const Twist a = sync->act(p), b = early->act(p);
+    for (int i = 0; i < 3; ++i) ASSERT_EQ(a[i], b[i]);
+  }
+  early->settle();
+  early->run_ahead(false);  // and back: the worker's last job finished, none left behind
+  EXPECT_EQ(early->act(path.front())[0], sync->act(path.front())[0]);
 }
