@@ -379,7 +379,7 @@ void bind_plans(py::module_& m) {
          "'max_angular_speed' (rad/s), 'watchdog' (s between timed measurements), 'max_jump', 'max_jump_angle' "
          "(rad, between measurements)}; a broken limit is status 'fault' until reset().")
       .def("reset", [](PyController& c, py::handle pose) {
-        if (!pose.is_none()) to_pose(c.plan->art.scene, pose);  // checked like act's
+        if (!pose.is_none()) to_planner_pose(c.plan->art.scene, pose);  // checked like act's
         c.loop->reset();
       }, "pose"_a = py::none(),
          "A new execution (forgets a feedback flight in progress, decide()'s step count, stop and fault); a pose "
