@@ -63,7 +63,14 @@ if(TARGET cmdp_python)
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;CMDP_CLI=$<TARGET_FILE:cmdp_cli>")
 endif()
 
-# cmdp_act's fuzz target over its seed corpus (fuzz/corpus/act), in this build.
+# cmdp_act's fuzz target over its seed corpus (fuzz/corpus/act), in this build: the replaying
+# program, or in a libFuzzer build (CMDP_FUZZ) the fuzzer itself, which runs the files it is given once.
 file(GLOB CMDP_ACT_SEEDS ${PROJECT_SOURCE_DIR}/fuzz/corpus/act/*)
-add_test(NAME Fuzz.ActCorpusReplays COMMAND fuzz_act_replay ${CMDP_ACT_SEEDS})
-set_tests_properties(Fuzz.ActCorpusReplays PROPERTIES LABELS policy)
+if(TARGET fuzz_act_replay)
+  add_test(NAME Fuzz.ActCorpusReplays COMMAND fuzz_act_replay ${CMDP_ACT_SEEDS})
+elseif(TARGET fuzz_act)
+  add_test(NAME Fuzz.ActCorpusReplays COMMAND fuzz_act ${CMDP_ACT_SEEDS})
+endif()
+if(TEST Fuzz.ActCorpusReplays)
+  set_tests_properties(Fuzz.ActCorpusReplays PROPERTIES LABELS policy)
+endif()
