@@ -86,6 +86,7 @@ add_library(cmdp_core STATIC
   src/mdp/row_builder.cpp
   src/mdp/entry_states.cpp
   src/mdp/refinement.cpp
+  src/mdp/sizing.cpp
   src/mdp/persistence.cpp
   src/policy/composite_executor.cpp
   src/policy/localizing_executor.cpp

@@ -23,6 +23,15 @@ void print_robust(const RunReport& r) {
               cmdp::PersistenceOptions{}.trials, scaled.c_str());
 }
 
+void print_sizing(const json& z) {
+  std::printf("sizing: %d rounds of %llu rollouts (%s); the plan's own rollouts reached the goal in %llu of %llu "
+              "(%.1f%%, 95%% %.1f-%.1f; target: lower bound %.3g) at %llu samples, M = %d\n",
+              z["rounds"].get<int>(), z["trials"].get<unsigned long long>(), z["stopped"].get<std::string>().c_str(),
+              z["successes"].get<unsigned long long>(), z["trials"].get<unsigned long long>(),
+              100 * z["estimate"].get<double>(), 100 * z["ci"][0].get<double>(), 100 * z["ci"][1].get<double>(),
+              z["target"].get<double>(), z["samples"].get<unsigned long long>(), z["samples_per_action"].get<int>());
+}
+
 void print_summary(const RunReport& r) {
   std::printf("%s, %s", r.scene.c_str(), cmdp::to_string(r.method));
   if (r.plan) {
@@ -41,6 +50,9 @@ void print_summary(const RunReport& r) {
                     "in %s of %llu\n",
                     added.c_str(), t.refine_s, p.persistence_failures.empty() ? "" : ", persistence rounds included",
                     reached.c_str(), static_cast<unsigned long long>(p.refine_trials));
+        if (const json z = cmdp::sizing_json(p.sizing_stopped, p.refine_successes, p.refine_trials, r.options);
+            !z.is_null())
+          print_sizing(z);
       }
       if (!p.entry.empty()) {
         std::string added;

@@ -18,6 +18,8 @@ using cmdp::parameters_json;
 // The lines saying what a robust plan was built over and what its persistence rounds found (none
 // for other plans).
 void print_robust(const RunReport& report);
+// Adaptive sizing's line (cmdp::sizing_json's object): rounds, why they ended, the final estimate.
+void print_sizing(const json& sizing);
 // Of a run (plan and evaluation), of a plan file just written.
 void print_summary(const RunReport& report);
 void print_plan(const RunReport& report, const std::string& path);

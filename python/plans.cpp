@@ -225,6 +225,13 @@ void bind_plans(py::module_& m) {
       .def_property_readonly("parameters", [](const PyPlan& p) {
         return json_to_python(cmdp::parameters_json(p.art.options, p.plan().method));
       })
+      .def_property_readonly("sizing", [](const PyPlan& p) {
+        const cmdp::Plan& plan = p.plan();
+        return json_to_python(cmdp::sizing_json(plan.sizing_stopped, plan.refine_successes, plan.refine_trials,
+                                                p.art.options));
+      }, "Adaptive sizing's outcome (refine_rounds 'auto', the composite default): rounds, stopped (why), "
+         "trials, successes, estimate and its 95% interval ci, target, samples, samples_per_action; None for "
+         "fixed rounds.")
       .def_property_readonly("states", [](py::object self) {
         const cmdp::Mdp& m = self.cast<PyPlan&>().mdp();
         return view(m.states.empty() ? nullptr : m.states[0].q,

@@ -60,6 +60,12 @@ Parameter entry(std::string name, std::string flag, std::string help, std::vecto
   return p;
 }
 
+// An integer that also takes the text "auto" (kAutoRounds).
+Parameter automatic(Parameter p) {
+  p.automatic = true;
+  return p;
+}
+
 // A parameter first recorded by plan-file format `format`; older files were planned at `before`.
 Parameter since(int format, ParamValue before, Parameter p) {
   p.since_format = format;
@@ -113,10 +119,11 @@ std::vector<Parameter> make_registry() {
             "each primitive outcome goes to its k nearest states, weighted by inverse distance (1: the paper's nearest "
             "state)",
             {C}, 1, kMaxAssignK, CMDP_FIELD(composite.assign_k)),
-      entry("refine_rounds", "--refine",
-            "rounds of policy-driven refinement (add the poses the policy visits that no state stands for; 0: off)",
-            {C}, 0, 20, CMDP_FIELD(composite.refine_rounds)),
-      entry("refine_trials", "--refine-trials", "policy rollouts per refinement round", {C}, 1, 1e6,
+      automatic(entry("refine_rounds", "--refine",
+                      "rounds of policy-driven refinement (add the poses the policy visits that no state stands for; "
+                      "0: off; auto: rounds until --target-success, a plateau, --max-refine-rounds or a budget)",
+                      {C}, 0, 20, CMDP_FIELD(composite.refine_rounds))),
+      entry("refine_trials", "--refine-trials", "policy rollouts per refinement round (auto: at least)", {C}, 1, 1e6,
             CMDP_FIELD(composite.refine_trials)),
       entry("refine_radius", "--refine-radius", "a visited pose farther than this from every state is added", {C},
             1e-4, 10, CMDP_FIELD(composite.refine_radius)),
@@ -138,6 +145,22 @@ std::vector<Parameter> make_registry() {
             {S}, 0, 1, CMDP_FIELD(sarsa.explore)),
       entry("episode_steps", "--episode-steps", "learning episodes' length in steps (0: the task's step budget)", {S},
             0, 1e6, CMDP_FIELD(sarsa.episode_steps)),
+      since(8, 0.99,
+            entry("target_success", "--target-success",
+                  "--refine auto: stop once the 95% lower bound of the plan's own rollouts' success reaches this", {C},
+                  0.5, 0.999, CMDP_FIELD(composite.target_success))),
+      since(8, std::int64_t{12},
+            entry("max_refine_rounds", "--max-refine-rounds", "--refine auto: rounds of rollouts at most", {C}, 1, 100,
+                  CMDP_FIELD(composite.max_refine_rounds))),
+      since(8, std::uint64_t{0},
+            entry("plan_budget", "--plan-budget",
+                  "--refine auto: no new round once the plan's engine calls reach this (0: none)", {C}, 0, 1e15,
+                  CMDP_FIELD(composite.plan_budget))),
+      since(8, 0.0,
+            entry("plan_seconds", "--plan-seconds",
+                  "--refine auto: no new round once planning took this many seconds (0: none; a clock: the plan "
+                  "then depends on the machine)",
+                  {C}, 0, 1e9, CMDP_FIELD(composite.plan_seconds))),
   };
 }
 #undef CMDP_FIELD
@@ -153,7 +176,7 @@ std::string describe_range(const Parameter& p) {
   char buf[96];
   if (p.hi >= 1e15) std::snprintf(buf, sizeof buf, "%s of at least %.10g", what, p.lo);
   else std::snprintf(buf, sizeof buf, "%s from %.10g to %.10g", what, p.lo, p.hi);
-  return buf;
+  return p.automatic ? "auto or " + std::string(buf) : std::string(buf);
 }
 
 }  // namespace
@@ -194,6 +217,7 @@ void set_parameter(PlanOptions& o, const Parameter& p, const ParamValue& v) {
       break;
     case ParamType::Integer:
       if (!std::holds_alternative<std::int64_t>(v)) fail();
+      if (p.automatic && std::get<std::int64_t>(v) == kAutoRounds) break;
       if (std::get<std::int64_t>(v) < p.lo || std::get<std::int64_t>(v) > p.hi) fail();
       break;
     case ParamType::Count:
@@ -229,6 +253,7 @@ ParamValue parse_parameter(const Parameter& p, const std::string& text) {
         if (text == "false" || text == "0") return false;
         return fail();
       case ParamType::Integer: {
+        if (p.automatic && text == "auto") return std::int64_t{kAutoRounds};
         const long long v = std::stoll(text, &used);
         if (used != text.size()) return fail();
         return static_cast<std::int64_t>(v);
@@ -261,6 +286,11 @@ std::string to_text(const ParamValue& v) {
     return buf;
   }
   return std::get<std::string>(v);
+}
+
+std::string to_text(const Parameter& p, const ParamValue& v) {
+  const auto* i = std::get_if<std::int64_t>(&v);
+  return p.automatic && i && *i == kAutoRounds ? "auto" : to_text(v);
 }
 
 void apply_parameters(PlanOptions& o, Method method, const std::vector<NamedValue>& values, const std::string& source,
@@ -306,7 +336,7 @@ std::string default_text(const Parameter& p, const std::vector<Method>& methods)
   for (Method m : methods) {
     if (!p.applies_to(m)) continue;
     ParamValue v = p.get(default_options(m));
-    std::string text = to_text(v);
+    std::string text = to_text(p, v);
     if (const double* d = std::get_if<double>(&v)) {  // help texts: short reals ("0.02", not 17 digits)
       char buf[40];
       std::snprintf(buf, sizeof buf, "%g", *d);

@@ -16,6 +16,7 @@
 #include "cmdp/mdp/goal_reach.hpp"
 #include "cmdp/mdp/persistence.hpp"
 #include "cmdp/mdp/refinement.hpp"
+#include "cmdp/mdp/sizing.hpp"
 #include "cmdp/mdp/sampler.hpp"
 #include "cmdp/mdp/transitions.hpp"
 #include "cmdp/noise.hpp"
@@ -100,6 +101,7 @@ PlanOptions default_options(Method method) {
   if (method == Method::Composite) {
     o.samples = kCompositeSamples;
     o.samples_per_action = kCompositeOutcomes;
+    o.composite.refine_rounds = kAutoRounds;  // sized by the plan's own rollouts (mdp/sizing.hpp)
   }
   if (method == Method::Sarsa) {
     // The learning aids at the best of a grid on peg_in_hole, seed 1 (docs/reproducing-the-paper.md):
@@ -197,7 +199,8 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
                      RowBuildOptions& build, SimPool& sims, const NoiseModel& noise) {
   const CompositeTransitionOptions to = composite_transition_options(scene, opt);
   const CompositeParams& cp = opt.composite;
-  auto t_rows = std::chrono::steady_clock::now();
+  const auto t_build = std::chrono::steady_clock::now();  // plan_seconds: sampling, then this session's build
+  auto t_rows = t_build;
   RowBuildResult built = build_composite_rows(scene, noise, plan.mdp, *plan.tree, to, sims, build);
   plan.timing.rows_s += seconds_since(t_rows);
   if (build.progress) build.progress->finish();
@@ -206,7 +209,10 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
   plan.refined.clear();
   plan.entry.clear();
   plan.refine_successes.clear();
-  plan.refine_trials = static_cast<std::uint64_t>(cp.refine_trials);
+  const bool sized = cp.refine_rounds == kAutoRounds;
+  const int trials = sized ? sizing_trials(cp.target_success, cp.refine_trials) : cp.refine_trials;
+  plan.refine_trials = static_cast<std::uint64_t>(trials);
+  plan.sizing_stopped.clear();
   plan.persistence_failures.clear();
   plan.persistence_trapped.clear();
   const auto t0 = std::chrono::steady_clock::now();
@@ -245,7 +251,7 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     assemble(plan.mdp, rows, /*keep=*/true);
     solve_plan(scene, opt, plan, run);
     RefinementOptions ro;
-    ro.trials = cp.refine_trials;
+    ro.trials = trials;
     ro.radius = cp.refine_radius;
     ro.contact_depth = to.flight.contact_depth;
     ro.seed = opt.seed;
@@ -268,11 +274,11 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
   int entries = 0;
   const auto mostly_failing = [&] { return last.trials > 0 && mostly_failed(last.successes, last.trials); };
   const auto grow_if_failing = [&](std::vector<Pose>& added, bool last_round) {
-    if (entries >= cp.entry_rounds) return;
+    if (entries >= cp.entry_rounds) return false;
     const bool failing =
         last_round ? mostly_failing() || !reach_warnings(goal_reach(plan.mdp, plan.solution, scene.start)).empty()
                    : last.trials > 0 && last.successes == 0;
-    if (!failing) return;
+    if (!failing) return false;
     EntryOptions eo;
     eo.max_steps = scene.step_budget;
     eo.radius = cp.refine_radius;
@@ -289,6 +295,7 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     added.insert(added.end(), found.added.begin(), found.added.end());
     added = kept_apart(*scene.space, added, cp.refine_radius);  // the round's own poses come first and stay
     plan.entry.push_back(added.size() - before);
+    return added.size() > before;
   };
   const auto refine = [&](int rounds) {
     for (int round = 1; round <= rounds; ++round) {
@@ -302,7 +309,46 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
       stale = true;
     }
   };
-  refine(cp.refine_rounds);
+  // Adaptive sizing: rounds until the sizing stops them; the last one's rollouts measure the final
+  // plan. Where it would stop on a plateau, or with nothing to add, while most rollouts fail or no
+  // start state has a way in, the plan grows where the goal is entered instead (entry_rounds times).
+  const auto sized_rounds = [&] {
+    SizingRule rule;
+    rule.target = cp.target_success;
+    rule.max_rounds = cp.max_refine_rounds;
+    rule.budget = cp.plan_budget;
+    Sizing sizing(rule);
+    for (;;) {
+      roll_out();
+      // Every process of a cluster takes rank 0's clock, so that all stop at the same round.
+      const bool late =
+          cp.plan_seconds > 0 &&
+          share_items(run.cluster, 1, 1, [&](std::size_t, int, std::vector<double>& out) {
+            out.push_back(plan.timing.sampling_s + seconds_since(t_build) >= cp.plan_seconds ? 1.0 : 0.0);
+          })[0][0] > 0.5;
+      SizingStop stop = sizing.after_round(last.successes, last.trials, plan.stats.engine_calls, late);
+      std::vector<Pose> added;
+      if (stop == SizingStop::None || stop == SizingStop::Plateau) {
+        added = last.added;
+        const bool ending = stop == SizingStop::Plateau || added.empty();
+        if ((refinement_round > 1 || added.empty()) && grow_if_failing(added, ending)) {
+          stop = SizingStop::None;
+          sizing.restart_patience();
+        } else if (stop == SizingStop::None && added.empty()) {
+          stop = SizingStop::NothingToAdd;
+        }
+      }
+      plan.refined.push_back(stop == SizingStop::None ? last.added.size() : 0);
+      plan.refine_successes.push_back(last.successes);
+      if (stop != SizingStop::None) {
+        plan.sizing_stopped = to_string(stop);
+        return;
+      }
+      add_states(added, "refinement " + std::to_string(refinement_round));
+    }
+  };
+  if (sized) sized_rounds();
+  else refine(cp.refine_rounds);
   if (cp.refine_rounds == 0 && cp.entry_rounds > 0) {  // no rollouts: a plan without a way in grows
     assemble(plan.mdp, rows, /*keep=*/true);
     solve_plan(scene, opt, plan, run);

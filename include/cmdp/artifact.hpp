@@ -21,8 +21,10 @@ namespace cmdp {
 // are read too (they hold no robust plan). 6: scenes with units and a scale (cmdp/scene.hpp
 // SceneUnits; files 4 and 5 are read with scale 1, what their scenes were planned at). 7: entry
 // rounds (the entry_rounds parameter, /entry, /refine_successes; older files were planned without:
-// entry_rounds 0) and Box2D's length_factor in /engine (older files: 1).
-constexpr int kArtifactFormatVersion = 7;
+// entry_rounds 0) and Box2D's length_factor in /engine (older files: 1). 8: adaptive sizing
+// (refine_rounds "auto" as -1; target_success, max_refine_rounds, plan_budget, plan_seconds; /sizing's
+// attributes: why the rounds ended and the rollouts per round).
+constexpr int kArtifactFormatVersion = 8;
 
 struct Provenance {
   std::string cmdp_version;
@@ -42,7 +44,7 @@ struct PlanArtifact {
   bool complete = false;
   Provenance provenance;
   std::string digest;          // transitions_digest of the stored MDP (complete files)
-  int format_version = kArtifactFormatVersion;  // the file's (4 to 7)
+  int format_version = kArtifactFormatVersion;  // the file's (4 to 8)
 };
 
 // SHA-256 (hex) of the states, actions, option targets and CSR arrays: equal for equal transition

@@ -25,6 +25,7 @@ struct Parameter {
   ParamType type = ParamType::Real;
   double lo = 0.0, hi = 0.0;     // inclusive bounds (numbers)
   std::vector<std::string> choices;  // ParamType::Choice
+  bool automatic = false;  // an Integer that also takes "auto" (kAutoRounds)
   bool length = false;  // a planning length: in planner units, a multiple of the scene's scale
   // The plan-file format that first records it, and what files of earlier formats were planned at.
   int since_format = 0;
@@ -49,6 +50,8 @@ void set_parameter(PlanOptions& options, const Parameter& p, const ParamValue& v
 ParamValue parse_parameter(const Parameter& p, const std::string& text);
 // Canonical text: integers as such, reals with 17 significant digits, flags true/false.
 std::string to_text(const ParamValue& value);
+// The same as the user writes it: "auto" for an automatic parameter's kAutoRounds.
+std::string to_text(const Parameter& p, const ParamValue& value);
 // Named values as text ("5000", "true", "probe") applied to `options` for `method`, in order, each
 // checked as above: what the command line's flags, Python's keyword arguments and a scene's plan
 // block give. InputError(source, 0, ...) names a value by its flag ("--samples", as the command

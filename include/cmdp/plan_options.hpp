@@ -21,6 +21,10 @@ inline double default_decimation_radius(std::size_t samples) {
   return 0.04 * std::sqrt(5000.0 / static_cast<double>(samples > 0 ? samples : 1));
 }
 
+// refine_rounds "auto" (default_options' choice for the composite MDP; cmdp/mdp/sizing.hpp): rounds
+// until the plan's own measured success reaches target_success, stops rising, or a budget is spent.
+inline constexpr int kAutoRounds = -1;
+
 enum class ContactTest {
   Probe,      // Alg. 1: random commands scaled by (1 + n sigma) simulated forward until contact
   Clearance,  // fast equivalent: clearance <= probe_steps (1 + n sigma) dt
@@ -49,10 +53,15 @@ struct CompositeParams {
   int option_samples = 8;             // FBSIM runs per option
   TauMode tau = TauMode::Distance;
   int assign_k = 3;                   // primitive outcomes go to their k nearest states (1: the nearest, the paper)
-  int refine_rounds = 2;              // policy-driven refinement rounds (mdp/refinement.hpp); 0: none
-  int refine_trials = 200;            // rollouts per round
+  int refine_rounds = 2;              // policy-driven refinement rounds (mdp/refinement.hpp); 0: none; kAutoRounds: sized
+  int refine_trials = 200;            // rollouts per round (auto: at least, and enough to show the target)
   double refine_radius = 0.02;        // visited poses farther than this from every state are added
   int entry_rounds = 2;               // rounds of states where the goal is entered, for a plan without a way in (mdp/entry_states.hpp)
+  // Adaptive sizing's (refine_rounds auto):
+  double target_success = 0.99;       // stop once the 95% lower bound of the plan's own success reaches this
+  int max_refine_rounds = 12;         // rounds of rollouts at most
+  std::uint64_t plan_budget = 0;      // no new round once the plan's engine calls reach this (0: none)
+  double plan_seconds = 0.0;          // no new round once planning took this long (0: none; a clock, not deterministic)
 };
 
 // SARSA's own parameters; states come from PlanOptions::samples (uniform, as the full MDP's). The

@@ -66,6 +66,9 @@ struct Plan {
   // the goal: the plan's own estimate of its success, a round behind its last states.
   std::vector<std::uint64_t> refine_successes;
   std::uint64_t refine_trials = 0;
+  // Adaptive sizing (refine_rounds auto, mdp/sizing.hpp): why its rounds ended ("" for fixed rounds).
+  // Its last round's rollouts are of the final plan (that round adds nothing).
+  std::string sizing_stopped;
   // A robust composite plan's persistence rounds (mdp/persistence.hpp): per round, the rollouts
   // that failed and the rows scaled.
   std::vector<std::uint64_t> persistence_failures, persistence_trapped;

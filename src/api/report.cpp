@@ -33,6 +33,7 @@ PlanSummary summarize(const cmdp::Scene& scene, const cmdp::Plan& p) {
   s.entry = p.entry;
   s.refine_successes = p.refine_successes;
   s.refine_trials = p.refine_trials;
+  s.sizing_stopped = p.sizing_stopped;
   s.warnings = cmdp::plan_warnings(scene, p);
   s.persistence_failures = p.persistence_failures;
   s.persistence_trapped = p.persistence_trapped;
@@ -141,6 +142,9 @@ json to_json(const RunReport& r) {
                         {"refine_successes", p.refine_successes},
                         {"refine_trials", p.refine_trials},
                         {"refine_s", p.timing.refine_s}};
+    if (const json sizing = sizing_json(p.sizing_stopped, p.refine_successes, p.refine_trials, r.options);
+        !sizing.is_null())
+      out["composite"]["sizing"] = sizing;
     if (!p.persistence_failures.empty())
       out["composite"]["persistence"] = {{"failed_rollouts", p.persistence_failures},
                                          {"scaled_rows", p.persistence_trapped}};
@@ -211,9 +215,28 @@ json parameters_json(const PlanOptions& o, Method method) {
   json out = json::object();
   for (const Parameter& p : parameters()) {
     if (!p.applies_to(method)) continue;
-    std::visit([&](const auto& v) { out[p.name] = v; }, p.get(o));
+    const ParamValue v = p.get(o);
+    if (to_text(p, v) == "auto") out[p.name] = "auto";
+    else std::visit([&](const auto& x) { out[p.name] = x; }, v);
   }
   return out;
+}
+
+json sizing_json(const std::string& stopped, const std::vector<std::uint64_t>& successes, std::uint64_t trials,
+                 const PlanOptions& o) {
+  if (stopped.empty() || successes.empty()) return nullptr;
+  double lo = 0.0, hi = 0.0;
+  const std::uint64_t reached = successes.back();
+  wilson95(static_cast<int>(reached), static_cast<int>(trials), lo, hi);
+  return {{"rounds", successes.size()},
+          {"stopped", stopped},
+          {"trials", trials},
+          {"successes", reached},
+          {"estimate", trials ? static_cast<double>(reached) / static_cast<double>(trials) : 0.0},
+          {"ci", {lo, hi}},
+          {"target", o.composite.target_success},
+          {"samples", o.samples},
+          {"samples_per_action", o.samples_per_action}};
 }
 
 json parameter_lengths_json(const PlanOptions& o, Method method, const SceneUnits& units) {

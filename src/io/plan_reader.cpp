@@ -209,6 +209,10 @@ PlanArtifact read_plan_file(const std::string& path) {
   if (f.exists("/refine_successes")) {
     f.read("/refine_successes", p.refine_successes);
     p.refine_trials = static_cast<std::uint64_t>(a.options.composite.refine_trials);
+    if (f.exists("/sizing")) {
+      p.sizing_stopped = f.get_string("/sizing", "stopped");
+      p.refine_trials = f.get_uint("/sizing", "trials");
+    }
     if (p.refine_successes.size() != p.refined.size()) f.fail("/refine_successes and /refined differ in length");
     for (std::uint64_t n : p.refine_successes)
       if (n > p.refine_trials) f.fail("/refine_successes counts more successes than refine_trials rollouts");

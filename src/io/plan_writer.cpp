@@ -124,6 +124,11 @@ void write_plan_file(const std::string& path, const Scene& scene, const EngineIn
     f.write("/refined", plan.refined);
     if (!plan.entry.empty()) f.write("/entry", plan.entry);
     if (!plan.refine_successes.empty()) f.write("/refine_successes", plan.refine_successes);
+    if (!plan.sizing_stopped.empty()) {
+      f.ensure_group("/sizing");
+      f.set_string("/sizing", "stopped", plan.sizing_stopped);
+      f.set_uint("/sizing", "trials", plan.refine_trials);
+    }
     if (!plan.persistence_failures.empty()) {
       f.write("/persistence/failures", plan.persistence_failures);
       f.write("/persistence/trapped_rows", plan.persistence_trapped);

@@ -70,19 +70,19 @@ TEST(Parameters, ASceneCarriesItsOwnPlanDefaults) {
 }
 
 // SE3 scenes plan at their space's sizes (space/se3.hpp) unless their block says otherwise:
-// peg_in_hole_3d without a block plans exactly as it did with its old one, round_peg_3d's block
+// peg_in_hole_3d without a block plans at 500 samples, M = 4 and sized rounds, round_peg_3d's block
 // keeps two rounds, and a user's SE3 scene without a block gets the same sizes, not SE2's 5000.
 TEST(Parameters, Se3ScenesPlanAtTheSpacesSizes) {
   const Scene square = load_scene("peg_in_hole_3d");
   std::string text = square.text;
-  text += "\nplan: {composite: {samples: 500, samples_per_action: 4, refine_rounds: 4}}\n";
+  text += "\nplan: {composite: {samples: 500, samples_per_action: 4, refine_rounds: auto}}\n";
   const Scene with_block = parse_scene(text, "with_block.yaml");
   const PlanOptions a = default_options(Method::Composite, square), b = default_options(Method::Composite, with_block);
   for (const Parameter& p : parameters())
     if (p.applies_to(Method::Composite)) EXPECT_EQ(to_text(p.get(a)), to_text(p.get(b))) << p.name;
   EXPECT_EQ(a.samples, 500u);
   EXPECT_EQ(a.samples_per_action, 4);
-  EXPECT_EQ(a.composite.refine_rounds, 4);
+  EXPECT_EQ(a.composite.refine_rounds, kAutoRounds);
   const PlanOptions round = default_options(Method::Composite, load_scene("round_peg_3d"));
   EXPECT_EQ(round.samples, 500u);
   EXPECT_EQ(round.composite.refine_rounds, 2);
@@ -146,6 +146,10 @@ TEST(Parameters, EveryPlanFileParameterRoundTripsThroughThePlanFile) {
   o.composite.refine_trials = 33;
   o.composite.refine_radius = 0.03;
   o.composite.entry_rounds = 3;
+  o.composite.target_success = 0.95;
+  o.composite.max_refine_rounds = 5;
+  o.composite.plan_budget = 123456;
+  o.composite.plan_seconds = 600;
   const PlanOptions defaults;
   std::size_t changed = 0;
   for (const Parameter& p : parameters())

@@ -246,12 +246,31 @@ def test_a_plan_whose_own_rollouts_fail_warns():
     with pytest.warns(cmdp.PlanWarning, match="reached the goal in only"):
         plan = cmdp.plan(deep, "composite", samples=30, entry_rounds=0)
     report = plan.report()
-    assert 2 * report["composite"]["refine_successes"][-1] < 200 and report["composite"]["entry_states"] == []
+    assert 2 * report["composite"]["refine_successes"][-1] < report["composite"]["refine_trials"]
+    assert report["composite"]["entry_states"] == []
     assert plan.warnings == report["warnings"] == plan.describe()["warnings"]
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # grown where the goal is entered, it succeeds and warns of nothing
         grown = cmdp.plan(deep, "composite", samples=30)
     assert grown.report()["composite"]["entry_states"] and grown.warnings == []
+
+
+def test_plans_size_themselves_and_say_how(composite, composite_file):
+    """Composite plans' rounds are sized by their own rollouts: what was chosen and why, the final plan's
+    estimate with its interval, the same from the plan, its file, its report and cmdp info."""
+    z = composite.sizing
+    assert composite.parameters["refine_rounds"] == "auto"
+    assert z["rounds"] >= 1 and z["trials"] == 381 and z["target"] == 0.99 and z["samples"] == 500
+    assert z["stopped"] in ("reached the target", "success stopped rising", "round limit", "nothing left to add")
+    assert z["ci"][0] <= z["estimate"] <= z["ci"][1] and z["successes"] == round(z["estimate"] * z["trials"])
+    assert composite.report()["composite"]["sizing"] == z == cmdp.Plan.load(str(composite_file)).sizing
+    assert run_cli("info", composite_file, "--json")["sizing"] == z
+    fixed = cmdp.plan(cmdp.Scene("peg_in_hole"), "composite", refine_rounds=1, **SMALL)
+    assert fixed.sizing is None and fixed.parameters["refine_rounds"] == 1
+    capped = cmdp.plan(cmdp.Scene("peg_in_hole"), "composite", refine_rounds="auto", plan_budget=1, **SMALL)
+    assert capped.sizing["stopped"] == "engine-call budget spent" and capped.sizing["rounds"] == 1
+    with pytest.raises(ValueError, match="auto or a whole number from 0 to 20"):
+        cmdp.plan(cmdp.Scene("peg_in_hole"), "composite", refine_rounds="often")
 
 
 def test_decisions_say_whether_to_go_on(composite):

@@ -14,7 +14,12 @@ except ImportError as e:  # pragma: no cover
 path = sys.argv[1]
 with h5py.File(path, "r") as f:
     assert f.attrs["format"].decode() == "cmdp-plan", f.attrs["format"]
-    assert int(f.attrs["format_version"]) == 7
+    assert int(f.attrs["format_version"]) == 8
+    # Planned at the defaults: rounds sized by the plan's own rollouts, the last round's on /sizing.
+    assert int(f["parameters"].attrs["refine_rounds"]) == -1
+    assert f["sizing"].attrs["stopped"].decode(), f["sizing"].attrs["stopped"]
+    assert int(f["sizing"].attrs["trials"]) >= 200
+    assert f["refine_successes"][-1] <= int(f["sizing"].attrs["trials"])
     assert f["engine"].attrs["name"].decode() == "box2d", f["engine"].attrs["name"]
     assert float(f["engine"].attrs["analytic_free_space"]) == 1.0
     assert int(f.attrs["complete"]) == 1

@@ -1,0 +1,53 @@
+#pragma once
+// Adaptive sizing of a composite plan (refine_rounds "auto", the default): refinement goes on round
+// after round, each round's rollouts of the solved policy (planning's own seeds, never the
+// evaluation's) measuring it and the poses they visit growing the cloud where it fails, until the
+// 95% lower bound of that measured success reaches a target, the success stops rising, a round cap,
+// or a budget of engine calls (deterministic) or seconds (not: say so) is spent. The last round's
+// rollouts are of the final plan (nothing is added after them), so its estimate is the plan's own.
+#include <cstdint>
+#include <string>
+
+namespace cmdp {
+
+enum class SizingStop {
+  None,         // go on: add the round's poses and roll out again
+  Target,       // the lower bound reached the target
+  Plateau,      // `patience` rounds without a success count above the best before them
+  RoundLimit,   // max_rounds rounds of rollouts
+  Budget,       // the plan's engine calls reached the budget
+  Time,         // the plan's seconds reached the limit (a clock: not deterministic)
+  NothingToAdd, // the rollouts visited no pose that no state stands for, and no entry state was found
+};
+const char* to_string(SizingStop stop);  // "reached the target", ...
+
+struct SizingRule {
+  double target = 0.99;         // of the Wilson 95% lower bound of a round's success
+  int patience = 2;             // rounds without improvement that end it
+  int max_rounds = 12;          // rounds of rollouts at most
+  std::uint64_t budget = 0;     // engine calls (0: none)
+  double seconds = 0.0;         // (0: none)
+};
+
+// The rollouts per round: at least `at_least`, and enough that a perfect round clears the target
+// (381 for 0.99: a round of 200 successes in 200 has a lower bound of 0.981).
+int sizing_trials(double target, int at_least);
+
+// The decision after each round's rollouts.
+class Sizing {
+ public:
+  explicit Sizing(const SizingRule& rule) : rule_(rule) {}
+  // successes of trials; the plan's engine calls and seconds so far (`late`: the seconds are over,
+  // as agreed by every process of a cluster). Target before the budgets, the budgets before the rest.
+  SizingStop after_round(std::uint64_t successes, std::uint64_t trials, std::uint64_t engine_calls, bool late);
+  // The plan grew where the goal is entered instead of stopping: count patience afresh.
+  void restart_patience() { since_best_ = 0; }
+  int rounds() const { return rounds_; }
+
+ private:
+  SizingRule rule_;
+  int rounds_ = 0, since_best_ = 0;
+  std::uint64_t best_ = 0;
+};
+
+}  // namespace cmdp
