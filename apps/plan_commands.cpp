@@ -208,7 +208,7 @@ int cmd_info(const InfoArgs& a) {
   if (out.contains("refined_states") && !out["refined_states"].empty())
     std::printf("refinement: states added per round %s; its rollouts reached the goal in %s of %s\n",
                 out["refined_states"].dump().c_str(), out["refine_successes"].dump().c_str(),
-                out["refine_trials"].dump().c_str());
+                out["refine_trials"].dump().c_str());  // per round
   if (out.contains("sizing")) print_sizing(out["sizing"]);
   if (out.contains("entry_states") && !out["entry_states"].empty())
     std::printf("grown where the goal is entered (its rollouts failed): states added per round %s\n",

@@ -24,9 +24,9 @@ void print_robust(const RunReport& r) {
 }
 
 void print_sizing(const json& z) {
-  std::printf("sizing: %d rounds of %llu rollouts (%s); the plan's own rollouts reached the goal in %llu of %llu "
+  std::printf("sizing: %d rounds (%s); the final plan's own rollouts reached the goal in %llu of %llu "
               "(%.1f%%, 95%% %.1f-%.1f; target: lower bound %.3g) at %llu samples, M = %d\n",
-              z["rounds"].get<int>(), z["trials"].get<unsigned long long>(), z["stopped"].get<std::string>().c_str(),
+              z["rounds"].get<int>(), z["stopped"].get<std::string>().c_str(),
               z["successes"].get<unsigned long long>(), z["trials"].get<unsigned long long>(),
               100 * z["estimate"].get<double>(), 100 * z["ci"][0].get<double>(), 100 * z["ci"][1].get<double>(),
               z["target"].get<double>(), z["samples"].get<unsigned long long>(), z["samples_per_action"].get<int>());
@@ -45,12 +45,14 @@ void print_summary(const RunReport& r) {
         std::string added;
         for (std::uint64_t n : p.refined) added += (added.empty() ? "" : ", ") + std::to_string(n);
         std::string reached;
-        for (std::uint64_t n : p.refine_successes) reached += (reached.empty() ? "" : ", ") + std::to_string(n);
+        for (std::size_t i = 0; i < p.refine_successes.size(); ++i)
+          reached += (i ? ", " : "") + std::to_string(p.refine_successes[i]) + "/" +
+                     std::to_string(i < p.round_trials.size() ? p.round_trials[i] : p.refine_trials);
         std::printf("refinement: states added per round %s (%.1f s of the transitions%s); its rollouts reached the goal "
-                    "in %s of %llu\n",
+                    "in %s\n",
                     added.c_str(), t.refine_s, p.persistence_failures.empty() ? "" : ", persistence rounds included",
-                    reached.c_str(), static_cast<unsigned long long>(p.refine_trials));
-        if (const json z = cmdp::sizing_json(p.sizing_stopped, p.refine_successes, p.refine_trials, r.options);
+                    reached.c_str());
+        if (const json z = cmdp::sizing_json(p.sizing_stopped, p.refine_successes, p.round_trials, r.options);
             !z.is_null())
           print_sizing(z);
       }

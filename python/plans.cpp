@@ -227,7 +227,7 @@ void bind_plans(py::module_& m) {
       })
       .def_property_readonly("sizing", [](const PyPlan& p) {
         const cmdp::Plan& plan = p.plan();
-        return json_to_python(cmdp::sizing_json(plan.sizing_stopped, plan.refine_successes, plan.refine_trials,
+        return json_to_python(cmdp::sizing_json(plan.sizing_stopped, plan.refine_successes, plan.round_trials,
                                                 p.art.options));
       }, "Adaptive sizing's outcome (refine_rounds 'auto', the composite default): rounds, stopped (why), "
          "trials, successes, estimate and its 95% interval ci, target, samples, samples_per_action; None for "

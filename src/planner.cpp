@@ -210,9 +210,9 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
   plan.entry.clear();
   plan.refine_successes.clear();
   const bool sized = cp.refine_rounds == kAutoRounds;
-  const int trials = sized ? sizing_trials(cp.target_success, cp.refine_trials) : cp.refine_trials;
-  plan.refine_trials = static_cast<std::uint64_t>(trials);
+  plan.refine_trials = static_cast<std::uint64_t>(cp.refine_trials);
   plan.sizing_stopped.clear();
+  plan.round_trials.clear();
   plan.persistence_failures.clear();
   plan.persistence_trapped.clear();
   const auto t0 = std::chrono::steady_clock::now();
@@ -247,22 +247,29 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
   bool stale = false;    // states were added since
   // Rollouts of the solved policy (on planning's own seeds), with the poses they visit that no
   // state stands for.
-  const auto roll_out = [&] {
-    assemble(plan.mdp, rows, /*keep=*/true);
-    solve_plan(scene, opt, plan, run);
+  // The current round's trials [first, first + n).
+  const auto rollouts = [&](std::size_t first, int n) {
     RefinementOptions ro;
-    ro.trials = trials;
+    ro.trials = n;
     ro.radius = cp.refine_radius;
     ro.contact_depth = to.flight.contact_depth;
     ro.seed = opt.seed;
-    ro.round = ++refinement_round;
+    ro.round = refinement_round;
+    ro.first_trial = first;
     ro.cluster = run.cluster;
     const auto t_rollouts = std::chrono::steady_clock::now();
-    last = refinement_poses(scene, noise, [&] { return make_executor(scene, engine, plan, /*localize=*/false); },
-                            *plan.tree, sims, ro);
+    RefinementRound found = refinement_poses(
+        scene, noise, [&] { return make_executor(scene, engine, plan, /*localize=*/false); }, *plan.tree, sims, ro);
     plan.timing.rollouts_s += seconds_since(t_rollouts);
-    plan.stats.calls += last.stats.calls;  // deterministic, so a resume counts them alike
-    plan.stats.engine_calls += last.stats.engine_calls;
+    plan.stats.calls += found.stats.calls;  // deterministic, so a resume counts them alike
+    plan.stats.engine_calls += found.stats.engine_calls;
+    return found;
+  };
+  const auto roll_out = [&] {
+    assemble(plan.mdp, rows, /*keep=*/true);
+    solve_plan(scene, opt, plan, run);
+    ++refinement_round;
+    last = rollouts(0, cp.refine_trials);
     stale = false;
   };
   // Where refinement is not working, the plan grows where the goal is entered: the entry states join
@@ -302,6 +309,7 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
       roll_out();
       plan.refined.push_back(last.added.size());
       plan.refine_successes.push_back(last.successes);
+      plan.round_trials.push_back(last.trials);
       std::vector<Pose> added = last.added;
       if (refinement_round > 1 || rounds == 1) grow_if_failing(added, round == rounds);
       if (added.empty()) break;
@@ -318,8 +326,13 @@ void build_composite(const Scene& scene, const Engine& engine, const PlanOptions
     rule.max_rounds = cp.max_refine_rounds;
     rule.budget = cp.plan_budget;
     Sizing sizing(rule);
+    const int full = sizing_trials(cp.target_success, cp.refine_trials);
     for (;;) {
       roll_out();
+      if (worth_confirming(last.successes, last.trials, static_cast<std::uint64_t>(full), cp.target_success))
+        extend_round(last, rollouts(last.trials, full - static_cast<int>(last.trials)), *scene.space, cp.refine_radius);
+      plan.round_trials.push_back(last.trials);
+      plan.refine_trials = last.trials;
       // Every process of a cluster takes rank 0's clock, so that all stop at the same round.
       const bool late =
           cp.plan_seconds > 0 &&

@@ -48,6 +48,10 @@ add_test(NAME PlanFile.InterruptedBuildsResume
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/interrupt_resume.sh $<TARGET_FILE:cmdp_cli>)
 set_tests_properties(PlanFile.InterruptedBuildsResume PROPERTIES RUN_SERIAL TRUE LABELS "io;slow")
 
+# The scenes the defaults are judged on (bench/suite.py) load and can be done.
+add_test(NAME Bench.SuiteScenesLoad COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/suite_scenes.sh $<TARGET_FILE:cmdp_cli>)
+set_tests_properties(Bench.SuiteScenesLoad PROPERTIES LABELS scene)
+
 # Distributed builds under mpirun (two ranks on this machine) against one process.
 if(CMDP_MPI)
   find_program(CMDP_MPIRUN NAMES mpirun mpiexec REQUIRED)

@@ -69,6 +69,9 @@ struct Plan {
   // Adaptive sizing (refine_rounds auto, mdp/sizing.hpp): why its rounds ended ("" for fixed rounds).
   // Its last round's rollouts are of the final plan (that round adds nothing).
   std::string sizing_stopped;
+  // Each round's rollouts: refine_trials, or, sized, as many as the target needs in a round that
+  // could clear it (refine_trials above is then the last round's).
+  std::vector<std::uint64_t> round_trials;
   // A robust composite plan's persistence rounds (mdp/persistence.hpp): per round, the rollouts
   // that failed and the rows scaled.
   std::vector<std::uint64_t> persistence_failures, persistence_trapped;

@@ -89,8 +89,8 @@ json describe_plan(const PlanArtifact& art, const std::string& file) {
       out["refined_states"] = p.refined;  // per refinement round
       out["entry_states"] = p.entry;      // per round that grew where the goal is entered
       out["refine_successes"] = p.refine_successes;  // of each round's refine_trials rollouts
-      out["refine_trials"] = p.refine_trials;
-      if (const json sizing = sizing_json(p.sizing_stopped, p.refine_successes, p.refine_trials, o); !sizing.is_null())
+      out["refine_trials"] = p.round_trials;  // each round's rollouts
+      if (const json sizing = sizing_json(p.sizing_stopped, p.refine_successes, p.round_trials, o); !sizing.is_null())
         out["sizing"] = sizing;
     }
     out["solve"] = {{"status", to_string(p.solution.status)},

@@ -34,6 +34,7 @@ PlanSummary summarize(const cmdp::Scene& scene, const cmdp::Plan& p) {
   s.refine_successes = p.refine_successes;
   s.refine_trials = p.refine_trials;
   s.sizing_stopped = p.sizing_stopped;
+  s.round_trials = p.round_trials;
   s.warnings = cmdp::plan_warnings(scene, p);
   s.persistence_failures = p.persistence_failures;
   s.persistence_trapped = p.persistence_trapped;
@@ -140,9 +141,9 @@ json to_json(const RunReport& r) {
                         {"refined_states", p.refined},
                         {"entry_states", p.entry},
                         {"refine_successes", p.refine_successes},
-                        {"refine_trials", p.refine_trials},
+                        {"refine_trials", p.round_trials},  // each round's rollouts
                         {"refine_s", p.timing.refine_s}};
-    if (const json sizing = sizing_json(p.sizing_stopped, p.refine_successes, p.refine_trials, r.options);
+    if (const json sizing = sizing_json(p.sizing_stopped, p.refine_successes, p.round_trials, r.options);
         !sizing.is_null())
       out["composite"]["sizing"] = sizing;
     if (!p.persistence_failures.empty())
@@ -222,14 +223,15 @@ json parameters_json(const PlanOptions& o, Method method) {
   return out;
 }
 
-json sizing_json(const std::string& stopped, const std::vector<std::uint64_t>& successes, std::uint64_t trials,
-                 const PlanOptions& o) {
-  if (stopped.empty() || successes.empty()) return nullptr;
+json sizing_json(const std::string& stopped, const std::vector<std::uint64_t>& successes,
+                 const std::vector<std::uint64_t>& round_trials, const PlanOptions& o) {
+  if (stopped.empty() || successes.empty() || round_trials.size() != successes.size()) return nullptr;
   double lo = 0.0, hi = 0.0;
-  const std::uint64_t reached = successes.back();
+  const std::uint64_t reached = successes.back(), trials = round_trials.back();
   wilson95(static_cast<int>(reached), static_cast<int>(trials), lo, hi);
   return {{"rounds", successes.size()},
           {"stopped", stopped},
+          {"trials_per_round", round_trials},
           {"trials", trials},
           {"successes", reached},
           {"estimate", trials ? static_cast<double>(reached) / static_cast<double>(trials) : 0.0},

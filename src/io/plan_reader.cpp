@@ -209,13 +209,19 @@ PlanArtifact read_plan_file(const std::string& path) {
   if (f.exists("/refine_successes")) {
     f.read("/refine_successes", p.refine_successes);
     p.refine_trials = static_cast<std::uint64_t>(a.options.composite.refine_trials);
+    if (p.refine_successes.size() != p.refined.size()) f.fail("/refine_successes and /refined differ in length");
     if (f.exists("/sizing")) {
       p.sizing_stopped = f.get_string("/sizing", "stopped");
-      p.refine_trials = f.get_uint("/sizing", "trials");
+      f.read("/sizing/trials", p.round_trials);
+      if (p.round_trials.size() != p.refine_successes.size() || p.round_trials.empty())
+        f.fail("/sizing/trials and /refine_successes differ in length, or are empty");
+      p.refine_trials = p.round_trials.back();
+    } else {
+      p.round_trials.assign(p.refine_successes.size(), p.refine_trials);
     }
-    if (p.refine_successes.size() != p.refined.size()) f.fail("/refine_successes and /refined differ in length");
-    for (std::uint64_t n : p.refine_successes)
-      if (n > p.refine_trials) f.fail("/refine_successes counts more successes than refine_trials rollouts");
+    for (std::size_t i = 0; i < p.refine_successes.size(); ++i)
+      if (p.refine_successes[i] > p.round_trials[i])
+        f.fail("/refine_successes counts more successes than its round's rollouts");
   }
   if (f.exists("/persistence/failures")) {
     f.read("/persistence/failures", p.persistence_failures);

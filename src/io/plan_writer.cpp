@@ -127,7 +127,7 @@ void write_plan_file(const std::string& path, const Scene& scene, const EngineIn
     if (!plan.sizing_stopped.empty()) {
       f.ensure_group("/sizing");
       f.set_string("/sizing", "stopped", plan.sizing_stopped);
-      f.set_uint("/sizing", "trials", plan.refine_trials);
+      f.write("/sizing/trials", plan.round_trials);
     }
     if (!plan.persistence_failures.empty()) {
       f.write("/persistence/failures", plan.persistence_failures);

@@ -23,7 +23,7 @@ RefinementRound refinement_poses(const Scene& scene, const NoiseModel& noise, co
         Simulator& sim = sims[worker];
         const SimStats before = sim.stats();
         std::vector<Pose> path;
-        const TrialResult result = rollout(scene, noise, *controllers[worker], sim, opt.seed, (opt.round << 32) | i,
+        const TrialResult result = rollout(scene, noise, *controllers[worker], sim, opt.seed, (opt.round << 32) | (opt.first_trial + i),
                                            &path, Stream::Refinement, /*robust=*/true);
         std::vector<Pose> unseen;
         for (const Pose& p : path) {
@@ -38,15 +38,23 @@ RefinementRound refinement_poses(const Scene& scene, const NoiseModel& noise, co
       });
   RefinementRound round;
   round.trials = trials;
-  std::vector<Pose> unseen;  // in trial and step order
-  for (std::size_t i = 0; i < trials; ++i) {
+  for (std::size_t i = 0; i < trials; ++i) {  // in trial and step order
     add_calls(found[i], round.stats);
     round.successes += found[i][kCallValues] > 0.5 ? 1 : 0;
-    take_poses(found[i], kCallValues + 1, dim, unseen);
+    take_poses(found[i], kCallValues + 1, dim, round.unseen);
   }
   // Then, in order, keep those farther than radius from the ones kept before them.
-  round.added = kept_apart(*scene.space, unseen, opt.radius);
+  round.added = kept_apart(*scene.space, round.unseen, opt.radius);
   return round;
+}
+
+void extend_round(RefinementRound& round, const RefinementRound& more, const StateSpace& space, double radius) {
+  round.trials += more.trials;
+  round.successes += more.successes;
+  round.stats.calls += more.stats.calls;
+  round.stats.engine_calls += more.stats.engine_calls;
+  round.unseen.insert(round.unseen.end(), more.unseen.begin(), more.unseen.end());
+  round.added = kept_apart(space, round.unseen, radius);
 }
 
 std::vector<Pose> kept_apart(const StateSpace& space, const std::vector<Pose>& poses, double radius) {

@@ -26,6 +26,13 @@ int sizing_trials(double target, int at_least) {
   }
 }
 
+bool worth_confirming(std::uint64_t successes, std::uint64_t trials, std::uint64_t full, double target) {
+  if (full <= trials) return false;
+  double lo = 0.0, hi = 0.0;
+  wilson95(static_cast<int>(successes + (full - trials)), static_cast<int>(full), lo, hi);
+  return lo >= target;
+}
+
 SizingStop Sizing::after_round(std::uint64_t successes, std::uint64_t trials, std::uint64_t engine_calls, bool late) {
   ++rounds_;
   double lo = 0.0, hi = 0.0;
@@ -33,8 +40,9 @@ SizingStop Sizing::after_round(std::uint64_t successes, std::uint64_t trials, st
   if (trials > 0 && lo >= rule_.target) return SizingStop::Target;
   if (rule_.budget > 0 && engine_calls >= rule_.budget) return SizingStop::Budget;
   if (late) return SizingStop::Time;
-  if (rounds_ == 1 || successes > best_) {
-    best_ = successes;
+  const double share = trials > 0 ? static_cast<double>(successes) / static_cast<double>(trials) : 0.0;
+  if (rounds_ == 1 || share > best_) {
+    best_ = share;
     since_best_ = 0;
   } else {
     ++since_best_;

@@ -66,6 +66,40 @@ TEST(Sizing, StopsAtTheTargetAPlateauTheRoundCapAndTheBudgets) {
   }
 }
 
+TEST(Sizing, WorthConfirmingOnlyWhereThePerfectRestClearsTheTarget) {
+  EXPECT_TRUE(worth_confirming(200, 200, 381, 0.99));
+  EXPECT_FALSE(worth_confirming(199, 200, 381, 0.99));  // 380 of 381: 0.985
+  EXPECT_FALSE(worth_confirming(200, 200, 200, 0.99));  // no more to run
+  EXPECT_TRUE(worth_confirming(197, 200, 200 + 300, 0.98));
+}
+
+// A round's rollouts run in two parts and joined (extend_round) are the round run at once: the
+// same counts and the same poses to add, in order.
+TEST(Sizing, AnExtendedRoundIsTheRoundRunAtOnce) {
+  const Scene scene = load_scene("peg_in_hole");
+  const auto engine = make_engine(scene);
+  const auto plan = plan_composite(scene, *engine, cmdp_test::plan_options(600, 1, 0));
+  SimPool sims(*engine, 2);
+  const auto noise = make_noise_model(scene);
+  const auto factory = [&] { return make_executor(scene, *engine, *plan, /*localize=*/false); };
+  RefinementOptions ro;
+  ro.trials = 90;
+  ro.round = 3;
+  const RefinementRound whole = refinement_poses(scene, *noise, factory, *plan->tree, sims, ro);
+  ro.trials = 50;
+  RefinementRound first = refinement_poses(scene, *noise, factory, *plan->tree, sims, ro);
+  ro.first_trial = 50;
+  ro.trials = 40;
+  extend_round(first, refinement_poses(scene, *noise, factory, *plan->tree, sims, ro), *scene.space, ro.radius);
+  EXPECT_EQ(first.trials, whole.trials);
+  EXPECT_EQ(first.successes, whole.successes);
+  EXPECT_EQ(first.stats.calls, whole.stats.calls);
+  ASSERT_GT(whole.added.size(), 1u);
+  ASSERT_EQ(first.added.size(), whole.added.size());
+  for (std::size_t i = 0; i < whole.added.size(); ++i)
+    for (int k = 0; k < scene.space->dim(); ++k) ASSERT_EQ(first.added[i][k], whole.added[i][k]) << i;
+}
+
 namespace {
 
 PlanOptions sized_options(std::size_t samples) {
@@ -88,7 +122,15 @@ TEST(Sizing, TheLastRoundMeasuresTheFinalPlan) {
   ASSERT_GE(plan->refine_successes.size(), 2u);
   EXPECT_EQ(plan->refined.size(), plan->refine_successes.size());
   EXPECT_EQ(plan->refined.back(), 0u);
-  EXPECT_EQ(plan->refine_trials, 381u);
+  ASSERT_EQ(plan->round_trials.size(), plan->refine_successes.size());
+  EXPECT_EQ(plan->refine_trials, plan->round_trials.back());
+  for (std::size_t i = 0; i < plan->round_trials.size(); ++i) {  // 200, or 381 where 381 could clear 0.99
+    const std::uint64_t n = plan->round_trials[i], k = plan->refine_successes[i];
+    EXPECT_TRUE(n == 200 || n == 381) << n;
+    if (n == 381) EXPECT_GE(k, 200u) << i;  // extended: its first 200 all succeeded
+    else EXPECT_LT(k, 200u) << i;           // not: one of them failed
+  }
+  if (plan->sizing_stopped == to_string(SizingStop::Target)) EXPECT_EQ(plan->refine_trials, 381u);
   SimPool sims(*engine, 2);
   RefinementOptions ro;
   ro.trials = static_cast<int>(plan->refine_trials);
@@ -121,7 +163,8 @@ TEST(Sizing, ABudgetEndsTheRoundsAndThePlanFileSaysWhy) {
   EXPECT_EQ(a.options.composite.refine_rounds, kAutoRounds);
   EXPECT_EQ(a.options.composite.plan_budget, 1u);
   EXPECT_EQ(a.plan->sizing_stopped, plan->sizing_stopped);
-  EXPECT_EQ(a.plan->refine_trials, 381u);
+  EXPECT_EQ(a.plan->round_trials, plan->round_trials);
+  EXPECT_EQ(a.plan->refine_trials, plan->refine_trials);
   EXPECT_EQ(a.plan->refine_successes, plan->refine_successes);
   std::filesystem::remove(path);
 }

@@ -246,7 +246,7 @@ def test_a_plan_whose_own_rollouts_fail_warns():
     with pytest.warns(cmdp.PlanWarning, match="reached the goal in only"):
         plan = cmdp.plan(deep, "composite", samples=30, entry_rounds=0)
     report = plan.report()
-    assert 2 * report["composite"]["refine_successes"][-1] < report["composite"]["refine_trials"]
+    assert 2 * report["composite"]["refine_successes"][-1] < report["composite"]["refine_trials"][-1]
     assert report["composite"]["entry_states"] == []
     assert plan.warnings == report["warnings"] == plan.describe()["warnings"]
     with warnings.catch_warnings():
@@ -260,7 +260,9 @@ def test_plans_size_themselves_and_say_how(composite, composite_file):
     estimate with its interval, the same from the plan, its file, its report and cmdp info."""
     z = composite.sizing
     assert composite.parameters["refine_rounds"] == "auto"
-    assert z["rounds"] >= 1 and z["trials"] == 381 and z["target"] == 0.99 and z["samples"] == 500
+    assert z["rounds"] >= 1 and z["target"] == 0.99 and z["samples"] == 500
+    assert z["trials_per_round"] == composite.report()["composite"]["refine_trials"] and z["trials"] in (200, 381)
+    assert z["stopped"] != "reached the target" or z["trials"] == 381  # a perfect 200 goes on to 381
     assert z["stopped"] in ("reached the target", "success stopped rising", "round limit", "nothing left to add")
     assert z["ci"][0] <= z["estimate"] <= z["ci"][1] and z["successes"] == round(z["estimate"] * z["trials"])
     assert composite.report()["composite"]["sizing"] == z == cmdp.Plan.load(str(composite_file)).sizing
@@ -269,6 +271,7 @@ def test_plans_size_themselves_and_say_how(composite, composite_file):
     assert fixed.sizing is None and fixed.parameters["refine_rounds"] == 1
     capped = cmdp.plan(cmdp.Scene("peg_in_hole"), "composite", refine_rounds="auto", plan_budget=1, **SMALL)
     assert capped.sizing["stopped"] == "engine-call budget spent" and capped.sizing["rounds"] == 1
+    assert capped.sizing["trials_per_round"] in ([200], [381])
     with pytest.raises(ValueError, match="auto or a whole number from 0 to 20"):
         cmdp.plan(cmdp.Scene("peg_in_hole"), "composite", refine_rounds="often")
 

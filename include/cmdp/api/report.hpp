@@ -42,6 +42,7 @@ struct PlanSummary {
   std::vector<std::uint64_t> refine_successes;
   std::uint64_t refine_trials = 0;
   std::string sizing_stopped;  // adaptive sizing's reason to stop ("" for fixed rounds)
+  std::vector<std::uint64_t> round_trials;
 };
 PlanSummary summarize(const Scene& scene, const Plan& plan);
 
@@ -90,8 +91,8 @@ json parameters_json(const PlanOptions& options, Method method);
 // Adaptive sizing's outcome (null for fixed rounds): its rounds, why they ended, and the final plan's
 // own estimate (its last round's rollouts, planning's seeds) with the Wilson 95% interval and the
 // target -- what `cmdp plan`, `cmdp info`, the JSON and Python report.
-json sizing_json(const std::string& stopped, const std::vector<std::uint64_t>& successes, std::uint64_t trials,
-                 const PlanOptions& options);
+json sizing_json(const std::string& stopped, const std::vector<std::uint64_t>& successes,
+                 const std::vector<std::uint64_t>& round_trials, const PlanOptions& options);
 // The planning lengths of parameters_json in the scene's own units (value x scale).
 json parameter_lengths_json(const PlanOptions& options, Method method, const SceneUnits& units);
 // The scene's units: length unit, scale, speed of a unit command (translation, rotation), dt in

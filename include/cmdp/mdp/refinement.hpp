@@ -27,11 +27,13 @@ struct RefinementOptions {
   double contact_depth = 0.13;  // only poses with clearance at most this (the cloud's band)
   std::uint64_t seed = 0;
   std::size_t round = 1;        // keys the rollouts' randomness (Stream::Refinement)
+  std::size_t first_trial = 0;  // the rollouts are the round's trials [first_trial, first_trial + trials)
   Cluster* cluster = nullptr;   // spreads the rollouts over its processes (cmdp/cluster.hpp)
 };
 
 struct RefinementRound {
   std::vector<Pose> added;  // the poses to add
+  std::vector<Pose> unseen; // before keeping them apart: every visited pose no state stands for, in order
   std::size_t trials = 0, successes = 0;  // the rollouts, and those that reached the goal
   SimStats stats;           // simulator calls of the rollouts, on every process
 };
@@ -41,6 +43,10 @@ struct RefinementRound {
 // processes in opt.cluster.
 RefinementRound refinement_poses(const Scene& scene, const NoiseModel& noise, const ControllerFactory& make_controller,
                                  const KdTree& tree, SimPool& sims, const RefinementOptions& opt);
+
+// More rollouts of the same round (`more`: its trials that followed `round`'s) joined to it: the
+// counts summed and the poses kept apart in trial order, as if the round had run them all at once.
+void extend_round(RefinementRound& round, const RefinementRound& more, const StateSpace& space, double radius);
 
 // Of `poses`, in order, those farther than `radius` from every one kept before them. For spaces
 // whose metric is at least |dx| and |dy| of the first two coordinates (SE2, SE3).

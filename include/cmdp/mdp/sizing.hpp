@@ -13,7 +13,7 @@ namespace cmdp {
 enum class SizingStop {
   None,         // go on: add the round's poses and roll out again
   Target,       // the lower bound reached the target
-  Plateau,      // `patience` rounds without a success count above the best before them
+  Plateau,      // `patience` rounds without a share of successes above the best before them
   RoundLimit,   // max_rounds rounds of rollouts
   Budget,       // the plan's engine calls reached the budget
   Time,         // the plan's seconds reached the limit (a clock: not deterministic)
@@ -29,9 +29,13 @@ struct SizingRule {
   double seconds = 0.0;         // (0: none)
 };
 
-// The rollouts per round: at least `at_least`, and enough that a perfect round clears the target
-// (381 for 0.99: a round of 200 successes in 200 has a lower bound of 0.981).
+// The rollouts a round needs for a perfect score to clear the target: at least `at_least`, and
+// 381 for 0.99 (200 successes in 200 have a lower bound of 0.981 only).
 int sizing_trials(double target, int at_least);
+// Whether a round of `successes` in `trials` rollouts, extended to `full` with every one of the rest
+// succeeding, would clear the target: then its rollouts go on to `full` (a round far from the
+// target needs no more to say where it fails, and adds fewer states).
+bool worth_confirming(std::uint64_t successes, std::uint64_t trials, std::uint64_t full, double target);
 
 // The decision after each round's rollouts.
 class Sizing {
@@ -47,7 +51,7 @@ class Sizing {
  private:
   SizingRule rule_;
   int rounds_ = 0, since_best_ = 0;
-  std::uint64_t best_ = 0;
+  double best_ = 0.0;  // the best share of successes (rounds may differ in rollouts)
 };
 
 }  // namespace cmdp
