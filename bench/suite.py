@@ -280,7 +280,8 @@ def main(argv):
             j = json.load(f)
         c, ev = j["composite"], j["composite"]["evaluation"]
         z = c["composite"].get("sizing", {})
-        sizing = f"{z.get('rounds', '-')} rounds, {z.get('stopped', '-')}; own estimate {100 * z.get('estimate', 0):.1f}%" if z else "-"
+        sizing = (f"{z['rounds']} round{'s' if z['rounds'] != 1 else ''}, {z['stopped']}; own estimate "
+                  f"{z['successes']}/{z['trials']}" if z else "-")
         rows.append(f"| {name} | {pct(ev)} | {ev['mean_steps'] if ev['mean_steps'] is not None else float('nan'):.2f} | "
                     f"{c['timing']['plan_s']:.1f} s | {c['num_states']} | {sizing} | {pct(j['waypoint']['evaluation'])} |"
                     + (" warned |" if c["warnings"] else " |"))

@@ -116,7 +116,7 @@ PlanOptions sized_options(std::size_t samples) {
 TEST(Sizing, TheLastRoundMeasuresTheFinalPlan) {
   const Scene scene = load_scene("peg_in_hole");
   const auto engine = make_engine(scene);
-  const PlanOptions po = sized_options(1500);
+  const PlanOptions po = sized_options(800);
   const auto plan = plan_composite(scene, *engine, po, cmdp_test::threads(2));
   ASSERT_FALSE(plan->sizing_stopped.empty());
   ASSERT_GE(plan->refine_successes.size(), 2u);

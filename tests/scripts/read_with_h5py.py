@@ -18,8 +18,9 @@ with h5py.File(path, "r") as f:
     # Planned at the defaults: rounds sized by the plan's own rollouts, the last round's on /sizing.
     assert int(f["parameters"].attrs["refine_rounds"]) == -1
     assert f["sizing"].attrs["stopped"].decode(), f["sizing"].attrs["stopped"]
-    assert int(f["sizing"].attrs["trials"]) >= 200
-    assert f["refine_successes"][-1] <= int(f["sizing"].attrs["trials"])
+    trials = f["sizing/trials"][...]  # each round's rollouts: 200, or 381 where a perfect 200 went on
+    assert trials.shape == f["refine_successes"].shape and set(trials.tolist()) <= {200, 381}, trials
+    assert (f["refine_successes"][...] <= trials).all()
     assert f["engine"].attrs["name"].decode() == "box2d", f["engine"].attrs["name"]
     assert float(f["engine"].attrs["analytic_free_space"]) == 1.0
     assert int(f.attrs["complete"]) == 1
