@@ -18,7 +18,8 @@ TEST(RobustPlanning, KeepsSucceedingWhereTheFixtureMovedAndTheFrictionRose) {
   const Scene nominal = load_scene("peg_in_hole");
   Scene robust = nominal;
   robust.robust = parse_world_spread({"shift_x=-0.05,0.05", "friction=0.1,2.5", "sigma=0.167,0.5"});
-  const PlanOptions po = default_options(Method::Composite);
+  PlanOptions po = default_options(Method::Composite);
+  po.composite.refine_rounds = 2;  // the fixed rounds its figures were measured at (the default sizes itself)
   const auto engine = make_engine(nominal);
   const auto plain = make_plan(nominal, *engine, po, Method::Composite);
   const auto sturdy = make_plan(robust, *engine, po, Method::Composite);
