@@ -127,10 +127,15 @@ TEST(Sizing, TheLastRoundMeasuresTheFinalPlan) {
   for (std::size_t i = 0; i < plan->round_trials.size(); ++i) {  // 200, or 381 where 381 could clear 0.99
     const std::uint64_t n = plan->round_trials[i], k = plan->refine_successes[i];
     EXPECT_TRUE(n == 200 || n == 381) << n;
-    if (n == 381) EXPECT_GE(k, 200u) << i;  // extended: its first 200 all succeeded
-    else EXPECT_LT(k, 200u) << i;           // not: one of them failed
+    if (n == 381) {
+      EXPECT_GE(k, 200u) << i;  // extended: its first 200 all succeeded
+    } else {
+      EXPECT_LT(k, 200u) << i;  // not: one of them failed
+    }
   }
-  if (plan->sizing_stopped == to_string(SizingStop::Target)) EXPECT_EQ(plan->refine_trials, 381u);
+  if (plan->sizing_stopped == to_string(SizingStop::Target)) {
+    EXPECT_EQ(plan->refine_trials, 381u);
+  }
   SimPool sims(*engine, 2);
   RefinementOptions ro;
   ro.trials = static_cast<int>(plan->refine_trials);
