@@ -264,7 +264,8 @@ def test_plans_size_themselves_and_say_how(composite, composite_file):
     assert z["trials_per_round"] == composite.report()["composite"]["refine_trials"] and z["trials"] in (200, 381)
     assert z["stopped"] != "reached the target" or z["trials"] == 381  # a perfect 200 goes on to 381
     assert z["stopped"] in ("reached the target", "success stopped rising", "round limit", "nothing left to add")
-    assert z["ci"][0] <= z["estimate"] <= z["ci"][1] and z["successes"] == round(z["estimate"] * z["trials"])
+    assert z["ci"][0] <= z["estimate"] <= z["ci"][1]
+    assert z["successes"] == composite.report()["composite"]["refine_successes"][-1]  # the last round's
     assert composite.report()["composite"]["sizing"] == z == cmdp.Plan.load(str(composite_file)).sizing
     assert run_cli("info", composite_file, "--json")["sizing"] == z
     fixed = cmdp.plan(cmdp.Scene("peg_in_hole"), "composite", refine_rounds=1, **SMALL)

@@ -25,8 +25,7 @@ struct SizingRule {
   double target = 0.99;         // of the Wilson 95% lower bound of a round's success
   int patience = 2;             // rounds without improvement that end it
   int max_rounds = 12;          // rounds of rollouts at most
-  std::uint64_t budget = 0;     // engine calls (0: none)
-  double seconds = 0.0;         // (0: none)
+  std::uint64_t budget = 0;     // engine calls (0: none); a time limit is the caller's (after_round's `late`)
 };
 
 // The rollouts a round needs for a perfect score to clear the target: at least `at_least`, and
@@ -46,7 +45,6 @@ class Sizing {
   SizingStop after_round(std::uint64_t successes, std::uint64_t trials, std::uint64_t engine_calls, bool late);
   // The plan grew where the goal is entered instead of stopping: count patience afresh.
   void restart_patience() { since_best_ = 0; }
-  int rounds() const { return rounds_; }
 
  private:
   SizingRule rule_;
