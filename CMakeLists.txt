@@ -169,8 +169,30 @@ endif()
 
 # The library's verbs for front ends (include/cmdp/api: plan to a file and resume, evaluate,
 # describe, resolve, reports as JSON): the CLI and the Python module call them alike.
-add_library(cmdp_api STATIC src/api/report.cpp src/api/plan_files.cpp src/api/evaluation.cpp src/api/describe.cpp)
+add_library(cmdp_api STATIC src/api/report.cpp src/api/plan_files.cpp src/api/evaluation.cpp src/api/describe.cpp
+  src/api/view.cpp src/api/viewer_script.cpp)
 target_link_libraries(cmdp_api PUBLIC cmdp nlohmann_json::nlohmann_json)
+# cmdp view's page script: viewer/src bundled with three.js (npm, pinned in viewer/package-lock.json)
+# by esbuild into one file, embedded in the library. Without viewer/node_modules (scripts/setup.sh
+# installs it) the library builds without it and `cmdp view` says how to get it.
+set(CMDP_VIEWER_ESBUILD ${PROJECT_SOURCE_DIR}/viewer/node_modules/.bin/esbuild)
+find_program(CMDP_NODE node)
+if(EXISTS ${CMDP_VIEWER_ESBUILD} AND EXISTS ${PROJECT_SOURCE_DIR}/viewer/node_modules/three/package.json AND CMDP_NODE)
+  file(GLOB CMDP_VIEWER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/viewer/src/*.js)
+  set(CMDP_VIEWER_BUNDLE ${PROJECT_BINARY_DIR}/viewer/viewer.js)
+  add_custom_command(OUTPUT ${CMDP_VIEWER_BUNDLE}
+    COMMAND ${CMDP_VIEWER_ESBUILD} ${PROJECT_SOURCE_DIR}/viewer/src/main.js --bundle --minify --format=iife
+            --target=es2020 --log-level=warning --outfile=${CMDP_VIEWER_BUNDLE}
+    DEPENDS ${CMDP_VIEWER_SOURCES} ${PROJECT_SOURCE_DIR}/viewer/package-lock.json
+    COMMENT "Bundling the viewer's script (three.js) for cmdp view")
+  add_custom_target(cmdp_viewer_bundle DEPENDS ${CMDP_VIEWER_BUNDLE})
+  add_dependencies(cmdp_api cmdp_viewer_bundle)
+  set_source_files_properties(src/api/viewer_script.cpp PROPERTIES
+    COMPILE_DEFINITIONS CMDP_VIEWER_SCRIPT="${CMDP_VIEWER_BUNDLE}" OBJECT_DEPENDS ${CMDP_VIEWER_BUNDLE})
+  message(STATUS "cmdp view: on (three.js from viewer/node_modules)")
+else()
+  message(STATUS "cmdp view: off (no viewer/node_modules: bash scripts/setup.sh installs three.js and esbuild)")
+endif()
 target_include_directories(cmdp_api PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(cmdp_api PRIVATE -Wall -Wextra -Wpedantic)

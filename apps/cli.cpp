@@ -163,6 +163,11 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
                            kPerturbHelp);
   auto* plot_sweep_cmd = app.add_subcommand("plot-sweep", "the paper's Fig. 5 from the CSV of cmdp sweep");
   add_plot_sweep_options(plot_sweep_cmd, plot_sweep_args);
+  auto* view_cmd = app.add_subcommand("view", "plans in 3D in the browser: one HTML page that opens from disk");
+  view_seed = add_view_options(view_cmd, view_args);
+  view_cmd->add_option("--perturb", view_args.perturb, std::string("the rollouts in a changed world (as evaluate's) -- ") + kPerturbHelp)
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 
   table.base.run.quiet = true;
   auto* table_cmd = app.add_subcommand("table", "the paper's Table I: waypoint, full MDP and composite MDP");
@@ -241,6 +246,7 @@ void Cli::resolve() {
   if (app.got_subcommand("plan")) resolve_run(plan_args.run, plan_flags, plan_method_name, mdps);
   if (app.got_subcommand("evaluate")) evaluate_args.has_seed = evaluate_seed->count() > 0;
   if (app.got_subcommand("plot")) plot_args.has_seed = plot_seed->count() > 0;
+  if (app.got_subcommand("view")) view_args.has_seed = view_seed->count() > 0;
   for (ExperimentArgs* e : {&table.base, &sweep.base, &scaling.base, &corridor.base}) e->flags.collect();
 }
 
@@ -260,6 +266,7 @@ int Cli::execute() {
   if (app.got_subcommand("resolve")) return cmd_resolve(resolve_args);
   if (app.got_subcommand("plot")) return cmd_plot(plot_args);
   if (app.got_subcommand("plot-sweep")) return cmd_plot_sweep(plot_sweep_args);
+  if (app.got_subcommand("view")) return cmd_view(view_args);
   if (app.got_subcommand("table")) return run_table(table);
   if (app.got_subcommand("sweep")) return run_sweep(sweep);
   if (app.got_subcommand("scaling")) return run_scaling(scaling);

@@ -8,6 +8,7 @@
 #include <functional>
 #include <sstream>
 
+#include "cmdp/api/view.hpp"
 #include "cmdp/artifact.hpp"
 #include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
@@ -183,6 +184,52 @@ void add_plot_sweep_options(CLI::App* cmd, PlotSweepArgs& a) {
   cmd->add_option("-o,--output", a.output, "picture (.png or .svg)")->required();
   cmd->add_option("--width", a.width, "pixels")->capture_default_str()->check(CLI::Range(100, 10000));
   cmd->add_option("--height", a.height, "pixels")->capture_default_str()->check(CLI::Range(100, 10000));
+}
+
+int cmd_view(const ViewArgs& a) {
+  std::vector<cmdp::PlanArtifact> arts;
+  arts.reserve(a.files.size());
+  for (const std::string& f : a.files) arts.push_back(cmdp::read_plan_file(f));
+  std::vector<const cmdp::PlanArtifact*> plans;
+  for (const auto& art : arts) plans.push_back(&art);
+  cmdp::ViewRequest r;
+  r.files = a.files;
+  r.trials = a.trials;
+  if (a.has_seed) r.seed = a.seed;
+  r.threads = a.threads;
+  r.progress = !a.quiet;
+  r.perturb = a.perturb;
+  r.engine = a.engine;
+  r.shown = a.rollouts;
+  r.max_options = a.max_options;
+  const cmdp::ViewSummary summary = cmdp::write_view(a.output, plans, r);
+  for (std::size_t i = 0; i < summary.plans.size(); ++i) {
+    const auto& p = summary.plans[i];
+    std::printf("%s: %zu states, %zu feedback options drawn", a.files[i].c_str(), p.states, p.options);
+    if (p.trials > 0) std::printf(", %zu rollouts kept of %d (%d reached the goal)", p.rollouts, p.trials, p.successes);
+    std::printf("\n");
+  }
+  std::printf("wrote %s (%.1f MB): open it in a browser\n", a.output.c_str(), summary.bytes / 1e6);
+  return 0;
+}
+
+CLI::Option* add_view_options(CLI::App* cmd, ViewArgs& a) {
+  cmd->add_option("plans", a.files, "plan files (several: side by side, one camera, the same trials)")->required();
+  cmd->add_option("-o,--output", a.output, "the page to write (.html)")->required();
+  cmd->add_option("--trials", a.trials, "evaluation trials rolled out per plan (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  auto* seed = cmd->add_option("--seed", a.seed, "seed of the rollouts (default: each plan's)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", a.threads, "worker threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--engine", a.engine, "run the rollouts in this physics engine (default: the plan's)");
+  cmd->add_option("--rollouts", a.rollouts, "which rollouts the page keeps: all | failures | successes")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"all", "failures", "successes"}));
+  cmd->add_option("--max-options", a.max_options, "feedback options drawn at most (evenly strided)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000000));
+  cmd->add_flag("--quiet", a.quiet, "no progress bars");
+  return seed;
 }
 
 }  // namespace cmdp_app

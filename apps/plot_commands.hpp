@@ -1,5 +1,6 @@
 #pragma once
-// Pictures from files: `cmdp plot PLAN.h5` and `cmdp plot-sweep SWEEP.csv`.
+// Pictures from files: `cmdp plot PLAN.h5`, `cmdp plot-sweep SWEEP.csv` and the 3D page of
+// `cmdp view PLAN.h5 [PLAN2.h5 ...]`.
 
 #include <cstdint>
 #include <string>
@@ -38,5 +39,22 @@ struct PlotSweepArgs {
 std::vector<cmdp::SweepPoint> read_sweep_csv(const std::string& path);
 int cmd_plot_sweep(const PlotSweepArgs& args);
 void add_plot_sweep_options(CLI::App* cmd, PlotSweepArgs& args);
+
+struct ViewArgs {
+  std::vector<std::string> files;
+  std::string output;
+  int trials = 20;
+  std::uint64_t seed = 0;
+  bool has_seed = false;  // default: each plan's own seed
+  int threads = 0;
+  std::vector<std::string> perturb;
+  std::string engine;
+  std::string rollouts = "all";  // all | failures | successes
+  std::size_t max_options = 20000;
+  bool quiet = false;
+};
+int cmd_view(const ViewArgs& args);
+// cmdp view's flags but --perturb; returns the --seed option (to tell whether it was given).
+CLI::Option* add_view_options(CLI::App* cmd, ViewArgs& args);
 
 }  // namespace cmdp_app

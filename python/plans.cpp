@@ -7,6 +7,7 @@
 #include "cmdp/api/describe.hpp"
 #include "cmdp/api/evaluation.hpp"
 #include "cmdp/api/plan_files.hpp"
+#include "cmdp/api/view.hpp"
 #include "cmdp/mdp/goal_reach.hpp"
 #include "cmdp/parallel.hpp"
 #include "cmdp/parameters.hpp"
@@ -300,6 +301,37 @@ void bind_plans(py::module_& m) {
          "Rolls the plan out in the simulator: the dictionary `cmdp evaluate --json` prints. localize= in place of "
          "the plan's localization ({'shift_x': (lo, hi), 'step': s}; {}: none); engine= runs the trials in another "
          "registered engine for the scene's space (default: the plan's).")
+      .def("view", [](const PyPlan& p, const std::string& output, int trials, const py::object& seed, int threads,
+                      const py::object& perturb, const std::string& engine, const std::string& rollouts,
+                      const std::vector<std::shared_ptr<PyPlan>>& beside) {
+        cmdp::ViewRequest r;
+        std::vector<const cmdp::PlanArtifact*> plans = {&p.art};
+        r.files = {p.file.empty() ? "plan" : p.file};
+        for (const auto& other : beside) {
+          plans.push_back(&other->art);
+          r.files.push_back(other->file.empty() ? "plan " + std::to_string(r.files.size() + 1) : other->file);
+        }
+        r.trials = trials;
+        if (!seed.is_none()) r.seed = seed.cast<std::uint64_t>();
+        r.threads = threads;
+        r.perturb = items_of(perturb, "perturb");
+        r.engine = engine;
+        r.shown = rollouts;
+        cmdp::ViewSummary v;
+        {
+          py::gil_scoped_release release;
+          v = cmdp::write_view(output, plans, r);
+        }
+        py::list parts;
+        for (const auto& part : v.plans)
+          parts.append(py::dict("states"_a = part.states, "options"_a = part.options, "rollouts"_a = part.rollouts,
+                                "trials"_a = part.trials, "successes"_a = part.successes));
+        return py::dict("file"_a = output, "bytes"_a = v.bytes, "plans"_a = parts);
+      }, "output"_a, "trials"_a = 20, "seed"_a = py::none(), "threads"_a = 0, "perturb"_a = py::none(),
+         "engine"_a = "", "rollouts"_a = "all", "beside"_a = std::vector<std::shared_ptr<PyPlan>>{},
+         "Writes the 3D page `cmdp view` writes (one HTML file that opens from disk): this plan, and the plans "
+         "`beside` it side by side under one camera, each with `trials` evaluation rollouts (rollouts='all', "
+         "'failures' or 'successes' kept). Returns the page's file, size and per plan its counts.")
       .def("rollout", [](const PyPlan& p, std::uint64_t trial, const py::object& seed, const py::object& perturb,
                          const py::object& localize) {
         cmdp::Scene believed = p.art.scene;

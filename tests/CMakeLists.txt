@@ -52,6 +52,11 @@ set_tests_properties(PlanFile.InterruptedBuildsResume PROPERTIES RUN_SERIAL TRUE
 add_test(NAME Bench.SuiteScenesLoad COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/suite_scenes.sh $<TARGET_FILE:cmdp_cli>)
 set_tests_properties(Bench.SuiteScenesLoad PROPERTIES LABELS scene)
 
+# cmdp view's pages in headless Chromium (viewer/test, playwright-core from viewer/node_modules).
+add_test(NAME Viewer.PagesInChromium COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/view.sh $<TARGET_FILE:cmdp_cli>
+  ${PROJECT_SOURCE_DIR}/viewer)
+set_tests_properties(Viewer.PagesInChromium PROPERTIES LABELS viewer)
+
 # Distributed builds under mpirun (two ranks on this machine) against one process.
 if(CMDP_MPI)
   find_program(CMDP_MPIRUN NAMES mpirun mpiexec REQUIRED)

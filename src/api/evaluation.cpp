@@ -19,10 +19,12 @@ void add_evaluation(RunReport& report, const Scene& scene, const Engine& engine,
   eo.trials = a.trials;
   eo.seed = a.seed;
   eo.threads = a.threads;
+  if (a.rollouts) eo.paths = &a.rollouts->paths;
   const auto t0 = std::chrono::steady_clock::now();
   Progress bar("evaluation", static_cast<std::uint64_t>(a.trials), a.progress);
   EvaluationReport e;
   e.result = evaluate(scene, engine, factory, eo, &bar);
+  if (a.rollouts) a.rollouts->results = std::move(e.result.results);
   e.result.results.clear();
   bar.finish();
   e.seed = a.seed;
@@ -99,6 +101,7 @@ RunReport evaluate_plan(const PlanArtifact& art, const EvaluateRequest& a) {
   e.threads = resolve_threads(a.threads);
   e.progress = a.progress;
   e.plot = a.plot;
+  e.rollouts = a.rollouts;
   add_evaluation(out, world, world_engine ? *world_engine : *engine,
                  [&] { return make_executor(scene, *engine, plan); }, &plan, e);
   return out;

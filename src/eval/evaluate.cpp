@@ -87,10 +87,12 @@ Evaluation evaluate(const Scene& scene, const Engine& engine, const ControllerFa
   Evaluation ev;
   ev.trials = opt.trials;
   ev.results.resize(opt.trials);
+  if (opt.paths) opt.paths->assign(static_cast<std::size_t>(opt.trials), {});
   parallel_for(
       static_cast<std::size_t>(opt.trials), threads,
       [&](std::size_t i, int worker) {
-        ev.results[i] = rollout(scene, *noise, *controllers[worker], sims[worker], opt.seed, static_cast<int>(i));
+        ev.results[i] = rollout(scene, *noise, *controllers[worker], sims[worker], opt.seed, static_cast<int>(i),
+                                opt.paths ? &(*opt.paths)[i] : nullptr);
         if (progress) progress->tick();
       },
       1);

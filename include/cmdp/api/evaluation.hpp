@@ -13,6 +13,12 @@
 
 namespace cmdp {
 
+// Every trial of an evaluation, kept: its result and its poses from the start to the end.
+struct Rollouts {
+  std::vector<TrialResult> results;
+  std::vector<std::vector<Pose>> paths;
+};
+
 // How the trials of a report's evaluation run, and the pictures drawn of trial 0.
 struct EvaluationSettings {
   int trials = 500;
@@ -21,6 +27,7 @@ struct EvaluationSettings {
   bool progress = false;
   std::string plot;          // value picture (needs a plan)
   std::string rollout_plot;  // rollout picture
+  Rollouts* rollouts = nullptr;  // if set: every trial's result and poses (cmdp view)
 };
 // Evaluates the controllers `factory` makes into report.evaluation, and draws the pictures asked for.
 void add_evaluation(RunReport& report, const Scene& scene, const Engine& engine, const ControllerFactory& factory,
@@ -45,6 +52,7 @@ struct EvaluateRequest {
   std::vector<std::string> localize;  // KEY=LO,HI, step=S or none: in place of the plan's localization
   std::string engine;                 // the trials' engine by registry name; empty or the plan's: as recorded
   std::string engine_source = "--engine";  // where it was given, for messages
+  Rollouts* rollouts = nullptr;       // if set: every trial kept (cmdp view)
 };
 // What `cmdp evaluate --json` reports on a complete plan.
 RunReport evaluate_plan(const PlanArtifact& plan, const EvaluateRequest& request);

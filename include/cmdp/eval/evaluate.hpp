@@ -18,6 +18,7 @@ struct EvalOptions {
   int trials = 500;
   std::uint64_t seed = 0;
   int threads = 1;
+  std::vector<std::vector<Pose>>* paths = nullptr;  // if set: every trial's poses, by trial (cmdp view)
 };
 
 struct TrialResult {
