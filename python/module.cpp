@@ -1,5 +1,6 @@
 // The cmdp Python module (_cmdp): its exceptions and one binder per concept (docs/python.md). The
 // bindings convert types; what they do is the library's (include/cmdp/api).
+#include "cmdp/api/view.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/planner.hpp"
 #include "cmdp/scene.hpp"
@@ -33,6 +34,8 @@ PYBIND11_MODULE(_cmdp, m) {
     for (const auto& b : cmdp::builtin_scenes()) names.push_back(b.name);
     return names;
   }, "The names of the built-in scenes.");
+  m.def("viewer_built", &cmdp::viewer_built,
+        "Whether this build has cmdp view's page script (three.js from npm at build time): Plan.view needs it.");
 
   bind_scene(m);
   bind_simulator(m);

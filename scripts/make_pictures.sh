@@ -38,6 +38,17 @@ for scene in peg_in_hole_3d round_peg_3d; do
     "$cmdp" plot "$work/$scene.h5" --kind "$kind" --width 900 --height 820 -o "$img/${scene}_composite_$kind.png"
   done
 done
+# docs/viewer.md: the 3D pages (cmdp view) of the composite plans above, and their screenshots
+# from headless Chromium (iso view, trial 0 at its end; and a state's panel from above).
+mkdir -p docs/view
+for scene in peg_in_hole peg_in_hole_3d round_peg_3d; do
+  "$cmdp" view "$work/$scene.h5" --trials 100 --quiet -o "docs/view/$scene.html"
+done
+node viewer/test/view_test.mjs --screenshots "$work/shots" docs/view/*.html
+for scene in peg_in_hole peg_in_hole_3d round_peg_3d; do
+  cp "$work/shots/$scene.png" "$img/view_$scene.png"
+  cp "$work/shots/$scene-0-picked.png" "$img/view_${scene}_picked.png"
+done
 "$cmdp" plot "$work/round_peg_3d.h5" --kind animation --width 700 --height 640 -o "$img/round_peg_3d_composite_rollout.gif"
 "$cmdp" plot-sweep docs/data/sweep_peg_in_hole.csv --width 800 --height 560 -o "$img/fig5_peg_in_hole.png"
 "$cmdp" plot-sweep docs/data/sweep_peg_in_hole_3d.csv --width 800 --height 560 -o "$img/fig5_peg_in_hole_3d.png"

@@ -23,6 +23,7 @@ from ._cmdp import (  # noqa: F401
     Simulator,
     TrialNoise,
     builtin_scenes,
+    viewer_built,
     plan,
     resume,
 )
@@ -36,6 +37,7 @@ __all__ = [
     "Simulator",
     "TrialNoise",
     "builtin_scenes",
+    "viewer_built",
     "plan",
     "resume",
 ]

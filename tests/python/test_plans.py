@@ -332,3 +332,38 @@ def test_a_loop_at_ten_times_the_plans_rate_holds_each_step(composite):
     assert controller.decide([0.3, 2.28, 0.1], t=0.2)["status"] == "fault"
     controller.reset()
     assert controller.decide([0.3, 2.28, 0.1], t=0.01)["status"] == "acting"
+
+
+def page_data(path):
+    """The JSON a cmdp view page carries (its arrays still base64)."""
+    import json
+    text = path.read_text()
+    start = text.index('<script id="cmdp-data" type="application/json">') + len('<script id="cmdp-data" type="application/json">')
+    return json.loads(text[start:text.index("</script>", start)])
+
+
+def test_a_plan_writes_its_3d_page(tmp_path, composite, composite_file):
+    import base64
+    if not cmdp.viewer_built():
+        pytest.fail("this cmdp was built without its viewer (viewer/node_modules: bash scripts/setup.sh)")
+    path = tmp_path / "plan.html"
+    page = composite.view(str(path), trials=6, seed=3, threads=2)
+    ev = composite.evaluate(trials=6, seed=3, threads=2)["evaluation"]
+    assert page["file"] == str(path) and page["bytes"] == path.stat().st_size
+    assert page["plans"][0]["states"] == len(composite.states)
+    assert page["plans"][0]["rollouts"] == page["plans"][0]["trials"] == 6
+    assert page["plans"][0]["successes"] == ev["successes"]
+    data = page_data(path)["plans"][0]
+    f32 = lambda field: np.frombuffer(base64.b64decode(field["b64"]), dtype=np.float32)
+    S = len(composite.states)
+    assert data["states"]["count"] == S and data["space"] == "se2"
+    assert np.array_equal(f32(data["states"]["pose"]).reshape(S, 3), composite.states.astype(np.float32))
+    assert np.array_equal(f32(data["states"]["value"]), composite.values.astype(np.float32))
+    trial = composite.rollout(trial=2, seed=3)
+    rolled = f32(data["rollouts"][2]["path"]).reshape(-1, 3)
+    assert np.array_equal(rolled, trial["path"].astype(np.float32)) and data["rollouts"][2]["success"] == trial["success"]
+    both = composite.view(str(tmp_path / "both.html"), trials=0, beside=[cmdp.Plan.load(str(composite_file))])
+    assert len(both["plans"]) == 2 and page_data(tmp_path / "both.html")["plans"][1]["label"].startswith(str(composite_file))
+    with pytest.raises(ValueError, match="--rollouts must be all, failures or successes, got 'some'"):
+        composite.view(str(tmp_path / "x.html"), rollouts="some")
+    assert not (tmp_path / "x.html").exists()

@@ -65,7 +65,7 @@ function main() {
   const range = [Math.min(...ranges.map((r) => r[0])), Math.max(...ranges.map((r) => r[1]))];
   const plans = decoded.map((d) => new PlanScene(d, range));
 
-  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
   renderer.setPixelRatio(1);
   renderer.setScissorTest(true);
   const canvas = renderer.domElement;
@@ -156,11 +156,13 @@ function main() {
   trialSelect.addEventListener('change', () => { trial = Number(trialSelect.value); step = 0; showStep(); });
   slider.addEventListener('input', () => { step = Number(slider.value); showStep(); });
   play.addEventListener('click', () => {
-    if (playing) { clearInterval(playing); playing = null; play.textContent = 'play'; return; }
+    const stop = () => { clearInterval(playing); playing = null; play.textContent = 'play'; setMoving(false); };
+    if (playing) { stop(); return; }
     if (step >= steps()) step = 0;
     play.textContent = 'pause';
+    setMoving(true);
     playing = setInterval(() => {
-      if (step >= steps()) { clearInterval(playing); playing = null; play.textContent = 'play'; return; }
+      if (step >= steps()) { stop(); return; }
       ++step;
       showStep();
     }, 120);
@@ -204,6 +206,18 @@ function main() {
     pending = true;
     requestAnimationFrame(() => { pending = false; render(); });
   }
+  // While the camera moves or a rollout plays: the point budget (PlanScene.setMoving); all states
+  // once it rests.
+  let moving = false;
+  const setMoving = (on) => {
+    if (on === moving) return;
+    moving = on;
+    for (const s of plans) s.setMoving(on);
+    renderer.setPixelRatio(on ? 0.5 : 1);  // and half the resolution: software GL pays per pixel too
+    requestRender();
+  };
+  controls.addEventListener('start', () => setMoving(true));
+  controls.addEventListener('end', () => setMoving(!!playing));
   controls.addEventListener('change', requestRender);
   window.addEventListener('resize', requestRender);
 
@@ -304,14 +318,16 @@ function main() {
       }
       return { count, box: [bx0, by0, bx1, by1] };
     },
-    // Frames per second over `frames` frames, the camera turning about the target meanwhile.
-    measureFps(frames = 120) {
+    // Frames per second over `frames` frames, the camera turning about the target meanwhile (as a
+    // drag turns it: the point budget unless `all`).
+    measureFps(frames = 120, all = false) {
+      if (!all) setMoving(true);
       return new Promise((resolve) => {
         let k = 0, t0 = 0;
         const offset = camera.position.clone().sub(controls.target);
         const frame = (t) => {
           if (k === 10) t0 = t;
-          if (k === frames + 10) { resolve(1000 * frames / (t - t0)); return; }
+          if (k === frames + 10) { setMoving(false); resolve(1000 * frames / (t - t0)); return; }
           offset.applyAxisAngle(camera.up, 0.01);
           camera.position.copy(controls.target).add(offset);
           camera.lookAt(controls.target);

@@ -7,6 +7,9 @@ import * as THREE from 'three';
 import { ConvexGeometry } from 'three/examples/jsm/geometries/ConvexGeometry.js';
 import { position, rotation, viridis } from './plan_data.js';
 
+export const kMovingPoints = 2000;    // states drawn while the camera moves
+export const kMovingRollouts = 40;   // rollouts drawn while the camera moves
+
 export const kColors = {
   background: 0xffffff,
   fixture: 0x8c939b,
@@ -123,8 +126,27 @@ export class PlanScene {
     const g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.BufferAttribute(xyz, 3));
     g.setAttribute('color', new THREE.BufferAttribute(rgb, 3));
-    this.points = new THREE.Points(g, new THREE.PointsMaterial({ size: 4, sizeAttenuation: false, vertexColors: true }));
-    group.add(this.points);
+    const material = new THREE.PointsMaterial({ size: 4, sizeAttenuation: false, vertexColors: true });
+    this.points = new THREE.Points(g, material);
+    // While the camera moves, a point budget: every k-th state only (the same arrays, an index),
+    // since software GL pays per point (docs/viewer.md); all of them once it rests.
+    const every = Math.max(1, Math.ceil(d.count / kMovingPoints));
+    const some = new THREE.BufferGeometry();
+    some.setAttribute('position', g.getAttribute('position'));
+    some.setAttribute('color', g.getAttribute('color'));
+    const index = new Uint32Array(Math.ceil(d.count / every));
+    for (let k = 0; k < index.length; ++k) index[k] = k * every;
+    some.setIndex(new THREE.BufferAttribute(index, 1));
+    this.somePoints = new THREE.Points(some, material);
+    this.somePoints.visible = false;
+    group.add(this.points, this.somePoints);
+  }
+
+  // All the states and rollouts, or the moving camera's budget of them.
+  setMoving(moving) {
+    this.points.visible = !moving;
+    this.somePoints.visible = moving;
+    this.rolloutLines.geometry.setDrawRange(0, moving ? this.movingVertices : Infinity);
   }
 
   buildOptions(group) {
@@ -136,19 +158,30 @@ export class PlanScene {
     group.add(new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color: kColors.option, transparent: true, opacity: 0.6 })));
   }
 
+  // Every rollout in one line set (one draw call: software GL pays per call), coloured by outcome.
   buildRollouts(group) {
     const d = this.d;
     const p = new THREE.Vector3();
-    this.paths = d.rollouts.map((r) => {
+    const segments = [], colours = [];
+    const ok = new THREE.Color(kColors.success), failed = new THREE.Color(kColors.failure);
+    this.movingVertices = Infinity;  // the first kMovingRollouts rollouts' vertices
+    this.paths = d.rollouts.map((r, k) => {
+      if (k === kMovingRollouts) this.movingVertices = segments.length / 3;
       const n = r.path.length / d.dim;
       const xyz = new Float32Array(n * 3);
       for (let i = 0; i < n; ++i) position(r.path, d.dim, i, this.z, p).toArray(xyz, 3 * i);
-      const g = new THREE.BufferGeometry();
-      g.setAttribute('position', new THREE.BufferAttribute(xyz, 3));
-      const color = r.success ? kColors.success : kColors.failure;
-      group.add(new THREE.Line(g, new THREE.LineBasicMaterial({ color, transparent: true, opacity: 0.45 })));
+      const c = r.success ? ok : failed;
+      for (let i = 0; i + 1 < n; ++i) {
+        segments.push(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2], xyz[3 * i + 3], xyz[3 * i + 4], xyz[3 * i + 5]);
+        colours.push(c.r, c.g, c.b, c.r, c.g, c.b);
+      }
       return { xyz, n };
     });
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(segments), 3));
+    g.setAttribute('color', new THREE.BufferAttribute(new Float32Array(colours), 3));
+    this.rolloutLines = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.45 }));
+    group.add(this.rolloutLines);
   }
 
   // The body at step `step` of rollout `k`, and that rollout's trace up to it (empty if no rollouts).

@@ -48,8 +48,10 @@ try {
 
     if (fps) {
       await page.evaluate(() => cmdpView.setView('iso'));
-      const rate = await page.evaluate(() => cmdpView.measureFps(120));
-      console.log(`${name}: ${rate.toFixed(1)} frames per second (120 frames, camera orbiting, 1200 x 800)`);
+      const moving = await page.evaluate(() => cmdpView.measureFps(120));
+      const all = await page.evaluate(() => cmdpView.measureFps(30, true));
+      console.log(`${name}: ${moving.toFixed(1)} frames per second orbiting (120 frames, 1200 x 800, the moving camera's ` +
+        `point budget); ${all.toFixed(1)} with every state drawn (30 frames)`);
       await page.close();
       continue;
     }
