@@ -187,7 +187,7 @@ json plan_json(const PlanArtifact& art, const std::string& file, const ViewReque
   }
 
   json p;
-  p["label"] = file + ": " + scene.name + ", " + to_string(plan.method) + " (" + std::to_string(n) + " states)";
+  p["label"] = std::filesystem::path(file).filename().string() + ": " + scene.name + ", " + to_string(plan.method) + " (" + std::to_string(n) + " states)";
   p["space"] = scene.space->name();
   p["axes"] = axes;
   p["twist_axes"] = twist_axes;

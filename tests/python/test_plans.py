@@ -363,7 +363,7 @@ def test_a_plan_writes_its_3d_page(tmp_path, composite, composite_file):
     rolled = f32(data["rollouts"][2]["path"]).reshape(-1, 3)
     assert np.array_equal(rolled, trial["path"].astype(np.float32)) and data["rollouts"][2]["success"] == trial["success"]
     both = composite.view(str(tmp_path / "both.html"), trials=0, beside=[cmdp.Plan.load(str(composite_file))])
-    assert len(both["plans"]) == 2 and page_data(tmp_path / "both.html")["plans"][1]["label"].startswith(str(composite_file))
+    assert len(both["plans"]) == 2 and page_data(tmp_path / "both.html")["plans"][1]["label"].startswith(composite_file.name + ": peg_in_hole")
     with pytest.raises(ValueError, match="--rollouts must be all, failures or successes, got 'some'"):
         composite.view(str(tmp_path / "x.html"), rollouts="some")
     assert not (tmp_path / "x.html").exists()

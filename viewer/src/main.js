@@ -107,7 +107,7 @@ function main() {
   for (const s of plans) {
     const e = s.d.evaluation;
     const ev = e && e.trials ? `; rollouts ${e.successes}/${e.trials} reached (95% ${(100 * e.lo).toFixed(1)}-${(100 * e.hi).toFixed(1)}%)` : '';
-    controlsPanel.append(el('div', { class: 'plan' }, `${s.d.label}: ${s.d.count} states${ev}`));
+    controlsPanel.append(el('div', { class: 'plan' }, `${s.d.label}${ev}`));
   }
   const toggleRow = el('div');
   for (const name of Object.keys(toggles)) {
