@@ -18,6 +18,9 @@ Polygon polygon(const Reader& rd, const YAML::Node& n, const std::string& path) 
   Polygon p;
   for (size_t i = 0; i < n.size(); ++i) {
     const std::string vp = path + "[" + std::to_string(i) + "]";
+    if (i == 0 && n[i].IsSequence() && n[i].size() == 3)
+      rd.fail(n[i], "'" + vp + "' has three coordinates, an SE3 vertex: add 'space: se3' to the scene (without it a "
+                    "scene is SE2, whose vertices are [x, y])");
     if (!n[i].IsSequence() || n[i].size() != 2) rd.fail(n[i], "'" + vp + "' must be a vertex [x, y]");
     p.push_back({rd.length(n[i][0], vp + "[0]"), rd.length(n[i][1], vp + "[1]")});
   }

@@ -35,3 +35,6 @@ expect_error "perturb" view composite.h5 -o x.html --perturb nonsense=1
 [ ! -e x.html ] || { echo "a failed view left x.html" >&2; exit 1; }
 
 node "$viewer/test/view_test.mjs" se2.html se3.html side_by_side.html failures.html
+
+# The committed pages of the built-in plans (docs/view, docs/viewer.md) still open and pass.
+node "$viewer/test/view_test.mjs" "$viewer"/../docs/view/*.html
