@@ -2,13 +2,17 @@
 """The scenes the defaults are judged on (issue 32 item 4): written apart from the built-in ones,
 SE2 and SE3, and planned at the defaults only -- no sizes on the command line, no plan block.
 
-  bench/suite.py write DIR            writes the scenes (DIR/NAME.yaml)
-  bench/suite.py run DIR [--only A,B] [--trials N] [--cmdp PATH]
+  bench/suite.py write DIR [--group clearance]   writes the scenes (DIR/NAME.yaml)
+  bench/suite.py run DIR [--group clearance] [--only A,B] [--trials N] [--cmdp PATH]
                                       writes them, plans and evaluates each (composite, then the
                                       waypoint controller), keeps each run's JSON in DIR/NAME.json
                                       (a scene whose JSON is there is not run again) and prints one
                                       markdown table: success with its 95% interval, steps, plan
                                       time, states, and what the sizing chose.
+
+--group clearance: instead of the suite, the success-versus-clearance curve's scenes (issue 31 item
+4): peg_in_hole_3d's square peg with 5%, 2%, 1%, 0.5% and 0.25% of its width as play per side (the
+hole's true play; `clearance:` says it, so the engine's skins follow it).
 
 Every scene keeps the built-in peg_in_hole's physics, noise and task (friction 0.5, dt 0.1, five
 substeps, sigma 0.167, gamma 0.98) and says its shape in its description.
@@ -228,14 +232,26 @@ def se3_scenes():
     return out
 
 
-def all_scenes():
-    return {**se2_scenes(), **se3_scenes()}
+def clearance_scenes():
+    out = {}
+    for label, share in (("5pct", 0.05), ("2pct", 0.02), ("1pct", 0.01), ("0.5pct", 0.005), ("0.25pct", 0.0025)):
+        play = 0.5 * share
+        name = "se3_square_" + label
+        out[name] = se3_scene(
+            name, f"peg_in_hole_3d's 0.5 x 0.5 x 1.0 peg into a hole with {fmt(play)} of play per side ({share:.2%})",
+            [box([-0.25, -0.25, -1.0], [0.25, 0.25, 0])], se3_plate(0, 0, 0.25 + play, 0.25 + play, 1.0),
+            se3_goal(), SE3_START).replace("task:", f"clearance: {fmt(play)}\ntask:")
+    return out
 
 
-def write(directory):
+def all_scenes(group="suite"):
+    return clearance_scenes() if group == "clearance" else {**se2_scenes(), **se3_scenes()}
+
+
+def write(directory, group="suite"):
     os.makedirs(directory, exist_ok=True)
     paths = {}
-    for name, text in all_scenes().items():
+    for name, text in all_scenes(group).items():
         path = os.path.join(directory, name + ".yaml")
         with open(path, "w") as f:
             f.write(f"# bench/suite.py: {name} (planned at the defaults: no plan block)\n" + text)
@@ -259,11 +275,11 @@ def main(argv):
     if len(argv) < 3 or argv[1] not in ("write", "run"):
         raise SystemExit(__doc__)
     directory = argv[2]
-    paths = write(directory)
+    opts = dict(zip(argv[3::2], argv[4::2]))
+    paths = write(directory, opts.get("--group", "suite"))
     if argv[1] == "write":
         print("\n".join(paths.values()))
         return
-    opts = dict(zip(argv[3::2], argv[4::2]))
     cmdp = opts.get("--cmdp", "build/cmdp")
     trials = opts.get("--trials", "500")
     only = opts["--only"].split(",") if "--only" in opts else list(paths)
