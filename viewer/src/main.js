@@ -172,6 +172,7 @@ function main() {
     for (const s of plans) {
       for (const [name, on] of Object.entries(toggles)) {
         if (name === 'body') { s.body.visible = on && !!s.d.rollouts[trial]; s.trace.visible = on; }
+        else if (name === 'regions') s.layers.goal.visible = s.layers.start.visible = on;
         else s.layers[name].visible = on;
       }
       s.layers.fixture.traverse((o) => {

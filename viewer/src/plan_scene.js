@@ -95,9 +95,9 @@ export class PlanScene {
       return g;
     };
     layer('fixture').add(partGroup(partGeometries(s.obstacles, this.se2, this.thickness), kColors.fixture, 1));
-    const regions = layer('regions');
-    for (const goal of s.goals) regions.add(regionBox(goal, this.se2, this.thickness, kColors.goal, 0.18));
-    regions.add(regionBox(s.start, this.se2, this.thickness, kColors.start, 0));
+    const goals = layer('goal');
+    for (const goal of s.goals) goals.add(regionBox(goal, this.se2, this.thickness, kColors.goal, 0.18));
+    layer('start').add(regionBox(s.start, this.se2, this.thickness, kColors.start, 0));
     this.bodyGeometries = partGeometries(s.body, this.se2, this.thickness);
     [this.vmin, this.vmax] = range;
     this.buildStates(layer('states'));
@@ -109,7 +109,8 @@ export class PlanScene {
     this.body.add(this.bodyPart);
     this.picked = layer('picked');
     this.box = new THREE.Box3().setFromObject(this.layers.fixture);
-    this.box.union(new THREE.Box3().setFromObject(this.layers.regions));
+    this.box.union(new THREE.Box3().setFromObject(this.layers.goal));
+    this.box.union(new THREE.Box3().setFromObject(this.layers.start));
   }
 
   buildStates(group) {

@@ -61,10 +61,16 @@ try {
       // From above, every layer alone: drawn, and inside its viewport (not a stray pixel).
       await page.evaluate(() => cmdpView.setView('top'));
       const fixture = await page.evaluate((p) => cmdpView.probe('fixture', p), p);
-      const regions = await page.evaluate((p) => cmdpView.probe('regions', p), p);
+      const goal = await page.evaluate((p) => cmdpView.probe('goal', p), p);
+      const start = await page.evaluate((p) => cmdpView.probe('start', p), p);
       const states = await page.evaluate((p) => cmdpView.probe('states', p), p);
       check(fixture.count > 2000, `${tag}: the fixture is drawn from above (${fixture.count} pixels)`);
-      check(regions.count > 200, `${tag}: the goal and start regions are drawn (${regions.count} pixels)`);
+      check(goal.count > 20, `${tag}: the goal region is drawn (${goal.count} pixels)`);
+      check(start.count > 200, `${tag}: the start region is drawn (${start.count} pixels)`);
+      // The goal is where the task is done: across the screen within the fixture's extent (SE2's
+      // pivot box may stand above the surface: up the screen from above).
+      check(goal.box[0] >= fixture.box[0] && goal.box[2] <= fixture.box[2],
+        `${tag}: the goal region lies across the fixture (x ${goal.box[0]}-${goal.box[2]} in ${fixture.box[0]}-${fixture.box[2]})`);
       check(states.count > Math.min(200, info.states[p]), `${tag}: the states are drawn (${states.count} pixels)`);
       const wide = 1200 / info.plans;
       check(fixture.box[2] - fixture.box[0] > wide / 4, `${tag}: the camera frames the fixture (box ${fixture.box.join(', ')})`);
