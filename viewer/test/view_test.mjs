@@ -119,6 +119,19 @@ try {
         await page.mouse.click(5, 795);  // off every state: the panel closes
       }
     }
+    // Every control as a user works it: each toggle off and on, each view, the last trial, play.
+    for (const box of await page.$$('#controls input[type=checkbox]')) { await box.click(); await box.click(); }
+    for (const button of await page.$$('#controls button')) await button.click();
+    if (info.trials > 0) {
+      const options = await page.$$eval('#trial option', (o) => o.map((x) => x.value));
+      await page.selectOption('#trial', options[options.length - 1]);
+      const before = await page.textContent('#step-label');
+      await page.click('#play');
+      await page.waitForTimeout(700);
+      const during = await page.textContent('#step-label');
+      await page.click('#play');
+      check(before !== during, `${name}: play moves the slider (${before} -> ${during})`);
+    }
     if (shots) {
       await page.evaluate(() => { cmdpView.setView('iso'); cmdpView.setTrial(0); cmdpView.setStep(cmdpView.steps()); });
       await page.screenshot({ path: path.join(shots, `${name}.png`) });
