@@ -85,11 +85,6 @@ json shapes_json(const Scene& scene, bool body) {
   return out;
 }
 
-struct Shown {
-  std::vector<int> trials;  // which of the evaluation's trials the page keeps
-  int successes = 0;
-};
-
 json plan_json(const PlanArtifact& art, const std::string& file, const ViewRequest& request,
                ViewSummary::PlanPart& part) {
   const Scene& scene = art.scene;
@@ -145,13 +140,10 @@ json plan_json(const PlanArtifact& art, const std::string& file, const ViewReque
   for (std::int32_t a : mdp.row_action) total_options += a < 0;
   const std::size_t every = std::max<std::size_t>(1, (total_options + request.max_options - 1) / std::max<std::size_t>(1, request.max_options));
   std::vector<std::uint32_t> options;
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint64_t r = mdp.state_rows[i]; r < mdp.state_rows[i + 1]; ++r) {
-      if (mdp.row_action[r] >= 0 || k++ % every != 0) continue;
-      options.push_back(static_cast<std::uint32_t>(i));
-      options.push_back(mdp.option_target[static_cast<std::size_t>(-mdp.row_action[r] - 1)]);
-    }
+  for_each_option(mdp, every, [&](std::size_t from, std::uint32_t to) {
+    options.push_back(static_cast<std::uint32_t>(from));
+    options.push_back(to);
+  });
   part.states = n;
   part.options = options.size() / 2;
 
@@ -239,13 +231,13 @@ ViewSummary write_view(const std::string& output, const std::vector<const PlanAr
   ViewSummary summary;
   json page;
   page["cmdp_view"] = 1;
-  std::string title = request.title;
+  std::string title;
   json parts = json::array();
   for (std::size_t i = 0; i < plans.size(); ++i) {
     ViewSummary::PlanPart part;
     parts.push_back(plan_json(*plans[i], request.files[i], request, part));
     summary.plans.push_back(part);
-    if (request.title.empty()) title += (i ? " | " : "") + plans[i]->scene.name + ", " + to_string(plans[i]->plan->method);
+    title += (i ? " | " : "") + plans[i]->scene.name + ", " + to_string(plans[i]->plan->method);
   }
   page["title"] = "cmdp view: " + title;
   page["plans"] = parts;

@@ -13,13 +13,7 @@ std::size_t option_stride(const Mdp& mdp) { return std::max<std::size_t>(1, mdp.
 // fn(from, to) for every drawn option: its surface point and its target.
 template <class Fn>
 void each_option(const Mdp& mdp, Fn&& fn) {
-  const std::size_t every = option_stride(mdp);
-  std::size_t k = 0;
-  for (std::size_t s = 0; s < mdp.num_states(); ++s)
-    for (std::uint64_t r = mdp.state_rows[s]; r < mdp.state_rows[s + 1]; ++r) {
-      if (mdp.row_action[r] >= 0 || k++ % every != 0) continue;
-      fn(mdp.states[s], mdp.states[mdp.option_target[static_cast<std::size_t>(-mdp.row_action[r] - 1)]]);
-    }
+  for_each_option(mdp, option_stride(mdp), [&](std::size_t s, std::uint32_t t) { fn(mdp.states[s], mdp.states[t]); });
 }
 
 const std::vector<viz::LegendEntry> kLegend = {{0.1, 0.45, 0.8, false, "option: surface"},

@@ -26,7 +26,6 @@ struct ViewRequest {
   std::string engine;                 // the rollouts' engine by registry name; empty: the plan's
   std::string shown = "all";          // which rollouts the page keeps: all | failures | successes
   std::size_t max_options = 20000;    // feedback options drawn at most (evenly strided)
-  std::string title;                  // empty: from the plans
 };
 
 struct ViewSummary {

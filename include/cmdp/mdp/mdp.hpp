@@ -40,6 +40,18 @@ struct Mdp {
   std::string check(bool partial_rows = false) const;
 };
 
+// fn(state, target) for one feedback-option row in `every`, in state and row order: `state` has an
+// option towards state `target` (pictures and cmdp view draw them so).
+template <class Fn>
+void for_each_option(const Mdp& mdp, std::size_t every, Fn&& fn) {
+  std::size_t k = 0;
+  for (std::size_t s = 0; s < mdp.num_states(); ++s)
+    for (std::uint64_t r = mdp.state_rows[s]; r < mdp.state_rows[s + 1]; ++r) {
+      if (mdp.row_action[r] >= 0 || k++ % every != 0) continue;
+      fn(s, mdp.option_target[static_cast<std::size_t>(-mdp.row_action[r] - 1)]);
+    }
+}
+
 // Accumulates one state's rows while building; append() moves them into the CSR arrays in order.
 struct StateRows {
   std::vector<std::int32_t> action;
