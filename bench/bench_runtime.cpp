@@ -11,8 +11,8 @@
 // simulates on its own thread while the robot moves (Controller::run_ahead): each decision is timed
 // after settle(), as a robot's dt of motion would leave it; "Inline" is the executor simulating in
 // act() (as evaluate() runs it), the cost a loop would otherwise pay.
-// SE3 ("3d"): peg_in_hole_3d planned at 150 contact samples, one refinement round (about a minute),
-// or the plan file CMDP_BENCH_PLAN_3D names; localizing with shift_x +-0.02 in a world 0.02 off.
+// SE3 ("3d"): peg_in_hole_3d's default composite plan (about 90 s on 2 cores), or the plan file
+// CMDP_BENCH_PLAN_3D names; localizing with shift_x +-0.02 in a world 0.02 off.
 // Run: build/bench/cmdp_bench --benchmark_filter='Runtime|Localizing'
 #include <benchmark/benchmark.h>
 
@@ -51,12 +51,6 @@ struct LoadedPlan {
       po = art.options;
       plan = std::move(art.plan);
     } else {
-      if (se3) {
-        po.samples = 150;
-        po.samples_per_action = 4;
-        po.composite.refine_rounds = 1;
-        po.composite.entry_rounds = 0;
-      }
       RunSettings run;
       run.threads = 2;
       plan = make_plan(scene, *engine, po, Method::Composite, run);

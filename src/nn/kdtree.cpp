@@ -69,6 +69,8 @@ std::vector<double> embed_all(const std::vector<Pose>& states, const StateSpace&
 }
 }  // namespace
 
+const double* KdTree::point(std::size_t i) const { return &impl_->points[i * static_cast<std::size_t>(dim_)]; }
+
 KdTree::KdTree(std::vector<double> points, int dim) : dim_(dim) {
   if (dim < 1 || points.size() % static_cast<std::size_t>(dim) != 0)
     throw std::invalid_argument("KdTree: the point array is not a whole number of points of that dimension");

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
+#include <vector>
 
 #include "cmdp/engines/box2d.hpp"
 #include "cmdp/engines/bullet.hpp"
@@ -180,6 +182,39 @@ TEST(BulletSimulator, SceneCollisionTestAgreesWithTheEngine) {
     }
     EXPECT_GT(free, 300);
     EXPECT_GT(colliding, 300);
+  }
+}
+
+// The clearance asks only the (body part, obstacle) pairs whose lower bound could be the least gap:
+// the answer is, bit for bit, the least of each obstacle's alone (a one-obstacle scene asks its one
+// pair always), at poses from far above the plate to deep in the hole and through its walls.
+TEST(BulletSimulator, ClearanceIsTheLeastOfEveryObstaclesGap) {
+  for (const char* name : {"peg_in_hole_3d", "round_peg_3d"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = load_scene(name);
+    const auto checker = make_bullet_engine(scene)->make_checker();
+    std::vector<std::unique_ptr<GeometryChecker>> alone;
+    for (const Solid& o : scene.solids().obstacles) {
+      Scene one = scene;
+      one.solids().obstacles = {o};
+      alone.push_back(make_bullet_engine(one)->make_checker());
+    }
+    Region around;
+    around.dim = 6;
+    around.axis[kX] = {-1.0, 1.0};
+    around.axis[kY] = {-1.0, 1.0};
+    around.axis[kZ] = {-0.2, 2.5};
+    for (int a = kRx; a <= kRz; ++a) around.axis[a] = {-0.4, 0.4};
+    CounterRng rng(12, Stream::Validation);
+    int touching = 0;
+    for (int i = 0; i < 1500; ++i) {
+      const Pose p = scene.space->sample(around, rng);
+      double least = std::numeric_limits<double>::infinity();
+      for (const auto& c : alone) least = std::min(least, c->clearance(p));
+      ASSERT_EQ(checker->clearance(p), least) << "at " << p[0] << " " << p[1] << " " << p[2];
+      touching += least < 0.05;
+    }
+    EXPECT_GT(touching, 100);  // the near pairs were asked, not only the far ones culled
   }
 }
 

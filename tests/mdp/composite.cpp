@@ -125,6 +125,54 @@ TEST(Reachable, IndexOrderAndShuffledCandidatesGiveTheSameStates) {
   }
 }
 
+// SE3, as the executor's search asks it: the tree's own points stand in for the states' embeddings
+// (Se3Space::metric_from_embedding) and give the space's path's states; both are the brute-force
+// visit in 7-D. The states crowd as a plan's do: several orientations at each position, so that many
+// cones share their axis's position part and only the rotation part tells them apart.
+TEST(Reachable, Se3TreePathIsTheSpacesPathAndTheBruteForceVisit) {
+  CounterRng rng(8, Stream::Validation);
+  std::vector<Pose> states;
+  for (int n = 0; n < 700; ++n) {
+    Pose p;
+    for (int k = 0; k < 3; ++k) p[k] = rng.uniform(-1.5, 1.5);
+    for (int turn = 0; turn < 4; ++turn) {
+      for (int k = 3; k < 6; ++k) p[k] = rng.uniform(-0.4, 0.4);
+      states.push_back(p);
+    }
+  }
+  const auto space = std::make_shared<Se3Space>(1.0);
+  const KdTree tree(states, space);
+  const Pose s0{0.1, -0.2, 2.0, 0.05, 0.0, -0.1};
+  for (const double r : {0.01, 0.05, 0.3}) {
+    ReachableOptions opt;
+    opt.occlusion_radius = r;
+    std::vector<std::pair<std::uint32_t, double>> in_order;
+    for (std::uint32_t i = 0; i < states.size(); ++i) in_order.emplace_back(i, space->distance(s0, states[i]));
+    const auto via_tree = reachable_states(states, tree, s0, opt);
+    EXPECT_EQ(via_tree, reachable_from(*space, states, s0, in_order, opt)) << r;
+    std::sort(in_order.begin(), in_order.end(),
+              [](const auto& x, const auto& y) { return x.second != y.second ? x.second < y.second : x.first < y.first; });
+    std::vector<std::pair<std::array<double, 7>, double>> cones;  // unit direction, cosine
+    std::vector<std::uint32_t> expected;
+    for (const auto& [i, d] : in_order) {
+      std::array<double, 7> u;
+      space->displacement(s0, states[i], u.data());
+      for (double& x : u) x /= d;
+      bool hidden = false;
+      for (const auto& [axis, cosine] : cones) {
+        double dot = 0.0;
+        for (int k = 0; k < 7; ++k) dot += u[k] * axis[k];
+        hidden = hidden || dot > cosine;
+      }
+      if (hidden) continue;
+      cones.push_back({u, d / std::sqrt(d * d + r * r)});
+      expected.push_back(i);
+    }
+    EXPECT_EQ(via_tree, expected) << r;
+    EXPECT_GT(via_tree.size(), r < 0.1 ? 100u : 5u) << r;
+  }
+}
+
 TEST(OutcomeAssignment, NearestStatesWithInverseDistanceMasses) {
   const std::vector<Pose> states = {{0, 0, 0}, {0.1, 0, 0}, {0.3, 0, 0}, {0, 0.5, 0}};
   const KdTree tree(states, std::make_shared<Se2Space>(1.0));

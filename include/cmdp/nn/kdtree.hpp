@@ -27,6 +27,8 @@ class KdTree {
 
   int dim() const { return dim_; }
   std::size_t size() const;
+  // Point i as given (its dim() coordinates; for a tree made from poses, state i's embedding).
+  const double* point(std::size_t i) const;
 
   // Index of the closest point; `distance` (optional) receives the distance.
   std::uint32_t nearest(const double* query, double* distance = nullptr) const;

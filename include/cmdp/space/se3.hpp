@@ -61,6 +61,7 @@ class Se3Space final : public StateSpace {
   int embedding_dim() const override { return 7; }
   void embed(const Pose& p, double* out) const override;
   void displacement(const Pose& from, const Pose& to, double* out) const override;
+  bool metric_from_embedding() const override { return true; }
   Twist feedback(const Pose& from, const Pose& to) const override;
   double command_distance(const Pose& a, const Pose& b) const override;
   double command_distance(const Region& region, const Pose& p) const override;

@@ -40,6 +40,10 @@ class StateSpace {
   virtual void embed(const Pose& p, double* out) const = 0;
   // embed(to) - embed(from) as the space computes it (a direction of length distance(from, to)).
   virtual void displacement(const Pose& from, const Pose& to, double* out) const = 0;
+  // True when distance and displacement are computed from the two embed() points themselves,
+  // coordinate by coordinate in order (distance(a, b) = sqrt(sum (ea - eb)^2), displacement = eb - ea),
+  // so that points embedded once give them bit for bit (the executor's search over every state).
+  virtual bool metric_from_embedding() const { return false; }
 
   // The feedback law (eq. 7): the unit command from `from` straight towards `to`; zero at `to`.
   virtual Twist feedback(const Pose& from, const Pose& to) const = 0;

@@ -8,6 +8,7 @@
 // then depends on its arguments only, bit for bit as in a fresh world, whatever calls came before
 // (tests/engines/bullet_simulator.cpp).
 #include <btBulletDynamicsCommon.h>
+#include <BulletCollision/CollisionShapes/btConvexPolyhedron.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
@@ -111,10 +112,12 @@ class BulletSimulator final : public Simulator {
       info.m_restitution = 0.0;
       obstacles_.push_back(std::make_unique<btRigidBody>(info));
       world_.addRigidBody(obstacles_.back().get());
+      obstacle_planes_.push_back(supporting_planes(*obstacle_shapes_.back(), s, m_->def.margin));
     }
     for (const Solid& s : m_->body) {
       body_parts_.push_back(hull(s, m_->def.margin));
       compound_.addChildShape(btTransform::getIdentity(), body_parts_.back().get());
+      body_spheres_.push_back(bounding_sphere(s, m_->def.margin));
     }
     btVector3 inertia;
     compound_.calculateLocalInertia(1.0, inertia);
@@ -173,22 +176,40 @@ class BulletSimulator final : public Simulator {
 
   // The signed gap between the margin-grown shapes (Bullet's contact surfaces): GJK's distance, and
   // EPA's penetration depth (negative) where they overlap.
+  // The minimum over every (body part, obstacle) pair. A pair is asked in order of a lower bound on
+  // its gap (the part's bounding sphere against the obstacle's supporting planes), and the pairs
+  // whose bound is positive and above the least gap found are not asked: GJK's distance is that of
+  // a point of the pair's Minkowski difference, never below the true gap, so none of them could be
+  // the minimum and the answer is the one of asking every pair. (Bullet's scalars are floats here:
+  // the bound must clear the least gap by kBoundSlack of the body's size, far above their rounding.)
   double clearance(const Pose& pose) const override {
     const btTransform com = com_transform(to_scene(pose));
-    double best = std::numeric_limits<double>::infinity();
+    const std::size_t obstacles = obstacle_shapes_.size();
+    pairs_.clear();
     for (std::size_t i = 0; i < body_parts_.size(); ++i) {
-      for (const auto& o : obstacle_shapes_) {
-        btVoronoiSimplexSolver simplex;
-        btGjkEpaPenetrationDepthSolver epa;
-        btGjkPairDetector gjk(body_parts_[i].get(), o.get(), &simplex, &epa);
-        btGjkPairDetector::ClosestPointInput in;
-        in.m_transformA = com;
-        in.m_transformB = btTransform::getIdentity();
-        btPointCollector out;
-        gjk.getClosestPoints(in, out, nullptr);
-        const double d = out.m_hasResult ? out.m_distance : -2.0 * m_->def.margin;
-        best = std::min(best, d);
+      const btVector3 c = com * body_spheres_[i].centre;
+      for (std::size_t j = 0; j < obstacles; ++j) {
+        double bound = -std::numeric_limits<double>::infinity();
+        for (const Plane& p : obstacle_planes_[j]) bound = std::max(bound, p.n.dot(c) + p.d);
+        bound -= body_spheres_[i].radius;
+        if (std::isnan(bound)) bound = -std::numeric_limits<double>::infinity();  // asked, as before
+        pairs_.push_back({bound, static_cast<std::uint32_t>(i * obstacles + j)});
       }
+    }
+    std::sort(pairs_.begin(), pairs_.end());
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& [bound, k] : pairs_) {
+      if (bound - slack_ > std::max(0.0, best)) break;
+      btVoronoiSimplexSolver simplex;
+      btGjkEpaPenetrationDepthSolver epa;
+      btGjkPairDetector gjk(body_parts_[k / obstacles].get(), obstacle_shapes_[k % obstacles].get(), &simplex, &epa);
+      btGjkPairDetector::ClosestPointInput in;
+      in.m_transformA = com;
+      in.m_transformB = btTransform::getIdentity();
+      btPointCollector out;
+      gjk.getClosestPoints(in, out, nullptr);
+      const double d = out.m_hasResult ? out.m_distance : -2.0 * m_->def.margin;
+      best = std::min(best, d);
     }
     return best;
   }
@@ -262,6 +283,49 @@ class BulletSimulator final : public Simulator {
     return out;
   }
 
+  // Half-spaces n.x + d <= 0 (unit n) holding an obstacle grown by its margin: its faces' and the
+  // axes' supporting planes. Any unit n gives one; the faces give the tight ones.
+  struct Plane {
+    btVector3 n;
+    double d;
+  };
+  static constexpr double kBoundSlack = 1e-4;
+  static std::vector<Plane> supporting_planes(const btConvexHullShape& shape, const Solid& s, double margin) {
+    std::vector<btVector3> normals;
+    for (int k = 0; k < 3; ++k)
+      for (double sign : {-1.0, 1.0}) {
+        btVector3 n(0, 0, 0);
+        n[k] = sign;
+        normals.push_back(n);
+      }
+    if (const btConvexPolyhedron* poly = shape.getConvexPolyhedron())
+      for (int f = 0; f < poly->m_faces.size(); ++f) {
+        const btScalar* p = poly->m_faces[f].m_plane;
+        const btVector3 n(p[0], p[1], p[2]);
+        if (n.length() > 0.5) normals.push_back(n.normalized());
+      }
+    std::vector<Plane> out;
+    for (const btVector3& n : normals) {
+      double reach = -std::numeric_limits<double>::infinity();
+      for (const Vec3& v : s) reach = std::max(reach, static_cast<double>(n.dot(btVector3(v.x, v.y, v.z))));
+      out.push_back({n, -reach - margin});
+    }
+    return out;
+  }
+  // A body part's bounding sphere (grown by its margin) about its vertices' mean, in the body's
+  // centre-of-mass frame.
+  struct Sphere {
+    btVector3 centre;
+    double radius;
+  };
+  static Sphere bounding_sphere(const Solid& s, double margin) {
+    btVector3 c(0, 0, 0);
+    for (const Vec3& v : s) c += btVector3(v.x, v.y, v.z) / static_cast<double>(s.size());
+    double r = 0.0;
+    for (const Vec3& v : s) r = std::max(r, static_cast<double>((btVector3(v.x, v.y, v.z) - c).length()));
+    return {c, r + margin};
+  }
+
   std::shared_ptr<const BulletModel> m_;
   btDefaultCollisionConfiguration config_;
   btCollisionDispatcher dispatcher_;
@@ -270,6 +334,10 @@ class BulletSimulator final : public Simulator {
   btDiscreteDynamicsWorld world_;
   std::vector<std::unique_ptr<btConvexHullShape>> obstacle_shapes_, body_parts_;
   std::vector<std::unique_ptr<btRigidBody>> obstacles_;
+  std::vector<std::vector<Plane>> obstacle_planes_;
+  std::vector<Sphere> body_spheres_;
+  mutable std::vector<std::pair<double, std::uint32_t>> pairs_;  // clearance's scratch: (bound, pair)
+  double slack_ = kBoundSlack * m_->radius;
   btCompoundShape compound_;
   std::unique_ptr<btRigidBody> body_;
   double shift_x_ = 0.0, shift_y_ = 0.0;  // the fixture's, in this world
