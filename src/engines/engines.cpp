@@ -20,7 +20,7 @@ const std::vector<EngineEntry>& engine_registry() {
          return make_box2d_engine(scene, info, source);
        }},
       // Measured: slide error 5e-7, creep 3e-8, clearance -0.0027 (0.001 of penetration and both skins).
-      {"bullet", "se3", "Bullet 3.24 in double precision: convex solids", {1e-4, 1e-6, 0.003},
+      {"bullet", "se3", "Bullet 3.24 (Debian's single-precision build): convex solids", {1e-4, 1e-6, 0.003},
        [](const Scene& scene, const EngineOptions& o) {
          BulletDef def = bullet_def_for(scene);
          def.analytic_free_space = o.analytic_free_space;

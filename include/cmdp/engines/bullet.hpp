@@ -1,5 +1,6 @@
 #pragma once
-// The SE3 engine: Bullet 3.24 in double precision (chosen by measurement, docs/engines-3d.md). Its
+// The SE3 engine: Bullet 3.24 (chosen by measurement, docs/engines-3d.md), Debian's default build
+// `bullet`, whose scalars are floats (the measurement ran the double build, bullet-float64). Its
 // own target (cmdp::cmdp_bullet), linked privately: nothing of Bullet shows through this header.
 // Scenes give it convex solids (Scene::body_solids, obstacle_solids) in an Se3Space.
 #include <memory>

@@ -1,4 +1,4 @@
-// Bullet 3.24 (double precision) behind the engine interface, for SE3 (docs/engines-3d.md): the
+// Bullet 3.24 (Debian's `bullet`: float scalars) behind the engine interface, for SE3 (docs/engines-3d.md): the
 // quasi-static velocity-controlled scheme of the SE2 simulator in 3D. Before every substep the
 // body's twist is set to the command (the grasp pivot's velocity and the angular velocity, carried
 // to the centre of mass), Bullet steps, and contact removes what it forbids.
