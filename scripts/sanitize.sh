@@ -20,7 +20,7 @@ CXX=clang++-14 cmake -S . -B build-asan $(generator build-asan) -DCMAKE_BUILD_TY
 cmake --build build-asan -j"$jobs"
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan.supp:print_suppressions=0
-heavy='^(Viewer\.PagesInChromium|EntryStates\.|Artifact\.BuildInterrupted|Artifact\.DigestIsTheSameForOneAndTwoThreads'
+heavy='^(Viewer\.PagesInChromium|EntryStates\..*|Artifact\.BuildInterrupted.*|Artifact\.DigestIsTheSameForOneAndTwoThreads'
 heavy+='|Artifact\.InterruptedAndResumedBuildHasTheSameDigest|World\.RobustPlansAreDeterministicAndStoredWhole'
 heavy+='|LocalizingExecutor\.FindsAMovedHoleByTouch|Scale\.ACopyScaledByKPlansToTheSameSuccess|Sizing\.TheLastRoundMeasuresTheFinalPlan'
 heavy+='|Cli\.PlanOverASpreadOfWorlds|Se3Pipeline\.RobustPlansDrawTheirWorldsDeterministically'
