@@ -25,6 +25,7 @@
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/eval/perturbation.hpp"
 #include "cmdp/noise.hpp"
+#include "cmdp/parameters.hpp"
 #include "cmdp/planner.hpp"
 #include "cmdp/runtime.hpp"
 
@@ -44,7 +45,7 @@ struct LoadedPlan {
     const bool se3 = scene.space->dim() == 6;
     const char* given = se3 ? std::getenv("CMDP_BENCH_PLAN_3D") : nullptr;
     std::unique_ptr<Plan> plan;
-    PlanOptions po = default_options(Method::Composite);
+    PlanOptions po = default_options(Method::Composite, scene);  // the space's sizes, as cmdp plan
     if (given) {
       PlanArtifact art = read_complete_plan(given);
       scene = art.scene;

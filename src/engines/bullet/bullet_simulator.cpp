@@ -175,8 +175,8 @@ class BulletSimulator final : public Simulator {
   bool is_valid(const Pose& pose) const override { return clearance(pose) + 2.0 * m_->def.margin > 0.0; }
 
   // The signed gap between the margin-grown shapes (Bullet's contact surfaces): GJK's distance, and
-  // EPA's penetration depth (negative) where they overlap.
-  // The minimum over every (body part, obstacle) pair. A pair is asked in order of a lower bound on
+  // EPA's penetration depth (negative) where they overlap; the minimum over every (body part,
+  // obstacle) pair. A pair is asked in order of a lower bound on
   // its gap (the part's bounding sphere against the obstacle's supporting planes), and the pairs
   // whose bound is positive and above the least gap found are not asked: GJK's distance is that of
   // a point of the pair's Minkowski difference, never below the true gap, so none of them could be
