@@ -124,9 +124,17 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 add_library(cmdp_bullet STATIC src/engines/bullet/bullet_simulator.cpp)
 target_link_libraries(cmdp_bullet PUBLIC cmdp_core PRIVATE PkgConfig::BULLET)
 
+# MuJoCo 2.2.2 for SE3 too (issue 33), linked privately. Debian's mujocoConfig.cmake names a qhull
+# include directory the package does not install: the library and header are found directly.
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+add_library(cmdp_mujoco STATIC src/engines/mujoco/mujoco_simulator.cpp)
+target_link_libraries(cmdp_mujoco PUBLIC cmdp_core PRIVATE cmdp_bullet ${MUJOCO_LIBRARY})
+target_include_directories(cmdp_mujoco SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+
 # The engine for a scene's space (engines/engines.hpp).
 add_library(cmdp_engines STATIC src/engines/engines.cpp)
-target_link_libraries(cmdp_engines PUBLIC cmdp_box2d cmdp_bullet)
+target_link_libraries(cmdp_engines PUBLIC cmdp_box2d cmdp_bullet cmdp_mujoco)
 
 add_library(cmdp_io STATIC src/io/plan_reader.cpp src/io/plan_writer.cpp src/io/chunk_directory.cpp src/io/hdf5_file.cpp)
 target_link_libraries(cmdp_io PUBLIC cmdp_core PRIVATE PkgConfig::HDF5 OpenSSL::Crypto)
@@ -149,9 +157,9 @@ add_library(cmdp_viz STATIC
 target_link_libraries(cmdp_viz PUBLIC cmdp_core PRIVATE PkgConfig::CAIRO GIF::GIF)
 
 add_library(cmdp INTERFACE)
-target_link_libraries(cmdp INTERFACE cmdp_core cmdp_box2d cmdp_bullet cmdp_engines cmdp_io cmdp_runtime cmdp_viz)
+target_link_libraries(cmdp INTERFACE cmdp_core cmdp_box2d cmdp_bullet cmdp_mujoco cmdp_engines cmdp_io cmdp_runtime cmdp_viz)
 add_library(cmdp::cmdp ALIAS cmdp)
-foreach(t cmdp_core cmdp_box2d cmdp_bullet cmdp_engines cmdp_io cmdp_runtime cmdp_viz)
+foreach(t cmdp_core cmdp_box2d cmdp_bullet cmdp_mujoco cmdp_engines cmdp_io cmdp_runtime cmdp_viz)
   add_library(cmdp::${t} ALIAS ${t})
   target_include_directories(${t}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
@@ -297,7 +305,7 @@ endif()
 
 # Install + exported package: find_package(cmdp CONFIG) gives cmdp::cmdp.
 include(CMakePackageConfigHelpers)
-install(TARGETS cmdp cmdp_core cmdp_box2d cmdp_bullet cmdp_engines cmdp_io cmdp_runtime cmdp_viz cmdp_api EXPORT cmdpTargets
+install(TARGETS cmdp cmdp_core cmdp_box2d cmdp_bullet cmdp_mujoco cmdp_engines cmdp_io cmdp_runtime cmdp_viz cmdp_api EXPORT cmdpTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS cmdp_cli cmdp_act cmdp_closed_loop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/cmdp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

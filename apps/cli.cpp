@@ -235,6 +235,8 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   robust_cmd->add_option("--seed", robustness.seed, "evaluation seed")->capture_default_str()->check(CLI::NonNegativeNumber);
   robust_cmd->add_option("--threads", robustness.threads, "worker threads (0: all cores)")->capture_default_str();
   robust_cmd->add_flag("--no-waypoint", robustness.no_waypoint, "leave out the waypoint controller");
+  robust_cmd->add_option("--engine", robustness.engines,
+                         "run the trials in this physics engine too, repeatable, each its own curve (default: the plan's own)");
   robust_cmd->add_option("-o,--output", robustness.out, "prefix of the .csv and .png (default robustness_SCENE_AXIS)");
 
 }

@@ -2,7 +2,9 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/noise.hpp"
 #include "cmdp/rng.hpp"
 #include "cmdp/scene.hpp"
@@ -99,6 +101,54 @@ void BM_Coerce(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(sim.coerce(p, 5));
 }
 
+// SE3 steps in contact, as the planner takes them: poses coerced onto the plate's top, the hole's
+// mouth and walls (kept where the clearance is under 0.01), each under the 32 unit actions with
+// the scene's noise. The cost per call of Bullet's contact step (SAT, clipping, the solver).
+void propagate_3d_contact(benchmark::State& state, const char* name, const char* engine_name) {
+  const Scene scene = load_scene(name);
+  EngineOptions options;
+  options.name = engine_name;
+  const auto engine = make_engine(scene, options);
+  auto sim = engine->make_simulator();
+  CounterRng rng(3, Stream::Validation);
+  std::vector<Pose> poses;
+  while (poses.size() < 256) {
+    Pose p{rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6), rng.uniform(0.2, 1.1),
+           rng.uniform(-0.15, 0.15), rng.uniform(-0.15, 0.15), rng.uniform(-0.15, 0.15)};
+    const CoerceResult c = sim->coerce(p, 20);
+    if (c.ok && sim->clearance(c.pose) < 0.01) poses.push_back(c.pose);
+  }
+  std::vector<Twist> actions;
+  for (int i = 0; i < 27; ++i)
+    if (i != 13) actions.push_back(Twist{double(i % 3 - 1), double(i / 3 % 3 - 1), double(i / 9 - 1), 0, 0, 0});
+  for (int i = 0; i < 6; ++i) {
+    Twist w{};
+    w[3 + i / 2] = i % 2 ? 1.0 : -1.0;
+    actions.push_back(w);
+  }
+  for (auto& a : actions) {
+    double n = 0;
+    for (int k = 0; k < 6; ++k) n += a[k] * a[k];
+    for (int k = 0; k < 6; ++k) a[k] /= std::sqrt(n);
+  }
+  std::vector<Twist> noise(1024);
+  for (auto& w : noise)
+    for (int k = 0; k < 6; ++k) w[k] = 0.167 * rng.normal();
+  sim->reset_stats();
+  size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(sim->propagate(poses[i % poses.size()], actions[i / poses.size() % actions.size()],
+                                            noise[i & 1023], scene.physics.dt));
+    ++i;
+  }
+  state.counters["engine_share"] = static_cast<double>(sim->stats().engine_calls) /
+                                   static_cast<double>(std::max<std::uint64_t>(1, sim->stats().calls));
+}
+void BM_Propagate3dContactSquareBullet(benchmark::State& s) { propagate_3d_contact(s, "peg_in_hole_3d", "bullet"); }
+void BM_Propagate3dContactRoundBullet(benchmark::State& s) { propagate_3d_contact(s, "round_peg_3d", "bullet"); }
+void BM_Propagate3dContactSquareMujoco(benchmark::State& s) { propagate_3d_contact(s, "peg_in_hole_3d", "mujoco"); }
+void BM_Propagate3dContactRoundMujoco(benchmark::State& s) { propagate_3d_contact(s, "round_peg_3d", "mujoco"); }
+
 }  // namespace
 
 BENCHMARK(BM_PropagateFreeAnalytic);
@@ -111,3 +161,7 @@ BENCHMARK(BM_PropagateLiftOffEngine);
 BENCHMARK(BM_IsValid);
 BENCHMARK(BM_Clearance);
 BENCHMARK(BM_Coerce);
+BENCHMARK(BM_Propagate3dContactSquareBullet)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Propagate3dContactRoundBullet)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Propagate3dContactSquareMujoco)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Propagate3dContactRoundMujoco)->Unit(benchmark::kMicrosecond);

@@ -72,6 +72,7 @@ struct RobustnessArgs {
   unsigned long long seed = 0;
   int threads = 0;
   bool no_waypoint = false;
+  std::vector<std::string> engines;  // run every point in each of these engines (empty: the plan's)
   std::string out;  // prefix of the .csv and .png
 };
 int run_robustness(const RobustnessArgs& args);

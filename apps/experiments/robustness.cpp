@@ -106,11 +106,19 @@ int run_robustness(const RobustnessArgs& a) {
   eo.trials = a.trials;
   eo.seed = a.seed;
   eo.threads = cmdp::resolve_threads(a.threads);
-  std::string csv = "controller," + axes[0].name + (axes.size() > 1 ? "," + axes[1].name : "") +
+  // The engines the trials run in: each its own curve ("" is the plan's own, no column).
+  const std::vector<std::string> engines = a.engines.empty() ? std::vector<std::string>{""} : a.engines;
+  for (const std::string& name : engines) {
+    cmdp::EngineOptions o;
+    o.name = name;
+    if (!name.empty()) cmdp::resolve_engine(scene, o);  // an unknown name refused before any trial
+  }
+  const bool engine_column = !a.engines.empty();
+  std::string csv = std::string("controller,") + (engine_column ? "engine," : "") + axes[0].name + (axes.size() > 1 ? "," + axes[1].name : "") +
                     ",trials,successes,success_rate,ci_lo,ci_hi,mean_steps\n";
   std::map<std::string, cmdp::SuccessCurve> curves;  // by controller (and second-axis value)
   std::vector<std::string> order;
-  std::printf("%-28s %12s%s %9s %16s %10s\n", "controller", axes[0].name.c_str(),
+  std::printf("%-40s %12s%s %9s %16s %10s\n", "controller", axes[0].name.c_str(),
               axes.size() > 1 ? ("  " + axes[1].name).c_str() : "", "success%", "95% interval", "mean_steps");
   for (const Controller& ctl : controllers) {
     // The waypoint controller believes the first plan's scene and runs in its engine.
@@ -125,11 +133,20 @@ int run_robustness(const RobustnessArgs& a) {
       const cmdp::WaypointPlan wp = cmdp::make_waypoint_plan(belief, *engine->make_checker());
       factory = [wp] { return std::make_unique<cmdp::WaypointController>(wp); };
     }
+    for (const std::string& engine_name : engines)
     for (const auto& p : points) {
       const cmdp::Scene world = cmdp::perturbed(belief, cmdp::parse_perturbation(point_items(a.perturb, axes, p)));
-      const auto world_engine = cmdp::make_engine(world, src.engine, file);
+      std::unique_ptr<cmdp::Engine> world_engine;
+      if (engine_name.empty()) {
+        world_engine = cmdp::make_engine(world, src.engine, file);
+      } else {
+        cmdp::EngineOptions o;
+        o.name = engine_name;
+        world_engine = cmdp::make_engine(world, o);
+      }
       const cmdp::Evaluation e = cmdp::evaluate(world, *world_engine, factory, eo, nullptr);
-      const std::string key = ctl.label + (axes.size() > 1 ? ", " + axes[1].name + " " + csv_number(p[1]) : "");
+      const std::string label = ctl.label + (engine_name.empty() ? "" : " in " + engine_name);
+      const std::string key = label + (axes.size() > 1 ? ", " + axes[1].name + " " + csv_number(p[1]) : "");
       if (!curves.count(key)) order.push_back(key);
       cmdp::SuccessCurve& c = curves[key];
       c.label = key;
@@ -137,12 +154,12 @@ int run_robustness(const RobustnessArgs& a) {
       c.rate.push_back(e.success_rate);
       c.lo.push_back(e.ci_lo);
       c.hi.push_back(e.ci_hi);
-      csv += "\"" + ctl.label + "\"," + csv_number(p[0]) + (axes.size() > 1 ? "," + csv_number(p[1]) : "") + "," +
+      csv += "\"" + ctl.label + "\"," + (engine_column ? world_engine->info().name + "," : std::string()) + csv_number(p[0]) + (axes.size() > 1 ? "," + csv_number(p[1]) : "") + "," +
              std::to_string(e.trials) + "," + std::to_string(e.successes) + "," + csv_number(e.success_rate) + "," +
              csv_number(e.ci_lo) + "," + csv_number(e.ci_hi) + "," + csv_number(e.mean_steps) + "\n";
       char steps[32] = "-";
       if (e.successes) std::snprintf(steps, sizeof steps, "%.2f", e.mean_steps);
-      std::printf("%-28s %12s%s %9.1f %7.1f-%-8.1f %10s\n", ctl.label.c_str(), csv_number(p[0]).c_str(),
+      std::printf("%-40s %12s%s %9.1f %7.1f-%-8.1f %10s\n", label.c_str(), csv_number(p[0]).c_str(),
                   axes.size() > 1 ? ("  " + csv_number(p[1])).c_str() : "", 100 * e.success_rate, 100 * e.ci_lo,
                   100 * e.ci_hi, steps);
     }

@@ -2,6 +2,7 @@
 
 #include "cmdp/engines/box2d.hpp"
 #include "cmdp/engines/bullet.hpp"
+#include "cmdp/engines/mujoco.hpp"
 #include "cmdp/error.hpp"
 
 namespace cmdp {
@@ -28,6 +29,16 @@ const std::vector<EngineEntry>& engine_registry() {
        },
        [](const Scene& scene, const EngineInfo& info, const std::string& source) {
          return make_bullet_engine(scene, info, source);
+       }},
+      // Measured: see tests/engines/engine_properties.cpp's output and docs/engines-3d.md.
+      {"mujoco", "se3", "MuJoCo 2.2.2: soft convex contacts, elliptic cones", {0.025, 5e-4, 0.006},
+       [](const Scene& scene, const EngineOptions& o) {
+         MujocoDef def = mujoco_def_for(scene);
+         def.analytic_free_space = o.analytic_free_space;
+         return make_mujoco_engine(scene, def);
+       },
+       [](const Scene& scene, const EngineInfo& info, const std::string& source) {
+         return make_mujoco_engine(scene, info, source);
        }},
   };
   return engines;

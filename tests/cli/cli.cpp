@@ -304,6 +304,27 @@ TEST(Cli, RobustnessSweepsAPerturbationAxis) {
   EXPECT_NE(bad_value.out.find("friction must be from 0 to 100, got -1"), std::string::npos) << bad_value.out;
 }
 
+// --engine runs every point in the engines named (a column of its own, a curve each); an engine
+// of another space is refused before any trial.
+TEST(Cli, RobustnessRunsThePointsInEachEngineNamed) {
+  const std::string plan = plan_file_for_cli_tests("robustness");
+  const std::string prefix = ::testing::TempDir() + "/cmdp_cli_robustness_engines";
+  const CliResult r = run("robustness " + plan + " --sweep friction=0.5 --engine box2d --no-waypoint --trials 5 -o " + prefix);
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::FILE* f = std::fopen((prefix + ".csv").c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  char line[512];
+  std::string header, row;
+  if (std::fgets(line, sizeof line, f)) header = line;
+  if (std::fgets(line, sizeof line, f)) row = line;
+  std::fclose(f);
+  EXPECT_EQ(header, "controller,engine,friction,trials,successes,success_rate,ci_lo,ci_hi,mean_steps\n");
+  EXPECT_NE(row.find(",box2d,0.5,5,"), std::string::npos) << row;
+  const CliResult bad = run_with_errors("robustness " + plan + " --sweep friction=0.5 --engine mujoco --trials 2");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("engine 'mujoco' simulates se3 scenes"), std::string::npos) << bad.out;
+}
+
 // A robust plan from the command line: the spread in the plan's report, in the file (info) and
 // reused on evaluation; bad items, a method that cannot use it, and --resume with it are refused.
 TEST(Cli, PlanOverASpreadOfWorlds) {
