@@ -102,8 +102,12 @@ void print_summary(const RunReport& r) {
     const cmdp::Evaluation& e = r.evaluation->result;
     char steps[80] = "";  // of the successful trials: none without one
     if (e.successes > 0) std::snprintf(steps, sizeof steps, ", mean %.2f steps, median %.1f", e.mean_steps, e.median_steps);
-    std::printf("evaluation: %d/%d succeeded (%.1f%%, 95%% CI %.1f-%.1f%%)%s, %.1f s\n", e.successes, e.trials,
-                100 * e.success_rate, 100 * e.ci_lo, 100 * e.ci_hi, steps, r.evaluation->seconds);
+    // Trials run in another engine than the plan's say so (the plan's figures are not its own then).
+    const std::string in = r.evaluation_engine.empty() || r.evaluation_engine == r.engine
+                               ? ""
+                               : " in " + r.evaluation_engine + " (the plan made in " + r.engine + ")";
+    std::printf("evaluation%s: %d/%d succeeded (%.1f%%, 95%% CI %.1f-%.1f%%)%s, %.1f s\n", in.c_str(), e.successes,
+                e.trials, 100 * e.success_rate, 100 * e.ci_lo, 100 * e.ci_hi, steps, r.evaluation->seconds);
     if (e.searches) std::printf("feedback-target searches: %llu\n", static_cast<unsigned long long>(e.searches));
   }
   if (!r.plot.empty()) std::printf("plot: %s\n", r.plot.c_str());

@@ -30,7 +30,7 @@ const std::vector<EngineEntry>& engine_registry() {
        [](const Scene& scene, const EngineInfo& info, const std::string& source) {
          return make_bullet_engine(scene, info, source);
        }},
-      // Measured: see tests/engines/engine_properties.cpp's output and docs/engines-3d.md.
+      // Measured: slide error 0.022, creep 2.3e-4, clearance -0.0055 (soft contacts sink in; no skins).
       {"mujoco", "se3", "MuJoCo 2.2.2: soft convex contacts, elliptic cones", {0.025, 5e-4, 0.006},
        [](const Scene& scene, const EngineOptions& o) {
          MujocoDef def = mujoco_def_for(scene);
