@@ -52,12 +52,21 @@ int cmd_plot(const PlotArgs& a) {
   const std::optional<cmdp::Perturbation> perturbation = parse_perturb(a.perturb);
   if (perturbation && a.kind == "options")
     throw cmdp::InputError("cmdp", 0, "--perturb changes the executed path: use it with value, rollout or animation");
+  if (!a.engine.empty() && a.kind == "options")
+    throw cmdp::InputError("cmdp", 0, "--engine runs the executed path: use it with value, rollout or animation");
   const cmdp::Scene world = evaluation_world(scene, perturbation);
   std::vector<cmdp::Pose> path;
   cmdp::TrialResult trial;
   if (a.kind == "value" || a.kind == "rollout" || a.kind == "animation") {
     auto controller = cmdp::make_executor(scene, *engine, plan);
-    const auto world_engine = cmdp::make_engine(world, art.engine, a.file);
+    std::unique_ptr<cmdp::Engine> world_engine;
+    if (a.engine.empty()) {
+      world_engine = cmdp::make_engine(world, art.engine, a.file);
+    } else {
+      cmdp::EngineOptions o;
+      o.name = a.engine;
+      world_engine = cmdp::make_engine(world, o);
+    }
     const auto world_sim = world_engine->make_simulator();
     trial = cmdp::rollout(world, *cmdp::make_noise_model(world), *controller, *world_sim, seed, a.trial, &path);
   }
@@ -67,7 +76,8 @@ int cmd_plot(const PlotArgs& a) {
     po.title = name + ": value" + (projection == cmdp::Projection::XTheta ? " (x-theta)" : "") + ", one path";
     cmdp::plot_value(a.output, scene, plan.mdp, cmdp::state_values(plan), path, po, projection);
   } else if (a.kind == "rollout") {
-    po.title = name + ": trial " + std::to_string(a.trial) + " (seed " + std::to_string(seed) + "), " + outcome;
+    po.title = name + ": trial " + std::to_string(a.trial) + " (seed " + std::to_string(seed) + ")" +
+               (a.engine.empty() ? "" : " in " + a.engine) + ", " + outcome;
     cmdp::plot_rollout(a.output, world, path, po);
   } else if (a.kind == "animation") {
     po.title = name + ", " + outcome;
@@ -176,6 +186,7 @@ CLI::Option* add_plot_options(CLI::App* cmd, PlotArgs& a) {
   cmd->add_option("--flights", a.flights, "options: noisy flights drawn for one option")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000));
+  cmd->add_option("--engine", a.engine, "value, rollout, animation: the path runs in this physics engine (default: the plan's)");
   return seed;
 }
 

@@ -26,6 +26,7 @@ struct PlotArgs {
   int width = 900, height = 700;
   int flights = 40;                  // options: noisy flights in the cone
   std::vector<std::string> perturb;  // the path runs in this changed world (evaluate's --perturb)
+  std::string engine;                // the path runs in this engine (default: the plan's)
 };
 int cmd_plot(const PlotArgs& args);
 // cmdp plot's flags; returns the --seed option (to tell whether it was given).

@@ -333,13 +333,21 @@ void bind_plans(py::module_& m) {
          "`beside` it side by side under one camera, each with `trials` evaluation rollouts (rollouts='all', "
          "'failures' or 'successes' kept). Returns the page's file, size and per plan its counts.")
       .def("rollout", [](const PyPlan& p, std::uint64_t trial, const py::object& seed, const py::object& perturb,
-                         const py::object& localize) {
+                         const py::object& localize, const std::string& engine) {
         cmdp::Scene believed = p.art.scene;
         if (!localize.is_none()) cmdp::set_localization(believed, localize_items(localize), "localize");
         const cmdp::Scene& scene = believed;
         const auto pert = perturbation_of(perturb);
         const cmdp::Scene world = cmdp::evaluation_world(scene, pert);
-        const auto world_engine = cmdp::make_engine(world, p.art.engine, "plan");
+        std::unique_ptr<cmdp::Engine> world_engine;
+        if (engine.empty()) {
+          world_engine = cmdp::make_engine(world, p.art.engine, "plan");
+        } else {
+          cmdp::EngineOptions o;
+          o.name = engine;
+          o.source = "engine";
+          world_engine = cmdp::make_engine(world, o);
+        }
         const auto sim = world_engine->make_simulator();
         const auto noise = cmdp::make_noise_model(world);
         const auto controller = cmdp::make_executor(scene, *p.engine, p.plan());
@@ -355,9 +363,9 @@ void bind_plans(py::module_& m) {
         for (std::size_t i = 0; i < path.size(); ++i)
           for (int k = 0; k < d; ++k) a.mutable_at(i, k) = path[i][k];
         return py::dict("path"_a = a, "success"_a = r.success, "steps"_a = r.steps, "goal"_a = r.goal);
-      }, "trial"_a = 0, "seed"_a = py::none(), "perturb"_a = py::none(), "localize"_a = py::none(),
+      }, "trial"_a = 0, "seed"_a = py::none(), "perturb"_a = py::none(), "localize"_a = py::none(), "engine"_a = "",
          "Evaluation trial `trial` as cmdp evaluate runs it: its poses from the start, success, steps, goal "
-         "(localize= as evaluate's).")
+         "(localize= and engine= as evaluate's).")
       .def("simulator", [](const PyPlan& p, const py::object& perturb) {
         const auto pert = perturbation_of(perturb);
         cmdp::Scene world = cmdp::evaluation_world(p.art.scene, pert);
