@@ -204,6 +204,13 @@ TEST(Cli, PlotDrawsEveryKindFromAPlanFile) {
   EXPECT_EQ(run("plot " + plan + " --kind animation -o " + dir + "/cli_anim.png").code, 2);  // not a GIF
   EXPECT_EQ(run("plot " + plan + " --kind value -o " + dir + "/cli_value.jpg").code, 2);
   EXPECT_EQ(run("plot " + plan + " --kind bogus -o " + dir + "/x.png").code, 2);
+  // --engine runs the drawn path in another engine: one of the scene's space (SE2 has one), else refused.
+  const CliResult in_engine = run("plot " + plan + " --kind rollout --engine box2d -o " + dir + "/cli_engine.png");
+  EXPECT_EQ(in_engine.code, 0) << in_engine.out;
+  const CliResult wrong = run_with_errors("plot " + plan + " --kind rollout --engine bullet -o " + dir + "/x.png");
+  EXPECT_EQ(wrong.code, 2);
+  EXPECT_NE(wrong.out.find("engine 'bullet' simulates se3 scenes"), std::string::npos) << wrong.out;
+  EXPECT_EQ(run("plot " + plan + " --kind options --engine box2d -o " + dir + "/x.png").code, 2);
 }
 
 TEST(Cli, PlotSweepReadsTheSweepCsvAndReportsBadLines) {

@@ -360,6 +360,9 @@ def test_a_plan_writes_its_3d_page(tmp_path, composite, composite_file):
     assert np.array_equal(f32(data["states"]["pose"]).reshape(S, 3), composite.states.astype(np.float32))
     assert np.array_equal(f32(data["states"]["value"]), composite.values.astype(np.float32))
     trial = composite.rollout(trial=2, seed=3)
+    assert np.array_equal(composite.rollout(trial=2, seed=3, engine="box2d")["path"], trial["path"])  # its own engine
+    with pytest.raises(ValueError, match="engine 'bullet' simulates se3 scenes"):
+        composite.rollout(trial=2, engine="bullet")
     rolled = f32(data["rollouts"][2]["path"]).reshape(-1, 3)
     assert np.array_equal(rolled, trial["path"].astype(np.float32)) and data["rollouts"][2]["success"] == trial["success"]
     both = composite.view(str(tmp_path / "both.html"), trials=0, beside=[cmdp.Plan.load(str(composite_file))])
