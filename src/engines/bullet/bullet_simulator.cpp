@@ -22,6 +22,7 @@
 #include "cmdp/engines/bullet.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/space/se3.hpp"
+#include "engines/se3_engine_simulator.hpp"
 
 namespace cmdp {
 namespace {
@@ -88,19 +89,13 @@ btQuaternion bt_quat(const Pose& p) {
   return btQuaternion(q[1], q[2], q[3], q[0]);
 }
 
-// Box2D's rule carried over: Bullet must not see values a double-precision engine cannot hold.
-void require_finite(const Pose& pose, const Twist& v, double dt) {
-  constexpr double kLimit = 1e6;
-  bool ok = std::isfinite(dt) && std::abs(dt) <= kLimit;
-  for (int i = 0; i < 6; ++i)
-    ok = ok && std::isfinite(pose[i]) && std::isfinite(v[i]) && std::abs(pose[i]) <= kLimit && std::abs(v[i] * dt) <= kLimit;
-  if (!ok) throw std::invalid_argument("bullet engine: a pose, twist or dt that is not finite or beyond +-1e6");
-}
-
-class BulletSimulator final : public Simulator {
+class BulletSimulator final : public Se3EngineSimulator {
  public:
   explicit BulletSimulator(std::shared_ptr<const BulletModel> model)
-      : m_(std::move(model)), dispatcher_(&config_), world_(&dispatcher_, &broadphase_, &solver_, &config_) {
+      : Se3EngineSimulator(model->scene, "bullet", model->def.analytic_free_space),
+        m_(std::move(model)),
+        dispatcher_(&config_),
+        world_(&dispatcher_, &broadphase_, &solver_, &config_) {
     world_.setGravity(btVector3(0, 0, 0));
     world_.getSolverInfo().m_numIterations = m_->def.solver_iterations;
     world_.getDispatchInfo().m_enableSatConvex = true;
@@ -132,43 +127,6 @@ class BulletSimulator final : public Simulator {
   ~BulletSimulator() override {
     world_.removeRigidBody(body_.get());
     for (auto& o : obstacles_) world_.removeRigidBody(o.get());
-  }
-
-  Pose propagate(const Pose& pose, const Twist& command, const Twist& noise, double dt) override {
-    ++stats_.calls;
-    const Twist v = command + noise;
-    require_finite(pose, v, dt);
-    if (m_->def.analytic_free_space && clearance(pose) > sweep(v, dt) + kAnalyticMargin)
-      return m_->scene.space->integrate(pose, v, dt);
-    ++stats_.engine_calls;
-    return from_scene(engine_step(to_scene(pose), v, dt));
-  }
-
-  CoerceResult coerce(const Pose& pose, int max_iterations) override {
-    require_finite(pose, Twist{}, m_->scene.physics.dt);
-    CoerceResult r{pose, is_valid(pose), 0};
-    while (!r.ok && r.iterations < max_iterations) {
-      ++stats_.calls;
-      ++stats_.engine_calls;
-      r.pose = from_scene(engine_step(to_scene(r.pose), Twist{}, m_->scene.physics.dt));
-      ++r.iterations;
-      r.ok = is_valid(r.pose);
-    }
-    return r;
-  }
-
-  // A robust plan's world: the fixture shifted in x and y (the body, relative to it, moved back),
-  // and the friction (Bullet multiplies the body's coefficient by the obstacles' 1.0). A turn of
-  // the fixture is refused where the world is declared (engine/world.hpp).
-  void set_world(const World& world) override {
-    if (world.fixture) {
-      const Pose& f = *world.fixture;
-      if (f[kZ] != 0.0 || f[kRx] != 0.0 || f[kRy] != 0.0 || f[kRz] != 0.0)
-        throw std::invalid_argument("the Bullet engine moves its fixture in x and y only");
-    }
-    shift_x_ = world.fixture ? (*world.fixture)[kX] : 0.0;
-    shift_y_ = world.fixture ? (*world.fixture)[kY] : 0.0;
-    body_->setFriction(world.friction >= 0.0 ? world.friction : m_->scene.physics.friction);
   }
 
   // True shapes overlap no obstacle: their distance (the margins' gap plus both margins) is positive.
@@ -215,28 +173,8 @@ class BulletSimulator final : public Simulator {
   }
 
  private:
-  // Bullet's GJK stops within about 4e-4 of the distance (measured: 0.99836 for a gap of 0.998):
-  // the closed-form step keeps 1e-3 from anything it could touch.
-  static constexpr double kAnalyticMargin = 1e-3;
-
-  // Upper bound on how far any body point moves in a step of twist v for dt.
-  double sweep(const Twist& v, double dt) const {
-    return (std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) +
-            m_->radius * std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5])) * dt;
-  }
-
-  // Poses relative to the fixture (the scene's frame) and back: a shift of the fixture is the body's
-  // opposite shift.
-  Pose to_scene(Pose p) const {
-    p[kX] -= shift_x_;
-    p[kY] -= shift_y_;
-    return p;
-  }
-  Pose from_scene(Pose p) const {
-    p[kX] += shift_x_;
-    p[kY] += shift_y_;
-    return p;
-  }
+  // Bullet multiplies the body's coefficient by the obstacles' 1.0.
+  void set_friction(double mu) override { body_->setFriction(mu); }
 
   btTransform com_transform(const Pose& pose) const {
     const btQuaternion q = bt_quat(pose);
@@ -244,7 +182,7 @@ class BulletSimulator final : public Simulator {
     return btTransform(q, btVector3(pose[kX], pose[kY], pose[kZ]) + c);
   }
 
-  Pose engine_step(const Pose& pose, const Twist& v, double dt) {
+  Pose engine_step(const Pose& pose, const Twist& v, double dt) override {
     const btTransform start = com_transform(pose);
     // Forget every earlier call: the broadphase's tree, its proxies' ids (which order the contact
     // pairs the solver follows) and the pairs are rebuilt from nothing, in the same order each time.
@@ -340,7 +278,6 @@ class BulletSimulator final : public Simulator {
   double slack_ = kBoundSlack * m_->radius;
   btCompoundShape compound_;
   std::unique_ptr<btRigidBody> body_;
-  double shift_x_ = 0.0, shift_y_ = 0.0;  // the fixture's, in this world
 };
 
 class BulletEngine final : public Engine {

@@ -23,6 +23,7 @@
 #include "cmdp/engines/bullet.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/space/se3.hpp"
+#include "engines/se3_engine_simulator.hpp"
 
 namespace cmdp {
 namespace {
@@ -102,7 +103,6 @@ struct MujocoModel {
   MujocoDef def;
   std::shared_ptr<const mjModel> model;
   std::shared_ptr<const Engine> geometry;  // Bullet's hulls, for clearance and validity
-  double radius = 0.0;
   double skins = 0.0;  // what the geometry engine's clearance leaves out: its two skins
 };
 
@@ -134,16 +134,7 @@ std::shared_ptr<const MujocoModel> compile(const Scene& scene, const MujocoDef& 
   geometry.analytic_free_space = false;
   m->geometry = make_bullet_engine(scene, geometry);
   m->skins = 2.0 * geometry.margin;
-  m->radius = scene.body_radius();
   return m;
-}
-
-void require_finite(const Pose& pose, const Twist& v, double dt) {
-  constexpr double kLimit = 1e6;
-  bool ok = std::isfinite(dt) && dt > 0.0 && dt <= kLimit;
-  for (int i = 0; i < 6; ++i)
-    ok = ok && std::isfinite(pose[i]) && std::isfinite(v[i]) && std::abs(pose[i]) <= kLimit && std::abs(v[i] * dt) <= kLimit;
-  if (!ok) throw std::invalid_argument("mujoco engine: a pose, twist or dt that is not finite or beyond +-1e6");
 }
 
 // q^-1 w q: a world vector in the frame rotated by q.
@@ -155,10 +146,12 @@ void to_local(const Quat& q, const double w[3], double out[3]) {
   out[2] = r[3];
 }
 
-class MujocoSimulator final : public Simulator {
+class MujocoSimulator final : public Se3EngineSimulator {
  public:
   explicit MujocoSimulator(std::shared_ptr<const MujocoModel> m)
-      : m_(std::move(m)), geometry_(m_->geometry->make_simulator()) {
+      : Se3EngineSimulator(m->scene, "mujoco", m->def.analytic_free_space),
+        m_(std::move(m)),
+        geometry_(m_->geometry->make_simulator()) {
     model_ = mj_copyModel(nullptr, m_->model.get());
     data_ = mj_makeData(model_);
   }
@@ -169,37 +162,10 @@ class MujocoSimulator final : public Simulator {
   MujocoSimulator(const MujocoSimulator&) = delete;
   MujocoSimulator& operator=(const MujocoSimulator&) = delete;
 
-  Pose propagate(const Pose& pose, const Twist& command, const Twist& noise, double dt) override {
-    ++stats_.calls;
-    const Twist v = command + noise;
-    require_finite(pose, v, dt);
-    if (m_->def.analytic_free_space && clearance(pose) > sweep(v, dt) + kAnalyticMargin)
-      return m_->scene.space->integrate(pose, v, dt);
-    ++stats_.engine_calls;
-    return from_scene(engine_step(to_scene(pose), v, dt));
-  }
-
-  CoerceResult coerce(const Pose& pose, int max_iterations) override {
-    require_finite(pose, Twist{}, m_->scene.physics.dt);
-    CoerceResult r{pose, is_valid(pose), 0};
-    while (!r.ok && r.iterations < max_iterations) {
-      ++stats_.calls;
-      ++stats_.engine_calls;
-      r.pose = from_scene(engine_step(to_scene(r.pose), Twist{}, m_->scene.physics.dt));
-      ++r.iterations;
-      r.ok = is_valid(r.pose);
-    }
-    return r;
-  }
-
-  // A robust plan's world: the fixture shifted in x and y (the body, relative to it, moved back)
-  // and the friction (MuJoCo takes the larger of a pair's coefficients: every geom gets it).
+  // The fixture moves in the world's geometry too (the base class moves the body relative to it).
   void set_world(const World& world) override {
-    geometry_->set_world(world);  // refuses what Bullet's does (a fixture turned or lifted)
-    shift_x_ = world.fixture ? (*world.fixture)[kX] : 0.0;
-    shift_y_ = world.fixture ? (*world.fixture)[kY] : 0.0;
-    const double mu = world.friction >= 0.0 ? world.friction : m_->scene.physics.friction;
-    for (int g = 0; g < model_->ngeom; ++g) model_->geom_friction[3 * g] = mu;
+    Se3EngineSimulator::set_world(world);
+    geometry_->set_world(world);
   }
 
   bool is_valid(const Pose& pose) const override { return geometry_->is_valid(pose); }
@@ -207,26 +173,13 @@ class MujocoSimulator final : public Simulator {
   double clearance(const Pose& pose) const override { return geometry_->clearance(pose) + m_->skins; }
 
  private:
-  // GJK's distance stops within about 4e-4 (the Bullet engine's figure): the closed-form step
-  // keeps 1e-3 from anything it could touch.
-  static constexpr double kAnalyticMargin = 1e-3;
-
-  double sweep(const Twist& v, double dt) const {
-    return (std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) +
-            m_->radius * std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5])) * dt;
-  }
-  Pose to_scene(Pose p) const {
-    p[kX] -= shift_x_;
-    p[kY] -= shift_y_;
-    return p;
-  }
-  Pose from_scene(Pose p) const {
-    p[kX] += shift_x_;
-    p[kY] += shift_y_;
-    return p;
+  // MuJoCo takes the larger of a pair's coefficients: every geom gets it.
+  void set_friction(double mu) override {
+    for (int g = 0; g < model_->ngeom; ++g) model_->geom_friction[3 * g] = mu;
   }
 
-  Pose engine_step(const Pose& pose, const Twist& v, double dt) {
+  Pose engine_step(const Pose& pose, const Twist& v, double dt) override {
+    if (!(dt > 0.0)) throw std::invalid_argument("mujoco engine: a step needs dt > 0 (its timestep)");
     const int n = std::max(m_->scene.physics.substeps,
                            static_cast<int>(std::ceil(sweep(v, dt) / m_->def.max_substep_motion - 1e-9)));
     const double h = dt / n;
@@ -273,7 +226,6 @@ class MujocoSimulator final : public Simulator {
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
   double h_ = 0.0;
-  double shift_x_ = 0.0, shift_y_ = 0.0;
 };
 
 class MujocoEngine final : public Engine {
