@@ -1,7 +1,8 @@
 // A composite plan of peg_in_hole_3d on Bullet through the whole pipeline: deterministic across
-// threads, written and read back whole, evaluated alike from the file.
+// threads, written and read back whole, evaluated alike from the file, and run in MuJoCo.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "cmdp/artifact.hpp"
@@ -49,4 +50,17 @@ TEST(Se3Pipeline, CompositePlansAreDeterministicAndStoredWhole) {
   EXPECT_EQ(ea.successes, eb.successes);
   for (int t = 0; t < eo.trials; ++t) EXPECT_EQ(ea.results[t].steps, eb.results[t].steps) << t;
   std::filesystem::remove(path);
+
+  // The same plan run in MuJoCo (issue 33): its trials are as deterministic there. (How well plans
+  // transfer is measured at full size in docs/engines-3d.md; this small plan reaches no goal.)
+  EngineOptions other_engine;
+  other_engine.name = "mujoco";
+  const auto mujoco = make_engine(scene, other_engine);
+  eo.threads = 1;
+  const Evaluation m1 = evaluate(scene, *mujoco, factory_a, eo, nullptr);
+  eo.threads = 2;
+  const Evaluation m2 = evaluate(scene, *mujoco, factory_a, eo, nullptr);
+  std::printf("bullet plan: %d of %d in bullet, %d in mujoco\n", ea.successes, eo.trials, m1.successes);
+  EXPECT_EQ(m1.successes, m2.successes);
+  for (int t = 0; t < eo.trials; ++t) EXPECT_EQ(m1.results[t].steps, m2.results[t].steps) << t;
 }
