@@ -314,7 +314,7 @@ TEST(Cli, RobustnessSweepsAPerturbationAxis) {
 // --engine runs every point in the engines named (a column of its own, a curve each); an engine
 // of another space is refused before any trial.
 TEST(Cli, RobustnessRunsThePointsInEachEngineNamed) {
-  const std::string plan = plan_file_for_cli_tests("robustness");
+  const std::string plan = plan_file_for_cli_tests("robustness_engines");  // its own: tests run in parallel
   const std::string prefix = ::testing::TempDir() + "/cmdp_cli_robustness_engines";
   const CliResult r = run("robustness " + plan + " --sweep friction=0.5 --engine box2d --no-waypoint --trials 5 -o " + prefix);
   ASSERT_EQ(r.code, 0) << r.out;
