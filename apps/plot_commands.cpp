@@ -8,6 +8,7 @@
 #include <functional>
 #include <sstream>
 
+#include "cmdp/api/evaluation.hpp"
 #include "cmdp/api/view.hpp"
 #include "cmdp/artifact.hpp"
 #include "cmdp/engines/engines.hpp"
@@ -59,14 +60,7 @@ int cmd_plot(const PlotArgs& a) {
   cmdp::TrialResult trial;
   if (a.kind == "value" || a.kind == "rollout" || a.kind == "animation") {
     auto controller = cmdp::make_executor(scene, *engine, plan);
-    std::unique_ptr<cmdp::Engine> world_engine;
-    if (a.engine.empty()) {
-      world_engine = cmdp::make_engine(world, art.engine, a.file);
-    } else {
-      cmdp::EngineOptions o;
-      o.name = a.engine;
-      world_engine = cmdp::make_engine(world, o);
-    }
+    const auto world_engine = cmdp::trials_engine(world, art, *engine, a.engine, "--engine", a.file);
     const auto world_sim = world_engine->make_simulator();
     trial = cmdp::rollout(world, *cmdp::make_noise_model(world), *controller, *world_sim, seed, a.trial, &path);
   }

@@ -118,22 +118,10 @@ void propagate_3d_contact(benchmark::State& state, const char* name, const char*
     const CoerceResult c = sim->coerce(p, 20);
     if (c.ok && sim->clearance(c.pose) < 0.01) poses.push_back(c.pose);
   }
-  std::vector<Twist> actions;
-  for (int i = 0; i < 27; ++i)
-    if (i != 13) actions.push_back(Twist{double(i % 3 - 1), double(i / 3 % 3 - 1), double(i / 9 - 1), 0, 0, 0});
-  for (int i = 0; i < 6; ++i) {
-    Twist w{};
-    w[3 + i / 2] = i % 2 ? 1.0 : -1.0;
-    actions.push_back(w);
-  }
-  for (auto& a : actions) {
-    double n = 0;
-    for (int k = 0; k < 6; ++k) n += a[k] * a[k];
-    for (int k = 0; k < 6; ++k) a[k] /= std::sqrt(n);
-  }
+  const std::vector<Twist> actions = scene.space->actions(1);  // the planner's 32
   std::vector<Twist> noise(1024);
   for (auto& w : noise)
-    for (int k = 0; k < 6; ++k) w[k] = 0.167 * rng.normal();
+    for (int k = 0; k < 6; ++k) w[k] = scene.noise.sigma[k] * rng.normal();  // the scenes are Gaussian
   sim->reset_stats();
   size_t i = 0;
   for (auto _ : state) {

@@ -339,15 +339,7 @@ void bind_plans(py::module_& m) {
         const cmdp::Scene& scene = believed;
         const auto pert = perturbation_of(perturb);
         const cmdp::Scene world = cmdp::evaluation_world(scene, pert);
-        std::unique_ptr<cmdp::Engine> world_engine;
-        if (engine.empty()) {
-          world_engine = cmdp::make_engine(world, p.art.engine, "plan");
-        } else {
-          cmdp::EngineOptions o;
-          o.name = engine;
-          o.source = "engine";
-          world_engine = cmdp::make_engine(world, o);
-        }
+        const auto world_engine = cmdp::trials_engine(world, p.art, *p.engine, engine, "engine", "plan");
         const auto sim = world_engine->make_simulator();
         const auto noise = cmdp::make_noise_model(world);
         const auto controller = cmdp::make_executor(scene, *p.engine, p.plan());

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "../plan_commands.hpp"
+#include "cmdp/api/evaluation.hpp"
 #include "cmdp/baselines/waypoint.hpp"
 #include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
@@ -133,35 +134,30 @@ int run_robustness(const RobustnessArgs& a) {
       const cmdp::WaypointPlan wp = cmdp::make_waypoint_plan(belief, *engine->make_checker());
       factory = [wp] { return std::make_unique<cmdp::WaypointController>(wp); };
     }
-    for (const std::string& engine_name : engines)
-    for (const auto& p : points) {
-      const cmdp::Scene world = cmdp::perturbed(belief, cmdp::parse_perturbation(point_items(a.perturb, axes, p)));
-      std::unique_ptr<cmdp::Engine> world_engine;
-      if (engine_name.empty()) {
-        world_engine = cmdp::make_engine(world, src.engine, file);
-      } else {
-        cmdp::EngineOptions o;
-        o.name = engine_name;
-        world_engine = cmdp::make_engine(world, o);
+    for (const std::string& engine_name : engines) {
+      for (const auto& p : points) {
+        const cmdp::Scene world = cmdp::perturbed(belief, cmdp::parse_perturbation(point_items(a.perturb, axes, p)));
+        const auto world_engine = cmdp::trials_engine(world, src, *engine, engine_name, "--engine", file);
+        const cmdp::Evaluation e = cmdp::evaluate(world, *world_engine, factory, eo, nullptr);
+        const std::string label = ctl.label + (engine_name.empty() ? "" : " in " + engine_name);
+        const std::string key = label + (axes.size() > 1 ? ", " + axes[1].name + " " + csv_number(p[1]) : "");
+        if (!curves.count(key)) order.push_back(key);
+        cmdp::SuccessCurve& c = curves[key];
+        c.label = key;
+        c.x.push_back(p[0]);
+        c.rate.push_back(e.success_rate);
+        c.lo.push_back(e.ci_lo);
+        c.hi.push_back(e.ci_hi);
+        csv += "\"" + ctl.label + "\"," + (engine_column ? world_engine->info().name + "," : std::string()) +
+               csv_number(p[0]) + (axes.size() > 1 ? "," + csv_number(p[1]) : "") + "," +
+               std::to_string(e.trials) + "," + std::to_string(e.successes) + "," + csv_number(e.success_rate) + "," +
+               csv_number(e.ci_lo) + "," + csv_number(e.ci_hi) + "," + csv_number(e.mean_steps) + "\n";
+        char steps[32] = "-";
+        if (e.successes) std::snprintf(steps, sizeof steps, "%.2f", e.mean_steps);
+        std::printf("%-40s %12s%s %9.1f %7.1f-%-8.1f %10s\n", label.c_str(), csv_number(p[0]).c_str(),
+                    axes.size() > 1 ? ("  " + csv_number(p[1])).c_str() : "", 100 * e.success_rate, 100 * e.ci_lo,
+                    100 * e.ci_hi, steps);
       }
-      const cmdp::Evaluation e = cmdp::evaluate(world, *world_engine, factory, eo, nullptr);
-      const std::string label = ctl.label + (engine_name.empty() ? "" : " in " + engine_name);
-      const std::string key = label + (axes.size() > 1 ? ", " + axes[1].name + " " + csv_number(p[1]) : "");
-      if (!curves.count(key)) order.push_back(key);
-      cmdp::SuccessCurve& c = curves[key];
-      c.label = key;
-      c.x.push_back(p[0]);
-      c.rate.push_back(e.success_rate);
-      c.lo.push_back(e.ci_lo);
-      c.hi.push_back(e.ci_hi);
-      csv += "\"" + ctl.label + "\"," + (engine_column ? world_engine->info().name + "," : std::string()) + csv_number(p[0]) + (axes.size() > 1 ? "," + csv_number(p[1]) : "") + "," +
-             std::to_string(e.trials) + "," + std::to_string(e.successes) + "," + csv_number(e.success_rate) + "," +
-             csv_number(e.ci_lo) + "," + csv_number(e.ci_hi) + "," + csv_number(e.mean_steps) + "\n";
-      char steps[32] = "-";
-      if (e.successes) std::snprintf(steps, sizeof steps, "%.2f", e.mean_steps);
-      std::printf("%-40s %12s%s %9.1f %7.1f-%-8.1f %10s\n", label.c_str(), csv_number(p[0]).c_str(),
-                  axes.size() > 1 ? ("  " + csv_number(p[1])).c_str() : "", 100 * e.success_rate, 100 * e.ci_lo,
-                  100 * e.ci_hi, steps);
     }
   }
   const std::string prefix = a.out.empty() ? "robustness_" + scene.name + "_" + axes[0].name : a.out;

@@ -71,6 +71,16 @@ Scene evaluation_world(const Scene& scene, const std::optional<Perturbation>& pe
   return perturbation ? perturbed(scene, *perturbation) : scene;
 }
 
+std::unique_ptr<Engine> trials_engine(const Scene& world, const PlanArtifact& art, const Engine& plan_engine,
+                                      const std::string& name, const std::string& source, const std::string& file) {
+  if (name.empty() || name == art.engine.name) return make_engine(world, art.engine, file);
+  EngineOptions other;
+  other.name = name;
+  other.source = source;
+  other.analytic_free_space = plan_engine.analytic_free_space();
+  return make_engine(world, other);
+}
+
 RunReport evaluate_plan(const PlanArtifact& art, const EvaluateRequest& a) {
   if (a.trials < 1) throw InputError("cmdp", 0, "--trials must be at least 1");
   const Plan& plan = *art.plan;
@@ -84,16 +94,9 @@ RunReport evaluate_plan(const PlanArtifact& art, const EvaluateRequest& a) {
   out.perturbation = parse_perturb(a.perturb);
   const Scene world = evaluation_world(scene, out.perturbation);
   std::unique_ptr<Engine> world_engine;  // the plan's engine in a changed world, or another engine
-  if (!a.engine.empty() && a.engine != art.engine.name) {
-    EngineOptions other;
-    other.name = a.engine;
-    other.source = a.engine_source;
-    other.analytic_free_space = engine->analytic_free_space();
-    world_engine = make_engine(world, other);
-    out.evaluation_engine = world_engine->info().name;
-  } else if (out.perturbation) {
-    world_engine = make_engine(world, art.engine, a.file);
-  }
+  if ((!a.engine.empty() && a.engine != art.engine.name) || out.perturbation)
+    world_engine = trials_engine(world, art, *engine, a.engine, a.engine_source, a.file);
+  if (!a.engine.empty() && a.engine != art.engine.name) out.evaluation_engine = world_engine->info().name;
   out.plan_file = a.file;
   EvaluationSettings e;
   e.trials = a.trials;

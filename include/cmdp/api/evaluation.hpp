@@ -37,6 +37,12 @@ void add_evaluation(RunReport& report, const Scene& scene, const Engine& engine,
 std::optional<Perturbation> parse_perturb(const std::vector<std::string>& items);
 // The world the trials run in: `scene` changed by `perturbation`, or `scene` itself without one.
 Scene evaluation_world(const Scene& scene, const std::optional<Perturbation>& perturbation);
+// The engine the trials of `art`'s plan run in, in `world`: the plan's own as its file recorded it
+// when `name` is empty or the plan's engine, else the registered engine of that name (InputError
+// naming `source` if it is none for the world's space), taking free steps as `plan_engine` (the
+// plan's) does. `file` names the plan in messages.
+std::unique_ptr<Engine> trials_engine(const Scene& world, const PlanArtifact& art, const Engine& plan_engine,
+                                      const std::string& name, const std::string& source, const std::string& file);
 // scene.localize from KEY=LO,HI, step=S items ("none": no localization); InputError naming
 // `source` for a bad item or grid.
 void set_localization(Scene& scene, const std::vector<std::string>& items, const std::string& source = "--localize");

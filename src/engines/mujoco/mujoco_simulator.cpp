@@ -16,7 +16,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <limits>
 #include <mutex>
 #include <stdexcept>
 
@@ -137,6 +136,14 @@ std::shared_ptr<const MujocoModel> compile(const Scene& scene, const MujocoDef& 
   return m;
 }
 
+// The free body's orientation, normalised (MuJoCo integrates qpos's quaternion without it).
+Quat body_rotation(const mjData* d) {
+  Quat q{d->qpos[3], d->qpos[4], d->qpos[5], d->qpos[6]};
+  const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  for (double& c : q) c /= norm;
+  return q;
+}
+
 // q^-1 w q: a world vector in the frame rotated by q.
 void to_local(const Quat& q, const double w[3], double out[3]) {
   const Quat v{0.0, w[0], w[1], w[2]};
@@ -198,11 +205,8 @@ class MujocoSimulator final : public Se3EngineSimulator {
     const double w[3] = {v[3], v[4], v[5]};
     try {
       for (int k = 0; k < n; ++k) {
-        Quat q{data_->qpos[3], data_->qpos[4], data_->qpos[5], data_->qpos[6]};
-        const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-        for (double& c : q) c /= norm;
         for (int i = 0; i < 3; ++i) data_->qvel[i] = v[i];
-        to_local(q, w, data_->qvel + 3);
+        to_local(body_rotation(data_), w, data_->qvel + 3);
         mj_step(model_, data_);
       }
     } catch (...) {
@@ -212,12 +216,9 @@ class MujocoSimulator final : public Se3EngineSimulator {
     if (data_->warning[mjWARN_BADQACC].number > 0 || data_->warning[mjWARN_CONTACTFULL].number > 0 ||
         data_->warning[mjWARN_CNSTRFULL].number > 0)
       throw std::runtime_error("MuJoCo: a step went unstable or ran out of contacts (bad acceleration or full lists)");
-    Quat q{data_->qpos[3], data_->qpos[4], data_->qpos[5], data_->qpos[6]};
-    const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    for (double& c : q) c /= norm;
     Pose out;
     for (int i = 0; i < 3; ++i) out[i] = data_->qpos[i];
-    rotvec_from_quat(q, &out.q[kRx]);
+    rotvec_from_quat(body_rotation(data_), &out.q[kRx]);
     return out;
   }
 
@@ -252,11 +253,7 @@ class MujocoEngine final : public Engine {
 
 MujocoDef mujoco_def_for(const Scene& scene) {
   MujocoDef out;
-  BulletDef probe;
-  probe.analytic_free_space = false;
-  const auto geometry = make_bullet_engine(scene, probe)->make_checker();
-  const double gap = task_clearance(scene, [&](const Pose& p) { return geometry->clearance(p) + 2.0 * probe.margin; });
-  if (gap > 0 && gap < kTightClearance) out.max_substep_motion = gap / 2;
+  out.max_substep_motion = bullet_def_for(scene).max_substep_motion;  // one rule for the clearance
   return out;
 }
 
