@@ -163,6 +163,8 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
                            kPerturbHelp);
   auto* plot_sweep_cmd = app.add_subcommand("plot-sweep", "the paper's Fig. 5 from the CSV of cmdp sweep");
   add_plot_sweep_options(plot_sweep_cmd, plot_sweep_args);
+  auto* plot_curves_cmd = app.add_subcommand("plot-curves", "success curves with 95% intervals from a CSV (cmdp robustness's, or your own)");
+  add_plot_curves_options(plot_curves_cmd, plot_curves_args);
   auto* view_cmd = app.add_subcommand("view", "plans in 3D in the browser: one HTML page that opens from disk");
   view_seed = add_view_options(view_cmd, view_args);
   view_cmd->add_option("--perturb", view_args.perturb, std::string("the rollouts in a changed world (as evaluate's) -- ") + kPerturbHelp)
@@ -268,6 +270,7 @@ int Cli::execute() {
   if (app.got_subcommand("resolve")) return cmd_resolve(resolve_args);
   if (app.got_subcommand("plot")) return cmd_plot(plot_args);
   if (app.got_subcommand("plot-sweep")) return cmd_plot_sweep(plot_sweep_args);
+  if (app.got_subcommand("plot-curves")) return cmd_plot_curves(plot_curves_args);
   if (app.got_subcommand("view")) return cmd_view(view_args);
   if (app.got_subcommand("table")) return run_table(table);
   if (app.got_subcommand("sweep")) return run_sweep(sweep);

@@ -57,6 +57,7 @@ class Cli {
   PlotArgs plot_args;
   CLI::Option* plot_seed = nullptr;
   PlotSweepArgs plot_sweep_args;
+  PlotCurvesArgs plot_curves_args;
   ViewArgs view_args;
   CLI::Option* view_seed = nullptr;
   TableArgs table;

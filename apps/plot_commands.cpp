@@ -23,6 +23,39 @@
 namespace cmdp_app {
 namespace {
 
+// One CSV line's fields; a field may be quoted ("a, b" and "" for a quote inside).
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> f(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      f.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      f.emplace_back();
+    } else if (c != '\r') {
+      f.back() += c;
+    }
+  }
+  return f;
+}
+
+double csv_number(const std::string& path, int line, const std::string& column, const std::string& s) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != s.size() || !std::isfinite(v))
+    throw cmdp::InputError(path, line, column + " '" + s + "' is not a number");
+  return v;
+}
+
 }  // namespace
 
 int cmd_plot(const PlotArgs& a) {
@@ -159,6 +192,107 @@ int cmd_plot_sweep(const PlotSweepArgs& a) {
   cmdp::plot_sweep(a.output, read_sweep_csv(a.file), po);
   std::printf("wrote %s\n", a.output.c_str());
   return 0;
+}
+
+std::vector<cmdp::SuccessCurve> read_curves_csv(const std::string& path, PlotCurvesArgs& a) {
+  std::ifstream in(path);
+  if (!in) throw cmdp::InputError(path, 0, "cannot open this file");
+  std::string line;
+  if (!std::getline(in, line)) throw cmdp::InputError(path, 1, "empty file: expected a header line");
+  const std::vector<std::string> header = csv_fields(line);
+  const auto column = [&](const std::string& name) -> int {
+    const auto it = std::find(header.begin(), header.end(), name);
+    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+  };
+  if (a.x.empty()) {
+    if (header.size() < 2) throw cmdp::InputError(path, 1, "the header has one column: name the x column with --x");
+    a.x = header[1];
+  }
+  const int xi = column(a.x), si = column(a.series);
+  const int ri = column("success_rate"), li = column("ci_lo"), hi = column("ci_hi");
+  if (xi < 0) throw cmdp::InputError(path, 1, "no column '" + a.x + "' in the header (--x)");
+  if (ri < 0 || li < 0 || hi < 0)
+    throw cmdp::InputError(path, 1, "the header needs the columns success_rate, ci_lo and ci_hi (cmdp robustness's CSV has them)");
+  std::vector<cmdp::SuccessCurve> curves;
+  std::vector<std::vector<int>> lines;  // each point's line, for the error of a repeated x
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty() || line == "\r") continue;
+    const std::vector<std::string> f = csv_fields(line);
+    if (f.size() != header.size())
+      throw cmdp::InputError(path, number, std::to_string(f.size()) + " fields where the header has " + std::to_string(header.size()));
+    const std::string label = si >= 0 ? f[si] : a.x;
+    auto it = std::find_if(curves.begin(), curves.end(), [&](const cmdp::SuccessCurve& c) { return c.label == label; });
+    if (it == curves.end()) {
+      curves.push_back({label, {}, {}, {}, {}});
+      lines.emplace_back();
+      it = curves.end() - 1;
+    }
+    const double x = csv_number(path, number, a.x, f[xi]);
+    const double r = csv_number(path, number, "success_rate", f[ri]);
+    const double lo = csv_number(path, number, "ci_lo", f[li]);
+    const double up = csv_number(path, number, "ci_hi", f[hi]);
+    if (!(0 <= lo && lo <= r && r <= up && up <= 1))
+      throw cmdp::InputError(path, number, "expected 0 <= ci_lo <= success_rate <= ci_hi <= 1");
+    const std::size_t k = static_cast<std::size_t>(it - curves.begin());
+    const auto dup = std::find(it->x.begin(), it->x.end(), x);
+    if (dup != it->x.end())
+      throw cmdp::InputError(path, number, "'" + label + "' has a second point at " + a.x + " = " + f[xi] + " (the first on line " +
+                                               std::to_string(lines[k][dup - it->x.begin()]) +
+                                               "): the CSV has another axis; plot a file of one axis");
+    it->x.push_back(x);
+    it->rate.push_back(r);
+    it->lo.push_back(lo);
+    it->hi.push_back(up);
+    lines[k].push_back(number);
+  }
+  if (curves.empty()) throw cmdp::InputError(path, 0, "no rows after the header");
+  for (cmdp::SuccessCurve& c : curves) {  // lines drawn in the order of x
+    std::vector<std::size_t> order(c.x.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return c.x[i] < c.x[j]; });
+    cmdp::SuccessCurve sorted{c.label, {}, {}, {}, {}};
+    for (std::size_t i : order) {
+      sorted.x.push_back(c.x[i]);
+      sorted.rate.push_back(c.rate[i]);
+      sorted.lo.push_back(c.lo[i]);
+      sorted.hi.push_back(c.hi[i]);
+    }
+    c = std::move(sorted);
+  }
+  return curves;
+}
+
+int cmd_plot_curves(PlotCurvesArgs a) {
+  const std::vector<cmdp::SuccessCurve> curves = read_curves_csv(a.file, a);
+  cmdp::PlotOptions po;
+  po.width = a.width;
+  po.height = a.height;
+  po.title = a.title;
+  const std::string xlabel = a.xlabel.empty() ? a.x : a.xlabel;
+  if (po.title.empty()) po.title = "success against " + xlabel;
+  if (a.log_x)
+    for (const auto& c : curves)
+      for (double x : c.x)
+        if (!(x > 0)) {
+          std::ostringstream v;
+          v << x;
+          throw cmdp::InputError(a.file, 0, "--log-x needs every " + a.x + " positive; '" + c.label + "' has " + v.str());
+        }
+  cmdp::plot_success_curves(a.output, curves, xlabel, po, a.log_x);
+  std::printf("wrote %s (%zu curve%s)\n", a.output.c_str(), curves.size(), curves.size() == 1 ? "" : "s");
+  return 0;
+}
+
+void add_plot_curves_options(CLI::App* cmd, PlotCurvesArgs& a) {
+  cmd->add_option("csv", a.file, "CSV with a header naming the x column, success_rate, ci_lo, ci_hi (cmdp robustness's)")->required();
+  cmd->add_option("-o,--output", a.output, "picture (.png or .svg)")->required();
+  cmd->add_option("--x", a.x, "the column across (default: the second)");
+  cmd->add_option("--series", a.series, "one curve per value of this column (absent from the CSV: one curve)")->capture_default_str();
+  cmd->add_option("--xlabel", a.xlabel, "the x axis's label (default: the column's name)");
+  cmd->add_option("--title", a.title, "the picture's title (default: success against the x label)");
+  cmd->add_flag("--log-x", a.log_x, "a logarithmic x axis, ticked at the points' values");
+  cmd->add_option("--width", a.width, "pixels")->capture_default_str()->check(CLI::Range(100, 10000));
+  cmd->add_option("--height", a.height, "pixels")->capture_default_str()->check(CLI::Range(100, 10000));
 }
 
 CLI::Option* add_plot_options(CLI::App* cmd, PlotArgs& a) {

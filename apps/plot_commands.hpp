@@ -1,5 +1,6 @@
 #pragma once
-// Pictures from files: `cmdp plot PLAN.h5`, `cmdp plot-sweep SWEEP.csv` and the 3D page of
+// Pictures from files: `cmdp plot PLAN.h5`, `cmdp plot-sweep SWEEP.csv`, `cmdp plot-curves
+// CURVES.csv` and the 3D page of
 // `cmdp view PLAN.h5 [PLAN2.h5 ...]`.
 
 #include <cstdint>
@@ -40,6 +41,21 @@ struct PlotSweepArgs {
 std::vector<cmdp::SweepPoint> read_sweep_csv(const std::string& path);
 int cmd_plot_sweep(const PlotSweepArgs& args);
 void add_plot_sweep_options(CLI::App* cmd, PlotSweepArgs& args);
+
+struct PlotCurvesArgs {
+  std::string file, output;
+  std::string x;              // the column across (default: the CSV's second)
+  std::string series = "controller";  // one curve per value of this column (absent: one curve)
+  std::string xlabel, title;  // default: the column's name; "success against X"
+  bool log_x = false;
+  int width = 900, height = 600;
+};
+// Reads success curves from a CSV with a header: the x column, success_rate, ci_lo, ci_hi and,
+// when present, the series column (cmdp robustness writes these; so does bench/suite.py's
+// clearance curve). InputError with the line on anything else.
+std::vector<cmdp::SuccessCurve> read_curves_csv(const std::string& path, PlotCurvesArgs& args);
+int cmd_plot_curves(PlotCurvesArgs args);
+void add_plot_curves_options(CLI::App* cmd, PlotCurvesArgs& args);
 
 struct ViewArgs {
   std::vector<std::string> files;

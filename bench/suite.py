@@ -12,7 +12,9 @@ SE2 and SE3, and planned at the defaults only -- no sizes on the command line, n
 
 --group clearance: instead of the suite, the success-versus-clearance curve's scenes (issue 31 item
 4): peg_in_hole_3d's square peg with 5%, 2%, 1%, 0.5% and 0.25% of its width as play per side (the
-hole's true play; `clearance:` says it, so the engine's skins follow it).
+hole's true play; `clearance:` says it, so the engine's skins follow it). `run` then also writes
+DIR/curve.csv (a row per scene run and controller, x = play_percent) for the picture:
+  build/cmdp plot-curves DIR/curve.csv --x play_percent --log-x -o curve.png
 
 Every scene keeps the built-in peg_in_hole's physics, noise and task (friction 0.5, dt 0.1, five
 substeps, sigma 0.167, gamma 0.98) and says its shape in its description.
@@ -232,11 +234,14 @@ def se3_scenes():
     return out
 
 
+CLEARANCE_SHARES = {"se3_square_" + label: share for label, share in
+                    (("5pct", 0.05), ("2pct", 0.02), ("1pct", 0.01), ("0.5pct", 0.005), ("0.25pct", 0.0025))}
+
+
 def clearance_scenes():
     out = {}
-    for label, share in (("5pct", 0.05), ("2pct", 0.02), ("1pct", 0.01), ("0.5pct", 0.005), ("0.25pct", 0.0025)):
+    for name, share in CLEARANCE_SHARES.items():
         play = 0.5 * share
-        name = "se3_square_" + label
         out[name] = se3_scene(
             name, f"peg_in_hole_3d's 0.5 x 0.5 x 1.0 peg into a hole with {fmt(play)} of play per side ({share:.2%})",
             [box([-0.25, -0.25, -1.0], [0.25, 0.25, 0])], se3_plate(0, 0, 0.25 + play, 0.25 + play, 1.0),
@@ -283,7 +288,7 @@ def main(argv):
     cmdp = opts.get("--cmdp", "build/cmdp")
     trials = opts.get("--trials", "500")
     only = opts["--only"].split(",") if "--only" in opts else list(paths)
-    rows = []
+    rows, curve = [], []
     for name in only:
         out = os.path.join(directory, name + ".json")
         if not os.path.exists(out):
@@ -302,6 +307,14 @@ def main(argv):
                     f"{c['timing']['plan_s']:.1f} s | {c['num_states']} | {sizing} | {pct(j['waypoint']['evaluation'])} |"
                     + (" warned |" if c["warnings"] else " |"))
         print(rows[-1], flush=True)
+        share = CLEARANCE_SHARES.get(name)
+        if share is not None:
+            for label, e in (("composite (defaults)", ev), ("waypoint controller", j["waypoint"]["evaluation"])):
+                curve.append(f"\"{label}\",{100 * share:g},{e['trials']},{e['successes']},{e['success_rate']},"
+                             f"{e['success_ci95'][0]:.6f},{e['success_ci95'][1]:.6f}")
+    if curve:
+        with open(os.path.join(directory, "curve.csv"), "w") as f:
+            f.write("controller,play_percent,trials,successes,success_rate,ci_lo,ci_hi\n" + "\n".join(curve) + "\n")
     print("\n| scene | composite (95% CI) | steps | plan | states | sizing | waypoint (95% CI) | |")
     print("|---|---|---|---|---|---|---|---|")
     print("\n".join(rows))

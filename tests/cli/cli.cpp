@@ -231,6 +231,51 @@ TEST(Cli, PlotSweepReadsTheSweepCsvAndReportsBadLines) {
   EXPECT_NE(out.find("samples 'lots' is not a number"), std::string::npos) << out;
 }
 
+// plot-curves: a curve per value of the series column (quoted names with commas in them), drawn in the
+// order of x on a linear or logarithmic axis; a bad number, a missing column, a second axis and a
+// non-positive x on a log axis each name the file (and line).
+TEST(Cli, PlotCurvesDrawsEachSeriesAndReportsBadInput) {
+  const std::string dir = ::testing::TempDir();
+  const auto write = [&](const std::string& name, const std::string& text) {
+    const std::string path = dir + "/" + name;
+    FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+    return path;
+  };
+  const std::string good = write("cmdp_cli_curves.csv",
+                                 "controller,play_percent,trials,successes,success_rate,ci_lo,ci_hi\n"
+                                 "\"composite, defaults\",1,500,494,0.988,0.974,0.994\n"
+                                 "\"composite, defaults\",5,500,500,1,0.992,1\n"
+                                 "\"composite, defaults\",2,500,498,0.996,0.986,0.999\n"
+                                 "waypoint controller,5,500,259,0.518,0.474,0.562\n"
+                                 "waypoint controller,1,500,12,0.024,0.014,0.041\n");
+  const std::string png = dir + "/cmdp_cli_curves.png";
+  std::remove(png.c_str());
+  const CliResult lin = run("plot-curves " + good + " -o " + png);
+  EXPECT_EQ(lin.code, 0) << lin.out;
+  EXPECT_NE(lin.out.find("(2 curves)"), std::string::npos) << lin.out;
+  EXPECT_GT(std::filesystem::file_size(png), 1000u);
+  const CliResult log = run("plot-curves " + good + " --x play_percent --log-x --xlabel 'play per side (%)' -o " + png);
+  EXPECT_EQ(log.code, 0) << log.out;
+  const auto fails_with = [&](const std::string& args, const std::string& text) {
+    const CliResult r = run_with_errors("plot-curves " + args + " -o " + dir + "/x.png");
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.out.find(text), std::string::npos) << r.out;
+  };
+  fails_with(write("cmdp_cli_curves_nan.csv", "controller,x,success_rate,ci_lo,ci_hi\na,1,0.5,0.4,0.6\na,two,0.5,0.4,0.6\n"),
+             "cmdp_cli_curves_nan.csv:3: error: x 'two' is not a number");
+  fails_with(write("cmdp_cli_curves_cols.csv", "controller,x,success_rate\na,1,0.5\n"),
+             "cmdp_cli_curves_cols.csv:1: error: the header needs the columns success_rate, ci_lo and ci_hi");
+  fails_with(good + " --x depth", "no column 'depth' in the header (--x)");
+  fails_with(write("cmdp_cli_curves_axes.csv", "controller,x,y,success_rate,ci_lo,ci_hi\na,1,1,0.5,0.4,0.6\na,1,2,0.5,0.4,0.6\n"),
+             "cmdp_cli_curves_axes.csv:3: error: 'a' has a second point at x = 1 (the first on line 2)");
+  fails_with(write("cmdp_cli_curves_zero.csv", "controller,x,success_rate,ci_lo,ci_hi\na,0,0.5,0.4,0.6\n") + " --log-x",
+             "--log-x needs every x positive");
+  fails_with(write("cmdp_cli_curves_ci.csv", "controller,x,success_rate,ci_lo,ci_hi\na,1,0.5,0.6,0.7\n"),
+             "cmdp_cli_curves_ci.csv:2: error: expected 0 <= ci_lo <= success_rate <= ci_hi <= 1");
+}
+
 // SARSA's report: its learning aids among the parameters, the learning curve in blocks that add up
 // to the episodes, and its picture; the waypoint controller's report names its waypoint and the
 // direction out of the goal.

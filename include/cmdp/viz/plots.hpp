@@ -74,14 +74,15 @@ void plot_sweep(const std::string& file, const std::vector<SweepPoint>& points, 
 // episodes, of all of them and of those that began in the start region.
 void plot_learning(const std::string& file, const std::vector<LearningBlock>& curve, const PlotOptions& options);
 
-// Success rate against a perturbation axis (cmdp robustness): one line per series, each point
-// with its 95% interval as a bar.
+// Success rate against a perturbation axis (cmdp robustness) or any other quantity (cmdp
+// plot-curves): one line per series, each point with its 95% interval as a bar. With log_x the x
+// axis is logarithmic, ticked at the points' own values (every x must then be positive).
 struct SuccessCurve {
   std::string label;
   std::vector<double> x, rate, lo, hi;  // rates and interval bounds in [0, 1]
 };
 void plot_success_curves(const std::string& file, const std::vector<SuccessCurve>& curves, const std::string& xlabel,
-                         const PlotOptions& options);
+                         const PlotOptions& options, bool log_x = false);
 
 // Viridis colour map, t in [0, 1] -> r, g, b in [0, 1].
 void viridis(double t, double& r, double& g, double& b);
