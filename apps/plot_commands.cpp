@@ -43,7 +43,7 @@ std::vector<std::string> csv_fields(const std::string& line) {
   return f;
 }
 
-double csv_number(const std::string& path, int line, const std::string& column, const std::string& s) {
+double parse_csv_number(const std::string& path, int line, const std::string& column, const std::string& s) {
   std::size_t used = 0;
   double v = 0;
   try {
@@ -160,16 +160,7 @@ std::vector<cmdp::SweepPoint> read_sweep_csv(const std::string& path) {
     if (!method || !cmdp::builds_transitions(*method))
       throw cmdp::InputError(path, number, "method must be full or composite, got '" + f[0] + "'");
     const auto num = [&](const std::string& s, const char* what, bool allow_empty) {
-      if (s.empty() && allow_empty) return std::nan("");
-      std::size_t used = 0;
-      double v = 0;
-      try {
-        v = std::stod(s, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != s.size()) throw cmdp::InputError(path, number, std::string(what) + " '" + s + "' is not a number");
-      return v;
+      return s.empty() && allow_empty ? std::nan("") : parse_csv_number(path, number, what, s);
     };
     p.samples = num(f[1], "samples", false);
     p.method = *method;
@@ -227,10 +218,10 @@ std::vector<cmdp::SuccessCurve> read_curves_csv(const std::string& path, PlotCur
       lines.emplace_back();
       it = curves.end() - 1;
     }
-    const double x = csv_number(path, number, a.x, f[xi]);
-    const double r = csv_number(path, number, "success_rate", f[ri]);
-    const double lo = csv_number(path, number, "ci_lo", f[li]);
-    const double up = csv_number(path, number, "ci_hi", f[hi]);
+    const double x = parse_csv_number(path, number, a.x, f[xi]);
+    const double r = parse_csv_number(path, number, "success_rate", f[ri]);
+    const double lo = parse_csv_number(path, number, "ci_lo", f[li]);
+    const double up = parse_csv_number(path, number, "ci_hi", f[hi]);
     if (!(0 <= lo && lo <= r && r <= up && up <= 1))
       throw cmdp::InputError(path, number, "expected 0 <= ci_lo <= success_rate <= ci_hi <= 1");
     const std::size_t k = static_cast<std::size_t>(it - curves.begin());

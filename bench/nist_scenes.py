@@ -37,16 +37,21 @@ def scene(name, D, H, desc):
 # {depth*1000:g} mm deep: {p*1000:g} mm of play per side ({100*p/D:.2g}% of the diameter). The plate is sixteen convex
 # sectors round the hole's 16-gon (apothem {a*1000:g} mm) and a floor. The start: the tip 5-15 mm above the plate,
 # within +-10 mm of the hole's axis in x and y, tilted up to 3 degrees (IndustReal's plug offsets).
-# Moved at one peg length per second (a unit command), planned every 0.1 s; the paper's relative noise.
+""" + head(name, desc, p, f"prism: {{sides: 16, radius: {r:g}, z: [{-L:g}, 0.0]}}") + "\n".join(lines) + "\n" + tail(L, D, 0.3, 0.3)
+
+
+def head(name, desc, p, body):
+    """The scene's text from its name to its obstacles' key: one body solid, the play p per side."""
+    return f"""# Moved at one peg length per second (a unit command), planned every 0.1 s; the paper's relative noise.
 name: {name}
 description: "{desc}"
 space: se3
 units: m
 clearance: {p:g}
 body:
-  - prism: {{sides: 16, radius: {r:g}, z: [{-L:g}, 0.0]}}
+  - {body}
 obstacles:
-""" + "\n".join(lines) + "\n" + tail(L, D, 0.3, 0.3)
+"""
 
 
 def tail(L, D, turn, rz):
@@ -86,16 +91,7 @@ def box_scene(name, wx, wy, p, desc, turn):
 # grasped at the centre of its top face, into a {2*hx*1000:g} x {2*hy*1000:g} mm hole {depth*1000:g} mm deep: {p*1000:g} mm of
 # play per side ({100*p/min(wx, wy):.2g}% of its smaller side). The start: the tip 5-15 mm above the plate, within
 # +-10 mm of the hole's axis in x and y, tilted up to 3 degrees and turned about its axis up to {math.degrees(turn):.0f} degrees.
-# Moved at one peg length per second (a unit command), planned every 0.1 s; the paper's relative noise.
-name: {name}
-description: "{desc}"
-space: se3
-units: m
-clearance: {p:g}
-body:
-  - box: {{min: [{-wx/2:g}, {-wy/2:g}, {-L:g}], max: [{wx/2:g}, {wy/2:g}, 0.0]}}
-obstacles:
-""" + "\n".join(plate) + "\n" + tail(L, D, turn, turn + 0.1)
+""" + head(name, desc, p, f"box: {{min: [{-wx/2:g}, {-wy/2:g}, {-L:g}], max: [{wx/2:g}, {wy/2:g}, 0.0]}}") + "\n".join(plate) + "\n" + tail(L, D, turn, turn + 0.1)
 
 
 out = sys.argv[1] if len(sys.argv) > 1 else "."
