@@ -108,6 +108,13 @@ void print_summary(const RunReport& r) {
                                : " in " + r.evaluation_engine + " (the plan made in " + r.engine + ")";
     std::printf("evaluation%s: %d/%d succeeded (%.1f%%, 95%% CI %.1f-%.1f%%)%s, %.1f s\n", in.c_str(), e.successes,
                 e.trials, 100 * e.success_rate, 100 * e.ci_lo, 100 * e.ci_hi, steps, r.evaluation->seconds);
+    // Failures the budget cut short are told apart from those going nowhere: a plan short of its
+    // target for want of steps needs a longer budget (or a faster task), not a bigger plan.
+    const int failures = e.trials - e.successes;
+    if (failures > 0 && e.late_steps > 0)
+      std::printf("of the %d failures, %d reached the goal within %d steps past the step budget%s\n", failures,
+                  e.late_successes, e.late_steps,
+                  2 * e.late_successes >= failures ? ": the budget, not the plan, is what most of them lacked" : "");
     if (e.searches) std::printf("feedback-target searches: %llu\n", static_cast<unsigned long long>(e.searches));
   }
   if (!r.plot.empty()) std::printf("plot: %s\n", r.plot.c_str());

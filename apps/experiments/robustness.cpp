@@ -107,6 +107,7 @@ int run_robustness(const RobustnessArgs& a) {
   eo.trials = a.trials;
   eo.seed = a.seed;
   eo.threads = cmdp::resolve_threads(a.threads);
+  eo.late_steps = 0;  // the sweep reports success only
   // The engines the trials run in: each its own curve ("" is the plan's own, no column).
   const std::vector<std::string> engines = a.engines.empty() ? std::vector<std::string>{""} : a.engines;
   for (const std::string& name : engines) {

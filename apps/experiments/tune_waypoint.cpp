@@ -15,6 +15,7 @@ int run_tune_waypoint(const TuneArgs& a) {
   eo.trials = a.trials;
   eo.seed = a.seed;
   eo.threads = cmdp::resolve_threads(a.threads);
+  eo.late_steps = 0;  // the grid ranks success only
   const auto grid = cmdp::tune_waypoint(scene, *cmdp::make_engine(scene), eo, {0.0, 0.03, 0.06, 0.1, 0.2},
                                         {0.03, 0.05, 0.1, 0.2}, {0, 2, 3, 6});
   // "out": how far the waypoint lies from the goal centre along the approach direction.

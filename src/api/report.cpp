@@ -174,7 +174,9 @@ json to_json(const RunReport& r) {
                          {"mean_steps", number_or_null(ev.mean_steps)},
                          {"median_steps", number_or_null(ev.median_steps)},
                          {"goal_counts", goals},
-                         {"feedback_searches", ev.searches}};
+                         {"feedback_searches", ev.searches},
+                         {"late_steps", ev.late_steps},
+                         {"late_successes", ev.late_successes}};
   }
   if (r.perturbation) {
     const cmdp::Perturbation& q = *r.perturbation;

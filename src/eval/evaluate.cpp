@@ -52,7 +52,8 @@ Twist TrialNoise::sample(int step, const Pose& pose, const Twist& command) const
 }
 
 TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& controller, Simulator& sim,
-                    std::uint64_t seed, std::uint64_t trial, std::vector<Pose>* path, Stream stream, bool robust) {
+                    std::uint64_t seed, std::uint64_t trial, std::vector<Pose>* path, Stream stream, bool robust,
+                    int late_steps) {
   controller.reset();
   Pose pose = start_pose(scene, sim, seed, trial, stream);
   if (path) path->assign(1, pose);
@@ -61,15 +62,19 @@ TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& con
   const WorldScope in(sim, world);
   const TrialNoise trial_noise(noise, seed, trial, stream, world.noise_scale);
   TrialResult result;
-  for (int step = 1; step <= scene.step_budget; ++step) {
+  for (int step = 1; step <= scene.step_budget + late_steps; ++step) {
     const Twist u = controller.act(pose);
     pose = sim.propagate(pose, u, trial_noise.sample(step, pose, u), scene.physics.dt);
-    if (path) path->push_back(pose);
-    result.steps = step;
-    const int g = scene.goal_index(pose);
-    if (g >= 0) {
-      result.success = true;
-      result.goal = g;
+    const bool late = step > scene.step_budget;  // past the budget: only whether it would have arrived
+    if (path && !late) path->push_back(pose);
+    if (!late) result.steps = step;
+    if (scene.goal_index(pose) >= 0) {
+      if (late) {
+        result.late = step - scene.step_budget;
+      } else {
+        result.success = true;
+        result.goal = scene.goal_index(pose);
+      }
       break;
     }
   }
@@ -86,13 +91,14 @@ Evaluation evaluate(const Scene& scene, const Engine& engine, const ControllerFa
 
   Evaluation ev;
   ev.trials = opt.trials;
+  ev.late_steps = opt.late_steps >= 0 ? opt.late_steps : scene.step_budget / 2;
   ev.results.resize(opt.trials);
   if (opt.paths) opt.paths->assign(static_cast<std::size_t>(opt.trials), {});
   parallel_for(
       static_cast<std::size_t>(opt.trials), threads,
       [&](std::size_t i, int worker) {
         ev.results[i] = rollout(scene, *noise, *controllers[worker], sims[worker], opt.seed, static_cast<int>(i),
-                                opt.paths ? &(*opt.paths)[i] : nullptr);
+                                opt.paths ? &(*opt.paths)[i] : nullptr, Stream::Evaluation, false, ev.late_steps);
         if (progress) progress->tick();
       },
       1);
@@ -101,6 +107,7 @@ Evaluation evaluate(const Scene& scene, const Engine& engine, const ControllerFa
   ev.goal_counts.assign(scene.goals.size(), 0);
   std::vector<int> steps;
   for (const auto& r : ev.results) {
+    if (r.late > 0) ++ev.late_successes;
     if (!r.success) continue;
     ++ev.successes;
     ++ev.goal_counts[r.goal];

@@ -19,12 +19,16 @@ struct EvalOptions {
   std::uint64_t seed = 0;
   int threads = 1;
   std::vector<std::vector<Pose>>* paths = nullptr;  // if set: every trial's poses, by trial (cmdp view)
+  // A trial that fails goes on this many steps past the budget, uncounted, to tell failures the
+  // budget cut short from those that were going nowhere (-1: half the budget; 0: not at all).
+  int late_steps = -1;
 };
 
 struct TrialResult {
   bool success = false;
   int steps = 0;   // steps taken (to success, or the budget)
   int goal = -1;   // goal region entered
+  int late = 0;    // a failed trial that reaches a goal past the budget: the steps past it (0: none)
 };
 
 struct Evaluation {
@@ -35,6 +39,8 @@ struct Evaluation {
   double mean_steps = 0.0, median_steps = 0.0;  // over successful trials (NaN if none)
   std::vector<int> goal_counts;  // successes per goal region
   std::uint64_t searches = 0;    // feedback-target searches, summed over the controllers
+  int late_steps = 0;            // how far past the budget failed trials went on (EvalOptions::late_steps)
+  int late_successes = 0;        // failed trials that reached a goal within late_steps past the budget
   std::vector<TrialResult> results;
 };
 
@@ -65,9 +71,11 @@ class TrialNoise {
 
 // One trial; `path` (optional) receives every pose from the start to the end. `robust`: the trial
 // runs in a world drawn from the scene's robust spread (refinement's rollouts for a robust plan).
+// `late_steps`: a trial that has not reached a goal within the budget goes on up to this many steps
+// more (the same noise stream, the path not extended) and sets `late` if it gets there.
 TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& controller, Simulator& sim,
                     std::uint64_t seed, std::uint64_t trial, std::vector<Pose>* path = nullptr,
-                    Stream stream = Stream::Evaluation, bool robust = false);
+                    Stream stream = Stream::Evaluation, bool robust = false, int late_steps = 0);
 
 // The trials run in simulators made from `engine` (one per thread).
 Evaluation evaluate(const Scene& scene, const Engine& engine, const ControllerFactory& make_controller,
