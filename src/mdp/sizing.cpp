@@ -41,10 +41,15 @@ SizingStop Sizing::after_round(std::uint64_t successes, std::uint64_t trials, st
   if (rule_.budget > 0 && engine_calls >= rule_.budget) return SizingStop::Budget;
   if (late) return SizingStop::Time;
   const double share = trials > 0 ? static_cast<double>(successes) / static_cast<double>(trials) : 0.0;
+  // A round far below the best (its 95% interval wholly under the best round's) says the last
+  // additions unsettled the plan, not that it stopped improving: it neither counts towards a
+  // plateau nor resets it (se3_hole_beside_start's rounds 148, 179, 120, 173 of 200 stopped at
+  // 86.5%; the rounds after them reach 190-197).
   if (rounds_ == 1 || share > best_) {
     best_ = share;
+    best_lo_ = lo;
     since_best_ = 0;
-  } else {
+  } else if (hi >= best_lo_) {
     ++since_best_;
   }
   if (rounds_ >= rule_.max_rounds) return SizingStop::RoundLimit;

@@ -40,8 +40,23 @@ TEST(Sizing, StopsAtTheTargetAPlateauTheRoundCapAndTheBudgets) {
     EXPECT_EQ(s.after_round(200, 381, 0, false), SizingStop::None);
     EXPECT_EQ(s.after_round(200, 381, 0, false), SizingStop::None);   // not above the best: one
     EXPECT_EQ(s.after_round(201, 381, 0, false), SizingStop::None);   // above: counted afresh
-    EXPECT_EQ(s.after_round(150, 381, 0, false), SizingStop::None);
+    EXPECT_EQ(s.after_round(195, 381, 0, false), SizingStop::None);   // within chance of the best: one
     EXPECT_EQ(s.after_round(201, 381, 0, false), SizingStop::Plateau);
+  }
+  {
+    // A round far below the best (150 of 381 against 201: intervals 0.35-0.44 and 0.48-0.58) counts
+    // for nothing: the plan is unsettled, not on a plateau; the rounds within chance of it count.
+    Sizing s(rule);
+    EXPECT_EQ(s.after_round(201, 381, 0, false), SizingStop::None);
+    EXPECT_EQ(s.after_round(150, 381, 0, false), SizingStop::None);
+    EXPECT_EQ(s.after_round(190, 381, 0, false), SizingStop::None);   // within chance: one
+    EXPECT_EQ(s.after_round(120, 381, 0, false), SizingStop::None);   // far below: still one
+    EXPECT_EQ(s.after_round(201, 381, 0, false), SizingStop::Plateau);
+    // se3_hole_beside_start's rounds: 148, 179, 120 (far below), 173 (one), 190 (a new best).
+    Sizing t(rule);
+    for (int k : {148, 179, 120, 173, 190, 195}) EXPECT_EQ(t.after_round(k, 200, 0, false), SizingStop::None) << k;
+    EXPECT_EQ(t.after_round(190, 200, 0, false), SizingStop::None);
+    EXPECT_EQ(t.after_round(193, 200, 0, false), SizingStop::Plateau);
     s.restart_patience();  // grown where the goal is entered instead
     EXPECT_EQ(s.after_round(190, 381, 0, false), SizingStop::None);
     EXPECT_EQ(s.after_round(190, 381, 0, false), SizingStop::Plateau);

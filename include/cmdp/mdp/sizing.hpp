@@ -13,7 +13,8 @@ namespace cmdp {
 enum class SizingStop {
   None,         // go on: add the round's poses and roll out again
   Target,       // the lower bound reached the target
-  Plateau,      // `patience` rounds without a share of successes above the best before them
+  Plateau,      // `patience` rounds within chance of the best before them (their 95% intervals
+                // overlap), none above it; a round far below (no overlap) counts for nothing
   RoundLimit,   // max_rounds rounds of rollouts
   Budget,       // the plan's engine calls reached the budget
   Time,         // the plan's seconds reached the limit (a clock: not deterministic)
@@ -49,7 +50,8 @@ class Sizing {
  private:
   SizingRule rule_;
   int rounds_ = 0, since_best_ = 0;
-  double best_ = 0.0;  // the best share of successes (rounds may differ in rollouts)
+  double best_ = 0.0;     // the best share of successes (rounds may differ in rollouts)
+  double best_lo_ = 0.0;  // its round's 95% lower bound
 };
 
 }  // namespace cmdp
