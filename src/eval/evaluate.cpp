@@ -68,12 +68,13 @@ TrialResult rollout(const Scene& scene, const NoiseModel& noise, Controller& con
     const bool late = step > scene.step_budget;  // past the budget: only whether it would have arrived
     if (path && !late) path->push_back(pose);
     if (!late) result.steps = step;
-    if (scene.goal_index(pose) >= 0) {
+    const int g = scene.goal_index(pose);
+    if (g >= 0) {
       if (late) {
         result.late = step - scene.step_budget;
       } else {
         result.success = true;
-        result.goal = scene.goal_index(pose);
+        result.goal = g;
       }
       break;
     }
