@@ -55,6 +55,16 @@ inline cmdp::PlanOptions plan_options(std::size_t samples, std::uint64_t seed, i
   return po;
 }
 
+// Always the same command: what follows is then the physics (and the noise) alone.
+class ConstantController final : public cmdp::Controller {
+ public:
+  explicit ConstantController(const cmdp::Twist& u) : u_(u) {}
+  cmdp::Twist act(const cmdp::Pose&) override { return u_; }
+
+ private:
+  cmdp::Twist u_;
+};
+
 // A plan's own executor evaluated on the trials of `opt`.
 inline cmdp::Evaluation evaluate_plan(const cmdp::Scene& scene, const cmdp::Plan& plan, const cmdp::EvalOptions& opt) {
   const auto engine = cmdp::make_engine(scene);

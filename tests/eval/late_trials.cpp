@@ -7,19 +7,13 @@
 #include "cmdp/eval/evaluate.hpp"
 #include "cmdp/noise.hpp"
 #include "cmdp/scene.hpp"
+#include "test_support.hpp"
 
 using namespace cmdp;
 
 namespace {
 
-class Constant final : public Controller {
- public:
-  explicit Constant(const Twist& u) : u_(u) {}
-  Twist act(const Pose&) override { return u_; }
-
- private:
-  Twist u_;
-};
+using Constant = cmdp_test::ConstantController;
 
 // peg_in_hole started right above the hole, with a little noise: straight down reaches the goal,
 // straight up never does.

@@ -25,15 +25,8 @@ Scene localized(const std::string& name, const std::vector<std::string>& items) 
   return s;
 }
 
-// Always the same command: what the filter sees is then the physics alone.
-class Constant final : public Controller {
- public:
-  explicit Constant(const Twist& u) : u_(u) {}
-  Twist act(const Pose&) override { return u_; }
-
- private:
-  Twist u_;
-};
+// The same command throughout: what the filter sees is then the physics alone.
+using Constant = cmdp_test::ConstantController;
 
 }  // namespace
 
