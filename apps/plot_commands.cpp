@@ -199,7 +199,10 @@ std::vector<cmdp::SuccessCurve> read_curves_csv(const std::string& path, PlotCur
     if (header.size() < 2) throw cmdp::InputError(path, 1, "the header has one column: name the x column with --x");
     a.x = header[1];
   }
-  const int xi = column(a.x), si = column(a.series);
+  const int xi = column(a.x);
+  std::vector<int> series;  // the series columns the CSV has
+  for (const std::string& name : a.series)
+    if (column(name) >= 0) series.push_back(column(name));
   const int ri = column("success_rate"), li = column("ci_lo"), hi = column("ci_hi");
   if (xi < 0) throw cmdp::InputError(path, 1, "no column '" + a.x + "' in the header (--x)");
   if (ri < 0 || li < 0 || hi < 0)
@@ -211,7 +214,9 @@ std::vector<cmdp::SuccessCurve> read_curves_csv(const std::string& path, PlotCur
     const std::vector<std::string> f = csv_fields(line);
     if (f.size() != header.size())
       throw cmdp::InputError(path, number, std::to_string(f.size()) + " fields where the header has " + std::to_string(header.size()));
-    const std::string label = si >= 0 ? f[si] : a.x;
+    std::string label;
+    for (int c : series) label += (label.empty() ? "" : ", ") + f[c];
+    if (label.empty()) label = a.x;
     auto it = std::find_if(curves.begin(), curves.end(), [&](const cmdp::SuccessCurve& c) { return c.label == label; });
     if (it == curves.end()) {
       curves.push_back({label, {}, {}, {}, {}});
@@ -219,6 +224,8 @@ std::vector<cmdp::SuccessCurve> read_curves_csv(const std::string& path, PlotCur
       it = curves.end() - 1;
     }
     const double x = parse_csv_number(path, number, a.x, f[xi]);
+    if (a.log_x && !(x > 0))
+      throw cmdp::InputError(path, number, "--log-x needs every " + a.x + " positive, got " + f[xi]);
     const double r = parse_csv_number(path, number, "success_rate", f[ri]);
     const double lo = parse_csv_number(path, number, "ci_lo", f[li]);
     const double up = parse_csv_number(path, number, "ci_hi", f[hi]);
@@ -261,14 +268,6 @@ int cmd_plot_curves(PlotCurvesArgs a) {
   po.title = a.title;
   const std::string xlabel = a.xlabel.empty() ? a.x : a.xlabel;
   if (po.title.empty()) po.title = "success against " + xlabel;
-  if (a.log_x)
-    for (const auto& c : curves)
-      for (double x : c.x)
-        if (!(x > 0)) {
-          std::ostringstream v;
-          v << x;
-          throw cmdp::InputError(a.file, 0, "--log-x needs every " + a.x + " positive; '" + c.label + "' has " + v.str());
-        }
   cmdp::plot_success_curves(a.output, curves, xlabel, po, a.log_x);
   std::printf("wrote %s (%zu curve%s)\n", a.output.c_str(), curves.size(), curves.size() == 1 ? "" : "s");
   return 0;
@@ -278,7 +277,8 @@ void add_plot_curves_options(CLI::App* cmd, PlotCurvesArgs& a) {
   cmd->add_option("csv", a.file, "CSV with a header naming the x column, success_rate, ci_lo, ci_hi (cmdp robustness's)")->required();
   cmd->add_option("-o,--output", a.output, "picture (.png or .svg)")->required();
   cmd->add_option("--x", a.x, "the column across (default: the second)");
-  cmd->add_option("--series", a.series, "one curve per value of this column (absent from the CSV: one curve)")->capture_default_str();
+  cmd->add_option("--series", a.series, "a curve per combination of these columns' values (those the CSV has)")
+      ->capture_default_str();
   cmd->add_option("--xlabel", a.xlabel, "the x axis's label (default: the column's name)");
   cmd->add_option("--title", a.title, "the picture's title (default: success against the x label)");
   cmd->add_flag("--log-x", a.log_x, "a logarithmic x axis, ticked at the points' values");

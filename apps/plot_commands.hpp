@@ -45,13 +45,15 @@ void add_plot_sweep_options(CLI::App* cmd, PlotSweepArgs& args);
 struct PlotCurvesArgs {
   std::string file, output;
   std::string x;              // the column across (default: the CSV's second)
-  std::string series = "controller";  // one curve per value of this column (absent: one curve)
+  // One curve per combination of these columns' values; columns the CSV lacks are left out (none:
+  // one curve). The default fits cmdp robustness's CSV with and without --engine.
+  std::vector<std::string> series = {"controller", "engine"};
   std::string xlabel, title;  // default: the column's name; "success against X"
   bool log_x = false;
   int width = 900, height = 600;
 };
 // Reads success curves from a CSV with a header: the x column, success_rate, ci_lo, ci_hi and,
-// when present, the series column (cmdp robustness writes these; so does bench/suite.py's
+// when present, the series columns (cmdp robustness writes these; so does bench/suite.py's
 // clearance curve). InputError with the line on anything else.
 std::vector<cmdp::SuccessCurve> read_curves_csv(const std::string& path, PlotCurvesArgs& args);
 int cmd_plot_curves(PlotCurvesArgs args);

@@ -114,7 +114,7 @@ void print_summary(const RunReport& r) {
     if (failures > 0 && e.late_steps > 0)
       std::printf("of the %d failures, %d reached the goal within %d steps past the step budget%s\n", failures,
                   e.late_successes, e.late_steps,
-                  2 * e.late_successes >= failures ? ": the budget, not the plan, is what most of them lacked" : "");
+                  2 * e.late_successes > failures ? ": the budget, not the plan, is what most of them lacked" : "");
     if (e.searches) std::printf("feedback-target searches: %llu\n", static_cast<unsigned long long>(e.searches));
   }
   if (!r.plot.empty()) std::printf("plot: %s\n", r.plot.c_str());

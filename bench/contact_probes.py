@@ -37,7 +37,8 @@ def main(argv):
         units = simulate(cmdp, scene, (0, 0, 0, 0, 0, 0), (0, 0, -1, 0, 0, 0), 0)["units"]
         c, L = units["clearance"], units["speed"] * 1.0  # one peg length per second in these scenes
         step = units["speed"] * units["dt_s"]
-        skins = c / 10
+        # Both skins: c / 20 each where c is under 0.02 of the scale (bullet_def_for), else 0.001 each.
+        skins = c / 10 if c < 0.02 * units["scale"] else 0.002 * units["scale"]
         rows = []
         for name, z, cmd in (("floor", L / 8, (0, 0, -1)), ("wall", 5 * L / 8, (1, 0, 0)),
                              ("slide", 5 * L / 8, (math.sqrt(0.5), 0, -math.sqrt(0.5)))):

@@ -271,7 +271,16 @@ TEST(Cli, PlotCurvesDrawsEachSeriesAndReportsBadInput) {
   fails_with(write("cmdp_cli_curves_axes.csv", "controller,x,y,success_rate,ci_lo,ci_hi\na,1,1,0.5,0.4,0.6\na,1,2,0.5,0.4,0.6\n"),
              "cmdp_cli_curves_axes.csv:3: error: 'a' has a second point at x = 1 (the first on line 2)");
   fails_with(write("cmdp_cli_curves_zero.csv", "controller,x,success_rate,ci_lo,ci_hi\na,0,0.5,0.4,0.6\n") + " --log-x",
-             "--log-x needs every x positive");
+             "cmdp_cli_curves_zero.csv:2: error: --log-x needs every x positive, got 0");
+  // cmdp robustness --engine's CSV: a curve per controller and engine.
+  const CliResult engines = run("plot-curves " +
+                                write("cmdp_cli_curves_engines.csv",
+                                      "controller,engine,friction,trials,successes,success_rate,ci_lo,ci_hi,mean_steps\n"
+                                      "\"plan\",bullet,0.5,10,9,0.9,0.6,0.98,20\n\"plan\",mujoco,0.5,10,8,0.8,0.49,0.94,21\n"
+                                      "\"waypoint controller\",bullet,0.5,10,5,0.5,0.24,0.76,22\n") +
+                                " --x friction -o " + png);
+  EXPECT_EQ(engines.code, 0) << engines.out;
+  EXPECT_NE(engines.out.find("(3 curves)"), std::string::npos) << engines.out;
   fails_with(write("cmdp_cli_curves_ci.csv", "controller,x,success_rate,ci_lo,ci_hi\na,1,0.5,0.6,0.7\n"),
              "cmdp_cli_curves_ci.csv:2: error: expected 0 <= ci_lo <= success_rate <= ci_hi <= 1");
 }
