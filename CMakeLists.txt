@@ -132,9 +132,14 @@ add_library(cmdp_mujoco STATIC src/engines/mujoco/mujoco_simulator.cpp)
 target_link_libraries(cmdp_mujoco PUBLIC cmdp_core PRIVATE cmdp_bullet ${MUJOCO_LIBRARY})
 target_include_directories(cmdp_mujoco SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
 
+# DART 6.12 for SE3 too (issue 33), linked privately.
+find_package(DART 6.12 REQUIRED CONFIG)
+add_library(cmdp_dart STATIC src/engines/dart/dart_simulator.cpp)
+target_link_libraries(cmdp_dart PUBLIC cmdp_core PRIVATE cmdp_bullet dart)
+
 # The engine for a scene's space (engines/engines.hpp).
 add_library(cmdp_engines STATIC src/engines/engines.cpp)
-target_link_libraries(cmdp_engines PUBLIC cmdp_box2d cmdp_bullet cmdp_mujoco)
+target_link_libraries(cmdp_engines PUBLIC cmdp_box2d cmdp_bullet cmdp_mujoco cmdp_dart)
 
 add_library(cmdp_io STATIC src/io/plan_reader.cpp src/io/plan_writer.cpp src/io/chunk_directory.cpp src/io/hdf5_file.cpp)
 target_link_libraries(cmdp_io PUBLIC cmdp_core PRIVATE PkgConfig::HDF5 OpenSSL::Crypto)
@@ -157,9 +162,9 @@ add_library(cmdp_viz STATIC
 target_link_libraries(cmdp_viz PUBLIC cmdp_core PRIVATE PkgConfig::CAIRO GIF::GIF)
 
 add_library(cmdp INTERFACE)
-target_link_libraries(cmdp INTERFACE cmdp_core cmdp_box2d cmdp_bullet cmdp_mujoco cmdp_engines cmdp_io cmdp_runtime cmdp_viz)
+target_link_libraries(cmdp INTERFACE cmdp_core cmdp_box2d cmdp_bullet cmdp_mujoco cmdp_dart cmdp_engines cmdp_io cmdp_runtime cmdp_viz)
 add_library(cmdp::cmdp ALIAS cmdp)
-foreach(t cmdp_core cmdp_box2d cmdp_bullet cmdp_mujoco cmdp_engines cmdp_io cmdp_runtime cmdp_viz)
+foreach(t cmdp_core cmdp_box2d cmdp_bullet cmdp_mujoco cmdp_dart cmdp_engines cmdp_io cmdp_runtime cmdp_viz)
   add_library(cmdp::${t} ALIAS ${t})
   target_include_directories(${t}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
@@ -305,7 +310,7 @@ endif()
 
 # Install + exported package: find_package(cmdp CONFIG) gives cmdp::cmdp.
 include(CMakePackageConfigHelpers)
-install(TARGETS cmdp cmdp_core cmdp_box2d cmdp_bullet cmdp_mujoco cmdp_engines cmdp_io cmdp_runtime cmdp_viz cmdp_api EXPORT cmdpTargets
+install(TARGETS cmdp cmdp_core cmdp_box2d cmdp_bullet cmdp_mujoco cmdp_dart cmdp_engines cmdp_io cmdp_runtime cmdp_viz cmdp_api EXPORT cmdpTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS cmdp_cli cmdp_act cmdp_closed_loop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/cmdp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

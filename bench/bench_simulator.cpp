@@ -136,6 +136,7 @@ void BM_Propagate3dContactSquareBullet(benchmark::State& s) { propagate_3d_conta
 void BM_Propagate3dContactRoundBullet(benchmark::State& s) { propagate_3d_contact(s, "round_peg_3d", "bullet"); }
 void BM_Propagate3dContactSquareMujoco(benchmark::State& s) { propagate_3d_contact(s, "peg_in_hole_3d", "mujoco"); }
 void BM_Propagate3dContactRoundMujoco(benchmark::State& s) { propagate_3d_contact(s, "round_peg_3d", "mujoco"); }
+void BM_Propagate3dContactSquareDart(benchmark::State& s) { propagate_3d_contact(s, "peg_in_hole_3d", "dart"); }
 
 }  // namespace
 
@@ -153,3 +154,4 @@ BENCHMARK(BM_Propagate3dContactSquareBullet)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Propagate3dContactRoundBullet)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Propagate3dContactSquareMujoco)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Propagate3dContactRoundMujoco)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Propagate3dContactSquareDart)->Unit(benchmark::kMicrosecond);  // DART: boxes only

@@ -10,7 +10,7 @@ source scripts/packages.sh
 
 # What the tool needs: the engines, scenes, plan files, pictures, the command line and MPI.
 tool_packages=(cmake g++ make ninja-build pkg-config libbox2d-dev libnanoflann-dev libyaml-cpp-dev libcli11-dev librandom123-dev
-  nlohmann-json3-dev libcairo2-dev libhdf5-dev libssl-dev libgif-dev libbullet-dev libmujoco-dev libopenmpi-dev openmpi-bin)
+  nlohmann-json3-dev libcairo2-dev libhdf5-dev libssl-dev libgif-dev libbullet-dev libmujoco-dev libdart-dev libopenmpi-dev openmpi-bin)
 # What the tests, benchmarks and the Python module need besides.
 test_packages=(libeigen3-dev libgtest-dev libbenchmark-dev python3-h5py python3-dev pybind11-dev python3-numpy
   python3-pytest python3-matplotlib chromium)
