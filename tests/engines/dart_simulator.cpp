@@ -1,7 +1,6 @@
 // The DART engine beyond the engine-generic suite: the scene's boxes become DART's where their
 // vertices say (other solids are refused by name), the peg rests on the plate and the hole's walls
-// hold it, and a robust plan's world moves the fixture and sets the friction as the Bullet
-// engine's does.
+// hold it; a robust plan's world is tested for every SE3 engine in tests/engines/se3_worlds.cpp.
 #include "cmdp/engines/dart.hpp"
 
 #include <gtest/gtest.h>
@@ -73,44 +72,6 @@ TEST(DartSimulator, TheHolesWallsHoldThePeg) {
     EXPECT_LT(p[0] + 0.25 * std::cos(p[4]), 0.277 + 0.002) << name << ": the wall at 0.277 stops the peg's side";
     EXPECT_GT(sim->clearance(p), -0.002) << name;
   }
-}
-
-// A world with the fixture moved by (dx, dy) steps the body as the scene would with the body moved
-// back (the same numbers reach DART, to its rounding of the moved pose), and its friction decides
-// stick or slide.
-TEST(DartSimulator, ItsWorldMovesTheFixtureAndSetsTheFriction) {
-  const auto engine = dart("peg_in_hole_3d");
-  const auto plain = engine->make_simulator(), moved = engine->make_simulator();
-  World w;
-  w.fixture = Pose{0.05, -0.03, 0.0, 0.0, 0.0, 0.0};
-  moved->set_world(w);
-  const Pose p{0.26, 0.1, 1.005, 0.02, -0.01, 0.0};
-  Pose back = p;
-  back[0] -= 0.05;
-  back[1] += 0.03;
-  const Twist u{0.6, 0.0, -0.8, 0.0, 0.0, 0.0};
-  const Pose a = moved->propagate(p, u, Twist{}, 0.1), b = plain->propagate(back, u, Twist{}, 0.1);
-  EXPECT_EQ(a[0] - 0.05, b[0]);
-  EXPECT_EQ(a[1] + 0.03, b[1]);
-  for (int i = 2; i < 6; ++i) EXPECT_EQ(a[i], b[i]) << i;
-  EXPECT_EQ(moved->clearance(p), plain->clearance(back));
-
-  // On the plate at 36.9 degrees from the normal: friction 0.5 slides at 0.6 - 0.5 x 0.8 = 0.2 of
-  // the command, friction 0.1 at 0.6 - 0.1 x 0.8 = 0.52.
-  const auto slippery = engine->make_simulator();
-  World low;
-  low.friction = 0.1;
-  slippery->set_world(low);
-  Pose rest{0.9, 0.9, 1.1, 0, 0, 0};
-  for (int k = 0; k < 4; ++k) rest = plain->propagate(rest, Twist{0, 0, -1, 0, 0, 0}, Twist{}, 0.1);
-  const Pose slid = plain->propagate(plain->propagate(rest, u, {}, 0.1), u, {}, 0.1);
-  const Pose faster = slippery->propagate(slippery->propagate(rest, u, {}, 0.1), u, {}, 0.1);
-  EXPECT_NEAR((slid[0] - rest[0]) / 0.2, 0.2, 0.005);
-  EXPECT_NEAR((faster[0] - rest[0]) / 0.2, 0.52, 0.005);
-
-  World turned;
-  turned.fixture = Pose{0.0, 0.0, 0.0, 0.0, 0.0, 0.1};
-  EXPECT_THROW(plain->set_world(turned), std::invalid_argument);
 }
 
 // What a plan file recorded must be DART's: another engine's name or an unknown parameter is an
