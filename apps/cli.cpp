@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "cmdp/engines/engines.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/parameters.hpp"
 #include "cmdp/scene.hpp"
@@ -37,6 +38,18 @@ Method method_from(const std::string& text, const std::vector<Method>& allowed) 
     names += (names.empty() ? "" : ", ") + std::string(cmdp::to_string(a));
   }
   throw cmdp::InputError("cmdp", 0, "--method must be one of " + names + ", got '" + text + "'");
+}
+
+// --engine's help: the registry's engines by space, and the default.
+std::string engine_help() {
+  std::string text = "physics engine by name:";
+  std::string space;
+  for (const cmdp::EngineEntry& e : cmdp::engine_registry()) {
+    if (e.space != space) text += std::string(space.empty() ? " " : "; ") + e.space + ":";
+    text += std::string(e.space == space ? ", " : " ") + e.name;
+    space = e.space;
+  }
+  return text + " (default: the scene's engine, else box2d for SE2, bullet for SE3)";
 }
 
 // Scene, trials, seed, threads and quiet: what every run and experiment takes.
@@ -81,7 +94,7 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   simulate->add_option("--seed", sim.seed, "noise seed")->capture_default_str()->check(CLI::NonNegativeNumber);
   sigma_opt = simulate->add_option("--sigma", sim.sigma, "override the scene's noise sigma (all axes)");
   simulate->add_flag("--json", sim.json, "print one JSON object");
-  simulate->add_option("--engine", sim.engine, "physics engine by name (default: the scene's, else its space's: box2d for SE2, bullet for SE3)");
+  simulate->add_option("--engine", sim.engine, engine_help());
   simulate->add_flag("--engine-only", sim.engine_only, "run every step through the physics engine (no analytic free-space path)");
 
   auto* run_cmd = app.add_subcommand("run", "plan (where the method plans) and evaluate in one process");
@@ -93,7 +106,7 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
   run_cmd->add_option("--plot", run.plot, "write the value function and one executed path (.png or .svg)");
   run_cmd->add_option("--rollout-plot", run.rollout_plot, "write the scene with the body along one executed path");
   run_cmd->add_option("--plot-learning", run.learning_plot, "sarsa: write the learning curve (.png or .svg)");
-  run_cmd->add_option("--engine", run.engine.name, "physics engine by name (default: the scene's, else its space's: box2d for SE2, bullet for SE3)");
+  run_cmd->add_option("--engine", run.engine.name, engine_help());
   run_cmd->add_flag("--engine-only", run.engine_only, "every step through the physics engine (no analytic free-space path)");
   run_cmd->add_option("--perturb", run.perturb, kPerturbHelp)
       ->expected(1)
@@ -121,7 +134,7 @@ Cli::Cli() : app("cmdp: near-optimal contact-leveraging manipulation policies un
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   plan_cmd->add_flag("--json", plan_args.run.json, "print the plan report as JSON");
-  plan_cmd->add_option("--engine", plan_args.run.engine.name, "physics engine by name (default: the scene's, else its space's: box2d for SE2, bullet for SE3)");
+  plan_cmd->add_option("--engine", plan_args.run.engine.name, engine_help());
   plan_cmd->add_flag("--engine-only", plan_args.run.engine_only, "every step through the physics engine (no analytic free-space path)");
   add_planning(plan_cmd, plan_flags, mdps);
   plan_cmd->add_option("-o,--output", plan_args.run.output, "plan file to write (.h5)");

@@ -42,7 +42,7 @@ const std::vector<EngineEntry>& engine_registry() {
          return make_mujoco_engine(scene, info, source);
        }},
       // Measured: slide error 1.6e-7, creep 4.6e-6, clearance -6.5e-4 (no skins; a first contact's sinking in).
-      {"dart", "se3", "DART 6.12: rigid contacts, boxed LCP, pyramid friction", {1e-4, 5e-5, 0.002},
+      {"dart", "se3", "DART 6.12: axis-aligned boxes only, rigid contacts, boxed LCP", {1e-4, 5e-5, 0.002},
        [](const Scene& scene, const EngineOptions& o) {
          DartDef def = dart_def_for(scene);
          def.analytic_free_space = o.analytic_free_space;
