@@ -4,8 +4,10 @@
 // zero-command steps, a robust world's fixture moved in x and y (the body, relative to it, moved
 // back), and the input checks. An engine supplies its step, its friction and its clearance.
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "cmdp/engine/simulator.hpp"
 #include "cmdp/scene.hpp"
@@ -94,6 +96,22 @@ class Se3EngineSimulator : public Simulator {
   bool analytic_;
   double radius_;  // farthest body point from the pivot
   double shift_x_ = 0.0, shift_y_ = 0.0;  // the fixture's, in this world
+};
+
+// An SE3 engine: its compiled model (immutable, with its definition struct as `def`), shared by
+// the simulators it makes (each a Sim built from the model), and what a plan file records of it.
+template <class Sim, class Model>
+class Se3Engine final : public Engine {
+ public:
+  Se3Engine(std::shared_ptr<const Model> model, EngineInfo info) : m_(std::move(model)), info_(std::move(info)) {}
+  std::unique_ptr<Simulator> make_simulator() const override { return std::make_unique<Sim>(m_); }
+  std::unique_ptr<GeometryChecker> make_checker() const override { return std::make_unique<Sim>(m_); }
+  EngineInfo info() const override { return info_; }
+  bool analytic_free_space() const override { return m_->def.analytic_free_space; }
+
+ private:
+  std::shared_ptr<const Model> m_;
+  EngineInfo info_;
 };
 
 }  // namespace cmdp

@@ -280,24 +280,6 @@ class BulletSimulator final : public Se3EngineSimulator {
   std::unique_ptr<btRigidBody> body_;
 };
 
-class BulletEngine final : public Engine {
- public:
-  explicit BulletEngine(std::shared_ptr<const BulletModel> m) : m_(std::move(m)) {}
-  std::unique_ptr<Simulator> make_simulator() const override { return std::make_unique<BulletSimulator>(m_); }
-  std::unique_ptr<GeometryChecker> make_checker() const override { return std::make_unique<BulletSimulator>(m_); }
-  EngineInfo info() const override {
-    return {"bullet",
-            {{"analytic_free_space", m_->def.analytic_free_space ? 1.0 : 0.0},
-             {"solver_iterations", static_cast<double>(m_->def.solver_iterations)},
-             {"margin", m_->def.margin},
-             {"max_substep_motion", m_->def.max_substep_motion}}};
-  }
-  bool analytic_free_space() const override { return m_->def.analytic_free_space; }
-
- private:
-  std::shared_ptr<const BulletModel> m_;
-};
-
 }  // namespace
 
 BulletDef bullet_def_for(const Scene& scene) {
@@ -315,7 +297,13 @@ BulletDef bullet_def_for(const Scene& scene) {
 }
 
 std::unique_ptr<Engine> make_bullet_engine(const Scene& scene, const BulletDef& def) {
-  return std::make_unique<BulletEngine>(compile(scene, def));
+  // What a plan file records (make_bullet_engine reads it back).
+  const EngineInfo info{"bullet",
+                        {{"analytic_free_space", def.analytic_free_space ? 1.0 : 0.0},
+                         {"solver_iterations", static_cast<double>(def.solver_iterations)},
+                         {"margin", def.margin},
+                         {"max_substep_motion", def.max_substep_motion}}};
+  return std::make_unique<Se3Engine<BulletSimulator, BulletModel>>(compile(scene, def), info);
 }
 
 std::unique_ptr<Engine> make_bullet_engine(const Scene& scene, const EngineInfo& info, const std::string& source) {

@@ -195,22 +195,6 @@ class DartSimulator final : public Se3EngineSimulator {
   std::vector<dd::ShapeNode*> shapes_;
 };
 
-class DartEngine final : public Engine {
- public:
-  explicit DartEngine(std::shared_ptr<const DartModel> m) : m_(std::move(m)) {}
-  std::unique_ptr<Simulator> make_simulator() const override { return std::make_unique<DartSimulator>(m_); }
-  std::unique_ptr<GeometryChecker> make_checker() const override { return std::make_unique<DartSimulator>(m_); }
-  EngineInfo info() const override {
-    return {"dart",
-            {{"analytic_free_space", m_->def.analytic_free_space ? 1.0 : 0.0},
-             {"max_substep_motion", m_->def.max_substep_motion}}};
-  }
-  bool analytic_free_space() const override { return m_->def.analytic_free_space; }
-
- private:
-  std::shared_ptr<const DartModel> m_;
-};
-
 }  // namespace
 
 DartDef dart_def_for(const Scene& scene) {
@@ -220,7 +204,11 @@ DartDef dart_def_for(const Scene& scene) {
 }
 
 std::unique_ptr<Engine> make_dart_engine(const Scene& scene, const DartDef& def) {
-  return std::make_unique<DartEngine>(compile(scene, def));
+  // What a plan file records (make_dart_engine reads it back).
+  const EngineInfo info{"dart",
+                        {{"analytic_free_space", def.analytic_free_space ? 1.0 : 0.0},
+                         {"max_substep_motion", def.max_substep_motion}}};
+  return std::make_unique<Se3Engine<DartSimulator, DartModel>>(compile(scene, def), info);
 }
 
 std::unique_ptr<Engine> make_dart_engine(const Scene& scene, const EngineInfo& info, const std::string& source) {

@@ -210,26 +210,6 @@ class MujocoSimulator final : public Se3EngineSimulator {
   double h_ = 0.0;
 };
 
-class MujocoEngine final : public Engine {
- public:
-  explicit MujocoEngine(std::shared_ptr<const MujocoModel> m) : m_(std::move(m)) {}
-  std::unique_ptr<Simulator> make_simulator() const override { return std::make_unique<MujocoSimulator>(m_); }
-  std::unique_ptr<GeometryChecker> make_checker() const override { return std::make_unique<MujocoSimulator>(m_); }
-  EngineInfo info() const override {
-    return {"mujoco",
-            {{"analytic_free_space", m_->def.analytic_free_space ? 1.0 : 0.0},
-             {"max_substep_motion", m_->def.max_substep_motion},
-             {"solref_substeps", m_->def.solref_substeps},
-             {"impedance", m_->def.impedance},
-             {"noslip_iterations", static_cast<double>(m_->def.noslip_iterations)},
-             {"multiccd", m_->def.multiccd ? 1.0 : 0.0}}};
-  }
-  bool analytic_free_space() const override { return m_->def.analytic_free_space; }
-
- private:
-  std::shared_ptr<const MujocoModel> m_;
-};
-
 }  // namespace
 
 MujocoDef mujoco_def_for(const Scene& scene) {
@@ -239,7 +219,15 @@ MujocoDef mujoco_def_for(const Scene& scene) {
 }
 
 std::unique_ptr<Engine> make_mujoco_engine(const Scene& scene, const MujocoDef& def) {
-  return std::make_unique<MujocoEngine>(compile(scene, def));
+  // What a plan file records (make_mujoco_engine reads it back).
+  const EngineInfo info{"mujoco",
+                        {{"analytic_free_space", def.analytic_free_space ? 1.0 : 0.0},
+                         {"max_substep_motion", def.max_substep_motion},
+                         {"solref_substeps", def.solref_substeps},
+                         {"impedance", def.impedance},
+                         {"noslip_iterations", static_cast<double>(def.noslip_iterations)},
+                         {"multiccd", def.multiccd ? 1.0 : 0.0}}};
+  return std::make_unique<Se3Engine<MujocoSimulator, MujocoModel>>(compile(scene, def), info);
 }
 
 std::unique_ptr<Engine> make_mujoco_engine(const Scene& scene, const EngineInfo& info, const std::string& source) {
