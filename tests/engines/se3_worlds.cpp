@@ -48,9 +48,10 @@ TEST_P(Se3World, MovesTheFixtureAndSetsTheFriction) {
   EXPECT_EQ(moved->clearance(p), plain->clearance(back));
 
   // On the plate at 36.9 degrees from the normal: friction 0.5 slides at 0.6 - 0.5 x 0.8 = 0.2 of
-  // the command, friction 0.1 at 0.6 - 0.1 x 0.8 = 0.52. The 1.0-long peg grasped at its top is no
-  // cube on a floor (the suite's bench): measured at mu 0.5, DART 0.19996, MuJoCo 0.211 and Bullet
-  // 0.223 (both fast by a tenth; at mu 0.1 all three within 0.004).
+  // the command, friction 0.1 at 0.6 - 0.1 x 0.8 = 0.52. At mu 0.5 the push is at the peg's tipping
+  // limit (friction's moment about the centre of mass, 0.5 mu N, is the base's largest, 0.25 N):
+  // measured, DART 0.19996, MuJoCo 0.211, Bullet 0.223 (it tips the peg 0.01 rad a step); at mu 0.1
+  // all three within 0.004.
   const double tolerance = GetParam() == "dart" ? 0.002 : 0.03;
   const auto slippery = engine->make_simulator();
   World low;
