@@ -41,37 +41,33 @@ TEST(DartSimulator, RefusesWhatIsNotABox) {
 // Pressed down beside the hole, the square peg (1.0 long, grasped at its top) comes to rest on the
 // plate's top (z = 0): its pivot at 1.0, level, where it was pressed.
 TEST(DartSimulator, ThePegRestsOnThePlateWhereItsVerticesSay) {
-  for (const char* name : {"peg_in_hole_3d"}) {
-    const auto engine = dart(name);
-    const auto sim = engine->make_simulator();
-    Pose p{0.8, -0.7, 1.3, 0.0, 0.0, 0.0};
-    for (int k = 0; k < 8; ++k) p = sim->propagate(p, Twist{0, 0, -1, 0, 0, 0}, Twist{}, 0.1);
-    std::printf("%s: rests at (%.5f, %.5f, %.5f), tilt %.2e, clearance %.2e\n", name, p[0], p[1], p[2],
-                std::hypot(p[3], p[4]), sim->clearance(p));
-    EXPECT_NEAR(p[2], 1.0, 0.002) << name;
-    EXPECT_NEAR(p[0], 0.8, 1e-3) << name;
-    EXPECT_NEAR(p[1], -0.7, 1e-3) << name;
-    EXPECT_LT(std::hypot(p[3], p[4]), 0.005) << name << ": pressed flat, it stays level";
-    EXPECT_LT(sim->clearance(p), 1e-3) << name << ": touching";
-    EXPECT_GT(sim->clearance(p), -0.002) << name;
-  }
+  const auto engine = dart("peg_in_hole_3d");
+  const auto sim = engine->make_simulator();
+  Pose p{0.8, -0.7, 1.3, 0.0, 0.0, 0.0};
+  for (int k = 0; k < 8; ++k) p = sim->propagate(p, Twist{0, 0, -1, 0, 0, 0}, Twist{}, 0.1);
+  std::printf("rests at (%.5f, %.5f, %.5f), tilt %.2e, clearance %.2e\n", p[0], p[1], p[2], std::hypot(p[3], p[4]),
+              sim->clearance(p));
+  EXPECT_NEAR(p[2], 1.0, 0.002);
+  EXPECT_NEAR(p[0], 0.8, 1e-3);
+  EXPECT_NEAR(p[1], -0.7, 1e-3);
+  EXPECT_LT(std::hypot(p[3], p[4]), 0.005) << "pressed flat, it stays level";
+  EXPECT_LT(sim->clearance(p), 1e-3) << "touching";
+  EXPECT_GT(sim->clearance(p), -0.002);
 }
 
 // Over the hole the peg goes in, and the walls stop it: pushed sideways inside the hole it stays
 // within the hole's play (0.025 per side, the walls at 0.277).
 TEST(DartSimulator, TheHolesWallsHoldThePeg) {
-  for (const char* name : {"peg_in_hole_3d"}) {
-    const auto engine = dart(name);
-    const auto sim = engine->make_simulator();
-    Pose p{0.0, 0.0, 1.2, 0.0, 0.0, 0.0};
-    for (int k = 0; k < 10; ++k) p = sim->propagate(p, Twist{0, 0, -1, 0, 0, 0}, Twist{}, 0.1);
-    EXPECT_LT(p[2], 0.3) << name << ": straight down it enters the hole";
-    for (int k = 0; k < 10; ++k) p = sim->propagate(p, Twist{1, 0, 0, 0, 0, 0}, Twist{}, 0.1);
-    std::printf("%s: pushed against the wall to x = %.5f, tilt %.2e\n", name, p[0], std::hypot(p[3], p[4]));
-    EXPECT_GT(p[0], 0.015) << name;
-    EXPECT_LT(p[0] + 0.25 * std::cos(p[4]), 0.277 + 0.002) << name << ": the wall at 0.277 stops the peg's side";
-    EXPECT_GT(sim->clearance(p), -0.002) << name;
-  }
+  const auto engine = dart("peg_in_hole_3d");
+  const auto sim = engine->make_simulator();
+  Pose p{0.0, 0.0, 1.2, 0.0, 0.0, 0.0};
+  for (int k = 0; k < 10; ++k) p = sim->propagate(p, Twist{0, 0, -1, 0, 0, 0}, Twist{}, 0.1);
+  EXPECT_LT(p[2], 0.3) << "straight down it enters the hole";
+  for (int k = 0; k < 10; ++k) p = sim->propagate(p, Twist{1, 0, 0, 0, 0, 0}, Twist{}, 0.1);
+  std::printf("pushed against the wall to x = %.5f, tilt %.2e\n", p[0], std::hypot(p[3], p[4]));
+  EXPECT_GT(p[0], 0.015);
+  EXPECT_LT(p[0] + 0.25 * std::cos(p[4]), 0.277 + 0.002) << "the wall at 0.277 stops the peg's side";
+  EXPECT_GT(sim->clearance(p), -0.002);
 }
 
 // What a plan file recorded must be DART's: another engine's name or an unknown parameter is an

@@ -42,8 +42,8 @@ TEST_P(Se3World, MovesTheFixtureAndSetsTheFriction) {
   back[1] += 0.03;
   const Twist u{0.6, 0.0, -0.8, 0.0, 0.0, 0.0};
   const Pose a = moved->propagate(p, u, Twist{}, 0.1), b = plain->propagate(back, u, Twist{}, 0.1);
-  EXPECT_NEAR(a[0] - 0.05, b[0], 1e-15);
-  EXPECT_NEAR(a[1] + 0.03, b[1], 1e-15);
+  EXPECT_EQ(a[0] - 0.05, b[0]);
+  EXPECT_EQ(a[1] + 0.03, b[1]);
   for (int i = 2; i < 6; ++i) EXPECT_EQ(a[i], b[i]) << i;
   EXPECT_EQ(moved->clearance(p), plain->clearance(back));
 

@@ -27,11 +27,13 @@
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
+#include <vector>
 
 #include "cmdp/engines/bullet.hpp"
 #include "cmdp/error.hpp"
 #include "cmdp/space/se3.hpp"
 #include "engines/box_solid.hpp"
+#include "engines/hull_geometry.hpp"
 #include "engines/se3_engine_simulator.hpp"
 
 namespace cmdp {
@@ -52,13 +54,19 @@ void set_contact_correction() {
   });
 }
 
+// An axis-aligned box: its centre and half sizes.
+struct Box {
+  Vec3 centre, half;
+};
+
 // The compiled model, shared by an engine's simulators (each builds its own world from it).
 struct DartModel {
   Scene scene;
   DartDef def;
-  std::shared_ptr<const Engine> geometry;  // Bullet's hulls, for clearance and validity
-  double skins = 0.0;                      // what the geometry engine's clearance leaves out: its two skins
-  Vec3 com, box;                           // the body's centre of mass (from the pivot) and bounding box's sides
+  HullGeometry hulls;                   // for clearance and validity
+  std::vector<Box> body, obstacles;     // the scene's solids
+  Vec3 com, box;                        // the body's centre of mass (from the pivot) and bounding box's sides
+  DartModel(const Scene& s, const DartDef& d) : scene(s), def(d), hulls(s) {}
 };
 
 std::shared_ptr<const DartModel> compile(const Scene& scene, const DartDef& def) {
@@ -67,20 +75,22 @@ std::shared_ptr<const DartModel> compile(const Scene& scene, const DartDef& def)
   if (scene.solids().body.empty()) throw std::invalid_argument("the DART engine needs the body's solids");
   if (!(def.max_substep_motion >= 1e-5 && def.max_substep_motion <= 0.01))
     throw std::invalid_argument("DART: max_substep_motion in [1e-5, 0.01]");
-  for (const auto& [solids, what] : {std::pair{&scene.solids().body, "body"}, std::pair{&scene.solids().obstacles, "obstacles"}})
-    for (std::size_t i = 0; i < solids->size(); ++i) {
-      Vec3 c, h;
-      if (!as_box((*solids)[i], &c, &h))
+  const auto boxes = [&](const std::vector<Solid>& solids, const char* what) {
+    std::vector<Box> out(solids.size());
+    for (std::size_t i = 0; i < solids.size(); ++i)
+      if (!as_box(solids[i], &out[i].centre, &out[i].half))
         throw InputError(scene.source, scene.engine_line,
                          "the DART engine simulates axis-aligned boxes only, and solid '" + std::string(what) + "[" +
                              std::to_string(i) + "]' of " + scene.name +
                              " is not one (DART 6.12 has no convex-mesh shape; FCL's triangle-mesh contacts drift and "
                              "sink in: docs/engines-3d.md)");
-    }
+    return out;
+  };
+  std::vector<Box> body = boxes(scene.solids().body, "body"), obstacles = boxes(scene.solids().obstacles, "obstacles");
   set_contact_correction();
-  auto m = std::make_shared<DartModel>();
-  m->scene = scene;
-  m->def = def;
+  auto m = std::make_shared<DartModel>(scene, def);
+  m->body = std::move(body);
+  m->obstacles = std::move(obstacles);
   // The centre of mass and inertia of the body's bounding box, of unit mass: the scheme sets the
   // velocity before every substep, so they only shape how a contact turns the body within one.
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
@@ -91,10 +101,6 @@ std::shared_ptr<const DartModel> compile(const Scene& scene, const DartDef& def)
     }
   m->com = {(lo.x + hi.x) / 2, (lo.y + hi.y) / 2, (lo.z + hi.z) / 2};
   m->box = {std::max(1e-6, hi.x - lo.x), std::max(1e-6, hi.y - lo.y), std::max(1e-6, hi.z - lo.z)};
-  BulletDef geometry;
-  geometry.analytic_free_space = false;
-  m->geometry = make_bullet_engine(scene, geometry);
-  m->skins = 2.0 * geometry.margin;
   return m;
 }
 
@@ -104,26 +110,24 @@ Eigen::Isometry3d placed(const Vec3& at) {
   return t;
 }
 
-class DartSimulator final : public Se3EngineSimulator {
+class DartSimulator final : public HullGeometrySimulator {
  public:
   explicit DartSimulator(std::shared_ptr<const DartModel> m)
-      : Se3EngineSimulator(m->scene, "dart", m->def.analytic_free_space),
+      : HullGeometrySimulator(m->scene, "dart", m->def.analytic_free_space, m->hulls),
         m_(std::move(m)),
-        geometry_(m_->geometry->make_simulator()),
         world_(dart::simulation::World::create()) {
     world_->setGravity(Eigen::Vector3d::Zero());
     world_->getConstraintSolver()->setCollisionDetector(dart::collision::DARTCollisionDetector::create());
-    const auto& solids = m_->scene.solids();
     dd::SkeletonPtr fixture = dd::Skeleton::create("fixture");
     dd::BodyNode* ground = fixture->createJointAndBodyNodePair<dd::WeldJoint>().second;
-    for (const Solid& s : solids.obstacles) add_shape(ground, s);
+    for (const Box& b : m_->obstacles) add_shape(ground, b);
     fixture->setMobile(false);
     world_->addSkeleton(fixture);
     body_ = dd::Skeleton::create("body");
     auto pair = body_->createJointAndBodyNodePair<dd::FreeJoint>();
     joint_ = pair.first;
     node_ = pair.second;
-    for (const Solid& s : solids.body) add_shape(node_, s);
+    for (const Box& b : m_->body) add_shape(node_, b);
     dd::Inertia inertia;
     inertia.setMass(1.0);
     inertia.setLocalCOM(Eigen::Vector3d(m_->com.x, m_->com.y, m_->com.z));
@@ -133,23 +137,11 @@ class DartSimulator final : public Se3EngineSimulator {
     set_friction(m_->scene.physics.friction);
   }
 
-  // The fixture moves in the world's geometry too (the base class moves the body relative to it).
-  void set_world(const World& world) override {
-    Se3EngineSimulator::set_world(world);
-    geometry_->set_world(world);
-  }
-
-  bool is_valid(const Pose& pose) const override { return geometry_->is_valid(pose); }
-  // The true shapes' gap (DART keeps no skin): the geometry engine's, its skins given back.
-  double clearance(const Pose& pose) const override { return geometry_->clearance(pose) + m_->skins; }
-
  private:
-  void add_shape(dd::BodyNode* node, const Solid& s) {
-    Vec3 c, h;
-    as_box(s, &c, &h);  // compile() saw that every solid is one
+  void add_shape(dd::BodyNode* node, const Box& b) {
     dd::ShapeNode* shape = node->createShapeNodeWith<dd::CollisionAspect, dd::DynamicsAspect>(
-        std::make_shared<dd::BoxShape>(Eigen::Vector3d(2 * h.x, 2 * h.y, 2 * h.z)));
-    shape->setRelativeTransform(placed(c));
+        std::make_shared<dd::BoxShape>(Eigen::Vector3d(2 * b.half.x, 2 * b.half.y, 2 * b.half.z)));
+    shape->setRelativeTransform(placed(b.centre));
     shape->getDynamicsAspect()->setRestitutionCoeff(0.0);
     shapes_.push_back(shape);
   }
@@ -187,7 +179,6 @@ class DartSimulator final : public Se3EngineSimulator {
   }
 
   std::shared_ptr<const DartModel> m_;
-  std::unique_ptr<Simulator> geometry_;
   dart::simulation::WorldPtr world_;
   dd::SkeletonPtr body_;
   dd::FreeJoint* joint_ = nullptr;

@@ -23,6 +23,7 @@
 #include "cmdp/error.hpp"
 #include "cmdp/space/se3.hpp"
 #include "engines/box_solid.hpp"
+#include "engines/hull_geometry.hpp"
 #include "engines/se3_engine_simulator.hpp"
 
 namespace cmdp {
@@ -81,9 +82,9 @@ std::string mjcf(const Scene& scene, const MujocoDef& def) {
 struct MujocoModel {
   Scene scene;
   MujocoDef def;
+  HullGeometry hulls;  // for clearance and validity
   std::shared_ptr<const mjModel> model;
-  std::shared_ptr<const Engine> geometry;  // Bullet's hulls, for clearance and validity
-  double skins = 0.0;  // what the geometry engine's clearance leaves out: its two skins
+  MujocoModel(const Scene& s, const MujocoDef& d) : scene(s), def(d), hulls(s) {}
 };
 
 std::shared_ptr<const MujocoModel> compile(const Scene& scene, const MujocoDef& def) {
@@ -97,9 +98,7 @@ std::shared_ptr<const MujocoModel> compile(const Scene& scene, const MujocoDef& 
         "MuJoCo: max_substep_motion in [1e-5, 0.01], solref_substeps in [2, 100], impedance in [0.5, 0.9999], "
         "noslip_iterations from 0 to 1000");
   install_hooks();
-  auto m = std::make_shared<MujocoModel>();
-  m->scene = scene;
-  m->def = def;
+  auto m = std::make_shared<MujocoModel>(scene, def);
   const std::string xml = mjcf(scene, def);
   mjVFS vfs;
   mj_defaultVFS(&vfs);
@@ -110,10 +109,6 @@ std::shared_ptr<const MujocoModel> compile(const Scene& scene, const MujocoDef& 
   mj_deleteVFS(&vfs);
   if (!model) throw std::invalid_argument(std::string("MuJoCo could not compile the scene: ") + error);
   m->model = std::shared_ptr<const mjModel>(model, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
-  BulletDef geometry;
-  geometry.analytic_free_space = false;
-  m->geometry = make_bullet_engine(scene, geometry);
-  m->skins = 2.0 * geometry.margin;
   return m;
 }
 
@@ -134,12 +129,10 @@ void to_local(const Quat& q, const double w[3], double out[3]) {
   out[2] = r[3];
 }
 
-class MujocoSimulator final : public Se3EngineSimulator {
+class MujocoSimulator final : public HullGeometrySimulator {
  public:
   explicit MujocoSimulator(std::shared_ptr<const MujocoModel> m)
-      : Se3EngineSimulator(m->scene, "mujoco", m->def.analytic_free_space),
-        m_(std::move(m)),
-        geometry_(m_->geometry->make_simulator()) {
+      : HullGeometrySimulator(m->scene, "mujoco", m->def.analytic_free_space, m->hulls), m_(std::move(m)) {
     model_ = mj_copyModel(nullptr, m_->model.get());
     data_ = mj_makeData(model_);
   }
@@ -149,16 +142,6 @@ class MujocoSimulator final : public Se3EngineSimulator {
   }
   MujocoSimulator(const MujocoSimulator&) = delete;
   MujocoSimulator& operator=(const MujocoSimulator&) = delete;
-
-  // The fixture moves in the world's geometry too (the base class moves the body relative to it).
-  void set_world(const World& world) override {
-    Se3EngineSimulator::set_world(world);
-    geometry_->set_world(world);
-  }
-
-  bool is_valid(const Pose& pose) const override { return geometry_->is_valid(pose); }
-  // The true shapes' gap (MuJoCo keeps no skin): the geometry engine's, its skins given back.
-  double clearance(const Pose& pose) const override { return geometry_->clearance(pose) + m_->skins; }
 
  private:
   // MuJoCo takes the larger of a pair's coefficients: every geom gets it.
@@ -204,7 +187,6 @@ class MujocoSimulator final : public Se3EngineSimulator {
   }
 
   std::shared_ptr<const MujocoModel> m_;
-  std::unique_ptr<Simulator> geometry_;
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
   double h_ = 0.0;
