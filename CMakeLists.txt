@@ -138,7 +138,7 @@ add_library(cmdp_dart STATIC src/engines/dart/dart_simulator.cpp)
 target_link_libraries(cmdp_dart PUBLIC cmdp_core PRIVATE cmdp_bullet dart)
 
 # The engine for a scene's space (engines/engines.hpp).
-add_library(cmdp_engines STATIC src/engines/engines.cpp)
+add_library(cmdp_engines STATIC src/engines/engines.cpp src/engines/mixed/mixed_engine.cpp)
 target_link_libraries(cmdp_engines PUBLIC cmdp_box2d cmdp_bullet cmdp_mujoco cmdp_dart)
 
 add_library(cmdp_io STATIC src/io/plan_reader.cpp src/io/plan_writer.cpp src/io/chunk_directory.cpp src/io/hdf5_file.cpp)

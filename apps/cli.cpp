@@ -49,7 +49,8 @@ std::string engine_help() {
     text += std::string(e.space == space ? ", " : " ") + e.name;
     space = e.space;
   }
-  return text + " (default: the scene's engine, else box2d for SE2, bullet for SE3)";
+  return text + "; A+B mixes engines of one space, each simulating a share of every step (bullet+mujoco)" +
+         " (default: the scene's engine, else box2d for SE2, bullet for SE3)";
 }
 
 // Scene, trials, seed, threads and quiet: what every run and experiment takes.

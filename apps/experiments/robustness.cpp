@@ -113,7 +113,7 @@ int run_robustness(const RobustnessArgs& a) {
   for (const std::string& name : engines) {
     cmdp::EngineOptions o;
     o.name = name;
-    if (!name.empty()) cmdp::resolve_engine(scene, o);  // an unknown name refused before any trial
+    if (!name.empty()) cmdp::resolve_engines(scene, o);  // an unknown name refused before any trial
   }
   const bool engine_column = !a.engines.empty();
   std::string csv = std::string("controller,") + (engine_column ? "engine," : "") + axes[0].name + (axes.size() > 1 ? "," + axes[1].name : "") +

@@ -3,6 +3,7 @@
 #include "cmdp/engines/box2d.hpp"
 #include "cmdp/engines/bullet.hpp"
 #include "cmdp/engines/dart.hpp"
+#include "cmdp/engines/mixed.hpp"
 #include "cmdp/engines/mujoco.hpp"
 #include "cmdp/error.hpp"
 
@@ -86,23 +87,60 @@ const EngineEntry& engine_for(const Scene& scene, const std::string& name, const
                                        scene.space->name() + " (" + known + ")");
   return *e;
 }
+
+// Each engine `name` names ("A+B": several, mixed), or InputError as engine_for.
+std::vector<const EngineEntry*> engines_named(const Scene& scene, const std::string& name, const std::string& source,
+                                              int line, const std::string& what) {
+  std::vector<const EngineEntry*> out;
+  for (const std::string& part : mixed_engine_parts(name)) {
+    const EngineEntry* e = &engine_for(scene, part, source, line, what);
+    for (const EngineEntry* seen : out)
+      if (seen == e) throw InputError(source, line, what + " '" + name + "' names " + part + " twice");
+    out.push_back(e);
+  }
+  return out;
+}
+
+std::unique_ptr<Engine> made(const Scene& scene, const std::vector<const EngineEntry*>& entries,
+                             const EngineOptions& options) {
+  if (entries.size() == 1) return entries.front()->make(scene, options);
+  std::vector<std::unique_ptr<Engine>> engines;
+  for (const EngineEntry* e : entries) engines.push_back(e->make(scene, options));
+  return make_mixed_engine(std::move(engines));
+}
 }  // namespace
 
-const EngineEntry& resolve_engine(const Scene& scene, const EngineOptions& options) {
-  if (!options.name.empty()) return engine_for(scene, options.name, options.source, 0, "engine");
-  if (!scene.engine.empty()) return engine_for(scene, scene.engine, scene.source, scene.engine_line, "'engine'");
+std::vector<const EngineEntry*> resolve_engines(const Scene& scene, const EngineOptions& options) {
+  if (!options.name.empty()) return engines_named(scene, options.name, options.source, 0, "engine");
+  if (!scene.engine.empty()) return engines_named(scene, scene.engine, scene.source, scene.engine_line, "'engine'");
   const std::string fallback = scene.space->default_engine();
   if (fallback.empty())
     throw InputError(scene.source, 0, "the " + scene.space->name() + " space has no default engine: name one (engine:)");
-  return engine_for(scene, fallback, scene.source, 0, "the space's default engine");
+  return {&engine_for(scene, fallback, scene.source, 0, "the space's default engine")};
 }
 
 std::unique_ptr<Engine> make_engine(const Scene& scene, const EngineOptions& options) {
-  return resolve_engine(scene, options).make(scene, options);
+  return made(scene, resolve_engines(scene, options), options);
 }
 
 std::unique_ptr<Engine> make_engine(const Scene& scene, const EngineInfo& info, const std::string& source) {
-  return engine_for(scene, info.name, source, 0, "the plan's engine").from_info(scene, info, source);
+  const std::vector<const EngineEntry*> entries = engines_named(scene, info.name, source, 0, "the plan's engine");
+  if (entries.size() == 1) return entries.front()->from_info(scene, info, source);
+  // A mixed engine's parameters are its engines', each prefixed by its engine's name.
+  std::vector<std::unique_ptr<Engine>> engines;
+  for (const EngineEntry* e : entries) {
+    EngineInfo part{e->name, {}};
+    const std::string prefix = part.name + ".";
+    for (const auto& [key, value] : info.parameters)
+      if (key.compare(0, prefix.size(), prefix) == 0) part.parameters.emplace_back(key.substr(prefix.size()), value);
+    engines.push_back(e->from_info(scene, part, source));
+  }
+  for (const auto& [key, value] : info.parameters) {
+    bool known = false;
+    for (const EngineEntry* e : entries) known = known || key.rfind(std::string(e->name) + ".", 0) == 0;
+    if (!known) throw InputError(source, 0, "engine parameter '" + key + "' belongs to none of " + info.name + "'s engines");
+  }
+  return make_mixed_engine(std::move(engines));
 }
 
 }  // namespace cmdp

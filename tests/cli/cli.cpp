@@ -492,6 +492,26 @@ TEST(Cli, EvaluateReportsThePlansEngineAndTheTrialsOne) {
   EXPECT_EQ(run("evaluate " + plan + " --trials 5 --quiet --engine bullet").code, 2);
 }
 
+// A plan over two engines ("bullet+dart"): recorded as such, evaluated in it or in either alone; a
+// mix that names an engine twice is refused.
+TEST(Cli, APlanOverTwoEnginesIsRecordedAndRunsInEither) {
+  const std::string plan = testing::TempDir() + "/mixed_engine_plan.h5";
+  ASSERT_EQ(run("plan --scene peg_in_hole_3d --method composite --samples 40 --goal-samples 10 --sims 2 --refine 0 "
+                "--entry-rounds 0 --quiet --engine bullet+dart -o " + plan).code,
+            0);
+  const CliResult info = run("info " + plan);
+  EXPECT_NE(info.out.find("engine bullet+dart bullet.analytic_free_space=1"), std::string::npos) << info.out;
+  const CliResult own = run("evaluate " + plan + " --trials 4 --json --quiet");
+  const CliResult dart = run("evaluate " + plan + " --trials 4 --json --quiet --engine dart");
+  ASSERT_EQ(own.code, 0) << own.out;
+  ASSERT_EQ(dart.code, 0) << dart.out;
+  EXPECT_EQ(nlohmann::json::parse(own.out)["engine"], "bullet+dart");
+  EXPECT_EQ(nlohmann::json::parse(dart.out)["evaluation_engine"], "dart");
+  const CliResult twice = run_with_errors("evaluate " + plan + " --trials 4 --engine mujoco+mujoco");
+  EXPECT_EQ(twice.code, 2);
+  EXPECT_NE(twice.out.find("engine 'mujoco+mujoco' names mujoco twice"), std::string::npos) << twice.out;
+}
+
 // A plan whose starts have no way into the goal (a lid over the hole) says so on the terminal, in
 // its report and in cmdp info, though value iteration converged.
 TEST(Cli, APlanWithoutAWayIntoTheGoalWarns) {

@@ -49,11 +49,13 @@ std::vector<const EngineEntry*> engines_for(const StateSpace& space);
 std::string engine_names(const StateSpace& space);
 
 // The engine a scene's plans run on: options.name, else the scene's `engine:`, else its space's
-// default. InputError if that name is no engine for the scene's space (naming "--engine", or the
+// default; a name "A+B" mixes the engines A and B (engines/mixed.hpp), and this gives each. InputError
+// if a name is no engine for the scene's space or one is named twice (naming "--engine", or the
 // scene's file and line).
-const EngineEntry& resolve_engine(const Scene& scene, const EngineOptions& options = {});
+std::vector<const EngineEntry*> resolve_engines(const Scene& scene, const EngineOptions& options = {});
 std::unique_ptr<Engine> make_engine(const Scene& scene, const EngineOptions& options = {});
-// The engine a plan file recorded (by its name); InputError naming `source` if it is not one of
+// The engine a plan file recorded (by its name; "A+B" with each engine's parameters prefixed "A.");
+// InputError naming `source` if it is not one of
 // cmdp's, or not one for the scene's space.
 std::unique_ptr<Engine> make_engine(const Scene& scene, const EngineInfo& info, const std::string& source);
 
