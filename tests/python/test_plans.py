@@ -205,6 +205,8 @@ def test_the_engine_is_chosen_by_name(scene, composite):
         composite.evaluate(trials=5, engine="bullet")
     with pytest.raises(ValueError, match="'ode' is no engine of cmdp's"):
         cmdp.plan(scene, "composite", samples=100, engine="ode")
+    with pytest.raises(ValueError, match="engine 'box2d\\+box2d' names box2d twice"):
+        cmdp.plan(scene, "composite", samples=100, engine="box2d+box2d")
     assert cmdp.plan(scene, "full", samples=300, samples_per_action=2, engine="box2d").digest == \
         cmdp.plan(scene, "full", samples=300, samples_per_action=2).digest
 
