@@ -55,8 +55,7 @@ std::string engine_names(const StateSpace& space);
 std::vector<const EngineEntry*> resolve_engines(const Scene& scene, const EngineOptions& options = {});
 std::unique_ptr<Engine> make_engine(const Scene& scene, const EngineOptions& options = {});
 // The engine a plan file recorded (by its name; "A+B" with each engine's parameters prefixed "A.");
-// InputError naming `source` if it is not one of
-// cmdp's, or not one for the scene's space.
+// InputError naming `source` if it is not one of cmdp's, or not one for the scene's space.
 std::unique_ptr<Engine> make_engine(const Scene& scene, const EngineInfo& info, const std::string& source);
 
 }  // namespace cmdp

@@ -16,8 +16,8 @@ namespace cmdp {
 // "A+B" -> {"A", "B"}; a name without '+' -> {name}.
 std::vector<std::string> mixed_engine_parts(const std::string& name);
 
-// Of two or more engines of one space, named `names` (their registry names, in order). What the plan
-// file records is the name "A+B" and each engine's parameters prefixed by its name ("bullet.skin").
+// Of two or more engines of one space, in order (the first's geometry). What the plan file records is
+// the name "A+B" and each engine's parameters prefixed by its name ("bullet.margin").
 std::unique_ptr<Engine> make_mixed_engine(std::vector<std::unique_ptr<Engine>> engines);
 
 // Which of `n` engines simulates the step (pose, command, noise, dt): a hash of their bits.
