@@ -1,5 +1,7 @@
 #include "cmdp/engines/engines.hpp"
 
+#include <algorithm>
+
 #include "cmdp/engines/box2d.hpp"
 #include "cmdp/engines/bullet.hpp"
 #include "cmdp/engines/dart.hpp"
@@ -127,19 +129,17 @@ std::unique_ptr<Engine> make_engine(const Scene& scene, const EngineInfo& info, 
   const std::vector<const EngineEntry*> entries = engines_named(scene, info.name, source, 0, "the plan's engine");
   if (entries.size() == 1) return entries.front()->from_info(scene, info, source);
   // A mixed engine's parameters are its engines', each prefixed by its engine's name.
-  std::vector<std::unique_ptr<Engine>> engines;
-  for (const EngineEntry* e : entries) {
-    EngineInfo part{e->name, {}};
-    const std::string prefix = part.name + ".";
-    for (const auto& [key, value] : info.parameters)
-      if (key.compare(0, prefix.size(), prefix) == 0) part.parameters.emplace_back(key.substr(prefix.size()), value);
-    engines.push_back(e->from_info(scene, part, source));
-  }
+  std::vector<EngineInfo> parts;
+  for (const EngineEntry* e : entries) parts.push_back({e->name, {}});
   for (const auto& [key, value] : info.parameters) {
-    bool known = false;
-    for (const EngineEntry* e : entries) known = known || key.rfind(std::string(e->name) + ".", 0) == 0;
-    if (!known) throw InputError(source, 0, "engine parameter '" + key + "' belongs to none of " + info.name + "'s engines");
+    const std::size_t dot = key.find('.');
+    auto part = std::find_if(parts.begin(), parts.end(), [&](const EngineInfo& p) { return key.substr(0, dot) == p.name; });
+    if (dot == std::string::npos || part == parts.end())
+      throw InputError(source, 0, "engine parameter '" + key + "' belongs to none of " + info.name + "'s engines");
+    part->parameters.emplace_back(key.substr(dot + 1), value);
   }
+  std::vector<std::unique_ptr<Engine>> engines;
+  for (std::size_t i = 0; i < entries.size(); ++i) engines.push_back(entries[i]->from_info(scene, parts[i], source));
   return make_mixed_engine(std::move(engines));
 }
 

@@ -62,7 +62,10 @@ TEST(MixedEngine, GeometryIsTheFirstEngines) {
   const Scene scene = load_scene("peg_in_hole_3d");
   const auto sim = engine_named(scene, "mujoco+bullet")->make_simulator();
   const auto mujoco = engine_named(scene, "mujoco")->make_simulator();
+  const auto bullet = engine_named(scene, "bullet")->make_simulator();
   const Pose touching{0.0, 0.0, 1.0005, 0, 0, 0}, inside{0.9, 0.9, 0.98, 0, 0, 0};
+  // The engines answer differently here (Bullet's clearance counts its skins), so this tells them apart.
+  ASSERT_NE(bullet->clearance(touching), mujoco->clearance(touching));
   EXPECT_EQ(sim->clearance(touching), mujoco->clearance(touching));
   EXPECT_EQ(sim->is_valid(inside), mujoco->is_valid(inside));
   const CoerceResult a = sim->coerce(inside, 50), b = mujoco->coerce(inside, 50);
