@@ -133,7 +133,8 @@ std::unique_ptr<Engine> make_engine(const Scene& scene, const EngineInfo& info, 
   for (const EngineEntry* e : entries) parts.push_back({e->name, {}});
   for (const auto& [key, value] : info.parameters) {
     const std::size_t dot = key.find('.');
-    auto part = std::find_if(parts.begin(), parts.end(), [&](const EngineInfo& p) { return key.substr(0, dot) == p.name; });
+    const std::string prefix = key.substr(0, dot);  // named: C++17 lambdas cannot capture a structured binding
+    auto part = std::find_if(parts.begin(), parts.end(), [&](const EngineInfo& p) { return prefix == p.name; });
     if (dot == std::string::npos || part == parts.end())
       throw InputError(source, 0, "engine parameter '" + key + "' belongs to none of " + info.name + "'s engines");
     part->parameters.emplace_back(key.substr(dot + 1), value);
