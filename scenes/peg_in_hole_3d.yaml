@@ -32,4 +32,5 @@ physics: {friction: 0.5, dt: 0.1, substeps: 5}
 noise: {model: gaussian, sigma: 0.167}
 task: {gamma: 0.98, step_budget: 40}
 # No plan block: SE3 scenes plan at the space's sizes (500 contact samples, 4 outcomes per action,
-# four refinement rounds; space/se3.hpp, docs/se3.md): 100.0% of 500 trials, plan about 2 minutes.
+# 4 flights per option, rounds sized by the plan's own rollouts; space/se3.hpp, docs/se3.md): 100.0%
+# of 500 trials, plan under a minute.

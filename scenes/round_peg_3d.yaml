@@ -45,7 +45,6 @@ start: {name: above_surface, x: [-1.5, 1.5], y: [-1.5, 1.5], z: [2.0, 2.6], rx: 
 physics: {friction: 0.5, dt: 0.1, substeps: 5}
 noise: {model: gaussian, sigma: 0.167}
 task: {gamma: 0.98, step_budget: 40}
-# The space's sizes (500 contact samples, 4 outcomes per action) with two refinement rounds, not four:
-# 99.6% of 500 trials (docs/se3.md). Each contact step costs Bullet four times the square peg's
-# (sixteen-sided hulls), so its plan takes about 8 minutes on 2 cores.
-plan: {composite: {refine_rounds: 2}}
+# No plan block: the space's sizes (500 contact samples, 4 outcomes per action, 4 flights per option,
+# rounds sized by the plan's own rollouts): 99.8% of 500 trials (docs/se3.md). Each contact step costs
+# Bullet four times the square peg's (sixteen-sided hulls), so its plan takes about 12 minutes on 2 cores.

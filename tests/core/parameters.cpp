@@ -70,22 +70,23 @@ TEST(Parameters, ASceneCarriesItsOwnPlanDefaults) {
 }
 
 // SE3 scenes plan at their space's sizes (space/se3.hpp) unless their block says otherwise:
-// peg_in_hole_3d without a block plans at 500 samples, M = 4 and sized rounds, round_peg_3d's block
-// keeps two rounds, and a user's SE3 scene without a block gets the same sizes, not SE2's 5000.
+// peg_in_hole_3d and round_peg_3d (no blocks) plan at 500 samples, M = 4, 4 flights per option and sized
+// rounds, and a user's SE3 scene without a block gets the same sizes, not SE2's 5000.
 TEST(Parameters, Se3ScenesPlanAtTheSpacesSizes) {
   const Scene square = load_scene("peg_in_hole_3d");
   std::string text = square.text;
-  text += "\nplan: {composite: {samples: 500, samples_per_action: 4, refine_rounds: auto}}\n";
+  text += "\nplan: {composite: {samples: 500, samples_per_action: 4, option_samples: 4, refine_rounds: auto}}\n";
   const Scene with_block = parse_scene(text, "with_block.yaml");
   const PlanOptions a = default_options(Method::Composite, square), b = default_options(Method::Composite, with_block);
   for (const Parameter& p : parameters())
     if (p.applies_to(Method::Composite)) EXPECT_EQ(to_text(p.get(a)), to_text(p.get(b))) << p.name;
   EXPECT_EQ(a.samples, 500u);
   EXPECT_EQ(a.samples_per_action, 4);
+  EXPECT_EQ(a.composite.option_samples, 4);
   EXPECT_EQ(a.composite.refine_rounds, kAutoRounds);
-  const PlanOptions round = default_options(Method::Composite, load_scene("round_peg_3d"));
-  EXPECT_EQ(round.samples, 500u);
-  EXPECT_EQ(round.composite.refine_rounds, 2);
+  const PlanOptions round = default_options(Method::Composite, load_scene("round_peg_3d"));  // no block either
+  for (const Parameter& p : parameters())
+    if (p.applies_to(Method::Composite)) EXPECT_EQ(to_text(p.get(a)), to_text(p.get(round))) << p.name;
   EXPECT_EQ(default_options(Method::Full, square).samples, default_options(Method::Full).samples);  // composite only
 }
 

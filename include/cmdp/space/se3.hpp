@@ -78,12 +78,13 @@ class Se3Space final : public StateSpace {
   // Lengths within 1000; rotation-vector components within pi/2 (where the space is smooth).
   double coordinate_limit(int axis) const override;
   std::string default_engine() const override { return "bullet"; }
-  // Composite plans at 500 contact samples and 4 outcomes per action, the sizes measured best on
-  // peg_in_hole_3d (docs/se3.md: 100% of 500 trials at 4 rounds; 1000 samples 88%, 2000 samples
-  // 55.5% with two rounds; the library's 5000 samples and M = 8 are SE2's); the rounds are sized
-  // (refine_rounds auto, mdp/sizing.hpp).
+  // Composite plans at 500 contact samples, 4 outcomes per action and 4 flights per option, the
+  // sizes measured best on peg_in_hole_3d (docs/se3.md: 100% of 500 trials at 4 rounds; 1000 samples
+  // 88%, 2000 samples 55.5% with two rounds; 4 flights per option against 8: the same success on
+  // three seeds and the SE3 suite for a third fewer engine calls; the library's 5000 samples, M = 8
+  // and 8 flights are SE2's); the rounds are sized (refine_rounds auto, mdp/sizing.hpp).
   std::vector<PlanDefault> plan_defaults() const override {
-    return {{"composite", "samples", "500"}, {"composite", "samples_per_action", "4"}};
+    return {{"composite", "samples", "500"}, {"composite", "samples_per_action", "4"}, {"composite", "option_samples", "4"}};
   }
   Drawing drawing() const override { return Drawing::Views3d; }
   // The fixture shifts in x and y, and does not turn: a turn about the vertical would have to turn
