@@ -81,7 +81,7 @@ class Se3Space final : public StateSpace {
   // Composite plans at 500 contact samples, 4 outcomes per action and 4 flights per option, the
   // sizes measured best on peg_in_hole_3d (docs/se3.md: 100% of 500 trials at 4 rounds; 1000 samples
   // 88%, 2000 samples 55.5% with two rounds; 4 flights per option against 8: the same success on
-  // three seeds and the SE3 suite for a third fewer engine calls; the library's 5000 samples, M = 8
+  // three seeds and the SE3 suite for a fifth fewer engine calls; the library's 5000 samples, M = 8
   // and 8 flights are SE2's); the rounds are sized (refine_rounds auto, mdp/sizing.hpp).
   std::vector<PlanDefault> plan_defaults() const override {
     return {{"composite", "samples", "500"}, {"composite", "samples_per_action", "4"}, {"composite", "option_samples", "4"}};
