@@ -34,6 +34,7 @@ Evaluation plan_and_evaluate(const Scene& scene, int trials, bool small) {
     po.samples = 300;
     po.composite.refine_rounds = 2;
     po.composite.entry_rounds = 0;  // the sizes of its figures, planned before plans grew (their test: tests/mdp/entry_states.cpp)
+    po.composite.option_samples = 8;  // and before SE3 plans flew 4 flights per option: 74 of 100 at 4
   }
   const auto plan = plan_composite(scene, *engine, po, cmdp_test::threads(2));
   return cmdp_test::evaluate_plan(scene, *plan, cmdp_test::trials(trials, 0));
