@@ -11,7 +11,7 @@
 // simulates on its own thread while the robot moves (Controller::run_ahead): each decision is timed
 // after settle(), as a robot's dt of motion would leave it; "Inline" is the executor simulating in
 // act() (as evaluate() runs it), the cost a loop would otherwise pay.
-// SE3 ("3d"): peg_in_hole_3d's default composite plan (about 90 s on 2 cores), or the plan file
+// SE3 ("3d"): peg_in_hole_3d's default composite plan (about 45 s on 2 cores), or the plan file
 // CMDP_BENCH_PLAN_3D names; localizing with shift_x +-0.02 in a world 0.02 off.
 // Run: build/bench/cmdp_bench --benchmark_filter='Runtime|Localizing'
 #include <benchmark/benchmark.h>
